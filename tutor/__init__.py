@@ -1,0 +1,3 @@
+"""The OpenGL lighting tutor."""
+
+__version__ = "0.1.0"
