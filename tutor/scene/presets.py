@@ -1,0 +1,59 @@
+"""Where the shipped presets live: materials.toml and scenes/*.toml.
+
+In an installed tutor they are the package data ``tutor/presets`` (the
+repository's top-level ``presets/`` folder, mapped by pyproject.toml); in a
+source checkout they are read from ``presets/`` beside the package.
+"""
+
+from __future__ import annotations
+
+import functools
+import tomllib
+from pathlib import Path
+
+from .model import Material
+
+
+@functools.cache
+def presets_dir() -> Path:
+    here = Path(__file__).resolve().parent.parent  # tutor/
+    for candidate in (here / "presets", here.parent / "presets"):
+        if (candidate / "materials.toml").is_file():
+            return candidate
+    raise FileNotFoundError(f"the tutor's presets are missing (looked in {here / 'presets'} and {here.parent / 'presets'})")
+
+
+def scene_names() -> list[str]:
+    return sorted(p.stem for p in (presets_dir() / "scenes").glob("*.toml"))
+
+
+def scene_path(name: str) -> Path | None:
+    p = presets_dir() / "scenes" / f"{name}.toml"
+    return p if p.is_file() else None
+
+
+@functools.cache
+def _materials() -> dict[str, Material]:
+    # Imported here: io imports this module.
+    from .io import SceneError, _Reader, _read_material
+
+    path = presets_dir() / "materials.toml"
+    doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    r = _Reader()
+    out = {}
+    for name, table in doc.items():
+        m = _read_material(r, table, name)
+        if m is not None:
+            out[name] = m
+    if r.problems:
+        raise SceneError(str(path), r.problems)
+    return out
+
+
+def material_names() -> list[str]:
+    return list(_materials())
+
+
+def material(name: str) -> Material:
+    """A preset material by name; KeyError if there is none."""
+    return _materials()[name]
