@@ -90,8 +90,8 @@ class _BrokenNumpy:
         return getattr(np, name)
 
     @staticmethod
-    def power(x, y):
-        return np.power(x, np.asarray(y) * 1.02)
+    def power(x, y, **kwargs):
+        return np.power(x, np.asarray(y) * 1.02, **kwargs)
 
 
 def test_negative_control_catches_a_broken_term(oracle, monkeypatch):

@@ -46,6 +46,34 @@ from . import transforms
 MIN_ATTENUATION_DENOMINATOR = 1e-12
 
 
+class _LightGeometry:
+    """What one light's share depends on that is the same for both faces.
+
+    Kept as scalars per vertex (the dot products the equation needs); the
+    vectors L and H are rebuilt only when asked for (the inspector).
+    """
+
+    __slots__ = ("light_pos", "direction", "p_eye", "n_eye", "dist", "e_eye", "at_vertex", "factors", "l_dot_e")
+
+    def __init__(self, light_pos, direction, p_eye, n_eye, dist, e_eye, at_vertex, factors, l_dot_e):
+        self.light_pos, self.direction, self.p_eye, self.n_eye = light_pos, direction, p_eye, n_eye
+        self.dist, self.e_eye, self.at_vertex = dist, e_eye, at_vertex
+        self.factors = factors  # (attenuation, spot, attenuation * spot), each (N,)
+        self.l_dot_e = l_dot_e
+
+    def l_eye(self, n: int) -> np.ndarray:
+        if self.light_pos is None:
+            return np.broadcast_to(self.direction, (n, 3))
+        out, _ = _normalize_rows(self.light_pos - self.p_eye)
+        if self.at_vertex is not None:
+            out[self.at_vertex] = _normalize_rows(self.n_eye[self.at_vertex])[0]
+        return out
+
+    def h_eye(self, n: int) -> np.ndarray:
+        h, _ = _normalize_rows(self.l_eye(n) + self.e_eye)
+        return h
+
+
 @dataclass
 class LightTerms:
     """One light's share of one face's color, per vertex.
@@ -61,11 +89,31 @@ class LightTerms:
     n_dot_l: np.ndarray  # (N,) n . L, unclamped
     n_dot_h: np.ndarray  # (N,) n . H, unclamped
     specular_factor: np.ndarray  # (N,) f * max(n . H, 0) ** shininess
-    l_eye: np.ndarray  # (N, 3) unit vector from the vertex to the light
-    h_eye: np.ndarray  # (N, 3) unit half vector
-    ambient_product: np.ndarray
-    diffuse_product: np.ndarray
-    specular_product: np.ndarray
+    light: Light
+    material: dict
+    _geometry: _LightGeometry
+
+    @property
+    def l_eye(self) -> np.ndarray:
+        """(N, 3) unit vector from the vertex to the light."""
+        return self._geometry.l_eye(self.n_dot_l.shape[0])
+
+    @property
+    def h_eye(self) -> np.ndarray:
+        """(N, 3) unit half vector, normalize(L + E)."""
+        return self._geometry.h_eye(self.n_dot_l.shape[0])
+
+    @property
+    def ambient_product(self) -> np.ndarray:
+        return self.material["ambient"] * np.asarray(self.light.ambient, dtype=np.float64)
+
+    @property
+    def diffuse_product(self) -> np.ndarray:
+        return self.material["diffuse"] * np.asarray(self.light.diffuse, dtype=np.float64)
+
+    @property
+    def specular_product(self) -> np.ndarray:
+        return self.material["specular"] * np.asarray(self.light.specular, dtype=np.float64)
 
     @property
     def scale(self) -> np.ndarray:
@@ -129,10 +177,6 @@ def _normalize_rows(v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return v / safe[:, None], length
 
 
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.einsum("ij,ij->i", a, b)
-
-
 def eye_space(scene: Scene, obj: Object, positions: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Object-space points and normals (N x 3) to eye space, as GL transforms them.
 
@@ -185,86 +229,159 @@ def _material_arrays(mat: Material, face_tracked: bool, mode: str | None, colors
     return out
 
 
+@dataclass
+class _VertexSums:
+    """Per-vertex products shared by every light (computed once per shade)."""
+
+    p_eye: np.ndarray  # (N, 3)
+    n_eye: np.ndarray  # (N, 3)
+    p_sq: np.ndarray  # (N,) |p|^2
+    n_dot_p: np.ndarray  # (N,) n . p
+    e_eye: np.ndarray  # (N, 3), or (1, 3) for the infinite viewer
+    p_len: np.ndarray | None  # (N,) |p| with a local viewer, else None
+
+
+def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexSums) -> tuple[_LightGeometry, np.ndarray]:
+    """Distance, attenuation, spot factor and L . E for one light; and n . L.
+
+    For a positional light every dot product with VP = P - V is expanded
+    (n . VP = n . P - n . V, |VP|^2 = |P|^2 - 2 P . V + |V|^2), so that each
+    costs one matrix-vector product instead of an N x 3 temporary.  Where the
+    expansion loses precision (the light within 1e-4 of a vertex, relative to
+    their distance from the eye) the products are recomputed directly.
+    """
+    p_eye, n_eye = v.p_eye, v.n_eye
+    n = p_eye.shape[0]
+    at_vertex = None
+    s = None
+    if light.spot:
+        norm = np.linalg.norm(sdir)
+        s = sdir / norm if norm > 0 else sdir
+    if pos[3] != 0.0:
+        lp = pos[:3] / pos[3]
+        lp_sq = float(lp @ lp)
+        q = p_eye @ lp  # P . V
+        d_sq = lp_sq - 2.0 * q + v.p_sq
+        n_dot_vp = n_eye @ lp - v.n_dot_p
+        if v.p_len is None:
+            vp_dot_e = lp[2] - p_eye[:, 2]
+        else:
+            vp_dot_e = (v.p_sq - q) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+        vp_dot_s = (lp @ s - p_eye @ s) if s is not None else None
+        near = d_sq <= 1e-8 * (lp_sq + v.p_sq)
+        if near.any():  # recompute exactly where the expansion cancels
+            vp = lp - p_eye[near]
+            d_sq[near] = np.einsum("ij,ij->i", vp, vp)
+            n_dot_vp[near] = np.einsum("ij,ij->i", n_eye[near], vp)
+            e_near = v.e_eye[near] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, vp.shape)
+            vp_dot_e[near] = np.einsum("ij,ij->i", vp, e_near)
+            if s is not None:
+                vp_dot_s[near] = vp @ s
+        dist = np.sqrt(np.maximum(d_sq, 0.0))
+        inv_d = np.divide(1.0, dist, out=np.zeros(n), where=dist > 0.0)
+        n_dot_l = n_dot_vp * inv_d
+        l_dot_e = vp_dot_e * inv_d
+        cos_spot = -vp_dot_s * inv_d if s is not None else None
+        zero = dist == 0.0
+        if zero.any():  # a light exactly at a vertex: L is taken along the normal
+            at_vertex = zero
+            n_hat, _ = _normalize_rows(n_eye[zero])
+            n_dot_l[zero] = np.einsum("ij,ij->i", n_eye[zero], n_hat)
+            e_at = v.e_eye[zero] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, n_hat.shape)
+            l_dot_e[zero] = np.einsum("ij,ij->i", n_hat, e_at)
+            if s is not None:
+                cos_spot[zero] = -(n_hat @ s)
+        att = None
+        if light.attenuated:
+            denom = light.constant_attenuation + dist * (light.linear_attenuation + light.quadratic_attenuation * dist)
+            att = 1.0 / np.maximum(denom, MIN_ATTENUATION_DENOMINATOR)
+        direction = None
+    else:
+        lp = dist = None
+        d = pos[:3]
+        length = np.linalg.norm(d)
+        direction = d / length if length > 0 else d
+        n_dot_l = n_eye @ direction
+        if v.p_len is not None:
+            l_dot_e = -(p_eye @ direction) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+        else:
+            l_dot_e = np.full(n, direction[2])
+        cos_spot = np.full(n, -(direction @ s)) if s is not None else None
+        att = None
+    spot = None
+    if cos_spot is not None:
+        inside = cos_spot >= math.cos(math.radians(light.spot_cutoff))
+        spot = np.zeros(n)
+        if light.spot_exponent == 0.0:
+            spot[inside] = 1.0
+        else:
+            np.power(np.maximum(cos_spot, 0.0), light.spot_exponent, out=spot, where=inside)
+    if att is None and spot is None:
+        att_arr = spot_arr = scale = np.ones(n)
+    else:
+        att_arr = att if att is not None else np.ones(n)
+        spot_arr = spot if spot is not None else np.ones(n)
+        scale = att_arr * spot_arr
+    geom = _LightGeometry(lp, direction, p_eye, n_eye, dist, v.e_eye, at_vertex, (att_arr, spot_arr, scale), l_dot_e)
+    return geom, n_dot_l
+
+
 def _face(
     scene: Scene,
-    lights: list[tuple[Light, np.ndarray, np.ndarray]],
-    p_eye: np.ndarray,
+    lights: list[tuple[Light, _LightGeometry, np.ndarray]],
+    sign: float,
     n_eye: np.ndarray,
-    e_eye: np.ndarray,
+    n_dot_e: np.ndarray,
     mat: dict[str, np.ndarray],
     shininess: float,
     separate: bool,
 ) -> tuple[np.ndarray, np.ndarray, FaceTerms]:
-    n = p_eye.shape[0]
+    """One face's color: ``sign`` -1 for the back face (the negated normal)."""
+    n = n_eye.shape[0]
+    k = len(lights)
     emission = np.broadcast_to(mat["emission"], (n, 4))
     scene_ambient = np.broadcast_to(mat["ambient"] * np.asarray(scene.light_model.ambient, dtype=np.float64), (n, 4))
-    primary = emission + scene_ambient
-    secondary = np.zeros((n, 4))
-    terms = FaceTerms(n_eye=n_eye, emission=emission, scene_ambient=scene_ambient)
-    ones = np.ones(n)
-    for light, pos, sdir in lights:
-        if pos[3] != 0.0:
-            vp = pos[:3] / pos[3] - p_eye
-            l_eye, dist = _normalize_rows(vp)
-            at_vertex = dist == 0.0
-            if at_vertex.any():
-                l_eye[at_vertex] = _normalize_rows(n_eye[at_vertex])[0]
-            if light.attenuated:
-                denom = (
-                    light.constant_attenuation
-                    + light.linear_attenuation * dist
-                    + light.quadratic_attenuation * dist * dist
-                )
-                att = 1.0 / np.maximum(denom, MIN_ATTENUATION_DENOMINATOR)
-            else:
-                att = ones
-        else:
-            d = pos[:3]
-            length = np.linalg.norm(d)
-            l_eye = np.broadcast_to(d / length if length > 0 else d, (n, 3))
-            att = ones
-        if light.spot:
-            s = sdir / np.linalg.norm(sdir) if np.any(sdir) else sdir
-            cos_angle = -(l_eye @ s)
-            inside = cos_angle >= math.cos(math.radians(light.spot_cutoff))
-            spot = np.where(inside, np.power(np.maximum(cos_angle, 0.0), light.spot_exponent), 0.0)
-        else:
-            spot = ones
-        h, _ = _normalize_rows(l_eye + e_eye)
-        n_dot_l = _dot(n_eye, l_eye)
-        n_dot_h = _dot(n_eye, h)
+    terms = FaceTerms(n_eye=n_eye if sign > 0 else -n_eye, emission=emission, scene_ambient=scene_ambient)
+    w_amb = np.empty((k, n))
+    w_diff = np.empty((k, n))
+    w_spec = np.empty((k, n))
+    colors = {key: np.empty((k, 4)) for key in ("ambient", "diffuse", "specular")}
+    for i, (light, geom, n_dot_l_front) in enumerate(lights):
+        att, spot, scale = geom.factors
+        n_dot_l = n_dot_l_front if sign > 0 else -n_dot_l_front
+        # |L + E| = sqrt(2 + 2 L.E) for unit L and E; n.H = (n.L + n.E) / |L + E|
+        half_len = np.sqrt(np.maximum(2.0 + 2.0 * geom.l_dot_e, 0.0))
+        n_dot_h = np.divide(n_dot_l + n_dot_e, half_len, out=np.zeros(n), where=half_len > 0.0)
         lit = n_dot_l > 0.0
         if shininess == 0.0:
             spec_factor = lit.astype(np.float64)
         else:
-            spec_factor = np.where(lit, np.power(np.maximum(n_dot_h, 0.0), shininess), 0.0)
-        lt = LightTerms(
-            id=light.id,
-            attenuation=np.broadcast_to(att, (n,)),
-            spot=np.broadcast_to(spot, (n,)),
-            n_dot_l=n_dot_l,
-            n_dot_h=n_dot_h,
-            specular_factor=spec_factor,
-            l_eye=l_eye,
-            h_eye=h,
-            ambient_product=mat["ambient"] * np.asarray(light.ambient, dtype=np.float64),
-            diffuse_product=mat["diffuse"] * np.asarray(light.diffuse, dtype=np.float64),
-            specular_product=mat["specular"] * np.asarray(light.specular, dtype=np.float64),
-        )
-        terms.lights.append(lt)
-        scale = att * spot
-        primary = primary + scale[:, None] * lt.ambient_product
-        primary = primary + (scale * np.maximum(n_dot_l, 0.0))[:, None] * lt.diffuse_product
-        spec = (scale * spec_factor)[:, None] * lt.specular_product
-        if separate:
-            secondary = secondary + spec
-        else:
-            primary = primary + spec
+            spec_factor = np.zeros(n)
+            np.power(np.maximum(n_dot_h, 0.0), shininess, out=spec_factor, where=lit)
+        w_amb[i] = scale
+        np.multiply(scale, np.maximum(n_dot_l, 0.0), out=w_diff[i])
+        np.multiply(scale, spec_factor, out=w_spec[i])
+        colors["ambient"][i] = light.ambient
+        colors["diffuse"][i] = light.diffuse
+        colors["specular"][i] = light.specular
+        terms.lights.append(LightTerms(light.id, att, spot, n_dot_l, n_dot_h, spec_factor, light, mat, geom))
+    # Sum over lights: sum_i w_i (m * l_i) = m * (W @ L); one matrix product per term.
+    primary = mat["ambient"] * (w_amb.T @ colors["ambient"])
+    primary += emission
+    primary += scene_ambient
+    primary += mat["diffuse"] * (w_diff.T @ colors["diffuse"])
+    spec = mat["specular"] * (w_spec.T @ colors["specular"])
+    if separate:
+        secondary = spec
+    else:
+        primary = primary + spec
+        secondary = np.zeros((n, 4))
     # GL: the lit alpha is the diffuse alpha; the secondary color's alpha is 0.
-    primary = np.array(primary)
     primary[:, 3] = np.broadcast_to(mat["diffuse"][:, 3], (n,))
     secondary[:, 3] = 0.0
-    return np.clip(primary, 0.0, 1.0), np.clip(secondary, 0.0, 1.0), terms
+    np.clip(primary, 0.0, 1.0, out=primary)
+    np.clip(secondary, 0.0, 1.0, out=secondary)
+    return primary, secondary, terms
 
 
 def shade(
@@ -295,22 +412,34 @@ def shade(
         return Shading(c, c, zeros, zeros.copy(), p_eye, n_eye)
 
     lm = scene.light_model
-    lights = [(L, *light_eye(scene, L)) for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
     if lm.local_viewer:
-        e_eye, _ = _normalize_rows(-p_eye)
+        p_len = np.sqrt(np.einsum("ij,ij->i", p_eye, p_eye))
+        e_eye = -p_eye / np.where(p_len > 0.0, p_len, 1.0)[:, None]
+        n_dot_e = np.einsum("ij,ij->i", n_eye, e_eye)
     else:
-        e_eye = np.broadcast_to(np.array([0.0, 0.0, 1.0]), (n, 3))
+        p_len = None
+        e_eye = np.array([[0.0, 0.0, 1.0]])
+        n_dot_e = n_eye[:, 2].copy()
+    sums = _VertexSums(
+        p_eye, n_eye, np.einsum("ij,ij->i", p_eye, p_eye), np.einsum("ij,ij->i", n_eye, p_eye), e_eye, p_len
+    )
+    lights = []
+    for L in sorted(scene.lights, key=lambda L: L.id):
+        if L.enabled:
+            pos, sdir = light_eye(scene, L)
+            geom, n_dot_l = _light_geometry(L, pos, sdir, sums)
+            lights.append((L, geom, n_dot_l))
     separate = lm.color_control == "separate_specular_color"
     cm = scene.state.color_material
     mode = cm.mode if cm is not None else None
     front_mat, back_mat = object_materials(scene, obj)
 
     fm = _material_arrays(front_mat, cm is not None and cm.face in ("front", "front_and_back"), mode, colors)
-    front, front2, fterms = _face(scene, lights, p_eye, n_eye, e_eye, fm, front_mat.shininess, separate)
+    front, front2, fterms = _face(scene, lights, 1.0, n_eye, n_dot_e, fm, front_mat.shininess, separate)
     fterms.material = front_mat
     if not lm.two_side:
         return Shading(front, front, front2, front2, p_eye, n_eye, fterms, None)
     bm = _material_arrays(back_mat, cm is not None and cm.face in ("back", "front_and_back"), mode, colors)
-    back, back2, bterms = _face(scene, lights, p_eye, -n_eye, e_eye, bm, back_mat.shininess, separate)
+    back, back2, bterms = _face(scene, lights, -1.0, n_eye, -n_dot_e, bm, back_mat.shininess, separate)
     bterms.material = back_mat
     return Shading(front, back, front2, back2, p_eye, n_eye, fterms, bterms)
