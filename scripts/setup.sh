@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Set up everything the tutor and its tests need on a fresh Debian machine:
+# the system packages (Xvfb, gcc, freeglut, Mesa's EGL/GL/GLU) and a virtual
+# environment in .venv with the tutor and its test extra installed.
+# Safe to run again: it installs only what is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need=()
+command -v Xvfb >/dev/null 2>&1 || need+=(xvfb)
+command -v gcc >/dev/null 2>&1 || need+=(gcc)
+[ -f /usr/include/GL/freeglut.h ] || need+=(freeglut3-dev)
+[ -f /usr/include/GL/glu.h ] || need+=(libglu1-mesa-dev)
+ldconfig -p | grep -q 'libEGL_mesa.so' || need+=(libegl-mesa0 libegl1)
+ldconfig -p | grep -q 'libGLX_mesa.so' || need+=(libglx-mesa0 libgl1-mesa-dri)
+if ((${#need[@]})); then
+    echo "setup: installing system packages: ${need[*]}"
+    sudo=""
+    [ "$(id -u)" = 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}" >/dev/null
+fi
+
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+.venv/bin/python -m pip install -q --disable-pip-version-check '.[test]'
+echo "setup: done (.venv has the tutor; run .venv/bin/tutor)"
