@@ -204,14 +204,16 @@ def test_flat_shaded_picture_matches_freeglut(freeglut_capture, key, name, args,
     assert differing == 0, f"{differing} pixels differ"
 
 
-def test_parity_report(freeglut_capture, capsys):
-    """Not a check: prints the max differences per case (see with -s)."""
+def test_parity_report(freeglut_capture):
+    """Every case's worst difference, printed (see with -s), and all within 1e-5."""
     rows = []
+    worst = 0.0
     for key, _, args, fn in CASES:
         r = compare(fn(*args), freeglut_capture[f"{key}/pos"], freeglut_capture[f"{key}/nrm"])
+        worst = max(worst, r["pos_err"], r["nrm_err"])
         rows.append(f"{key:22s} triangles {fn(*args).triangle_count:6d}  pos {r['pos_err']:.2e}  nrm {r['nrm_err']:.2e}")
-    with capsys.disabled():
-        print("\nfreeglut parity (max abs difference):\n" + "\n".join(rows))
+    print("\nfreeglut parity (max abs difference):\n" + "\n".join(rows))
+    assert worst <= 1e-5, worst
 
 
 # --- negative controls: the comparison must catch a single wrong value ------------------
