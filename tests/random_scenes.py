@@ -47,7 +47,7 @@ def random_light(rng: np.random.Generator, light_id: int) -> Light:
     w = 0.0 if directional else float(_pick(rng, [1.0, 1.0, 1.0, 0.5, 2.0, -1.0]))
     spot = not directional and rng.random() < 0.5
     cutoff = 180.0
-    if spot or (directional and rng.random() < 0.2):  # a spot cone on a directional light: GL ignores it
+    if spot or (directional and rng.random() < 0.2):  # a spot cone on a directional light: GL applies it too
         cutoff = float(_pick(rng, [float(rng.uniform(1, 89)), 90.0, 45.0, float(rng.uniform(10, 80))]))
     att = (1.0, 0.0, 0.0)
     if rng.random() < 0.5:

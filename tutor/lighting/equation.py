@@ -44,6 +44,11 @@ from ..scene import Light, Material, Object, Scene, object_materials
 from . import transforms
 
 MIN_ATTENUATION_DENOMINATOR = 1e-12
+# (n.H)^s can overflow for normals far longer than 1 (no GL_NORMALIZE under a
+# small glScale); capped here (and in the shader) so that a zero color
+# channel times it stays 0 instead of inf x 0 = NaN.  1e18 x the largest
+# attenuation (1e12) still fits float32.
+MAX_SPECULAR_FACTOR = 1e18
 
 
 class _LightGeometry:
@@ -53,13 +58,14 @@ class _LightGeometry:
     vectors L and H are rebuilt only when asked for (the inspector).
     """
 
-    __slots__ = ("light_pos", "direction", "p_eye", "n_eye", "dist", "e_eye", "at_vertex", "factors", "l_dot_e")
+    __slots__ = ("light_pos", "direction", "p_eye", "n_eye", "dist", "e_eye", "at_vertex", "factors", "l_dot_e", "l_sq")
 
-    def __init__(self, light_pos, direction, p_eye, n_eye, dist, e_eye, at_vertex, factors, l_dot_e):
+    def __init__(self, light_pos, direction, p_eye, n_eye, dist, e_eye, at_vertex, factors, l_dot_e, l_sq=1.0):
         self.light_pos, self.direction, self.p_eye, self.n_eye = light_pos, direction, p_eye, n_eye
         self.dist, self.e_eye, self.at_vertex = dist, e_eye, at_vertex
         self.factors = factors  # (attenuation, spot, attenuation * spot), each (N,)
         self.l_dot_e = l_dot_e
+        self.l_sq = l_sq  # |L|^2: 1, or 0 where L is the zero vector
 
     def l_eye(self, n: int) -> np.ndarray:
         if self.light_pos is None:
@@ -177,6 +183,20 @@ def _normalize_rows(v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return v / safe[:, None], length
 
 
+def normal_inverse(m: np.ndarray) -> np.ndarray:
+    """The inverse of the modelview's upper 3 x 3, which transforms normals.
+
+    A singular modelview (glScalef(1, 1, 0), the planar-shadow trick) has no
+    inverse; Mesa then uses the identity, and so does the tutor.
+    """
+    m3 = m[:3, :3]
+    try:
+        inv = np.linalg.inv(m3)
+    except np.linalg.LinAlgError:
+        return np.eye(3)
+    return inv if np.isfinite(inv).all() else np.eye(3)
+
+
 def eye_space(scene: Scene, obj: Object, positions: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Object-space points and normals (N x 3) to eye space, as GL transforms them.
 
@@ -190,7 +210,7 @@ def eye_space(scene: Scene, obj: Object, positions: np.ndarray, normals: np.ndar
     p = np.asarray(positions, dtype=np.float64)
     n = np.asarray(normals, dtype=np.float64)
     p_eye = p @ m[:3, :3].T + m[:3, 3]
-    inv = np.linalg.inv(m[:3, :3])
+    inv = normal_inverse(m)
     n_eye = n @ inv  # row vector n times M^-1 == (M^-T) n
     if scene.state.normalize:
         n_eye, _ = _normalize_rows(n_eye)
@@ -267,6 +287,9 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
             vp_dot_e = lp[2] - p_eye[:, 2]
         else:
             vp_dot_e = (v.p_sq - q) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+            at_eye = v.p_len == 0.0
+            if at_eye.any():
+                vp_dot_e[at_eye] = lp[2] - p_eye[at_eye, 2]
         vp_dot_s = (lp @ s - p_eye @ s) if s is not None else None
         near = d_sq <= 1e-8 * (lp_sq + v.p_sq)
         if near.any():  # recompute exactly where the expansion cancels
@@ -278,13 +301,23 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
             if s is not None:
                 vp_dot_s[near] = vp @ s
         dist = np.sqrt(np.maximum(d_sq, 0.0))
-        inv_d = np.divide(1.0, dist, out=np.zeros(n), where=dist > 0.0)
-        n_dot_l = n_dot_vp * inv_d
-        l_dot_e = vp_dot_e * inv_d
-        cos_spot = -vp_dot_s * inv_d if s is not None else None
+        far = dist > 0.0  # (divided, not multiplied by 1/d: 49 * (1/49) != 1)
+        n_dot_l = np.divide(n_dot_vp, dist, out=np.zeros(n), where=far)
+        l_dot_e = np.divide(vp_dot_e, dist, out=np.zeros(n), where=far)
+        cos_spot = None
+        if s is not None:
+            cos_spot = np.divide(-vp_dot_s, dist, out=np.zeros(n), where=far)
+            axis = cos_spot > 1.0 - 1e-6  # on the cone's axis (cutoff 0): recompute exactly
+            if axis.any():
+                vp = lp - p_eye[axis]
+                d_axis = np.sqrt(np.einsum("ij,ij->i", vp, vp))
+                cos_spot[axis] = np.divide(-(vp @ s), d_axis, out=np.zeros(len(d_axis)), where=d_axis > 0.0)
+        l_sq = 1.0
         zero = dist == 0.0
         if zero.any():  # a light exactly at a vertex: L is taken along the normal
             at_vertex = zero
+            l_sq = np.ones(n)
+            l_sq[zero] = (np.einsum("ij,ij->i", n_eye[zero], n_eye[zero]) > 0.0).astype(np.float64)
             n_hat, _ = _normalize_rows(n_eye[zero])
             n_dot_l[zero] = np.einsum("ij,ij->i", n_eye[zero], n_hat)
             e_at = v.e_eye[zero] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, n_hat.shape)
@@ -301,9 +334,11 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
         d = pos[:3]
         length = np.linalg.norm(d)
         direction = d / length if length > 0 else d
+        l_sq = 1.0 if length > 0 else 0.0
         n_dot_l = n_eye @ direction
         if v.p_len is not None:
             l_dot_e = -(p_eye @ direction) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+            l_dot_e[v.p_len == 0.0] = direction[2]
         else:
             l_dot_e = np.full(n, direction[2])
         cos_spot = np.full(n, -(direction @ s)) if s is not None else None
@@ -322,7 +357,7 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
         att_arr = att if att is not None else np.ones(n)
         spot_arr = spot if spot is not None else np.ones(n)
         scale = att_arr * spot_arr
-    geom = _LightGeometry(lp, direction, p_eye, n_eye, dist, v.e_eye, at_vertex, (att_arr, spot_arr, scale), l_dot_e)
+    geom = _LightGeometry(lp, direction, p_eye, n_eye, dist, v.e_eye, at_vertex, (att_arr, spot_arr, scale), l_dot_e, l_sq)
     return geom, n_dot_l
 
 
@@ -349,15 +384,17 @@ def _face(
     for i, (light, geom, n_dot_l_front) in enumerate(lights):
         att, spot, scale = geom.factors
         n_dot_l = n_dot_l_front if sign > 0 else -n_dot_l_front
-        # |L + E| = sqrt(2 + 2 L.E) for unit L and E; n.H = (n.L + n.E) / |L + E|
-        half_len = np.sqrt(np.maximum(2.0 + 2.0 * geom.l_dot_e, 0.0))
+        # |L + E| = sqrt(|L|^2 + 2 L.E + 1) (E is unit); n.H = (n.L + n.E) / |L + E|
+        half_len = np.sqrt(np.maximum(geom.l_sq + 1.0 + 2.0 * geom.l_dot_e, 0.0))
         n_dot_h = np.divide(n_dot_l + n_dot_e, half_len, out=np.zeros(n), where=half_len > 0.0)
         lit = n_dot_l > 0.0
         if shininess == 0.0:
             spec_factor = lit.astype(np.float64)
         else:
             spec_factor = np.zeros(n)
-            np.power(np.maximum(n_dot_h, 0.0), shininess, out=spec_factor, where=lit)
+            with np.errstate(over="ignore"):
+                np.power(np.maximum(n_dot_h, 0.0), shininess, out=spec_factor, where=lit)
+            np.minimum(spec_factor, MAX_SPECULAR_FACTOR, out=spec_factor)
         w_amb[i] = scale
         np.multiply(scale, np.maximum(n_dot_l, 0.0), out=w_diff[i])
         np.multiply(scale, spec_factor, out=w_spec[i])
@@ -415,6 +452,7 @@ def shade(
     if lm.local_viewer:
         p_len = np.sqrt(np.einsum("ij,ij->i", p_eye, p_eye))
         e_eye = -p_eye / np.where(p_len > 0.0, p_len, 1.0)[:, None]
+        e_eye[p_len == 0.0] = (0.0, 0.0, 1.0)  # a vertex at the eye: E = +z, as the shader does
         n_dot_e = np.einsum("ij,ij->i", n_eye, e_eye)
     else:
         p_len = None
