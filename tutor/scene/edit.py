@@ -47,9 +47,13 @@ def _get(node: Any, key: str | int) -> Any:
             if name == key:
                 return value
         raise KeyError(key)
-    if not dataclasses.is_dataclass(node):
+    if not dataclasses.is_dataclass(node) or key not in _field_names(node):
         raise KeyError(key)
     return getattr(node, key)
+
+
+def _field_names(node: Any) -> set[str]:
+    return {f.name for f in dataclasses.fields(node)}
 
 
 def _set(node: Any, key: str | int, value: Any) -> Any:
@@ -60,7 +64,11 @@ def _set(node: Any, key: str | int, value: Any) -> Any:
     if isinstance(node, Object) and key in node.arg_dict:
         return dataclasses.replace(node, args=tuple((k, value if k == key else v) for k, v in node.args))
     if isinstance(node, tuple):
+        if key not in (name for name, _ in node):
+            raise KeyError(key)
         return tuple((name, value if name == key else v) for name, v in node)
+    if not dataclasses.is_dataclass(node) or key not in _field_names(node):
+        raise KeyError(key)
     return dataclasses.replace(node, **{key: value})
 
 
@@ -86,7 +94,7 @@ def set_path(scene: Scene, path: str, value: Any) -> Scene:
         chain.append(_get(chain[-1], key))
     new = value
     for node, key in zip(reversed(chain), reversed(keys)):
-        if isinstance(key, int) and isinstance(new, float) and isinstance(node, tuple) and node and isinstance(node[0], float):
+        if isinstance(key, int) and isinstance(new, int) and not isinstance(new, bool) and isinstance(node, tuple) and node and isinstance(node[0], float):
             new = float(new)
         new = _set(node, key, new)
     return new

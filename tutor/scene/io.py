@@ -8,8 +8,10 @@ nothing, so the scene already open is never touched.
 
 from __future__ import annotations
 
+import json
 import math
 import os
+import re
 import tempfile
 import tomllib
 from dataclasses import dataclass
@@ -77,12 +79,16 @@ def _fmt(value: Any) -> str:
     """A value as the user wrote it (TOML-ish), for messages."""
     if isinstance(value, bool):
         return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value) if abs(value) < 10**30 else f"a {value.bit_length()}-bit integer"
     if isinstance(value, float):
         if math.isnan(value):
             return "nan"
         if math.isinf(value):
             return "inf" if value > 0 else "-inf"
-        return f"{value:g}"
+        if value.is_integer() and abs(value) < 1e16:
+            return str(int(value))
+        return repr(value)
     if isinstance(value, str):
         return repr(value) if len(value) < 60 else repr(value[:57] + "...")
     if isinstance(value, (list, tuple)):
@@ -90,6 +96,8 @@ def _fmt(value: Any) -> str:
         return f"[{inner}{', ...' if len(value) > 8 else ''}]"
     if isinstance(value, dict):
         return "a table"
+    if hasattr(value, "isoformat"):  # TOML dates and times
+        return value.isoformat()
     return type(value).__name__
 
 
@@ -140,7 +148,11 @@ class _Reader:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.problem(path, f"{_fmt(value)} is {_kind(value)}; expected a number")
             return None
-        x = float(value)
+        try:
+            x = float(value)
+        except OverflowError:
+            self.problem(path, f"{_fmt(value)} is too large a number")
+            return None
         if not math.isfinite(x):
             self.problem(path, f"{_fmt(x)} is not a finite number")
             return None
@@ -175,7 +187,8 @@ class _Reader:
                 rng = f"<= {hi}"
             else:
                 rng = f"{lo}..{hi}"
-            self.problem(path, f"{value} is outside {rng}")
+            verb = "must be" if rng[0] in "<>" else "is outside"
+            self.problem(path, f"{_fmt(value)} {verb} {rng}")
             return None
         return value
 
@@ -223,7 +236,12 @@ class _Reader:
         return v + (1.0,) if len(v) == 3 else v  # type: ignore[return-value]
 
 
+_BARE_KEY = re.compile(r"[A-Za-z0-9_-]+")
+
+
 def _join(path: str, key: str) -> str:
+    if not _BARE_KEY.fullmatch(key):
+        key = json.dumps(key)  # a TOML basic string: quotes, and escapes for newlines
     return f"{path}.{key}" if path else key
 
 
@@ -298,7 +316,9 @@ def _read_camera(r: _Reader, value: Any) -> Camera:
     if "perspective" in t:
         p = r.table(t["perspective"], "camera.perspective", ("fovy", "near", "far"))
         if p is not None:
-            fovy = r.number(p.get("fovy", 60.0), "camera.perspective.fovy", 0.0, 180.0, lo_open=True)
+            fovy = r.number(
+                p.get("fovy", 60.0), "camera.perspective.fovy", 0.0, 180.0, lo_open=True, range_text="0..180 (exclusive)"
+            )
             if fovy is not None and fovy >= 180.0:
                 r.problem("camera.perspective.fovy", f"{_fmt(fovy)} is outside 0..180 (exclusive)")
                 fovy = None
@@ -440,7 +460,7 @@ def _read_materials(r: _Reader, value: Any) -> tuple[tuple[str, Material], ...]:
         return ()
     out = []
     for name, item in value.items():
-        m = _read_material(r, item, f"materials.{name}")
+        m = _read_material(r, item, _join("materials", name))
         if m is not None:
             out.append((name, m))
     return tuple(out)
@@ -472,7 +492,7 @@ def _read_transform(r: _Reader, value: Any, path: str) -> tuple[Transform, ...]:
             continue
         (kind, v), = step.items()
         if kind not in ("translate", "rotate", "scale"):
-            r.problem(f"{p}.{kind}", "unknown key (allowed: translate, rotate, scale)")
+            r.problem(_join(p, kind), "unknown key (allowed: translate, rotate, scale)")
             continue
         vec = r.vector(v, f"{p}.{kind}", (4,) if kind == "rotate" else (3,))
         if vec is not None:
@@ -631,13 +651,15 @@ def parse_scene(text: str | bytes, source: str = "<scene>") -> Scene:
         if len(text) > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is {len(text)} bytes; the limit is {MAX_FILE_BYTES}")])
         try:
-            text = text.decode("utf-8")
+            text = text.decode("utf-8-sig")  # a byte-order mark (Windows editors) is fine
         except UnicodeDecodeError as e:
             raise SceneError(source, [Problem("", f"not UTF-8 text (byte {e.start}): scene files are TOML")]) from None
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise SceneError(source, [Problem("", f"not valid TOML: {e}")]) from None
+    except ValueError:  # not a TOMLDecodeError: an integer literal too long for int()
+        raise SceneError(source, [Problem("", "not valid TOML: an integer with too many digits")]) from None
     except RecursionError:
         raise SceneError(source, [Problem("", "not valid TOML: nested too deeply")]) from None
     scene, problems = scene_from_dict(doc)
@@ -656,7 +678,11 @@ def load_scene(path_or_preset: str | os.PathLike) -> Scene:
     """
     path = Path(path_or_preset)
     source = str(path_or_preset)
-    if not path.exists():
+    try:
+        exists = path.exists()
+    except (OSError, ValueError) as e:  # a name too long, a NUL byte
+        raise SceneError(source, [Problem("", f"cannot be read: {getattr(e, 'strerror', None) or e}")]) from None
+    if not exists:
         name = str(path_or_preset)
         if os.sep not in name and "/" not in name and not name.endswith(".toml"):
             preset = presets.scene_path(name)
@@ -672,7 +698,10 @@ def load_scene(path_or_preset: str | os.PathLike) -> Scene:
         size = path.stat().st_size
         if size > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is {size} bytes; the limit is {MAX_FILE_BYTES}")])
-        data = path.read_bytes()
+        with open(path, "rb") as f:  # bounded: a device or a pipe has no size to check first
+            data = f.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise SceneError(source, [Problem("", f"file is more than {MAX_FILE_BYTES} bytes; the limit is {MAX_FILE_BYTES}")])
     except OSError as e:
         raise SceneError(source, [Problem("", f"cannot be read: {e.strerror or e}")]) from None
     return parse_scene(data, source)
@@ -795,9 +824,18 @@ def save_scene(scene: Scene, path: str | os.PathLike) -> None:
     path = Path(path)
     text = dumps_scene(scene)
     directory = path.parent if str(path.parent) else Path(".")
+    # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
+    try:
+        mode = path.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0o022)
+        os.umask(umask)
+        mode = 0o666 & ~umask
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            if hasattr(os, "fchmod"):  # POSIX
+                os.fchmod(f.fileno(), mode)
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
