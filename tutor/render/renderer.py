@@ -1,0 +1,231 @@
+"""Draw a scene into a framebuffer with the fixed-function-emulating programs.
+
+``Renderer(ctx).draw(scene, fbo, view="screen")`` draws what the scene's
+camera sees; ``view="world"`` draws the scene from an outside camera with the
+glyphs (lights, spot cones, the eye and its frustum, axes).  GPU objects are
+owned here and released by :meth:`Renderer.release`: programs are cached by
+their :class:`~tutor.shaders.variants.ProgramKey`, meshes by shape and
+arguments, and per-object uniform values by the (immutable) scene, so a frame
+whose scene did not change does no numpy work and no compile, and a number
+dragged rebuilds uniform values only.
+"""
+
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from ..geometry import GeometryError, mesh_for
+from ..lighting import transforms
+from ..scene import Object, Scene
+from ..shaders import variants
+from . import glyphs
+from .uniforms import _mat4, object_uniforms, scene_uniforms
+
+GL_CLIP_DISTANCE0 = 0x3000
+
+
+class RenderError(RuntimeError):
+    """A scene the renderer cannot draw, or a GL failure; the message says which."""
+
+
+def _object_mesh(obj: Object):
+    if obj.shape == "triangles":
+        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
+    return mesh_for(obj.shape, **obj.arg_dict)
+
+
+def _mesh_key(obj: Object):
+    if obj.shape == "triangles":
+        return ("triangles", obj.vertices, obj.normals, obj.colors)
+    return (obj.shape, obj.args)
+
+
+class _GpuMesh:
+    def __init__(self, ctx: moderngl.Context, mesh) -> None:
+        data = np.hstack([mesh.positions, mesh.normals]).astype("f4")
+        self.vbo = ctx.buffer(data.tobytes())
+        self.ibo = ctx.buffer(np.ascontiguousarray(mesh.indices, dtype="u4").tobytes())
+        self.cbo = ctx.buffer(np.ascontiguousarray(mesh.colors, dtype="f4").tobytes()) if mesh.colors is not None else None
+        self.count = int(mesh.indices.size)
+        self.vaos: dict[int, moderngl.VertexArray] = {}
+
+    def vao(self, ctx: moderngl.Context, prog: moderngl.Program) -> moderngl.VertexArray:
+        vao = self.vaos.get(prog.glo)
+        if vao is None:
+            content = [(self.vbo, "3f 3f", "in_position", "in_normal")]
+            if self.cbo is not None:
+                content.append((self.cbo, "4f", "in_color"))
+            vao = ctx.vertex_array(prog, content, index_buffer=self.ibo, index_element_size=4, skip_errors=True)
+            self.vaos[prog.glo] = vao
+        return vao
+
+    def release(self) -> None:
+        for vao in self.vaos.values():
+            vao.release()
+        self.vaos.clear()
+        for b in (self.vbo, self.ibo, self.cbo):
+            if b is not None:
+                b.release()
+
+
+def _write_uniforms(prog: moderngl.Program, values: dict[str, bytes]) -> None:
+    """Write each value the program uses (the compiler drops unused uniforms, and
+    trims an array to the highest element it reads, e.g. the back face's [1])."""
+    for name, data in values.items():
+        if name in prog:
+            u = prog[name]
+            n = u.array_length * u.dimension * 4
+            u.write(data[:n] if len(data) > n else data)
+
+
+class Renderer:
+    """Owns the GL objects that draw scenes in one context."""
+
+    def __init__(self, ctx: moderngl.Context) -> None:
+        self.ctx = ctx
+        self.programs: dict[variants.ProgramKey, moderngl.Program] = {}
+        self.meshes: dict[tuple, _GpuMesh] = {}
+        self.compiles = 0  # how many programs were compiled (tests and stats read it)
+        self._scene: Scene | None = None
+        self._scene_uniforms: dict[str, bytes] = {}
+        self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
+        self._line_prog: moderngl.Program | None = None
+        self._lines: tuple | None = None  # (scene, size, vbo, vao, count)
+
+    # -- caches -----------------------------------------------------------------
+    def program(self, key: variants.ProgramKey) -> moderngl.Program:
+        prog = self.programs.get(key)
+        if prog is None:
+            vs, fs = variants.sources(key)
+            try:
+                prog = self.ctx.program(vertex_shader=vs, fragment_shader=fs)
+            except moderngl.Error as e:
+                which = fs if "fragment" in str(e).lower() else vs
+                raise RenderError("shader compile/link failed for " + repr(key) + "\n" +
+                                  variants.explain_compile_error(which, str(e))) from None
+            self.programs[key] = prog
+            self.compiles += 1
+        return prog
+
+    def gpu_mesh(self, obj: Object) -> _GpuMesh:
+        key = _mesh_key(obj)
+        gm = self.meshes.get(key)
+        if gm is None:
+            try:
+                gm = _GpuMesh(self.ctx, _object_mesh(obj))
+            except GeometryError as e:
+                raise RenderError(f"cannot build {obj.shape}: {e}") from None
+            self.meshes[key] = gm
+        return gm
+
+    def _prepare(self, scene: Scene) -> None:
+        if scene is self._scene:
+            return
+        self._scene_uniforms = scene_uniforms(scene)
+        self._objects = [object_uniforms(scene, i) for i in range(len(scene.objects))]
+        self._scene = scene
+
+    def forget_unused_meshes(self, scene: Scene) -> None:
+        """Release GPU meshes the scene no longer draws (after a structural edit)."""
+        used = {_mesh_key(o) for o in scene.objects}
+        for key in [k for k in self.meshes if k not in used]:
+            self.meshes.pop(key).release()
+
+    # -- drawing ------------------------------------------------------------------
+    def draw(
+        self,
+        scene: Scene,
+        fbo: moderngl.Framebuffer,
+        view: str = "screen",
+        world_camera: glyphs.WorldCamera | None = None,
+        clear: bool = True,
+    ) -> None:
+        """Draw ``scene`` into ``fbo`` (its whole viewport)."""
+        ctx = self.ctx
+        w, h = fbo.size
+        fbo.use()
+        fbo.viewport = (0, 0, w, h)
+        if clear:
+            fbo.clear(*scene.clear_color, depth=1.0)
+        self._prepare(scene)
+        proj_scene = transforms.projection(scene.camera, w, h)
+        if view == "screen":
+            outer = proj_scene
+        elif view == "world":
+            cam = world_camera or glyphs.world_camera(scene)
+            # The objects keep the scene camera's eye space for lighting; only
+            # where they land on screen changes.
+            outer = cam.projection(w, h) @ cam.view() @ np.linalg.inv(transforms.view_matrix(scene.camera))
+        else:
+            raise RenderError(f"view {view!r} is not 'screen' or 'world'")
+        ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
+        if scene.state.depth_test or view == "world":
+            ctx.enable(moderngl.DEPTH_TEST)
+        else:
+            ctx.disable(moderngl.DEPTH_TEST)
+        n_planes = len(scene.state.clip_planes)
+        for i in range(6):
+            (ctx.enable_direct if i < n_planes else ctx.disable_direct)(GL_CLIP_DISTANCE0 + i)
+        cull = scene.state.cull_face
+        if cull == "none":
+            ctx.disable(moderngl.CULL_FACE)
+        else:
+            ctx.enable(moderngl.CULL_FACE)
+            ctx.cull_face = cull
+        for index, obj in enumerate(scene.objects):
+            gm = self.gpu_mesh(obj)
+            key = variants.key_for(scene, obj, vertex_colors=gm.cbo is not None)
+            prog = self.program(key)
+            values, modelview = self._objects[index]
+            _write_uniforms(prog, self._scene_uniforms)
+            _write_uniforms(prog, values)
+            prog["u_mvp"].write(_mat4(outer @ modelview))
+            ctx.front_face = obj.front_face
+            gm.vao(ctx, prog).render(moderngl.TRIANGLES)
+        for i in range(n_planes):
+            ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
+        ctx.disable(moderngl.CULL_FACE)
+        ctx.front_face = "ccw"
+        if view == "world":
+            self._draw_glyphs(scene, cam, w, h)
+        err = ctx.error
+        if err != "GL_NO_ERROR":
+            raise RenderError(f"OpenGL reported {err} while drawing {scene.title or 'the scene'!r}")
+
+    def _draw_glyphs(self, scene: Scene, cam: glyphs.WorldCamera, w: int, h: int) -> None:
+        ctx = self.ctx
+        if self._line_prog is None:
+            vs, fs = variants.line_sources()
+            self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
+        size = cam.distance / 2.6
+        if self._lines is None or self._lines[0] is not scene or self._lines[1] != size:
+            if self._lines is not None:
+                self._lines[2].release()
+                self._lines[3].release()
+            pos, col = glyphs.glyph_lines(scene, size)
+            data = np.hstack([pos, col]).astype("f4") if len(pos) else np.zeros((2, 7), "f4")
+            vbo = ctx.buffer(data.tobytes())
+            vao = ctx.vertex_array(self._line_prog, [(vbo, "3f 4f", "in_position", "in_color")])
+            self._lines = (scene, size, vbo, vao, len(pos))
+        self._line_prog["u_mvp"].write(_mat4(cam.projection(w, h) @ cam.view()))
+        if self._lines[4]:
+            self._lines[3].render(moderngl.LINES, vertices=self._lines[4])
+
+    def release(self) -> None:
+        for gm in self.meshes.values():
+            gm.release()
+        self.meshes.clear()
+        for prog in self.programs.values():
+            prog.release()
+        self.programs.clear()
+        if self._lines is not None:
+            self._lines[2].release()
+            self._lines[3].release()
+            self._lines = None
+        if self._line_prog is not None:
+            self._line_prog.release()
+            self._line_prog = None
+
+    def stats(self) -> dict[str, int]:
+        return {"programs": len(self.programs), "meshes": len(self.meshes), "compiles": self.compiles}

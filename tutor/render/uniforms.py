@@ -1,0 +1,103 @@
+"""The uniform values of one draw, folded on the CPU (no GL here).
+
+Mesa's trick: light x material products that do not vary per vertex are
+multiplied once here, so the shader does not.  Everything is float32, ready
+to write into a program; :func:`object_uniforms` is cached per
+(scene, object) by the renderer, so a frame whose scene did not change costs
+no numpy work at all.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..lighting import transforms
+from ..lighting.equation import light_eye
+from ..scene import Scene, object_materials
+
+
+def _f32(a) -> bytes:
+    return np.ascontiguousarray(a, dtype=np.float32).tobytes()
+
+
+def _mat4(m: np.ndarray) -> bytes:
+    return _f32(m.T)  # GL is column-major
+
+
+def scene_uniforms(scene: Scene) -> dict[str, bytes]:
+    """Uniforms shared by every object: the lights in eye space and the clip planes."""
+    out: dict[str, bytes] = {}
+    view = transforms.view_matrix(scene.camera)
+    lights = [L for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
+    if scene.state.lighting and lights:
+        pos, sdir, cos_cut, exp, att, la, ld, ls = [], [], [], [], [], [], [], []
+        for L in lights:
+            p, s = light_eye(scene, L)
+            if p[3] != 0.0:
+                pos.append((*(p[:3] / p[3]), 1.0))
+            else:
+                n = np.linalg.norm(p[:3])
+                pos.append((*(p[:3] / n if n > 0 else p[:3]), 0.0))
+            ns = np.linalg.norm(s)
+            sdir.append(s / ns if ns > 0 else s)
+            cos_cut.append(math.cos(math.radians(L.spot_cutoff)))
+            exp.append(L.spot_exponent)
+            att.append((L.constant_attenuation, L.linear_attenuation, L.quadratic_attenuation))
+            la.append(L.ambient)
+            ld.append(L.diffuse)
+            ls.append(L.specular)
+        out.update(
+            u_light_position=_f32(pos),
+            u_spot_direction=_f32(sdir),
+            u_spot_cos_cutoff=_f32(cos_cut),
+            u_spot_exponent=_f32(exp),
+            u_attenuation=_f32(att),
+            u_light_ambient=_f32(la),
+            u_light_diffuse=_f32(ld),
+            u_light_specular=_f32(ls),
+        )
+    if scene.state.lighting:
+        out["u_model_ambient"] = _f32(scene.light_model.ambient)
+    if scene.state.clip_planes:
+        inv_view = np.linalg.inv(view)
+        out["u_clip_plane"] = _f32([np.asarray(p) @ inv_view for p in scene.state.clip_planes])
+    return out
+
+
+def object_uniforms(scene: Scene, index: int) -> tuple[dict[str, bytes], np.ndarray]:
+    """Uniforms of ``scene.objects[index]`` (except u_mvp) and its modelview (float64)."""
+    obj = scene.objects[index]
+    m = transforms.modelview(scene, obj)
+    m3_inv = np.linalg.inv(m[:3, :3])
+    row = m3_inv[2]
+    rescale = 1.0 / math.sqrt(float(row @ row)) if float(row @ row) > 0 else 1.0
+    out = {
+        "u_modelview": _mat4(m),
+        "u_normal_matrix": _f32(m3_inv),  # transpose(inverse) in column-major = inverse in row-major
+        "u_rescale": _f32([rescale]),
+        "u_color": _f32(obj.color),
+    }
+    if scene.state.lighting:
+        front, back = object_materials(scene, obj)
+        acs = np.asarray(scene.light_model.ambient)
+        mats = (front, back)
+        out["u_mat_ambient"] = _f32([m_.ambient for m_ in mats])
+        out["u_mat_diffuse"] = _f32([m_.diffuse for m_ in mats])
+        out["u_mat_specular"] = _f32([m_.specular for m_ in mats])
+        out["u_mat_emission"] = _f32([m_.emission for m_ in mats])
+        out["u_shininess"] = _f32([m_.shininess for m_ in mats])
+        out["u_scene_color"] = _f32([np.asarray(m_.emission) + np.asarray(m_.ambient) * acs for m_ in mats])
+        lights = [L for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
+        if lights:
+            amb, dif, spe = [], [], []
+            for m_ in mats:
+                for L in lights:
+                    amb.append(np.asarray(m_.ambient) * L.ambient)
+                    dif.append(np.asarray(m_.diffuse) * L.diffuse)
+                    spe.append(np.asarray(m_.specular) * L.specular)
+            out["u_ambient_product"] = _f32(amb)
+            out["u_diffuse_product"] = _f32(dif)
+            out["u_specular_product"] = _f32(spe)
+    return out, m

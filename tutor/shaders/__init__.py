@@ -1,0 +1,1 @@
+"""GLSL chunks emulating the fixed-function pipeline, and the program variants (keys -> sources)."""

@@ -1,0 +1,48 @@
+// light.glsl: the fixed-function lighting equation (OpenGL 2.1, 2.14.1) for one face.
+// Needs: uniforms.glsl, material.glsl.
+// Matches tutor.lighting.shade: attenuation for positional lights only, the spot
+// cone for every light, specular only where n.L > 0, and 0^0 = 1.
+
+#if LIGHTING
+// x^y with 0^0 = 1 (GLSL leaves pow(0, 0) undefined).
+float pow0(float x, float y) {
+    return y == 0.0 ? 1.0 : pow(x, y);
+}
+
+// Adds light slot i's share to the face's primary and secondary colors.
+void add_light(int i, int f, bool directional, bool spot, bool attenuated,
+               vec3 n, vec3 p, vec3 e, Face m, inout vec4 primary, inout vec4 secondary) {
+    vec3 l;
+    float att = 1.0;
+    if (directional) {
+        l = u_light_position[i].xyz;
+    } else {
+        vec3 vp = u_light_position[i].xyz - p;
+        float d = length(vp);
+        l = d > 0.0 ? vp / d : (dot(n, n) > 0.0 ? normalize(n) : vec3(0.0));
+        if (attenuated) {
+            vec3 k = u_attenuation[i];
+            att = 1.0 / max(k.x + d * (k.y + k.z * d), 1e-12);
+        }
+    }
+    if (spot) {
+        float c = dot(-l, u_spot_direction[i]);
+        att *= c >= u_spot_cos_cutoff[i] ? pow0(max(c, 0.0), u_spot_exponent[i]) : 0.0;
+    }
+    int j = f * NUM_LIGHTS + i;
+    vec4 ambient = m.tracks_ambient ? m.ambient * u_light_ambient[i] : u_ambient_product[j];
+    vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product[j];
+    vec4 specular = m.tracks_specular ? m.specular * u_light_specular[i] : u_specular_product[j];
+    float n_dot_l = dot(n, l);
+    vec3 h = l + e;
+    float h_len = length(h);
+    float n_dot_h = h_len > 0.0 ? dot(n, h) / h_len : 0.0;
+    float spec = n_dot_l > 0.0 ? pow0(max(n_dot_h, 0.0), m.shininess) : 0.0;
+    primary += att * (ambient + max(n_dot_l, 0.0) * diffuse);
+#if SEPARATE_SPECULAR
+    secondary += att * spec * specular;
+#else
+    primary += att * spec * specular;
+#endif
+}
+#endif

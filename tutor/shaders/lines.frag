@@ -1,0 +1,6 @@
+// lines.frag: the glyphs' flat color.
+in vec4 v_color;
+out vec4 frag_color;
+void main() {
+    frag_color = v_color;
+}
