@@ -11,137 +11,25 @@ Only the test suite imports this module (PyOpenGL is a test dependency).
 
 from __future__ import annotations
 
-import ctypes
 import os
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
 import numpy as np  # noqa: E402
 
-from tutor.scene import Scene, object_materials  # noqa: E402
+from tutor.scene import Scene  # noqa: E402
 
-_CONTEXT = None
-
-
-class OracleUnavailable(RuntimeError):
-    pass
-
-
-def context():
-    """Create (once) and make current a GL compatibility context; return GL, GLU."""
-    global _CONTEXT
-    try:
-        from OpenGL import EGL, GL, GLU
-    except Exception as e:  # pragma: no cover - depends on the machine
-        raise OracleUnavailable(f"PyOpenGL with EGL cannot be imported: {e}") from e
-    if _CONTEXT is not None:
-        return GL, GLU
-    dpy = EGL.eglGetPlatformDisplay(0x31DD, EGL.EGL_DEFAULT_DISPLAY, None)  # EGL_PLATFORM_SURFACELESS_MESA
-    major, minor = EGL.EGLint(), EGL.EGLint()
-    if not dpy or not EGL.eglInitialize(dpy, ctypes.pointer(major), ctypes.pointer(minor)):
-        raise OracleUnavailable("eglInitialize failed on Mesa's surfaceless platform")
-    attribs = (EGL.EGLint * 13)(
-        EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
-        EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
-        EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8,
-        EGL.EGL_DEPTH_SIZE, 24,
-        EGL.EGL_NONE,
-    )
-    config = EGL.EGLConfig()
-    count = EGL.EGLint()
-    if not EGL.eglChooseConfig(dpy, attribs, ctypes.pointer(config), 1, ctypes.pointer(count)) or count.value < 1:
-        raise OracleUnavailable("no EGL config with a pbuffer and desktop OpenGL")
-    EGL.eglBindAPI(EGL.EGL_OPENGL_API)
-    surface = EGL.eglCreatePbufferSurface(dpy, config, (EGL.EGLint * 5)(EGL.EGL_WIDTH, 64, EGL.EGL_HEIGHT, 64, EGL.EGL_NONE))
-    ctx = EGL.eglCreateContext(dpy, config, EGL.EGL_NO_CONTEXT, None)
-    if not ctx or not EGL.eglMakeCurrent(dpy, surface, surface, ctx):
-        raise OracleUnavailable("cannot make an EGL compatibility context current")
-    _CONTEXT = (dpy, surface, ctx)
-    return GL, GLU
-
-
-_FACE = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
-_MODE = {
-    "ambient": "GL_AMBIENT",
-    "diffuse": "GL_DIFFUSE",
-    "specular": "GL_SPECULAR",
-    "emission": "GL_EMISSION",
-    "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE",
-}
-
-
-def _set_material(GL, face, m) -> None:
-    GL.glMaterialfv(face, GL.GL_AMBIENT, m.ambient)
-    GL.glMaterialfv(face, GL.GL_DIFFUSE, m.diffuse)
-    GL.glMaterialfv(face, GL.GL_SPECULAR, m.specular)
-    GL.glMaterialfv(face, GL.GL_EMISSION, m.emission)
-    GL.glMaterialf(face, GL.GL_SHININESS, m.shininess)
-
-
-def _view(GL, GLU, scene: Scene) -> None:
-    la = scene.camera.look_at
-    if la is not None:
-        GLU.gluLookAt(*la.eye, *la.center, *la.up)
-
+from tutor.bench.compat_gl import CompatUnavailable as OracleUnavailable  # noqa: E402
+from tutor.bench.compat_gl import compat_context as context  # noqa: E402
+from tutor.bench.fixed_function import set_lighting, set_object  # noqa: E402
 
 def setup_state(scene: Scene, object_index: int) -> None:
     """Issue the scene's lighting state as a GLUT program's init()/display() would."""
     GL, GLU = context()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
-    for i in range(8):
-        GL.glDisable(GL.GL_LIGHT0 + i)
-    st, lm = scene.state, scene.light_model
-    (GL.glEnable if st.lighting else GL.glDisable)(GL.GL_LIGHTING)
-    (GL.glEnable if st.normalize else GL.glDisable)(GL.GL_NORMALIZE)
-    (GL.glEnable if st.rescale_normal else GL.glDisable)(GL.GL_RESCALE_NORMAL)
-    GL.glDisable(GL.GL_CULL_FACE)
+    set_lighting(GL, GLU, scene)
     GL.glShadeModel(GL.GL_SMOOTH)
-    GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, lm.ambient)
-    GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, int(lm.local_viewer))
-    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(lm.two_side))
-    GL.glLightModeli(
-        GL.GL_LIGHT_MODEL_COLOR_CONTROL,
-        GL.GL_SEPARATE_SPECULAR_COLOR if lm.color_control == "separate_specular_color" else GL.GL_SINGLE_COLOR,
-    )
-    # Lights: eye-frame ones before gluLookAt, world-frame ones after it.
-    for frame in ("eye", "world"):
-        if frame == "world":
-            _view(GL, GLU, scene)
-        for L in scene.lights:
-            if L.frame != frame:
-                continue
-            lid = GL.GL_LIGHT0 + L.id
-            GL.glLightfv(lid, GL.GL_POSITION, L.position)
-            GL.glLightfv(lid, GL.GL_AMBIENT, L.ambient)
-            GL.glLightfv(lid, GL.GL_DIFFUSE, L.diffuse)
-            GL.glLightfv(lid, GL.GL_SPECULAR, L.specular)
-            GL.glLightfv(lid, GL.GL_SPOT_DIRECTION, L.spot_direction)
-            GL.glLightf(lid, GL.GL_SPOT_EXPONENT, L.spot_exponent)
-            GL.glLightf(lid, GL.GL_SPOT_CUTOFF, L.spot_cutoff)
-            GL.glLightf(lid, GL.GL_CONSTANT_ATTENUATION, L.constant_attenuation)
-            GL.glLightf(lid, GL.GL_LINEAR_ATTENUATION, L.linear_attenuation)
-            GL.glLightf(lid, GL.GL_QUADRATIC_ATTENUATION, L.quadratic_attenuation)
-            (GL.glEnable if L.enabled else GL.glDisable)(lid)
-    obj = scene.objects[object_index]
-    GL.glDisable(GL.GL_COLOR_MATERIAL)
-    front, back = object_materials(scene, obj)
-    if obj.back_material is None:
-        _set_material(GL, GL.GL_FRONT_AND_BACK, front)
-    else:
-        _set_material(GL, GL.GL_FRONT, front)
-        _set_material(GL, GL.GL_BACK, back)
-    cm = st.color_material
-    if cm is not None:
-        GL.glColorMaterial(getattr(GL, _FACE[cm.face]), getattr(GL, _MODE[cm.mode]))
-        GL.glEnable(GL.GL_COLOR_MATERIAL)
-    for t in obj.transform:
-        if t.kind == "translate":
-            GL.glTranslated(*t.values)
-        elif t.kind == "rotate":
-            GL.glRotated(*t.values)
-        else:
-            GL.glScaled(*t.values)
+    GL.glDisable(GL.GL_CULL_FACE)
+    set_object(GL, scene, scene.objects[object_index])
 
 
 def feedback_colors(

@@ -58,17 +58,84 @@ def _cmd_presets(args: argparse.Namespace) -> int:
     return 0
 
 
+def _parse_size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(x) for x in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT (e.g. 800x600)") from None
+    if not (1 <= w <= 16384 and 1 <= h <= 16384):
+        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..16384")
+    return w, h
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from .render import RenderError
+    from .scene import SceneError, load_scene
+
+    try:
+        scene = load_scene(args.scene)
+    except SceneError as e:
+        for p in e.problems:
+            print(f"{args.scene}: {p}", file=sys.stderr)
+        return 1
+    try:
+        from .render.headless import render_scene, save_png
+
+        image = render_scene(scene, size=args.size, view=args.view)
+    except RenderError as e:
+        print(f"tutor render: {e}", file=sys.stderr)
+        return 1
+    try:
+        save_png(image, args.output)
+    except OSError as e:
+        print(f"tutor render: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
+        return 1
+    h, w = image.shape[:2]
+    print(f"{args.output}: {w} x {h}, {args.view} view of {scene.title or args.scene}")
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     if args.what == "lighting":
         from .bench import lighting
 
         return lighting.main(args.rest)
+    if args.what == "speed":
+        from .bench import speed
+
+        return speed.main(args.rest)
     if args.what == "geometry":
         from .bench import geometry
 
         return geometry.main(args.rest) or 0
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
+
+
+def _cmd_export_c(args: argparse.Namespace) -> int:
+    from .codegen import program_text, snippet_text
+    from .scene import SceneError, load_scene
+
+    try:
+        scene = load_scene(args.scene)
+    except SceneError as e:
+        for p in e.problems:
+            print(f"{args.scene}: {p}", file=sys.stderr)
+        return 1
+    text = snippet_text(scene) if args.snippet else program_text(scene)
+    data = text.encode("utf-8")
+    if args.output is None:
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return 0
+    try:
+        with open(args.output, "wb") as f:
+            f.write(data)
+    except OSError as e:
+        print(f"tutor export-c: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
+        return 1
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -82,10 +149,23 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("presets", help="list the shipped scenes and materials")
     c.set_defaults(func=_cmd_presets)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (lighting, geometry)")
-    c.add_argument("what", choices=["lighting", "geometry"])
+    c = sub.add_parser("render", help="render a scene (file or preset name) to PNG, headless")
+    c.add_argument("scene", metavar="SCENE")
+    c.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    c.add_argument("--size", type=_parse_size, default=None, metavar="WxH", help="default: the scene's size")
+    c.add_argument("--view", choices=["screen", "world"], default="screen")
+    c.set_defaults(func=_cmd_render)
+
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry)")
+    c.add_argument("what", choices=["speed", "lighting", "geometry"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
+
+    c = sub.add_parser("export-c", help="write the scene as a C program (or, with --snippet, the command panel's code)")
+    c.add_argument("scene", metavar="SCENE", help="a scene file or a preset name")
+    c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout")
+    c.add_argument("--snippet", action="store_true", help="only the state-setting code the command panel shows")
+    c.set_defaults(func=_cmd_export_c)
     return p
 
 

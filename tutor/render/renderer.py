@@ -12,6 +12,8 @@ dragged rebuilds uniform values only.
 
 from __future__ import annotations
 
+import time
+
 import moderngl
 import numpy as np
 
@@ -69,14 +71,25 @@ class _GpuMesh:
                 b.release()
 
 
-def _write_uniforms(prog: moderngl.Program, values: dict[str, bytes]) -> None:
-    """Write each value the program uses (the compiler drops unused uniforms, and
-    trims an array to the highest element it reads, e.g. the back face's [1])."""
-    for name, data in values.items():
-        if name in prog:
-            u = prog[name]
-            n = u.array_length * u.dimension * 4
-            u.write(data[:n] if len(data) > n else data)
+class _Uniforms:
+    """A program's active uniforms, looked up once (``name in prog`` is a linear scan)."""
+
+    def __init__(self, prog: moderngl.Program) -> None:
+        self.slots: dict[str, tuple[moderngl.Uniform, int]] = {}
+        for name in prog:
+            member = prog[name]
+            if isinstance(member, moderngl.Uniform):
+                self.slots[name] = (member, member.array_length * member.dimension * 4)
+
+    def write(self, values: dict[str, bytes]) -> None:
+        """Write each value the program uses (the compiler drops unused uniforms, and
+        trims an array to the highest element it reads, e.g. the back face's [1])."""
+        slots = self.slots
+        for name, data in values.items():
+            slot = slots.get(name)
+            if slot is not None:
+                u, n = slot
+                u.write(data[:n] if len(data) > n else data)
 
 
 class Renderer:
@@ -85,8 +98,10 @@ class Renderer:
     def __init__(self, ctx: moderngl.Context) -> None:
         self.ctx = ctx
         self.programs: dict[variants.ProgramKey, moderngl.Program] = {}
+        self._uniforms: dict[int, _Uniforms] = {}
         self.meshes: dict[tuple, _GpuMesh] = {}
         self.compiles = 0  # how many programs were compiled (tests and stats read it)
+        self.gl_seconds = 0.0  # time spent inside draw calls (the benchmark subtracts it)
         self._scene: Scene | None = None
         self._scene_uniforms: dict[str, bytes] = {}
         self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
@@ -105,6 +120,7 @@ class Renderer:
                 raise RenderError("shader compile/link failed for " + repr(key) + "\n" +
                                   variants.explain_compile_error(which, str(e))) from None
             self.programs[key] = prog
+            self._uniforms[prog.glo] = _Uniforms(prog)
             self.compiles += 1
         return prog
 
@@ -124,6 +140,7 @@ class Renderer:
             return
         self._scene_uniforms = scene_uniforms(scene)
         self._objects = [object_uniforms(scene, i) for i in range(len(scene.objects))]
+        self._keys: list[variants.ProgramKey | None] = [None] * len(scene.objects)
         self._scene = scene
 
     def forget_unused_meshes(self, scene: Scene) -> None:
@@ -147,7 +164,9 @@ class Renderer:
         fbo.use()
         fbo.viewport = (0, 0, w, h)
         if clear:
+            t0 = time.perf_counter()
             fbo.clear(*scene.clear_color, depth=1.0)
+            self.gl_seconds += time.perf_counter() - t0
         self._prepare(scene)
         proj_scene = transforms.projection(scene.camera, w, h)
         if view == "screen":
@@ -175,14 +194,20 @@ class Renderer:
             ctx.cull_face = cull
         for index, obj in enumerate(scene.objects):
             gm = self.gpu_mesh(obj)
-            key = variants.key_for(scene, obj, vertex_colors=gm.cbo is not None)
+            key = self._keys[index]
+            if key is None:
+                key = self._keys[index] = variants.key_for(scene, obj, vertex_colors=gm.cbo is not None)
             prog = self.program(key)
             values, modelview = self._objects[index]
-            _write_uniforms(prog, self._scene_uniforms)
-            _write_uniforms(prog, values)
-            prog["u_mvp"].write(_mat4(outer @ modelview))
+            uniforms = self._uniforms[prog.glo]
+            uniforms.write(self._scene_uniforms)
+            uniforms.write(values)
+            uniforms.write({"u_mvp": _mat4(outer @ modelview)})
             ctx.front_face = obj.front_face
-            gm.vao(ctx, prog).render(moderngl.TRIANGLES)
+            vao = gm.vao(ctx, prog)
+            t0 = time.perf_counter()
+            vao.render(moderngl.TRIANGLES)
+            self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
         ctx.disable(moderngl.CULL_FACE)
@@ -219,6 +244,7 @@ class Renderer:
         for prog in self.programs.values():
             prog.release()
         self.programs.clear()
+        self._uniforms.clear()
         if self._lines is not None:
             self._lines[2].release()
             self._lines[3].release()

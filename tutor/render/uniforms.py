@@ -32,7 +32,7 @@ def scene_uniforms(scene: Scene) -> dict[str, bytes]:
     view = transforms.view_matrix(scene.camera)
     lights = [L for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
     if scene.state.lighting and lights:
-        pos, sdir, cos_cut, exp, att, la, ld, ls = [], [], [], [], [], [], [], []
+        pos, sdir, half, cos_cut, exp, att, la, ld, ls = [], [], [], [], [], [], [], [], []
         for L in lights:
             p, s = light_eye(scene, L)
             if p[3] != 0.0:
@@ -42,6 +42,9 @@ def scene_uniforms(scene: Scene) -> dict[str, bytes]:
                 pos.append((*(p[:3] / n if n > 0 else p[:3]), 0.0))
             ns = np.linalg.norm(s)
             sdir.append(s / ns if ns > 0 else s)
+            h = np.asarray(pos[-1][:3]) + (0.0, 0.0, 1.0)
+            nh = np.linalg.norm(h)
+            half.append(h / nh if nh > 0 else np.zeros(3))
             cos_cut.append(math.cos(math.radians(L.spot_cutoff)))
             exp.append(L.spot_exponent)
             att.append((L.constant_attenuation, L.linear_attenuation, L.quadratic_attenuation))
@@ -51,6 +54,7 @@ def scene_uniforms(scene: Scene) -> dict[str, bytes]:
         out.update(
             u_light_position=_f32(pos),
             u_spot_direction=_f32(sdir),
+            u_half_vector=_f32(half),
             u_spot_cos_cutoff=_f32(cos_cut),
             u_spot_exponent=_f32(exp),
             u_attenuation=_f32(att),

@@ -8,10 +8,14 @@ in float v_n_len;
 in vec4 v_color;
 #else
 SHADE in vec4 v_front;
-SHADE in vec4 v_front2;
 #if TWO_SIDE
 SHADE in vec4 v_back;
+#endif
+#if SEPARATE_SPECULAR
+SHADE in vec4 v_front2;
+#if TWO_SIDE
 SHADE in vec4 v_back2;
+#endif
 #endif
 #endif
 
@@ -35,14 +39,22 @@ void main() {
     secondary = vec4(0.0);
 #endif
 #else
-    primary = v_front;
-    secondary = v_front2;
+    // Per-vertex: the colors were lit and clamped in the vertex shader.
 #if TWO_SIDE
-    if (!gl_FrontFacing) {
-        primary = v_back;
-        secondary = v_back2;
-    }
+    primary = gl_FrontFacing ? v_front : v_back;
+#else
+    primary = v_front;
+#endif
+#if SEPARATE_SPECULAR
+#if TWO_SIDE
+    secondary = gl_FrontFacing ? v_front2 : v_back2;
+#else
+    secondary = v_front2;
+#endif
+#else
+    frag_color = primary;
+    return;
 #endif
 #endif
-    frag_color = clamp(primary + secondary, 0.0, 1.0);
+    frag_color = clamp(primary + secondary, 0.0, 1.0);  // the color sum
 }

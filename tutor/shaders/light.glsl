@@ -34,9 +34,17 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
     vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product[j];
     vec4 specular = m.tracks_specular ? m.specular * u_light_specular[i] : u_specular_product[j];
     float n_dot_l = dot(n, l);
-    vec3 h = l + e;
-    float h_len = length(h);
-    float n_dot_h = h_len > 0.0 ? dot(n, h) / h_len : 0.0;
+    float n_dot_h;
+#if !LOCAL_VIEWER
+    if (directional) {
+        n_dot_h = dot(n, u_half_vector[i]);  // L and E are both constant: H is too
+    } else
+#endif
+    {
+        vec3 h = l + e;
+        float h_len = length(h);
+        n_dot_h = h_len > 0.0 ? dot(n, h) / h_len : 0.0;
+    }
     float spec = n_dot_l > 0.0 ? pow0(max(n_dot_h, 0.0), m.shininess) : 0.0;
     primary += att * (ambient + max(n_dot_l, 0.0) * diffuse);
 #if SEPARATE_SPECULAR

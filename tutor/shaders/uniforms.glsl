@@ -21,6 +21,7 @@ uniform vec4 u_model_ambient;   // a_cs
 
 uniform vec4 u_light_position[NUM_LIGHTS];   // positional: (x/w, y/w, z/w, 1); directional: (unit dir, 0)
 uniform vec3 u_spot_direction[NUM_LIGHTS];   // normalized
+uniform vec3 u_half_vector[NUM_LIGHTS];      // normalize(L + (0, 0, 1)), for directional lights
 uniform float u_spot_cos_cutoff[NUM_LIGHTS];
 uniform float u_spot_exponent[NUM_LIGHTS];
 uniform vec3 u_attenuation[NUM_LIGHTS];      // constant, linear, quadratic

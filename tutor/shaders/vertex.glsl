@@ -15,10 +15,14 @@ out float v_n_len;
 out vec4 v_color;
 #else
 SHADE out vec4 v_front;
-SHADE out vec4 v_front2;
 #if TWO_SIDE
 SHADE out vec4 v_back;
+#endif
+#if SEPARATE_SPECULAR
+SHADE out vec4 v_front2;
+#if TWO_SIDE
 SHADE out vec4 v_back2;
+#endif
 #endif
 #endif
 
@@ -56,12 +60,18 @@ void main() {
     v_n_len = length(n_eye);
     v_color = color;
 #elif LIGHTING
-    shade_face(0, n_eye, p_eye, color, v_front, v_front2);
+    vec4 secondary;
+    shade_face(0, n_eye, p_eye, color, v_front, secondary);
+#if SEPARATE_SPECULAR
+    v_front2 = secondary;
+#endif
 #if TWO_SIDE
-    shade_face(1, -n_eye, p_eye, color, v_back, v_back2);
+    shade_face(1, -n_eye, p_eye, color, v_back, secondary);
+#if SEPARATE_SPECULAR
+    v_back2 = secondary;
+#endif
 #endif
 #else
     v_front = clamp(color, 0.0, 1.0);
-    v_front2 = vec4(0.0);
 #endif
 }

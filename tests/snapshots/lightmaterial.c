@@ -1,0 +1,185 @@
+/*
+ * Light & Material (Nate Robins): a pewter torus
+ *
+ * Nate Robins' Light & Material tutor as it starts: a pewter torus, one white
+ * positional light at (-2, 2, 2) placed after gluLookAt, and the GL default
+ * global ambient of 0.2. Drag the material's shininess (9.85) up towards 128
+ * and watch the broad bluish highlight shrink; drag the light's w from 1 to 0
+ * to make it a directional light from (-2, 2, 2). Raise the specular blue of
+ * the material or the diffuse of the light to see which term colors which
+ * part of the torus; the spot cutoff is 180 (off) as in Nate's tutor, so the
+ * spot direction and exponent do nothing until you lower it below 90.
+ *
+ * Written by the OpenGL lighting tutor (tutor export-c): the scene's GL state, exactly.
+ * Build: gcc -Wall -Wextra -std=c99 scene.c -lglut -lGLU -lGL -lm
+ * Run:   ./a.out                  a window; Esc quits
+ *        ./a.out --dump out.ppm   draw one frame, write it as a binary PPM, exit
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <GL/glut.h>
+
+#define WIDTH 500
+#define HEIGHT 500
+
+/* light model */
+GLfloat lmodel_ambient[] = { 0.2f, 0.2f, 0.2f, 1.0f };
+
+/* GL_LIGHT0: positional, world frame (GL_POSITION after gluLookAt: fixed in the world) */
+GLfloat light_position[] = { -2.0f, 2.0f, 2.0f, 1.0f };
+GLfloat light_ambient[] = { 0.0f, 0.0f, 0.0f, 1.0f };
+GLfloat light_diffuse[] = { 1.0f, 1.0f, 1.0f, 1.0f };
+GLfloat light_specular[] = { 1.0f, 1.0f, 1.0f, 1.0f };
+GLfloat light_spot_direction[] = { 1.0f, -1.0f, -1.0f };
+
+/* objects[0].material */
+GLfloat mat_ambient[] = { 0.105882f, 0.058824f, 0.113725f, 1.0f };
+GLfloat mat_diffuse[] = { 0.427451f, 0.470588f, 0.541176f, 1.0f };
+GLfloat mat_specular[] = { 0.333333f, 0.333333f, 0.521569f, 1.0f };
+GLfloat mat_emission[] = { 0.0f, 0.0f, 0.0f, 0.0f };
+GLfloat mat_shininess[] = { 9.84615f };
+
+static const char *dump_path = NULL;  /* --dump FILE */
+
+void init(void)
+{
+    glClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_LIGHTING);
+    glDisable(GL_NORMALIZE);
+    glDisable(GL_RESCALE_NORMAL);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_COLOR_MATERIAL);
+
+    /* light model */
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, lmodel_ambient);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+
+    /* GL_LIGHT0: positional, world frame (GL_POSITION after gluLookAt: fixed in the world) */
+    glLightfv(GL_LIGHT0, GL_AMBIENT, light_ambient);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, light_diffuse);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, light_specular);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 30.0f);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1.0f);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.0f);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0f);
+    glEnable(GL_LIGHT0);
+}
+
+void reshape(int w, int h)
+{
+    glViewport(0, 0, (GLsizei) w, (GLsizei) h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(60.0, (GLdouble) w / h, 0.5, 8.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void dump_frame(void);
+
+void display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(0.0, 0.0, 3.0,   /* eye */
+              0.0, 0.0, 0.0,   /* center */
+              0.0, 1.0, 0.0);   /* up */
+    /* world-frame lights: after the viewing transform, so they stay put in the scene */
+    glLightfv(GL_LIGHT0, GL_POSITION, light_position);
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, light_spot_direction);
+
+    /* objects[0]: torus, inline material */
+    glPushMatrix();
+    glRotatef(0.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(0.0f, 0.0f, 1.0f, 0.0f);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, mat_ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mat_specular);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, mat_emission);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SHININESS, mat_shininess);
+    glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+    glFrontFace(GL_CCW);
+    glutSolidTorus(0.25, 0.75, 28, 28);
+    glPopMatrix();
+
+    if (dump_path != NULL)
+        dump_frame();
+    glutSwapBuffers();
+}
+
+static void dump_frame(void)
+{
+    int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+    unsigned char *pixels;
+    FILE *f;
+    int y;
+
+    if (w != WIDTH || h != HEIGHT) {
+        fprintf(stderr, "--dump: the window is %d x %d, not %d x %d (is the screen big enough?)\n",
+                w, h, WIDTH, HEIGHT);
+        exit(2);
+    }
+    pixels = malloc((size_t) w * (size_t) h * 3);
+    if (pixels == NULL) {
+        fprintf(stderr, "--dump: out of memory\n");
+        exit(2);
+    }
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    f = fopen(dump_path, "wb");
+    if (f == NULL) {
+        perror(dump_path);
+        exit(2);
+    }
+    fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (y = h - 1; y >= 0; y--)  /* GL's first row is the bottom one; PPM's the top one */
+        fwrite(pixels + (size_t) y * (size_t) w * 3, 1, (size_t) w * 3, f);
+    if (fclose(f) != 0) {
+        perror(dump_path);
+        exit(2);
+    }
+    free(pixels);
+    exit(0);
+}
+
+void keyboard(unsigned char key, int x, int y)
+{
+    (void) x;
+    (void) y;
+    if (key == 27)
+        exit(0);
+}
+
+int main(int argc, char **argv)
+{
+    int i;
+
+    glutInit(&argc, argv);
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {
+            dump_path = argv[++i];
+        } else {
+            fprintf(stderr, "usage: %s [--dump out.ppm]\n", argv[0]);
+            return 1;
+        }
+    }
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(WIDTH, HEIGHT);
+    glutInitWindowPosition(0, 0);
+    glutCreateWindow("Light & Material (Nate Robins): a pewter torus");
+    init();
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutKeyboardFunc(keyboard);
+    glutMainLoop();
+    return 0;
+}

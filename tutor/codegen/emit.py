@@ -1,0 +1,723 @@
+"""Scene -> C, as spans of text that know which scene field each number shows.
+
+The program has the shape of the lecture's light.c (``init()``,
+``display()``, ``reshape()``, ``main()``).  Every GLfloat array is a global,
+named as the lecture and the redbook name them (``light_position``,
+``light1_diffuse``, ``lmodel_ambient``, ``mat_specular``...), so that the
+command panel (the snippet) and the program show the very same lines: the
+snippet is the arrays and the state-setting calls, section by section; the
+program puts the arrays at file scope and the calls in init(), reshape() and
+display().
+
+Field paths are those of :func:`tutor.scene.get_path` /
+:func:`tutor.scene.set_path`.  Numbers with no field of their own carry
+``field=None``: the numbers of a preset material (a comment names the preset;
+the object's ``material`` field names it, but holds a name, not numbers), GL's
+default material (an object without ``material``), the default ortho box, face
+normals computed for a triangle list, and the numbers of a scene material whose
+name is not a bare key (``[materials."my wood"]``: the path syntax has no
+quoting).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import NamedTuple
+
+import numpy as np
+
+from ..scene import Material, Object, Scene, presets
+from ..scene.model import Light
+from . import cfmt
+
+
+class Span(NamedTuple):
+    """A piece of C text; ``field`` is the scene field path a number shows, else None."""
+
+    text: str
+    field: str | None = None
+
+
+Line = list  # list[Span], no newline
+
+_BARE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_GL_FACE = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
+_GL_CM_MODE = {
+    "ambient": "GL_AMBIENT",
+    "diffuse": "GL_DIFFUSE",
+    "specular": "GL_SPECULAR",
+    "emission": "GL_EMISSION",
+    "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE",
+}
+_GLUT_NAME = {
+    "sphere": "Sphere",
+    "cube": "Cube",
+    "cone": "Cone",
+    "torus": "Torus",
+    "cylinder": "Cylinder",
+    "teapot": "Teapot",
+    "tetrahedron": "Tetrahedron",
+    "octahedron": "Octahedron",
+    "dodecahedron": "Dodecahedron",
+    "icosahedron": "Icosahedron",
+    "rhombic_dodecahedron": "RhombicDodecahedron",
+}
+_FREEGLUT_ONLY = {"cylinder", "rhombic_dodecahedron"}  # declared in <GL/freeglut_ext.h>
+_MAT_PARAMS = (("ambient", "GL_AMBIENT"), ("diffuse", "GL_DIFFUSE"), ("specular", "GL_SPECULAR"), ("emission", "GL_EMISSION"))
+#: Triangle lists longer than this are written as arrays and a loop, not one call per vertex.
+TRIANGLE_ARRAY_THRESHOLD = 300
+
+
+# -- small builders ---------------------------------------------------------------
+
+
+def _f(x: float, field: str | None) -> Span:
+    return Span(cfmt.c_float(x), field)
+
+
+def _d(x: float, field: str | None) -> Span:
+    return Span(cfmt.c_double(x), field)
+
+
+def _i(n: int, field: str | None) -> Span:
+    return Span(cfmt.c_int(n), field)
+
+
+def _t(text: str) -> Span:
+    return Span(text, None)
+
+
+def _join(items: list[Span], sep: str = ", ") -> list[Span]:
+    out: list[Span] = []
+    for k, s in enumerate(items):
+        if k:
+            out.append(_t(sep))
+        out.append(s)
+    return out
+
+
+def _fields(base: str | None, n: int) -> list[str | None]:
+    return [None if base is None else f"{base}[{k}]" for k in range(n)]
+
+
+def _array(ctype: str, name: str, values, base: str | None) -> Line:
+    nums = [(_f if ctype == "GLfloat" else _d)(v, fld) for v, fld in zip(values, _fields(base, len(values)))]
+    return [_t(f"{ctype} {name}[] = {{ ")] + _join(nums) + [_t(" };")]
+
+
+def _comment(text: str) -> Line:
+    return [_t(f"/* {cfmt.comment_text(text)} */")]
+
+
+def _call(name: str, *args) -> Line:
+    """``name(args);`` where each arg is a str (plain text) or a Span."""
+    items = [a if isinstance(a, Span) else _t(a) for a in args]
+    return [_t(f"{name}(")] + _join(items) + [_t(");")]
+
+
+def _bool(b: bool) -> str:
+    return "GL_TRUE" if b else "GL_FALSE"
+
+
+def _enable(cap: str, on: bool) -> Line:
+    return _call("glEnable" if on else "glDisable", cap)
+
+
+class _Names:
+    """Unique C identifiers for the arrays, by prefix."""
+
+    def __init__(self) -> None:
+        self.used: set[str] = {"init", "display", "reshape", "keyboard", "main", "dump_path", "dump_frame", "finish_frame"}
+
+    def prefix(self, want: str, suffixes: tuple[str, ...]) -> str:
+        p, k = want, 1
+        while any(f"{p}_{s}" in self.used for s in suffixes) or p in self.used:
+            k += 1
+            p = f"{want}{k}"
+        self.used.add(p)
+        self.used.update(f"{p}_{s}" for s in suffixes)
+        return p
+
+
+# -- sections ------------------------------------------------------------------------
+
+
+class Section(NamedTuple):
+    """A block of the snippet: a heading, the arrays it declares and the calls that use them."""
+
+    heading: str
+    decls: list  # list[Line]
+    calls: list  # list[Line]
+
+
+_LIGHT_SUFFIXES = ("position", "ambient", "diffuse", "specular", "spot_direction")
+_MAT_SUFFIXES = ("ambient", "diffuse", "specular", "emission", "shininess")
+
+
+class _Gen:
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.names = _Names()
+        self.lmodel = self.names.prefix("lmodel", ("ambient",))
+        self.light_prefix: dict[int, str] = {}
+        for light in scene.lights:
+            self.light_prefix[light.id] = self.names.prefix("light" if light.id == 0 else f"light{light.id}", _LIGHT_SUFFIXES)
+        self.clip_names = [self.names.prefix(f"clip_plane{k}", ("eq",)) for k in range(len(scene.state.clip_planes))]
+        self._plan_materials()
+
+    # -- materials ------------------------------------------------------------------
+    def _mat_key(self, i: int, which: str, ref):
+        if ref is None:
+            return ("default",)
+        if isinstance(ref, Material):
+            return ("inline", i, which)
+        if ref in self.scene.material_dict:
+            return ("scene", ref)
+        return ("preset", ref)
+
+    def _plan_materials(self) -> None:
+        """Decide each distinct material's array prefix, fields and heading."""
+        keys: list = []
+        self.obj_mats: list[tuple] = []  # per object: (front key, back key or None)
+        for i, obj in enumerate(self.scene.objects):
+            front = self._mat_key(i, "material", obj.material)
+            back = None if obj.back_material is None else self._mat_key(i, "back_material", obj.back_material)
+            self.obj_mats.append((front, back))
+            for k in (front, back):
+                if k is not None and k not in keys:
+                    keys.append(k)
+        self.mat_info: dict = {}
+        single = len(keys) == 1
+        for key in keys:
+            kind = key[0]
+            if kind == "default":
+                want, base, heading = "default_mat", None, "GL's default material (the object names none): no scene field"
+                mat = Material()
+            elif kind == "inline":
+                i, which = key[1], key[2]
+                obj = self.scene.objects[i]
+                mat = getattr(obj, which)
+                if single:
+                    want = "mat"
+                else:
+                    want = f"mat{i}" if which == "material" else f"back_mat{i}"
+                base = f"objects[{i}].{which}"
+                heading = f"objects[{i}].{which}"
+            elif kind == "scene":
+                name = key[1]
+                mat = self.scene.material_dict[name]
+                want = cfmt.identifier(name, "mat")
+                base = f"materials.{name}" if _BARE.fullmatch(name) else None
+                heading = f"material {name!r} of this scene ([materials])"
+            else:
+                name = key[1]
+                mat = presets.material(name)
+                want = cfmt.identifier(name, "mat")
+                base = None
+                heading = f"preset material {name!r} (presets/materials.toml): pick another preset to change it"
+            prefix = self.names.prefix(want, _MAT_SUFFIXES)
+            self.mat_info[key] = (prefix, mat, base, heading)
+
+    def _mat_decls(self, key) -> list:
+        prefix, mat, base, heading = self.mat_info[key]
+        lines = [_comment(heading)]
+        for param, _ in _MAT_PARAMS:
+            lines.append(_array("GLfloat", f"{prefix}_{param}", getattr(mat, param), None if base is None else f"{base}.{param}"))
+        lines.append(
+            [_t(f"GLfloat {prefix}_shininess[] = {{ "), _f(mat.shininess, None if base is None else f"{base}.shininess"), _t(" };")]
+        )
+        return lines
+
+    def _mat_calls(self, key, face: str) -> list:
+        prefix = self.mat_info[key][0]
+        lines = [_call("glMaterialfv", face, gl, f"{prefix}_{param}") for param, gl in _MAT_PARAMS]
+        lines.append(_call("glMaterialfv", face, "GL_SHININESS", f"{prefix}_shininess"))
+        return lines
+
+    def object_material_calls(self, i: int) -> list:
+        front, back = self.obj_mats[i]
+        if back is None:
+            return self._mat_calls(front, "GL_FRONT_AND_BACK")
+        return self._mat_calls(front, "GL_FRONT") + self._mat_calls(back, "GL_BACK")
+
+    # -- sections -------------------------------------------------------------------
+    def light_model_section(self) -> Section:
+        lm = self.scene.light_model
+        decls = [_array("GLfloat", f"{self.lmodel}_ambient", lm.ambient, "light_model.ambient")]
+        calls = [
+            _call("glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", f"{self.lmodel}_ambient"),
+            _call("glLightModeli", "GL_LIGHT_MODEL_LOCAL_VIEWER", _bool(lm.local_viewer)),
+            _call("glLightModeli", "GL_LIGHT_MODEL_TWO_SIDE", _bool(lm.two_side)),
+            _call(
+                "glLightModeli",
+                "GL_LIGHT_MODEL_COLOR_CONTROL",
+                "GL_SEPARATE_SPECULAR_COLOR" if lm.color_control == "separate_specular_color" else "GL_SINGLE_COLOR",
+            ),
+        ]
+        return Section("light model", decls, calls)
+
+    def light_sections(self) -> list[Section]:
+        out = []
+        for n, light in enumerate(self.scene.lights):
+            p = self.light_prefix[light.id]
+            gl = f"GL_LIGHT{light.id}"
+            base = f"lights[{n}]"
+            decls = [
+                _array("GLfloat", f"{p}_{param}", getattr(light, param), f"{base}.{param}")
+                for param in ("position", "ambient", "diffuse", "specular", "spot_direction")
+            ]
+            calls = [
+                _call("glLightfv", gl, "GL_AMBIENT", f"{p}_ambient"),
+                _call("glLightfv", gl, "GL_DIFFUSE", f"{p}_diffuse"),
+                _call("glLightfv", gl, "GL_SPECULAR", f"{p}_specular"),
+            ]
+            for param, glname in (
+                ("spot_exponent", "GL_SPOT_EXPONENT"),
+                ("spot_cutoff", "GL_SPOT_CUTOFF"),
+                ("constant_attenuation", "GL_CONSTANT_ATTENUATION"),
+                ("linear_attenuation", "GL_LINEAR_ATTENUATION"),
+                ("quadratic_attenuation", "GL_QUADRATIC_ATTENUATION"),
+            ):
+                calls.append(_call("glLightf", gl, glname, _f(getattr(light, param), f"{base}.{param}")))
+            calls.append(_enable(gl, light.enabled))
+            kind = "directional" if light.directional else "positional"
+            where = "before gluLookAt: moves with the eye" if light.frame == "eye" else "after gluLookAt: fixed in the world"
+            heading = f"{gl}: {kind}, {light.frame} frame (GL_POSITION {where})"
+            out.append(Section(heading, decls, calls))
+        return out
+
+    def projection_lines(self) -> list:
+        cam = self.scene.camera
+        lines = [_call("glMatrixMode", "GL_PROJECTION"), _call("glLoadIdentity")]
+        if cam.perspective is not None:
+            p = cam.perspective
+            lines.append(
+                _call(
+                    "gluPerspective",
+                    _d(p.fovy, "camera.perspective.fovy"),
+                    "(GLdouble) w / h",
+                    _d(p.near, "camera.perspective.near"),
+                    _d(p.far, "camera.perspective.far"),
+                )
+            )
+        else:
+            box = cam.ortho_box()
+            fld = _fields("camera.ortho" if cam.ortho is not None else None, 6)
+            if cam.ortho is None:
+                lines.append(_comment("no projection in the scene: the default box, GL's identity for a square window"))
+
+            def arg(k: int, scale: str | None) -> Span | list:
+                s = _d(box[k], fld[k])
+                return s if scale is None else [s, _t(f" * {scale}")]
+
+            def ortho(scale_lr: str | None, scale_bt: str | None) -> Line:
+                args = [arg(0, scale_lr), arg(1, scale_lr), arg(2, scale_bt), arg(3, scale_bt), arg(4, None), arg(5, None)]
+                out: Line = [_t("    glOrtho(")]
+                for k, a in enumerate(args):
+                    if k:
+                        out.append(_t(", "))
+                    out.extend(a if isinstance(a, list) else [a])
+                out.append(_t(");"))
+                return out
+
+            lines.append([_t("if (w <= h)")])
+            lines.append(ortho(None, "((GLdouble) h / w)"))
+            lines.append([_t("else")])
+            lines.append(ortho("((GLdouble) w / h)", None))
+        lines.append(_call("glMatrixMode", "GL_MODELVIEW"))
+        return lines
+
+    def _light_position_calls(self, frame: str) -> list:
+        lines = []
+        for light in self.scene.lights:
+            if light.frame != frame:
+                continue
+            p, gl = self.light_prefix[light.id], f"GL_LIGHT{light.id}"
+            lines.append(_call("glLightfv", gl, "GL_POSITION", f"{p}_position"))
+            lines.append(_call("glLightfv", gl, "GL_SPOT_DIRECTION", f"{p}_spot_direction"))
+        return lines
+
+    def view_lines(self) -> list:
+        """display()'s viewing transform, with each light's position before or after it by frame."""
+        lines = [_call("glLoadIdentity")]
+        eye = self._light_position_calls("eye")
+        if eye:
+            lines.append(_comment("eye-frame lights: identity modelview, so they move with the viewer"))
+            lines += eye
+        la = self.scene.camera.look_at
+        if la is None:
+            lines.append(_comment("no gluLookAt: the viewing transform is the identity"))
+        else:
+            def row(name: str, vec, end: str, first: bool) -> Line:
+                nums = [_d(v, f"camera.look_at.{name}[{k}]") for k, v in enumerate(vec)]
+                return [_t("gluLookAt(" if first else "          ")] + _join(nums) + [_t(end + f"   /* {name} */")]
+
+            lines.append(row("eye", la.eye, ",", True))
+            lines.append(row("center", la.center, ",", False))
+            lines.append(row("up", la.up, ");", False))
+        world = self._light_position_calls("world")
+        if world:
+            lines.append(_comment("world-frame lights: after the viewing transform, so they stay put in the scene"))
+            lines += world
+        for k, _ in enumerate(self.scene.state.clip_planes):
+            if k == 0:
+                lines.append(_comment("clip planes, in world coordinates (after the viewing transform)"))
+            lines.append(_call("glClipPlane", f"GL_CLIP_PLANE{k}", f"{self.clip_names[k]}_eq"))
+            lines.append(_enable(f"GL_CLIP_PLANE{k}", True))
+        return lines
+
+    def clip_decls(self) -> list:
+        return [
+            _array("GLdouble", f"{self.clip_names[k]}_eq", plane, f"state.clip_planes[{k}]")
+            for k, plane in enumerate(self.scene.state.clip_planes)
+        ]
+
+    def object_heading(self, i: int, obj: Object) -> str:
+        front, back = self.obj_mats[i]
+
+        def describe(key) -> str:
+            if key[0] == "default":
+                return "GL's default material"
+            if key[0] == "inline":
+                return "inline material"
+            if key[0] == "scene":
+                return f"material {key[1]!r}"
+            return f"preset {key[1]!r}"
+
+        text = f"objects[{i}]: {obj.shape}, {describe(front)}"
+        if back is not None:
+            text += f" in front, {describe(back)} at the back"
+        return text
+
+    def material_sections(self) -> list[Section]:
+        out = []
+        declared: set = set()
+        for i, obj in enumerate(self.scene.objects):
+            decls = []
+            for key in self.obj_mats[i]:
+                if key is not None and key not in declared:
+                    declared.add(key)
+                    decls += self._mat_decls(key)
+            out.append(Section(self.object_heading(i, obj), decls, self.object_material_calls(i)))
+        return out
+
+    # -- objects in display() -----------------------------------------------------------
+    def object_lines(self, i: int, obj: Object) -> tuple[list, list]:
+        """(global declarations, display() lines) of one object."""
+        base = f"objects[{i}]"
+        decls: list = []
+        lines: list = [_comment(self.object_heading(i, obj)), _call("glPushMatrix")]
+        for j, t in enumerate(obj.transform):
+            fn = {"translate": "glTranslatef", "rotate": "glRotatef", "scale": "glScalef"}[t.kind]
+            lines.append(_call(fn, *[_f(v, f"{base}.transform[{j}].values[{k}]") for k, v in enumerate(t.values)]))
+        lines += self.object_material_calls(i)
+        lines.append(_call("glColor4f", *[_f(v, f"{base}.color[{k}]") for k, v in enumerate(obj.color)]))
+        lines.append(_call("glFrontFace", "GL_CW" if obj.front_face == "cw" else "GL_CCW"))
+        if obj.shape == "triangles":
+            d, body = self._triangles(i, obj)
+            decls += d
+            lines += body
+        else:
+            args = []
+            for name, value in obj.args:
+                fld = f"{base}.{name}"
+                args.append(_i(value, fld) if isinstance(value, int) and not isinstance(value, bool) else _d(value, fld))
+            lines.append(_call(f"glutSolid{_GLUT_NAME[obj.shape]}", *args))
+        if obj.front_face == "cw":
+            lines.append(_call("glFrontFace", "GL_CCW"))
+        lines.append(_call("glPopMatrix"))
+        return decls, lines
+
+    def _triangles(self, i: int, obj: Object) -> tuple[list, list]:
+        from .. import geometry  # the face-normal rule of tutor.geometry.triangles
+
+        base = f"objects[{i}]"
+        mesh = geometry.triangles(obj.vertices, obj.normals, obj.colors)
+        n = len(obj.vertices)
+        given_normals = obj.normals is not None
+        if given_normals:
+            normals, nbase = obj.normals, f"{base}.normals"
+        else:
+            normals, nbase = [tuple(float(x) for x in row) for row in np.asarray(mesh.normals)], None
+        colors = obj.colors
+        if n <= TRIANGLE_ARRAY_THRESHOLD:
+            lines = [_call("glBegin", "GL_TRIANGLES")]
+            for k in range(n):
+                nf = [None] * 3 if nbase is None else [f"{nbase}[{k}][{c}]" for c in range(3)]
+                lines.append(_call("glNormal3f", *[_f(v, f) for v, f in zip(normals[k], nf)]) + ([] if given_normals else [_t("   /* face normal */")]))
+                if colors is not None:
+                    lines.append(_call("glColor4f", *[_f(v, f"{base}.colors[{k}][{c}]") for c, v in enumerate(colors[k])]))
+                lines.append(_call("glVertex3f", *[_f(v, f"{base}.vertices[{k}][{c}]") for c, v in enumerate(obj.vertices[k])]))
+            lines.append(_call("glEnd"))
+            return [], lines
+        p = self.names.prefix(f"obj{i}", ("vertices", "normals", "colors"))
+
+        def table(name: str, rows, width: int, fbase: str | None) -> list:
+            out = [[_t(f"GLfloat {p}_{name}[{n}][{width}] = {{")]]
+            for k, row in enumerate(rows):
+                nums = [_f(v, None if fbase is None else f"{fbase}[{k}][{c}]") for c, v in enumerate(row)]
+                out.append([_t("    { ")] + _join(nums) + [_t(" },")])
+            out.append([_t("};")])
+            return out
+
+        decls = [_comment(f"objects[{i}]: {n} vertices" + ("" if given_normals else "; normals: the face normal of each triangle"))]
+        decls += table("vertices", obj.vertices, 3, f"{base}.vertices")
+        decls += table("normals", normals, 3, nbase)
+        if colors is not None:
+            decls += table("colors", colors, 4, f"{base}.colors")
+        body = [
+            [_t("{")],
+            [_t("    int k;")],
+            [_t("    glBegin(GL_TRIANGLES);")],
+            [_t(f"    for (k = 0; k < {n}; k++) {{")],
+            [_t(f"        glNormal3fv({p}_normals[k]);")],
+        ]
+        if colors is not None:
+            body.append([_t(f"        glColor4fv({p}_colors[k]);")])
+        body += [[_t(f"        glVertex3fv({p}_vertices[k]);")], [_t("    }")], [_t("    glEnd();")], [_t("}")]]
+        return decls, body
+
+    # -- init() state ---------------------------------------------------------------------
+    def state_lines(self) -> list:
+        s = self.scene.state
+        lines = [
+            _call("glClearColor", *[_f(v, f"clear_color[{k}]") for k, v in enumerate(self.scene.clear_color)]),
+            _call("glShadeModel", "GL_FLAT" if s.shade_model == "flat" else "GL_SMOOTH"),
+        ]
+        if s.per_pixel:
+            lines.append(
+                _comment(
+                    "per_pixel = true in the scene: GL 1.x cannot light per pixel (Phong shading); "
+                    "this program lights per vertex (Gouraud), the per-vertex equivalent"
+                )
+            )
+        lines.append(_enable("GL_LIGHTING", s.lighting))
+        lines.append(_enable("GL_NORMALIZE", s.normalize))
+        lines.append(_enable("GL_RESCALE_NORMAL", s.rescale_normal))
+        lines.append(_enable("GL_DEPTH_TEST", s.depth_test))
+        if s.cull_face == "none":
+            lines.append(_enable("GL_CULL_FACE", False))
+        else:
+            lines.append(_call("glCullFace", _GL_FACE[s.cull_face]))
+            lines.append(_enable("GL_CULL_FACE", True))
+        if s.color_material is None:
+            lines.append(_enable("GL_COLOR_MATERIAL", False))
+        else:
+            cm = s.color_material
+            lines.append(_call("glColorMaterial", _GL_FACE[cm.face], _GL_CM_MODE[cm.mode]))
+            lines.append(_enable("GL_COLOR_MATERIAL", True))
+        return lines
+
+
+# -- assembly ---------------------------------------------------------------------------
+
+
+def _emit(out: list[Span], lines: list, indent: str = "") -> None:
+    for line in lines:
+        if indent:
+            out.append(_t(indent))
+        out.extend(line)
+        out.append(_t("\n"))
+
+
+def _merge(spans: list[Span]) -> list[Span]:
+    """Adjacent plain-text spans joined into one."""
+    out: list[Span] = []
+    for s in spans:
+        if s.field is None and out and out[-1].field is None:
+            out[-1] = Span(out[-1].text + s.text, None)
+        elif s.text:
+            out.append(s)
+    return out
+
+
+def snippet_spans(scene: Scene) -> list[Span]:
+    """What the command panel shows: light model, lights, projection, view, materials."""
+    g = _Gen(scene)
+    out: list[Span] = []
+    sections = [g.light_model_section()] + g.light_sections()
+    for sec in sections:
+        _emit(out, [_comment(sec.heading)] + sec.decls + sec.calls)
+        out.append(_t("\n"))
+    _emit(out, [_comment("reshape(w, h): the projection")] + g.projection_lines())
+    out.append(_t("\n"))
+    clip = g.clip_decls()
+    _emit(out, [_comment("display(): the viewing transform and the light positions")] + clip + g.view_lines())
+    for sec in g.material_sections():
+        out.append(_t("\n"))
+        _emit(out, [_comment(sec.heading)] + sec.decls + sec.calls)
+    return _merge(out)
+
+
+def snippet_text(scene: Scene) -> str:
+    return "".join(s.text for s in snippet_spans(scene))
+
+
+def _header(scene: Scene) -> list:
+    lines = [[_t("/*")]]
+    title = cfmt.comment_lines(scene.title) if scene.title else ["(untitled scene)"]
+    lines += [[_t((" * " + t).rstrip())] for t in title]
+    if scene.notes:
+        lines.append([_t(" *")])
+        lines += [[_t((" * " + t).rstrip())] for t in cfmt.comment_lines(scene.notes)]
+    lines += [
+        [_t(" *")],
+        [_t(" * Written by the OpenGL lighting tutor (tutor export-c): the scene's GL state, exactly.")],
+        [_t(" * Build: gcc -Wall -Wextra -std=c99 scene.c -lglut -lGLU -lGL -lm")],
+        [_t(" * Run:   ./a.out                  a window; Esc quits")],
+        [_t(" *        ./a.out --dump out.ppm   draw one frame, write it as a binary PPM, exit")],
+    ]
+    if scene.state.per_pixel:
+        lines += [
+            [_t(" *")],
+            [_t(" * The scene asks for per-pixel lighting (per_pixel = true), which OpenGL 1.x cannot do:")],
+            [_t(" * this program lights per vertex instead (the fixed-function equivalent).")],
+        ]
+    lines.append([_t(" */")])
+    return lines
+
+
+_MAIN = """\
+static void dump_frame(void)
+{{
+    int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+    unsigned char *pixels;
+    FILE *f;
+    int y;
+
+    if (w != WIDTH || h != HEIGHT) {{
+        fprintf(stderr, "--dump: the window is %d x %d, not %d x %d (is the screen big enough?)\\n",
+                w, h, WIDTH, HEIGHT);
+        exit(2);
+    }}
+    pixels = malloc((size_t) w * (size_t) h * 3);
+    if (pixels == NULL) {{
+        fprintf(stderr, "--dump: out of memory\\n");
+        exit(2);
+    }}
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    f = fopen(dump_path, "wb");
+    if (f == NULL) {{
+        perror(dump_path);
+        exit(2);
+    }}
+    fprintf(f, "P6\\n%d %d\\n255\\n", w, h);
+    for (y = h - 1; y >= 0; y--)  /* GL's first row is the bottom one; PPM's the top one */
+        fwrite(pixels + (size_t) y * (size_t) w * 3, 1, (size_t) w * 3, f);
+    if (fclose(f) != 0) {{
+        perror(dump_path);
+        exit(2);
+    }}
+    free(pixels);
+    exit(0);
+}}
+
+void keyboard(unsigned char key, int x, int y)
+{{
+    (void) x;
+    (void) y;
+    if (key == 27)
+        exit(0);
+}}
+
+int main(int argc, char **argv)
+{{
+    int i;
+
+    glutInit(&argc, argv);
+    for (i = 1; i < argc; i++) {{
+        if (strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {{
+            dump_path = argv[++i];
+        }} else {{
+            fprintf(stderr, "usage: %s [--dump out.ppm]\\n", argv[0]);
+            return 1;
+        }}
+    }}
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(WIDTH, HEIGHT);
+    glutInitWindowPosition(0, 0);
+    glutCreateWindow({title});
+    init();
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutKeyboardFunc(keyboard);
+    glutMainLoop();
+    return 0;
+}}
+"""
+
+
+def program_spans(scene: Scene) -> list[Span]:
+    """The whole GLUT program, as spans (numbers keep their fields)."""
+    g = _Gen(scene)
+    out: list[Span] = []
+    _emit(out, _header(scene))
+    includes = ["#include <stdio.h>", "#include <stdlib.h>", "#include <string.h>"]
+    if any(o.shape in _FREEGLUT_ONLY for o in scene.objects):
+        includes.append("#include <GL/freeglut.h>   /* glutSolidCylinder, glutSolidRhombicDodecahedron */")
+    else:
+        includes.append("#include <GL/glut.h>")
+    body_start = len(out)
+    out.append(_t("\n"))
+    w, h = scene.size
+    out.append(_t(f"#define WIDTH {int(w)}\n#define HEIGHT {int(h)}\n\n"))
+
+    # file scope: every array the state-setting code uses (the command panel's lines)
+    lm = g.light_model_section()
+    lights = g.light_sections()
+    mats = g.material_sections()
+    for sec in [lm] + lights:
+        _emit(out, [_comment(sec.heading)] + sec.decls)
+        out.append(_t("\n"))
+    for sec in mats:
+        if sec.decls:
+            _emit(out, sec.decls)
+            out.append(_t("\n"))
+    clip = g.clip_decls()
+    if clip:
+        _emit(out, [_comment("clip planes: a x + b y + c z + d >= 0 is kept, in world coordinates")] + clip)
+        out.append(_t("\n"))
+    object_blocks = [g.object_lines(i, obj) for i, obj in enumerate(scene.objects)]
+    for decls, _ in object_blocks:
+        if decls:
+            _emit(out, decls)
+            out.append(_t("\n"))
+    out.append(_t("static const char *dump_path = NULL;  /* --dump FILE */\n\n"))
+
+    # init()
+    out.append(_t("void init(void)\n{\n"))
+    _emit(out, g.state_lines(), "    ")
+    out.append(_t("\n"))
+    for k, sec in enumerate([lm] + lights):
+        if k:
+            out.append(_t("\n"))
+        _emit(out, [_comment(sec.heading)] + sec.calls, "    ")
+    out.append(_t("}\n\n"))
+
+    # reshape()
+    out.append(_t("void reshape(int w, int h)\n{\n    glViewport(0, 0, (GLsizei) w, (GLsizei) h);\n"))
+    _emit(out, g.projection_lines(), "    ")
+    out.append(_t("    glLoadIdentity();\n}\n\n"))
+
+    out.append(_t("static void dump_frame(void);\n\n"))
+    # display()
+    out.append(_t("void display(void)\n{\n    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n    glMatrixMode(GL_MODELVIEW);\n"))
+    _emit(out, g.view_lines(), "    ")
+    for _, lines in object_blocks:
+        out.append(_t("\n"))
+        _emit(out, lines, "    ")
+    out.append(_t("\n    if (dump_path != NULL)\n        dump_frame();\n    glutSwapBuffers();\n}\n\n"))
+    out.append(_t(_MAIN.format(title=cfmt.string_literal(scene.title or "scene"))))
+
+    text_so_far = "".join(s.text for s in out)
+    if cfmt.needs_math_h(text_so_far):
+        includes.append("#include <math.h>   /* INFINITY: a number beyond the float32 range */")
+    out[body_start:body_start] = [_t("".join(i + "\n" for i in includes))]
+    return _merge(out)
+
+
+def program_text(scene: Scene) -> str:
+    return "".join(s.text for s in program_spans(scene))
