@@ -140,7 +140,7 @@ class Renderer:
             return
         self._scene_uniforms = scene_uniforms(scene)
         self._objects = [object_uniforms(scene, i) for i in range(len(scene.objects))]
-        self._keys: list[variants.ProgramKey | None] = [None] * len(scene.objects)
+        self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
     def forget_unused_meshes(self, scene: Scene) -> None:
@@ -157,8 +157,15 @@ class Renderer:
         view: str = "screen",
         world_camera: glyphs.WorldCamera | None = None,
         clear: bool = True,
+        term: str = "all",
+        term_light: int = 0,
     ) -> None:
-        """Draw ``scene`` into ``fbo`` (its whole viewport)."""
+        """Draw ``scene`` into ``fbo`` (its whole viewport).
+
+        ``term`` (see tutor.shaders.variants.TERMS) shows one term of the
+        equation alone; ``term_light`` is the enabled light (slot, in id order)
+        whose attenuation or spot factor is shown.
+        """
         ctx = self.ctx
         w, h = fbo.size
         fbo.use()
@@ -194,9 +201,10 @@ class Renderer:
             ctx.cull_face = cull
         for index, obj in enumerate(scene.objects):
             gm = self.gpu_mesh(obj)
-            key = self._keys[index]
+            key = self._keys.get((index, term, term_light))
             if key is None:
-                key = self._keys[index] = variants.key_for(scene, obj, vertex_colors=gm.cbo is not None)
+                key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
+                self._keys[(index, term, term_light)] = key
             prog = self.program(key)
             values, modelview = self._objects[index]
             uniforms = self._uniforms[prog.glo]

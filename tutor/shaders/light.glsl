@@ -9,9 +9,18 @@ float pow0(float x, float y) {
     return y == 0.0 ? 1.0 : pow(x, y);
 }
 
-// Adds light slot i's share to the face's primary and secondary colors.
+// The equation's sums over the lights, kept apart so that a term can be shown alone.
+struct Sums {
+    vec4 ambient;       // sum att * spot * a_cm * a_cl
+    vec4 diffuse;       // sum att * spot * max(n.L, 0) * d_cm * d_cl
+    vec4 specular;      // sum att * spot * f * max(n.H, 0)^s * s_cm * s_cl
+    float attenuation;  // light slot TERM_LIGHT's distance attenuation
+    float spot;         // light slot TERM_LIGHT's spot factor
+};
+
+// Adds light slot i's share to the sums.
 void add_light(int i, int f, bool directional, bool spot, bool attenuated,
-               vec3 n, vec3 p, vec3 e, Face m, inout vec4 primary, inout vec4 secondary) {
+               vec3 n, vec3 p, vec3 e, Face m, inout Sums sums) {
     vec3 l;
     float att = 1.0;
     if (directional) {
@@ -25,10 +34,16 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
             att = 1.0 / max(k.x + d * (k.y + k.z * d), 1e-12);
         }
     }
+    float spot_factor = 1.0;
     if (spot) {
         float c = dot(-l, u_spot_direction[i]);
-        att *= c >= u_spot_cos_cutoff[i] ? pow0(max(c, 0.0), u_spot_exponent[i]) : 0.0;
+        spot_factor = c >= u_spot_cos_cutoff[i] ? pow0(max(c, 0.0), u_spot_exponent[i]) : 0.0;
     }
+    if (i == TERM_LIGHT) {
+        sums.attenuation = att;
+        sums.spot = spot_factor;
+    }
+    att *= spot_factor;
     int j = f * NUM_LIGHTS + i;
     vec4 ambient = m.tracks_ambient ? m.ambient * u_light_ambient[i] : u_ambient_product[j];
     vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product[j];
@@ -45,12 +60,10 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
         float h_len = length(h);
         n_dot_h = h_len > 0.0 ? dot(n, h) / h_len : 0.0;
     }
-    float spec = n_dot_l > 0.0 ? pow0(max(n_dot_h, 0.0), m.shininess) : 0.0;
-    primary += att * (ambient + max(n_dot_l, 0.0) * diffuse);
-#if SEPARATE_SPECULAR
-    secondary += att * spec * specular;
-#else
-    primary += att * spec * specular;
-#endif
+    // capped as in tutor.lighting (MAX_SPECULAR_FACTOR): a zero channel times it stays 0
+    float spec = n_dot_l > 0.0 ? min(pow0(max(n_dot_h, 0.0), m.shininess), 1e18) : 0.0;
+    sums.ambient += att * ambient;
+    sums.diffuse += att * max(n_dot_l, 0.0) * diffuse;
+    sums.specular += att * spec * specular;
 }
 #endif

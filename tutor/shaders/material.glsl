@@ -7,6 +7,7 @@ struct Face {
     vec4 ambient;       // a_cm
     vec4 diffuse;       // d_cm
     vec4 specular;      // s_cm
+    vec4 emission;      // e_cm
     float shininess;
     bool tracks_ambient, tracks_diffuse, tracks_specular;
 };
@@ -28,6 +29,7 @@ Face face_material(int f, vec4 color) {
     if (m.tracks_specular) m.specular = color;
     if ((CM_EMISSION & bit) != 0) emission = color;
     bool folded = !m.tracks_ambient && (CM_EMISSION & bit) == 0;
+    m.emission = emission;
     m.scene_color = folded ? u_scene_color[f] : emission + m.ambient * u_model_ambient;
     return m;
 }

@@ -22,6 +22,10 @@ SHADER_DIR = Path(__file__).resolve().parent
 GLSL_VERSION = "#version 330 core"
 
 
+#: What a picture can show: the whole equation, or one of its terms alone.
+TERMS = ("all", "emission", "ambient", "diffuse", "specular", "attenuation", "spot")
+
+
 @dataclass(frozen=True)
 class LightKind:
     """One enabled light's structure: what its code path is."""
@@ -50,6 +54,8 @@ class ProgramKey:
     rescale_normal: bool = False
     vertex_colors: bool = False
     clip_planes: int = 0
+    term: str = "all"  # or one of TERMS[1:]: that term alone, as a picture
+    term_light: int = 0  # the light slot whose attenuation / spot factor is shown
 
     def defines(self) -> dict[str, str]:
         """The ``#define``s of this variant, in a stable order."""
@@ -70,12 +76,14 @@ class ProgramKey:
             "RESCALE_NORMAL": int(self.rescale_normal),
             "VERTEX_COLORS": int(self.vertex_colors),
             "NUM_CLIP_PLANES": self.clip_planes,
+            "TERM": TERMS.index(self.term),
+            "TERM_LIGHT": self.term_light,
         }
         calls = " ".join(
-            f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, p, e, m, c1, c2);"
+            f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, p, e, m, sums);"
             for i, k in enumerate(self.lights)
         )
-        d["APPLY_LIGHTS(f, n, p, e, m, c1, c2)"] = calls
+        d["APPLY_LIGHTS(f, n, p, e, m, sums)"] = calls
         return {k: str(v) for k, v in d.items()}
 
 
@@ -93,8 +101,10 @@ _CM_TERMS = {
 _CM_FACES = {"front": 1, "back": 2, "front_and_back": 3}
 
 
-def key_for(scene: Scene, obj: Object, vertex_colors: bool = False) -> ProgramKey:
-    """The program key for drawing ``obj`` of ``scene``."""
+def key_for(scene: Scene, obj: Object, vertex_colors: bool = False, term: str = "all", term_light: int = 0) -> ProgramKey:
+    """The program key for drawing ``obj`` of ``scene`` (``term``: see :data:`TERMS`)."""
+    if term not in TERMS:
+        raise ValueError(f"term {term!r} is not one of {', '.join(TERMS)}")
     st, lm = scene.state, scene.light_model
     shading = "per_pixel" if st.per_pixel else st.shade_model
     common = dict(
@@ -106,6 +116,7 @@ def key_for(scene: Scene, obj: Object, vertex_colors: bool = False) -> ProgramKe
     )
     if not st.lighting:
         return ProgramKey(lighting=False, **common)
+    common.update(term=term, term_light=term_light)
     lights = tuple(
         LightKind(L.directional, L.spot, L.attenuated and not L.directional)
         for L in sorted(scene.lights, key=lambda L: L.id)
