@@ -50,7 +50,7 @@ def test_sources_are_the_chunks_with_defines():
     assert vs.startswith("#version 330 core\n")
     for text in (vs, fs):
         assert "#define NUM_LIGHTS 2\n" in text and "#define TWO_SIDE 1\n" in text
-        assert "add_light(0, f, true, false, false, n, p, e, m, sums); add_light(1, f, false, true, true" in text
+        assert "add_light(0, f, true, false, false, n, n_unit, p, e, m, sums); add_light(1, f, false, true, true" in text
         for chunk in ("uniforms.glsl", "material.glsl", "light.glsl", "shade.glsl"):
             assert f"// ---- {chunk}" in text
     assert "// ---- vertex.glsl" in vs and "// ---- fragment.glsl" in fs

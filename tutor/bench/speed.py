@@ -98,22 +98,33 @@ def _scenes(names: list[str]):
 
 
 class _PassThrough:
+    """The same vertex buffers through a transform-only program: the limit of any shader."""
+
     def __init__(self, ctx, renderer) -> None:
         self.ctx, self.renderer = ctx, renderer
         self.prog = ctx.program(vertex_shader=PASS_VS, fragment_shader=PASS_FS)
+        self._scene = None
+        self._items: list = []
 
     def draw(self, scene, fbo) -> None:
+        import moderngl
+
         from ..lighting import transforms
-        from .. render.uniforms import _mat4
+        from ..render.uniforms import _mat4
 
         w, h = fbo.size
+        if scene is not self._scene:  # prepared once, as the renderer prepares its draw list
+            proj = transforms.projection(scene.camera, w, h)
+            self._items = [(self.renderer.gpu_mesh(o).vao(self.ctx, self.prog), _mat4(proj @ transforms.modelview(scene, o)))
+                           for o in scene.objects]
+            self._scene = scene
         fbo.use()
         fbo.clear(*scene.clear_color, depth=1.0)
-        proj = transforms.projection(scene.camera, w, h)
-        for obj in scene.objects:
-            gm = self.renderer.gpu_mesh(obj)
-            self.prog["u_mvp"].write(_mat4(proj @ transforms.modelview(scene, obj)))
-            gm.vao(self.ctx, self.prog).render()
+        self.ctx.enable(moderngl.DEPTH_TEST) if scene.state.depth_test else self.ctx.disable(moderngl.DEPTH_TEST)
+        mvp = self.prog["u_mvp"]
+        for vao, m in self._items:
+            mvp.write(m)
+            vao.render()
 
 
 def run(frames: int, size: tuple[int, int], names: list[str]) -> int:

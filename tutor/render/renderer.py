@@ -71,10 +71,21 @@ class _GpuMesh:
                 b.release()
 
 
+class _Item:
+    """One object's draw: its vertex array, its program's uniforms and the values to write."""
+
+    __slots__ = ("vao", "uniforms", "values", "front_face")
+
+    def __init__(self, vao, uniforms, values, front_face) -> None:
+        self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
+
+
 class _Uniforms:
     """A program's active uniforms, looked up once (``name in prog`` is a linear scan)."""
 
     def __init__(self, prog: moderngl.Program) -> None:
+        self.scene = None  # the scene whose shared uniforms were written last
+        self.last = None  # the draw item whose values the program holds now
         self.slots: dict[str, tuple[moderngl.Uniform, int]] = {}
         for name in prog:
             member = prog[name]
@@ -106,6 +117,9 @@ class Renderer:
         self._scene_uniforms: dict[str, bytes] = {}
         self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
         self._line_prog: moderngl.Program | None = None
+        self._list_scene: Scene | None = None
+        self._list_params: tuple | None = None
+        self._list: list[_Item] = []
         self._lines: tuple | None = None  # (scene, size, vbo, vao, count)
 
     # -- caches -----------------------------------------------------------------
@@ -145,6 +159,7 @@ class Renderer:
 
     def forget_unused_meshes(self, scene: Scene) -> None:
         """Release GPU meshes the scene no longer draws (after a structural edit)."""
+        self._list_scene, self._list = None, []
         used = {_mesh_key(o) for o in scene.objects}
         for key in [k for k in self.meshes if k not in used]:
             self.meshes.pop(key).release()
@@ -174,47 +189,37 @@ class Renderer:
             t0 = time.perf_counter()
             fbo.clear(*scene.clear_color, depth=1.0)
             self.gl_seconds += time.perf_counter() - t0
-        self._prepare(scene)
-        proj_scene = transforms.projection(scene.camera, w, h)
-        if view == "screen":
-            outer = proj_scene
-        elif view == "world":
-            cam = world_camera or glyphs.world_camera(scene)
-            # The objects keep the scene camera's eye space for lighting; only
-            # where they land on screen changes.
-            outer = cam.projection(w, h) @ cam.view() @ np.linalg.inv(transforms.view_matrix(scene.camera))
-        else:
+        if view not in ("screen", "world"):
             raise RenderError(f"view {view!r} is not 'screen' or 'world'")
+        cam = (world_camera or glyphs.world_camera(scene)) if view == "world" else None
+        items = self._draw_list(scene, view, cam, w, h, term, term_light)
         ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
         if scene.state.depth_test or view == "world":
             ctx.enable(moderngl.DEPTH_TEST)
         else:
             ctx.disable(moderngl.DEPTH_TEST)
         n_planes = len(scene.state.clip_planes)
-        for i in range(6):
-            (ctx.enable_direct if i < n_planes else ctx.disable_direct)(GL_CLIP_DISTANCE0 + i)
+        for i in range(n_planes):
+            ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
         cull = scene.state.cull_face
         if cull == "none":
             ctx.disable(moderngl.CULL_FACE)
         else:
             ctx.enable(moderngl.CULL_FACE)
             ctx.cull_face = cull
-        for index, obj in enumerate(scene.objects):
-            gm = self.gpu_mesh(obj)
-            key = self._keys.get((index, term, term_light))
-            if key is None:
-                key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
-                self._keys[(index, term, term_light)] = key
-            prog = self.program(key)
-            values, modelview = self._objects[index]
-            uniforms = self._uniforms[prog.glo]
-            uniforms.write(self._scene_uniforms)
-            uniforms.write(values)
-            uniforms.write({"u_mvp": _mat4(outer @ modelview)})
-            ctx.front_face = obj.front_face
-            vao = gm.vao(ctx, prog)
+        front_face = None
+        for item in items:
+            uniforms = item.uniforms
+            if uniforms.last is not item:  # a program keeps its uniforms: write only what changed
+                if uniforms.scene is not scene:  # the lights are the same for every object
+                    uniforms.write(self._scene_uniforms)
+                    uniforms.scene = scene
+                uniforms.write(item.values)
+                uniforms.last = item
+            if item.front_face != front_face:
+                ctx.front_face = front_face = item.front_face
             t0 = time.perf_counter()
-            vao.render(moderngl.TRIANGLES)
+            item.vao.render(moderngl.TRIANGLES)
             self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
@@ -225,6 +230,32 @@ class Renderer:
         err = ctx.error
         if err != "GL_NO_ERROR":
             raise RenderError(f"OpenGL reported {err} while drawing {scene.title or 'the scene'!r}")
+
+    def _draw_list(self, scene, view, cam, w, h, term, term_light) -> list["_Item"]:
+        """What to draw for this scene and view: built once, replayed every frame."""
+        params = (view, cam, w, h, term, term_light)
+        if scene is self._list_scene and params == self._list_params:
+            return self._list
+        self._prepare(scene)
+        if view == "screen":
+            outer = transforms.projection(scene.camera, w, h)
+        else:
+            # The objects keep the scene camera's eye space for lighting; only
+            # where they land on screen changes.
+            outer = cam.projection(w, h) @ cam.view() @ np.linalg.inv(transforms.view_matrix(scene.camera))
+        items = []
+        for index, obj in enumerate(scene.objects):
+            gm = self.gpu_mesh(obj)
+            key = self._keys.get((index, term, term_light))
+            if key is None:
+                key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
+                self._keys[(index, term, term_light)] = key
+            prog = self.program(key)
+            slots, modelview = self._objects[index]
+            items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
+                               {"u_object": _mat4(outer @ modelview) + slots}, obj.front_face))
+        self._list_scene, self._list_params, self._list = scene, params, items
+        return items
 
     def _draw_glyphs(self, scene: Scene, cam: glyphs.WorldCamera, w: int, h: int) -> None:
         ctx = self.ctx
@@ -246,6 +277,7 @@ class Renderer:
             self._lines[3].render(moderngl.LINES, vertices=self._lines[4])
 
     def release(self) -> None:
+        self._list_scene, self._list_params, self._list = None, None, []
         for gm in self.meshes.values():
             gm.release()
         self.meshes.clear()

@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from ..lighting import transforms
-from ..lighting.equation import light_eye
+from ..lighting.equation import light_eye, normal_inverse
+from ..shaders.variants import object_slots
 from ..scene import Scene, object_materials
 
 
@@ -70,38 +71,37 @@ def scene_uniforms(scene: Scene) -> dict[str, bytes]:
     return out
 
 
-def object_uniforms(scene: Scene, index: int) -> tuple[dict[str, bytes], np.ndarray]:
-    """Uniforms of ``scene.objects[index]`` (except u_mvp) and its modelview (float64)."""
+def object_uniforms(scene: Scene, index: int) -> tuple[bytes, np.ndarray]:
+    """``scene.objects[index]``'s slots 4.. of the ``u_object`` array (slots 0-3,
+    the mvp, depend on the view and are put in front by the renderer) as float32
+    bytes, and its modelview (float64).  Layout: tutor/shaders/uniforms.glsl."""
     obj = scene.objects[index]
     m = transforms.modelview(scene, obj)
-    m3_inv = np.linalg.inv(m[:3, :3])
+    m3_inv = normal_inverse(m)
     row = m3_inv[2]
     rescale = 1.0 / math.sqrt(float(row @ row)) if float(row @ row) > 0 else 1.0
-    out = {
-        "u_modelview": _mat4(m),
-        "u_normal_matrix": _f32(m3_inv),  # transpose(inverse) in column-major = inverse in row-major
-        "u_rescale": _f32([rescale]),
-        "u_color": _f32(obj.color),
-    }
-    if scene.state.lighting:
-        front, back = object_materials(scene, obj)
-        acs = np.asarray(scene.light_model.ambient)
-        mats = (front, back)
-        out["u_mat_ambient"] = _f32([m_.ambient for m_ in mats])
-        out["u_mat_diffuse"] = _f32([m_.diffuse for m_ in mats])
-        out["u_mat_specular"] = _f32([m_.specular for m_ in mats])
-        out["u_mat_emission"] = _f32([m_.emission for m_ in mats])
-        out["u_shininess"] = _f32([m_.shininess for m_ in mats])
-        out["u_scene_color"] = _f32([np.asarray(m_.emission) + np.asarray(m_.ambient) * acs for m_ in mats])
-        lights = [L for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
-        if lights:
-            amb, dif, spe = [], [], []
-            for m_ in mats:
-                for L in lights:
-                    amb.append(np.asarray(m_.ambient) * L.ambient)
-                    dif.append(np.asarray(m_.diffuse) * L.diffuse)
-                    spe.append(np.asarray(m_.specular) * L.specular)
-            out["u_ambient_product"] = _f32(amb)
-            out["u_diffuse_product"] = _f32(dif)
-            out["u_specular_product"] = _f32(spe)
-    return out, m
+    slots = np.zeros((object_slots(None) - 4, 4))
+    slots[0:4] = m.T  # columns
+    slots[4:7, :3] = m3_inv  # transpose(inverse) as columns = rows of the inverse
+    slots[7, 0] = rescale
+    slots[8] = obj.color
+    if not scene.state.lighting:
+        return _f32(slots), m
+    front, back = object_materials(scene, obj)
+    lights = [L for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled]
+    nl = max(len(lights), 1)
+    full = np.zeros((object_slots(len(lights)) - 4, 4))
+    full[: len(slots)] = slots
+    acs = np.asarray(scene.light_model.ambient)
+    mats = (front, back)
+    full[7, 1], full[7, 2] = front.shininess, back.shininess
+    for f, mat in enumerate(mats):
+        amb, dif, spe, emi = (np.asarray(c) for c in (mat.ambient, mat.diffuse, mat.specular, mat.emission))
+        full[9 + f] = emi + amb * acs  # slot 13 + f
+        full[11 + f], full[13 + f], full[15 + f], full[17 + f] = amb, dif, spe, emi
+        for i, L in enumerate(lights):
+            j = f * nl + i
+            full[19 + j] = amb * L.ambient
+            full[19 + 2 * nl + j] = dif * L.diffuse
+            full[19 + 4 * nl + j] = spe * L.specular
+    return _f32(full), m

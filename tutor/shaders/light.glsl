@@ -18,18 +18,21 @@ struct Sums {
     float spot;         // light slot TERM_LIGHT's spot factor
 };
 
-// Adds light slot i's share to the sums.
+// Adds light slot i's share to the sums.  n_unit: normalize(n), the light's
+// direction when it sits exactly at the vertex (see tutor.lighting.equation).
 void add_light(int i, int f, bool directional, bool spot, bool attenuated,
-               vec3 n, vec3 p, vec3 e, Face m, inout Sums sums) {
+               vec3 n, vec3 n_unit, vec3 p, vec3 e, Face m, inout Sums sums) {
     vec3 l;
     float att = 1.0;
     if (directional) {
         l = u_light_position[i].xyz;
     } else {
         vec3 vp = u_light_position[i].xyz - p;
-        float d = length(vp);
-        l = d > 0.0 ? vp / d : (dot(n, n) > 0.0 ? normalize(n) : vec3(0.0));
+        float d2 = dot(vp, vp);
+        float inv_d = inversesqrt(d2);
+        l = d2 > 0.0 ? vp * inv_d : n_unit;
         if (attenuated) {
+            float d = d2 * inv_d;
             vec3 k = u_attenuation[i];
             att = 1.0 / max(k.x + d * (k.y + k.z * d), 1e-12);
         }
@@ -45,9 +48,9 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
     }
     att *= spot_factor;
     int j = f * NUM_LIGHTS + i;
-    vec4 ambient = m.tracks_ambient ? m.ambient * u_light_ambient[i] : u_ambient_product[j];
-    vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product[j];
-    vec4 specular = m.tracks_specular ? m.specular * u_light_specular[i] : u_specular_product[j];
+    vec4 ambient = m.tracks_ambient ? m.ambient * u_light_ambient[i] : u_ambient_product(j);
+    vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product(j);
+    vec4 specular = m.tracks_specular ? m.specular * u_light_specular[i] : u_specular_product(j);
     float n_dot_l = dot(n, l);
     float n_dot_h;
 #if !LOCAL_VIEWER
@@ -57,8 +60,8 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
 #endif
     {
         vec3 h = l + e;
-        float h_len = length(h);
-        n_dot_h = h_len > 0.0 ? dot(n, h) / h_len : 0.0;
+        float h2 = dot(h, h);
+        n_dot_h = h2 > 0.0 ? dot(n, h) * inversesqrt(h2) : 0.0;
     }
     // capped as in tutor.lighting (MAX_SPECULAR_FACTOR): a zero channel times it stays 0
     float spec = n_dot_l > 0.0 ? min(pow0(max(n_dot_h, 0.0), m.shininess), 1e18) : 0.0;

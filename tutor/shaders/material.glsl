@@ -16,21 +16,21 @@ struct Face {
 Face face_material(int f, vec4 color) {
     int bit = 1 << f;
     Face m;
-    m.ambient = u_mat_ambient[f];
-    m.diffuse = u_mat_diffuse[f];
-    m.specular = u_mat_specular[f];
-    m.shininess = u_shininess[f];
+    m.ambient = u_mat_ambient(f);
+    m.diffuse = u_mat_diffuse(f);
+    m.specular = u_mat_specular(f);
+    m.shininess = u_shininess(f);
     m.tracks_ambient = (CM_AMBIENT & bit) != 0;
     m.tracks_diffuse = (CM_DIFFUSE & bit) != 0;
     m.tracks_specular = (CM_SPECULAR & bit) != 0;
-    vec4 emission = u_mat_emission[f];
+    vec4 emission = u_mat_emission(f);
     if (m.tracks_ambient) m.ambient = color;
     if (m.tracks_diffuse) m.diffuse = color;
     if (m.tracks_specular) m.specular = color;
     if ((CM_EMISSION & bit) != 0) emission = color;
     bool folded = !m.tracks_ambient && (CM_EMISSION & bit) == 0;
     m.emission = emission;
-    m.scene_color = folded ? u_scene_color[f] : emission + m.ambient * u_model_ambient;
+    m.scene_color = folded ? u_scene_color(f) : emission + m.ambient * u_model_ambient;
     return m;
 }
 #endif

@@ -1,5 +1,5 @@
 // shade.glsl: one face's lit color (primary, secondary), both clamped as GL clamps them.
-// Needs: light.glsl; APPLY_LIGHTS(f, n, p, e, m, sums), generated per program variant
+// Needs: light.glsl; APPLY_LIGHTS(f, n, n_unit, p, e, m, sums), generated per program variant
 // (one add_light call per enabled light, its structure as constants); LOCAL_VIEWER,
 // SEPARATE_SPECULAR; TERM (0 the whole equation; 1 emission, 2 ambient, 3 diffuse,
 // 4 specular, 5 attenuation, 6 spot factor of light slot TERM_LIGHT, alone).
@@ -18,7 +18,8 @@ void shade_face(int f, vec3 n, vec3 p, vec4 color, out vec4 primary, out vec4 se
     Face m = face_material(f, color);
     vec3 e = eye_direction(p);
     Sums sums = Sums(vec4(0.0), vec4(0.0), vec4(0.0), 1.0, 1.0);
-    APPLY_LIGHTS(f, n, p, e, m, sums);
+    vec3 n_unit = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0);
+    APPLY_LIGHTS(f, n, n_unit, p, e, m, sums);
     secondary = vec4(0.0);
 #if TERM == 0
     primary = m.scene_color + sums.ambient + sums.diffuse;

@@ -76,15 +76,26 @@ class ProgramKey:
             "RESCALE_NORMAL": int(self.rescale_normal),
             "VERTEX_COLORS": int(self.vertex_colors),
             "NUM_CLIP_PLANES": self.clip_planes,
+            "OBJECT_SLOTS": object_slots(len(self.lights)) if self.lighting else object_slots(None),
             "TERM": TERMS.index(self.term),
             "TERM_LIGHT": self.term_light,
         }
         calls = " ".join(
-            f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, p, e, m, sums);"
+            f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, n_unit, p, e, m, sums);"
             for i, k in enumerate(self.lights)
         )
-        d["APPLY_LIGHTS(f, n, p, e, m, sums)"] = calls
+        d["APPLY_LIGHTS(f, n, n_unit, p, e, m, sums)"] = calls
         return {k: str(v) for k, v in d.items()}
+
+
+def object_slots(num_lights: int | None) -> int:
+    """Length of the per-object ``u_object`` vec4 array (see uniforms.glsl for the layout).
+
+    ``num_lights`` None: lighting off (matrices and color only).
+    """
+    if num_lights is None:
+        return 13
+    return 23 + 6 * max(num_lights, 1)
 
 
 def _b(x: bool) -> str:
