@@ -138,6 +138,24 @@ def _cmd_export_c(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_open(args: argparse.Namespace) -> int:
+    from .app import run
+
+    if args.stats and args.frames is None:
+        print("tutor: --stats needs --frames N", file=sys.stderr)
+        return 1
+    if args.frames is not None and args.frames < 1:
+        print("tutor: --frames must be at least 1", file=sys.stderr)
+        return 1
+    return run(args.scene, frames=args.frames, stats=args.stats)
+
+
+def _add_window_options(c: argparse.ArgumentParser) -> None:
+    c.add_argument("--frames", type=int, default=None, metavar="N",
+                   help="replay a scripted drag for N frames at 1280x800 and print frame times, then exit")
+    c.add_argument("--stats", action="store_true", help="with --frames: also print compiles and re-renders")
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="tutor", description="The OpenGL lighting tutor.")
     sub = p.add_subparsers(dest="command", parser_class=_Parser)
@@ -166,12 +184,29 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout")
     c.add_argument("--snippet", action="store_true", help="only the state-setting code the command panel shows")
     c.set_defaults(func=_cmd_export_c)
+
+    c = sub.add_parser("open", help="open the tutor's window on a scene file or preset (default: lightmaterial)")
+    c.add_argument("scene", metavar="SCENE", nargs="?", default="lightmaterial")
+    _add_window_options(c)
+    c.set_defaults(func=_cmd_open)
     return p
+
+
+_WINDOW_OPTIONS = ("--frames", "--stats")
+
+
+def _window_argv(argv: list[str]) -> list[str]:
+    """Bare `tutor` and `tutor --frames N --stats [SCENE]` mean `tutor open ...`."""
+    if not argv:
+        return ["open"]
+    if argv[0].split("=", 1)[0] in _WINDOW_OPTIONS:
+        return ["open", *argv]
+    return argv
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_window_argv(list(sys.argv[1:] if argv is None else argv)))
     if args.command is None:
         parser.print_help()
         return 0

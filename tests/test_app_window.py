@@ -1,0 +1,360 @@
+"""The real window under Xvfb, driven by imgui's test engine (immapp.testing)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.skipif(shutil.which("Xvfb") is None, reason="needs Xvfb")
+
+SHINY = "objects[0].material.shininess"
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+@pytest.fixture(scope="session")
+def xdisplay():
+    r, w = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24", "-noreset", "-nolisten", "tcp"],
+                            pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(w)
+    num = b""
+    while not num.endswith(b"\n"):
+        chunk = os.read(r, 16)
+        if not chunk:
+            break
+        num += chunk
+    os.close(r)
+    display = ":" + num.decode().strip()
+    old = os.environ.get("DISPLAY")
+    os.environ["DISPLAY"] = display
+    yield display
+    if old is None:
+        os.environ.pop("DISPLAY", None)
+    else:
+        os.environ["DISPLAY"] = old
+    proc.terminate()
+    proc.wait(10)
+
+
+@pytest.fixture
+def make_app(xdisplay, tmp_path, monkeypatch):
+    monkeypatch.setenv("GL_TUTOR_CONFIG_DIR", str(tmp_path / "config"))
+
+    def make(name="lightmaterial", **kw):
+        from tutor.app.main import App
+        from tutor.scene import load_scene
+
+        kw.setdefault("use_ini", False)
+        app = App(load_scene(name), name, **kw)
+        app.snaps = []
+        app.want_snap = 0
+
+        def snap(a):  # GL reads happen here, on the main thread
+            if a.want_snap and a.views is not None and "screen" in a.views.targets:
+                a.want_snap -= 1
+                if a.want_snap == 0:
+                    a.snaps.append(a.views.targets["screen"].read())
+
+        app.frame_hooks.append(snap)
+        return app
+
+    return make
+
+
+def run(app, test):
+    from imgui_bundle.immapp import testing
+
+    testing.run(test_function=test, runner_params=app.runner_params, add_ons_params=app.add_ons())
+
+
+def _snap(app, ctx):
+    n = len(app.snaps)
+    app.want_snap = 2
+    for _ in range(20):
+        ctx.yield_(1)
+        if len(app.snaps) > n:
+            return app.snaps[-1]
+    raise AssertionError("no snapshot")
+
+
+def test_drag_shininess_changes_scene_code_and_pixels_then_undo(make_app):
+    from imgui_bundle import imgui
+
+    from tutor.codegen import snippet_text
+    from tutor.scene import get_path
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(5)
+        before_scene = app.doc.scene
+        before_img = _snap(app, ctx)
+        ref = imgui.test_engine.TestRef(app.ui.widget_ids[SHINY])
+        ctx.item_drag_with_delta(ref, imgui.ImVec2(120, 0))
+        ctx.yield_(3)
+        out["after_scene"] = app.doc.scene
+        out["after_img"] = _snap(app, ctx)
+        out["undo_entries"] = len(app.doc.history.undo_stack)
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
+        ctx.yield_(3)
+        out["undone"] = app.doc.scene
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.mod_shift | imgui.Key.z)
+        ctx.yield_(3)
+        out["redone"] = app.doc.scene
+        out["before_scene"], out["before_img"] = before_scene, before_img
+
+    run(app, test)
+    s0, s1 = out["before_scene"], out["after_scene"]
+    assert get_path(s1, SHINY) > get_path(s0, SHINY) + 5
+    assert snippet_text(s1) != snippet_text(s0)
+    assert np.abs(out["after_img"].astype(int) - out["before_img"].astype(int)).sum() > 1000
+    assert out["undo_entries"] == 1  # the whole drag is one undo step
+    assert out["undone"] == s0
+    assert out["redone"] == s1
+
+
+def test_refused_value_shows_reason_and_keeps_old(make_app):
+    from tutor.app.state import Edit
+    from tutor.scene import get_path
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        out["before"] = app.doc.scene
+        app.apply([Edit(SHINY, get_path(app.doc.scene, SHINY), 500.0)])
+        ctx.yield_(3)
+        out["after"] = app.doc.scene
+        out["error"] = app.ui.error
+
+    run(app, test)
+    assert out["after"] is out["before"]
+    assert "shininess" in out["error"] and out["error"].startswith("refused")
+
+
+def test_pick_shows_the_equation_terms(make_app):
+    from imgui_bundle import imgui
+
+    from tutor.lighting import shade
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(5)
+        x, y, w, h = app.ui.view_rects["screen"]
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.33, y + h * 0.42))
+        ctx.mouse_click(0)
+        ctx.yield_(5)
+        out["pick"] = app.ui.pick
+        out["rows"] = list(app.ui.inspector_rows)
+        out["inspection"] = app.ui.inspection
+        out["scene"] = app.display_scene()
+        out["world_renders"] = app.views.renders["world"]
+
+    run(app, test)
+    p = out["pick"]
+    assert p is not None and p.object_index == 0
+    ref = shade(out["scene"], 0, np.array([p.position]), np.array([p.normal]))
+    labels = [r[0] for r in out["rows"]]
+    assert labels[:3] == ["emission", "global ambient", "GL_LIGHT0"]
+    rows = {r[0].strip(): r for r in out["rows"]}
+    lt = ref.front_terms.lights[0]
+    assert np.allclose(rows["diffuse"][1], lt.diffuse[0])
+    assert np.allclose(rows["specular"][1], lt.specular[0])
+    assert np.allclose(rows["global ambient"][1], ref.front_terms.scene_ambient[0])
+    assert np.allclose(out["inspection"]["total"], ref.front[0])
+    assert len(out["inspection"]["arrows"]) >= 6  # N, L, H drawn in the world view
+
+
+def test_broken_file_shows_problems_and_keeps_scene(make_app, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('format = 1\n[[lights]]\nid = 0\nspot_cutoff = 120.0\n[[objects]]\nshape = "sphere"\nslices = 0\n')
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        out["before"] = app.doc.scene
+        app.ui.request("open", str(bad))
+        ctx.yield_(5)
+        out["after"] = app.doc.scene
+        out["problems"] = list(app.ui.file_problems)
+        out["modal"] = ctx.item_exists("//Cannot open/OK##problems")
+
+    run(app, test)
+    assert out["after"] is out["before"]
+    assert any("spot_cutoff" in p for p in out["problems"])
+    assert out["modal"]
+
+
+def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
+    from tutor.app.state import Edit
+    from tutor.scene import Material, Object, get_path, load_scene, save_scene
+
+    app = make_app()
+    rng = np.random.default_rng(7)
+    fields = [SHINY, "lights[0].position[0]", "lights[0].diffuse[0]", "lights[0].spot_cutoff",
+              "light_model.ambient[1]", "objects[0].material.specular[2]", "lights[0].quadratic_attenuation",
+              "objects[0].sides", "objects[0].rings", "state.shade_model", "state.per_pixel", "light_model.two_side"]
+    out = {"stats": []}
+    counter = {"n": 0}
+
+    def edits(a):
+        if a.views is None or counter["n"] >= 2000 or a.frame_count < 5:
+            return
+        for _ in range(100):
+            counter["n"] += 1
+            f = fields[rng.integers(len(fields))]
+            old = get_path(a.doc.scene, f)
+            if isinstance(old, bool):
+                new = not old
+            elif f == "state.shade_model":
+                new = "flat" if old == "smooth" else "smooth"
+            elif isinstance(old, int):
+                new = int(rng.integers(3, 40))
+            else:
+                new = float(rng.uniform(-5, 150))
+            a.apply([Edit(f, old, new)], key=f if rng.random() < 0.5 else None)
+            if counter["n"] % 500 == 0:  # structural edits too
+                objs = a.doc.scene.objects
+                a.apply([Edit("objects", objs, objs + (Object(shape="sphere", material=Material()),))])
+                a.apply([Edit("objects", a.doc.scene.objects, objs)])
+        a.views.forget_unused(a.doc.scene)
+        out["stats"].append((a.views.gpu_objects(), len(a.ctx.objects) if hasattr(a.ctx, "objects") else 0))
+
+    app.frame_hooks.append(edits)
+
+    def test(ctx):
+        for _ in range(200):
+            ctx.yield_(1)
+            if counter["n"] >= 2000:
+                break
+        ctx.yield_(3)
+        out["scene"] = app.doc.scene
+
+    run(app, test)
+    assert counter["n"] >= 2000
+    first, last = out["stats"][1], out["stats"][-1]
+    assert last[0]["meshes"] <= 3 and last[0]["targets"] == 2
+    assert last[0]["programs"] <= 16  # bounded by the variants the edits can reach
+    if first[1]:
+        assert last[1] <= first[1] + 64
+    save_scene(out["scene"], tmp_path / "soaked.toml")
+    assert load_scene(str(tmp_path / "soaked.toml")) == out["scene"]
+
+
+def test_screenshot_for_the_readme(make_app, xdisplay):
+    from imgui_bundle import imgui
+
+    app = make_app()
+    shot = os.path.join(ROOT, "docs", "screenshot.png")
+
+    def test(ctx):
+        ctx.yield_(5)
+        x, y, w, h = app.ui.view_rects["screen"]
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.33, y + h * 0.42))
+        ctx.mouse_click(0)
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.9))
+        ctx.yield_(8)
+        from PIL import ImageGrab
+
+        img = ImageGrab.grab(xdisplay=xdisplay).crop((0, 0, 1280, 800))
+        os.makedirs(os.path.dirname(shot), exist_ok=True)
+        img.save(shot)
+
+    run(app, test)
+    assert os.path.getsize(shot) > 10000
+
+
+def test_no_display_exits_2():
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    r = subprocess.run([sys.executable, "-m", "tutor"], env=env, capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert r.returncode == 2
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and "no display" in lines[0] and "tutor render" in lines[0] and "xvfb-run" in lines[0]
+
+
+def test_frames_stats(xdisplay, tmp_path):
+    env = dict(os.environ, GL_TUTOR_CONFIG_DIR=str(tmp_path))
+    r = subprocess.run([sys.executable, "-m", "tutor", "--frames", "20", "--stats", "light"], env=env,
+                       capture_output=True, text=True, timeout=180, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert "p50" in r.stdout and "p99" in r.stdout and "programs compiled during the drag: 0" in r.stdout
+
+
+def test_layout_and_autosave_persist(make_app, tmp_path):
+    from tutor.app.state import Edit
+    from tutor.scene import get_path
+
+    app = make_app(use_ini=True)
+    app_cfg = app.config
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.apply([Edit(SHINY, get_path(app.doc.scene, SHINY), 77.0)])
+        ctx.yield_(3)
+
+    run(app, test)  # before_exit flushes the pending autosave
+    assert (app_cfg / "autosave.toml").exists()
+    assert (app_cfg / "layout.ini").exists()
+    app2 = make_app(use_ini=True)
+    assert app2.ui.autosave_offer is not None and get_path(app2.ui.autosave_offer, SHINY) == 77.0
+    out = {}
+
+    def test2(ctx):
+        ctx.yield_(3)
+        out["modal"] = ctx.item_exists("//Restore autosave?/Restore")
+        ctx.item_click("//Restore autosave?/Restore")
+        ctx.yield_(3)
+        out["value"] = get_path(app2.doc.scene, SHINY)
+
+    run(app2, test2)
+    assert out["modal"] and out["value"] == 77.0
+
+
+def test_view_drags_spin_and_orbit_without_editing_the_scene(make_app):
+    from imgui_bundle import imgui
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(5)
+        scene = app.doc.scene
+        r0, w0, cam0 = app.views.renders["screen"], app.views.renders["world"], app.ui.world_camera
+        ctx.yield_(5)
+        out["idle_renders"] = (app.views.renders["screen"] - r0, app.views.renders["world"] - w0)
+        ctx.item_drag_with_delta(imgui.test_engine.TestRef(app.ui.widget_ids["view:screen"]), imgui.ImVec2(80, 30))
+        ctx.item_drag_with_delta(imgui.test_engine.TestRef(app.ui.widget_ids["view:world"]), imgui.ImVec2(-60, 20))
+        ctx.yield_(3)
+        out["same_scene"] = app.doc.scene is scene
+        out["spin"] = app.ui.spin
+        out["cam"] = (cam0, app.ui.world_camera)
+        out["renders"] = app.views.renders["screen"] - r0
+        out["undo"] = app.doc.history.can_undo()
+
+    run(app, test)
+    from tutor.app.state import IDENTITY3
+
+    assert out["idle_renders"] == (0, 0)  # an idle app draws nothing
+    assert out["same_scene"] and not out["undo"]
+    assert out["spin"] != IDENTITY3 and out["renders"] > 0
+    assert out["cam"][0].yaw != out["cam"][1].yaw
+
+
+def test_only_tutor_app_imports_imgui():
+    import pathlib
+    import re
+
+    for p in pathlib.Path(ROOT, "tutor").rglob("*.py"):
+        if "app" in p.relative_to(ROOT).parts[1:2]:
+            continue
+        assert not re.search(r"^\s*(from|import)\s+imgui", p.read_text(), re.M), p

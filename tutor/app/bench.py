@@ -1,0 +1,97 @@
+"""`tutor --frames N --stats`: replay a scripted drag in the real window and time the frames."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..scene import Material, Scene, get_path
+from .state import Edit
+
+
+def drag_field(scene: Scene) -> str:
+    """The field the scripted drag changes: the first inline shininess, else light 0's x."""
+    for i, o in enumerate(scene.objects):
+        if isinstance(o.material, Material):
+            return f"objects[{i}].material.shininess"
+    if scene.lights:
+        return "lights[0].position[0]"
+    return "light_model.ambient[0]"
+
+
+def script_value(path: str, start: float, frame: int) -> float:
+    if path.endswith("shininess"):
+        return float(64.0 + 60.0 * math.sin(frame * 0.05))
+    if "ambient" in path:
+        return float(0.5 + 0.4 * math.sin(frame * 0.05))
+    return float(start + 2.0 * math.sin(frame * 0.05))
+
+
+def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800), quiet: bool = False) -> int:
+    from imgui_bundle import hello_imgui
+
+    from .main import App
+
+    app = App(scene, name, size=size, use_ini=False, offer_autosave=False)
+    app.autosave_path = app.config / "bench-autosave.toml"  # never touch the user's autosave
+    rp = app.runner_params
+    rp.fps_idling.enable_idling = False
+    rp.app_window_params.window_geometry.size = size
+    path = drag_field(scene)
+    start = float(get_path(scene, path))
+    warmup = 10
+    idle_frames = min(30, frames)
+    idle: list[float] = []
+    times: list[float] = []
+    info: dict = {}
+    state = {"last": None, "i": 0}
+
+    def hook(app: App) -> None:
+        now = time.perf_counter()
+        i = state["i"]
+        state["i"] += 1
+        if warmup <= i <= warmup + idle_frames and state["last"] is not None and i > warmup:
+            idle.append((now - state["last"]) * 1000.0)
+        if i < warmup + idle_frames:
+            state["last"] = now
+            return
+        if i == warmup + idle_frames:
+            info["compiles_before"] = app.views.renderer.compiles if app.views else 0
+            info["renders_before"] = dict(app.views.renders) if app.views else {}
+        if i > warmup + idle_frames:
+            times.append((now - state["last"]) * 1000.0)
+        state["last"] = now
+        if True:
+            k = i - warmup - idle_frames
+            if k >= frames:
+                info["compiles_after"] = app.views.renderer.compiles
+                info["renders_after"] = dict(app.views.renders)
+                info["gpu"] = app.views.gpu_objects()
+                app.runner_params.app_shall_exit = True
+                return
+            old = get_path(app.doc.scene, path)
+            app.apply([Edit(path, old, script_value(path, start, k + 1))], key=path)
+
+    app.frame_hooks.append(hook)
+    app.run()
+    if not times:
+        print("tutor: no frames were timed", flush=True)
+        return 1
+    t = np.array(times)
+    p50, p90, p99 = np.percentile(t, [50, 90, 99])
+    compiled = info.get("compiles_after", 0) - info.get("compiles_before", 0)
+    rb, ra = info.get("renders_before", {}), info.get("renders_after", {})
+    rendered = {k: ra.get(k, 0) - rb.get(k, 0) for k in ra}
+    line = (f"{name}: {len(t)} frames at {size[0]}x{size[1]} dragging {path}: "
+            f"p50 {p50:.2f} ms, p90 {p90:.2f} ms, p99 {p99:.2f} ms")
+    print(line, flush=True)
+    if stats:
+        if idle:
+            print(f"  idle frames (nothing changed, nothing re-rendered): p50 {np.percentile(idle, 50):.2f} ms", flush=True)
+        print(f"  programs compiled during the drag: {compiled} "
+              f"(compiles {info.get('compiles_before', 0)} before, {info.get('compiles_after', 0)} after); "
+              f"views re-rendered: screen {rendered.get('screen', 0)}, world {rendered.get('world', 0)}; "
+              f"GPU objects {info.get('gpu')}", flush=True)
+    return 0

@@ -1,0 +1,429 @@
+"""The tutor's window: hello_imgui with docking, the panels, the views and the one place edits are applied."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
+
+from ..scene import Light, LightModel, Material, Scene, SceneError, State, load_scene, save_scene
+from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene
+
+APP_NAME = "gl-lighting-tutor"
+AUTOSAVE_DELAY = 2.0
+
+
+def config_dir() -> Path:
+    """~/.config/gl-lighting-tutor (or $GL_TUTOR_CONFIG_DIR, or under $XDG_CONFIG_HOME)."""
+    d = os.environ.get("GL_TUTOR_CONFIG_DIR")
+    if d:
+        p = Path(d)
+    else:
+        base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+        p = Path(base) / APP_NAME
+    p.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+def gl_defaults(scene: Scene) -> Scene:
+    """The scene's lighting state reset to OpenGL's defaults (objects, transforms, camera kept)."""
+    import dataclasses
+
+    lights = tuple(Light(id=L.id, enabled=L.enabled) for L in scene.lights)
+    objects = tuple(dataclasses.replace(o, material=Material(), back_material=None) for o in scene.objects)
+    state = State(lighting=scene.state.lighting, depth_test=scene.state.depth_test)
+    return dataclasses.replace(scene, lights=lights, light_model=LightModel(), state=state, objects=objects, materials=())
+
+
+class App:
+    """One window on one document."""
+
+    def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
+                 config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True) -> None:
+        from ..render import world_camera
+        from .views import renderer_terms
+
+        self.doc = Document(scene, path)
+        self.ui = UiState()
+        self.ui.terms_available = renderer_terms()
+        self.ui.world_camera = world_camera(scene)
+        self.config = config or config_dir()
+        self.autosave_path = self.config / "autosave.toml"
+        self.views = None
+        self.ctx = None
+        self.mono_font = None
+        self._autosaved_changes = self.doc.changes
+        self._last_change_time = 0.0
+        self._seen_changes = self.doc.changes
+        self._display_key = None
+        self._display = scene
+        self._inspect_key = None
+        self.frame_hooks: list = []  # callables(app) run at the start of each frame (bench, tests)
+        self.frame_count = 0
+        self.ui.recent = self._load_recent()
+        self.ui.save_path = path if path and os.path.sep in path or (path or "").endswith(".toml") else ""
+        if offer_autosave:
+            self._check_autosave()
+        self.runner_params = self._runner_params(size, use_ini)
+
+    # -- the one place edits are applied ---------------------------------------
+    def apply(self, edits: list[Edit], key: str | None = None) -> bool:
+        if not edits:
+            return True
+        ok = self.doc.apply(edits, key)
+        self.ui.error = self.doc.error
+        return ok
+
+    # -- files -----------------------------------------------------------------
+    def _load_recent(self) -> list[str]:
+        try:
+            data = json.loads((self.config / "recent.json").read_text())
+            return [str(p) for p in data if isinstance(p, str)][:10]
+        except (OSError, ValueError):
+            return []
+
+    def _remember(self, path: str) -> None:
+        if not (os.path.exists(path)):
+            return
+        path = os.path.abspath(path)
+        self.ui.recent = [path] + [p for p in self.ui.recent if p != path][:9]
+        try:
+            tmp = self.config / "recent.json.tmp"
+            tmp.write_text(json.dumps(self.ui.recent))
+            os.replace(tmp, self.config / "recent.json")
+        except OSError:
+            pass
+
+    def open(self, path: str) -> bool:
+        """Open a file or preset; a bad one shows its problems and changes nothing."""
+        try:
+            scene = load_scene(path)
+        except SceneError as e:
+            self.ui.file_problems = [str(p) for p in e.problems] or [str(e)]
+            self.ui.popup = "Cannot open"
+            return False
+        except OSError as e:
+            self.ui.file_problems = [f"{path}: {e.strerror or e}"]
+            self.ui.popup = "Cannot open"
+            return False
+        from ..render import world_camera
+
+        self.doc.replace(scene, path)
+        self._autosaved_changes = self.doc.changes
+        self.ui.pick = None
+        self.ui.reset_view()
+        self.ui.world_camera = world_camera(scene)
+        self.ui.status = f"opened {path}"
+        self.ui.save_path = path if os.path.exists(path) else ""
+        self._remember(path)
+        if self.views is not None:
+            self.views.forget_unused(scene)
+        return True
+
+    def save(self, path: str | None) -> bool:
+        path = path or (self.doc.path if self.doc.path and os.path.exists(self.doc.path) else None)
+        if not path:
+            self.ui.popup = "Save scene as"
+            return False
+        try:
+            save_scene(self.doc.scene, path)
+        except (OSError, SceneError) as e:
+            self.ui.status = f"cannot save {path}: {e}"
+            return False
+        self.doc.path = path
+        self.doc.saved_scene = self.doc.scene
+        self.ui.status = f"saved {path}"
+        self._remember(path)
+        return True
+
+    def export_c(self, path: str) -> None:
+        from ..codegen import program_text
+
+        try:
+            tmp = path + ".tmp"
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(program_text(self.doc.scene))
+            os.replace(tmp, path)
+            self.ui.status = f"wrote {path}"
+        except OSError as e:
+            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+
+    def save_png(self, path: str) -> None:
+        from ..render.headless import save_png
+
+        if self.views is None or "screen" not in self.views.targets:
+            self.ui.status = "no screen view yet"
+            return
+        try:
+            save_png(self.views.targets["screen"].read(), path)
+            self.ui.status = f"wrote {path}"
+        except OSError as e:
+            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+
+    # -- autosave --------------------------------------------------------------
+    def _check_autosave(self) -> None:
+        if not self.autosave_path.exists():
+            return
+        try:
+            scene = load_scene(str(self.autosave_path))
+        except SceneError:
+            return
+        if scene != self.doc.scene:
+            self.ui.autosave_offer = scene
+            self.ui.popup = "Restore autosave?"
+
+    def _autosave(self, now: float) -> None:
+        if self.doc.changes != self._seen_changes:
+            self._seen_changes = self.doc.changes
+            self._last_change_time = now
+        if self.doc.changes != self._autosaved_changes and now - self._last_change_time >= AUTOSAVE_DELAY:
+            self._autosaved_changes = self.doc.changes
+            try:
+                if self.doc.dirty:
+                    save_scene(self.doc.scene, self.autosave_path)
+                elif self.autosave_path.exists():
+                    self.autosave_path.unlink()
+            except OSError:
+                pass
+
+    # -- requests from panels --------------------------------------------------
+    def _do_requests(self) -> None:
+        reqs, self.ui.requests = self.ui.requests, []
+        for cmd, *args in reqs:
+            if cmd == "open":
+                self.open(args[0])
+            elif cmd == "save":
+                self.save(args[0])
+            elif cmd == "export_c":
+                self.export_c(args[0])
+            elif cmd == "png":
+                self.save_png(args[0])
+            elif cmd == "undo":
+                self.doc.undo()
+            elif cmd == "redo":
+                self.doc.redo()
+            elif cmd == "reset_defaults":
+                self.apply([Edit(WHOLE_SCENE, self.doc.scene, gl_defaults(self.doc.scene))])
+            elif cmd == "restore_autosave" and self.ui.autosave_offer is not None:
+                self.apply([Edit(WHOLE_SCENE, self.doc.scene, self.ui.autosave_offer)])
+                self.ui.autosave_offer = None
+            elif cmd == "discard_autosave":
+                self.ui.autosave_offer = None
+                try:
+                    self.autosave_path.unlink()
+                except OSError:
+                    pass
+            elif cmd == "frame_world":
+                from ..render import world_camera
+
+                self.ui.world_camera = world_camera(self.doc.scene)
+            elif cmd == "pick":
+                from .picking import pick
+
+                self.ui.pick = pick(self.display_scene(), args[0], args[1])
+                if self.ui.pick is None:
+                    self.ui.status = "no object there"
+
+    # -- per frame -------------------------------------------------------------
+    def display_scene(self) -> Scene:
+        key = (self.doc.scene, self.ui.spin, self.ui.zoom)
+        if self._display_key is None or self._display_key[0] is not key[0] or self._display_key[1:] != key[1:]:
+            self._display = display_scene(*key)
+            self._display_key = key
+        return self._display
+
+    def _inspect(self, scene: Scene):
+        p = self.ui.pick
+        if p is None:
+            self.ui.inspection = None
+            return None
+        key = (scene, p)
+        if self._inspect_key is not None and self._inspect_key[0] is scene and self._inspect_key[1] is p:
+            return self.ui.inspection
+        from .picking import breakdown
+        from .views import arrow_lines
+
+        try:
+            if p.object_index >= len(scene.objects):
+                raise IndexError
+            shading, terms, rows, total = breakdown(scene, p)
+            cam = self.ui.world_camera
+            scale = (cam.distance / 6.0) if cam is not None else 0.5
+            self.ui.inspection = {"rows": rows, "total": total, "shading": shading,
+                                  "arrows": arrow_lines(scene, p, shading, scale)}
+        except (IndexError, ValueError):
+            self.ui.pick = None
+            self.ui.inspection = None
+        self._inspect_key = key
+        return self.ui.inspection
+
+    def _pre_new_frame(self) -> None:
+        self.frame_count += 1
+        for hook in list(self.frame_hooks):
+            hook(self)
+        self._do_requests()
+        self._autosave(time.monotonic())
+        if self.views is None:
+            return
+        scene = self.display_scene()
+        ins = self._inspect(scene)
+        arrows = ins["arrows"] if ins else None
+        self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows)
+        if self.views.last_error:
+            self.ui.status = self.views.last_error
+
+    def _post_init(self) -> None:
+        import moderngl
+
+        from .views import Views
+
+        self.ctx = moderngl.create_context()
+        self.views = Views(self.ctx)
+        self.ui.terms_available = self.views.terms
+
+    def _before_exit(self) -> None:
+        self._autosave(time.monotonic() + AUTOSAVE_DELAY)  # flush a pending autosave
+        if self.views is not None:
+            self.views.release()
+            self.views = None
+
+    def _load_fonts(self) -> None:
+        hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
+        try:
+            self.mono_font = hello_imgui.load_font("fonts/Inconsolata-Medium.ttf", 16.0)
+        except Exception:
+            self.mono_font = None
+
+    def _shortcuts(self) -> None:
+        io = imgui.get_io()
+        if io.want_text_input:
+            return
+        if io.key_ctrl and imgui.is_key_pressed(imgui.Key.z, False):
+            (self.doc.redo if io.key_shift else self.doc.undo)()
+        elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.y, False):
+            self.doc.redo()
+        elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.s, False):
+            self.save(None)
+        elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.o, False):
+            self.ui.popup = "Open scene"
+
+    def _show_gui(self) -> None:
+        from .panels import files
+
+        self._shortcuts()
+        self.apply(files.dialogs(self.doc.scene, self.ui))
+        if not imgui.is_any_item_active():
+            self.doc.history.seal()  # a drag ended: the next edit is a new undo step
+            self.ui.active_field = None
+
+    def _panel(self, fn):
+        def gui():
+            self.ui.active_field = None
+            edits = fn(self.doc.scene, self.ui)
+            self.apply(edits, key=self.ui.active_field)
+        return gui
+
+    def _menus(self) -> None:
+        from .panels import files
+
+        files.menus(self.doc.scene, self.ui, self.doc.history.can_undo(), self.doc.history.can_redo())
+
+    def _status(self) -> None:
+        name = self.doc.path or "(untitled)"
+        imgui.text(f"{name}{' *' if self.doc.dirty else ''}   {self.doc.scene.title}")
+        if self.ui.status:
+            imgui.same_line()
+            imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
+
+    def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
+        from .panels import code, editors, inspector, views as view_panels
+
+        rp = hello_imgui.RunnerParams()
+        rp.app_window_params.window_title = "OpenGL Lighting Tutor"
+        rp.app_window_params.window_geometry.size = size
+        rp.app_window_params.restore_previous_geometry = False
+        rp.imgui_window_params.default_imgui_window_type = hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space
+        rp.imgui_window_params.enable_viewports = False
+        rp.imgui_window_params.show_menu_bar = True
+        rp.imgui_window_params.show_menu_app = False
+        rp.imgui_window_params.show_status_bar = True
+        rp.imgui_window_params.show_status_fps = True
+        rp.imgui_window_params.remember_theme = False
+        rp.fps_idling.fps_idle = 4.0
+        if use_ini:
+            rp.ini_folder_type = hello_imgui.IniFolderType.absolute_path
+            rp.ini_filename = str(self.config / "layout.ini")
+        else:
+            rp.ini_disable = True
+        cb = rp.callbacks
+        cb.post_init = self._post_init
+        cb.before_exit = self._before_exit
+        cb.pre_new_frame = self._pre_new_frame
+        cb.show_gui = self._show_gui
+        cb.show_menus = self._menus
+        cb.show_status = self._status
+        cb.load_additional_fonts = self._load_fonts
+
+        def code_panel(scene, ui):
+            return code.show(scene, ui, self.mono_font)
+
+        splits = [
+            hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, 0.34),
+            hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
+            hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, 0.36),
+            hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
+        ]
+        windows = [
+            hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
+            hello_imgui.DockableWindow("World-space view", "WorldSpace", self._panel(view_panels.world)),
+            hello_imgui.DockableWindow("Command manipulation", "MainDockSpace", self._panel(code_panel)),
+            hello_imgui.DockableWindow("Editors", "RightSpace", self._panel(editors.show)),
+            hello_imgui.DockableWindow("Why this color", "InspectorSpace", self._panel(inspector.show)),
+        ]
+        for w in windows:
+            w.can_be_closed = False
+        rp.docking_params.docking_splits = splits
+        rp.docking_params.dockable_windows = windows
+        rp.docking_params.layout_name = "tutor"
+        return rp
+
+    def add_ons(self) -> immapp.AddOnsParams:
+        return immapp.AddOnsParams(with_implot=True)
+
+    def run(self) -> None:
+        immapp.run(self.runner_params, self.add_ons())
+
+
+def no_display_message() -> str | None:
+    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+        return None
+    return ("tutor: no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); render headless with "
+            "`tutor render SCENE -o out.png`, or run the window under a virtual display: `xvfb-run tutor`")
+
+
+def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:
+    msg = no_display_message()
+    if msg:
+        print(msg, file=sys.stderr)
+        return 2
+    try:
+        scene = load_scene(scene_arg)
+    except SceneError as e:
+        for p in e.problems:
+            print(f"{scene_arg}: {p}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        print(f"tutor: cannot open {scene_arg}: {e.strerror or e}", file=sys.stderr)
+        return 1
+    if frames is not None:
+        from .bench import run_bench
+
+        return run_bench(scene, scene_arg, frames, stats)
+    app = App(scene, scene_arg)
+    app._remember(scene_arg)
+    app.run()
+    return 0

@@ -1,0 +1,224 @@
+"""Editors beside the code: lights, light model, materials, state, objects, camera."""
+
+from __future__ import annotations
+
+import dataclasses
+
+from imgui_bundle import imgui
+
+from ...scene import ColorMaterial, Light, LookAt, Material, Object, Perspective, Scene, Transform, object_materials, presets
+from ...scene.model import COLOR_CONTROLS, COLOR_MATERIAL_MODES, CULL_FACES, FACES, MAX_LIGHTS, SHAPE_ARGS
+from ..state import Edit, UiState
+from .widgets import DIM, checkbox, color, combo, drag, drag_vec
+
+SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
+
+
+def _add(edits: list[Edit], e: Edit | None) -> None:
+    if e is not None:
+        edits.append(e)
+
+
+def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    present = {L.id: i for i, L in enumerate(scene.lights)}
+    if imgui.begin_tab_bar("lights"):
+        for lid in range(MAX_LIGHTS):
+            label = f"{lid}{'*' if lid in present and scene.lights[present[lid]].enabled else ''}###light{lid}"
+            if not imgui.begin_tab_item(label)[0]:
+                continue
+            if lid not in present:
+                imgui.text_colored(DIM, f"GL_LIGHT{lid} is not set up (GL defaults, disabled).")
+                if imgui.button(f"Add GL_LIGHT{lid}"):
+                    lights = tuple(sorted(scene.lights + (Light(id=lid, enabled=True, position=(0.0, 0.0, 1.0, 0.0)),), key=lambda L: L.id))
+                    edits.append(Edit("lights", scene.lights, lights))
+                imgui.end_tab_item()
+                continue
+            i = present[lid]
+            L = scene.lights[i]
+            p = f"lights[{i}]"
+            _add(edits, checkbox("on (glEnable)", scene, ui, f"{p}.enabled"))
+            kind = 0 if L.directional else (2 if L.spot else 1)
+            changed, kind_new = imgui.combo(f"type##{p}", kind, ["directional", "point", "spot"])
+            if changed and kind_new != kind:
+                pos = list(L.position)
+                pos[3] = 0.0 if kind_new == 0 else 1.0
+                edits.append(Edit(f"{p}.position", L.position, tuple(pos)))
+                cutoff = 30.0 if kind_new == 2 else 180.0
+                if cutoff != L.spot_cutoff:
+                    edits.append(Edit(f"{p}.spot_cutoff", L.spot_cutoff, cutoff))
+            _add(edits, combo("frame", scene, ui, f"{p}.frame", ("world", "eye")))
+            imgui.set_item_tooltip("world: GL_POSITION after gluLookAt (fixed in the scene); eye: before it (moves with the eye)")
+            _add(edits, drag_vec("position", scene, ui, f"{p}.position"))
+            _add(edits, color("ambient", scene, ui, f"{p}.ambient"))
+            _add(edits, color("diffuse", scene, ui, f"{p}.diffuse"))
+            _add(edits, color("specular", scene, ui, f"{p}.specular"))
+            _add(edits, drag_vec("spot direction", scene, ui, f"{p}.spot_direction"))
+            _add(edits, drag("spot exponent", scene, ui, f"{p}.spot_exponent"))
+            _add(edits, drag("spot cutoff", scene, ui, f"{p}.spot_cutoff"))
+            _add(edits, drag("constant att.", scene, ui, f"{p}.constant_attenuation"))
+            _add(edits, drag("linear att.", scene, ui, f"{p}.linear_attenuation"))
+            _add(edits, drag("quadratic att.", scene, ui, f"{p}.quadratic_attenuation"))
+            if imgui.button(f"Remove GL_LIGHT{lid}"):
+                edits.append(Edit("lights", scene.lights, scene.lights[:i] + scene.lights[i + 1 :]))
+            imgui.end_tab_item()
+        imgui.end_tab_bar()
+
+
+def _light_model(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    _add(edits, color("global ambient", scene, ui, "light_model.ambient"))
+    _add(edits, checkbox("local viewer", scene, ui, "light_model.local_viewer"))
+    imgui.same_line()
+    _add(edits, checkbox("two-sided", scene, ui, "light_model.two_side"))
+    _add(edits, combo("color control", scene, ui, "light_model.color_control", COLOR_CONTROLS))
+
+
+def _state(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    st = scene.state
+    _add(edits, checkbox("GL_LIGHTING", scene, ui, "state.lighting"))
+    imgui.same_line()
+    _add(edits, checkbox("GL_DEPTH_TEST", scene, ui, "state.depth_test"))
+    modes = ["flat", "smooth (Gouraud)", "per pixel (Phong)"]
+    cur = 2 if st.per_pixel else (0 if st.shade_model == "flat" else 1)
+    changed, new = imgui.combo("shading", cur, modes)
+    if changed and new != cur:
+        if new == 2:
+            edits.append(Edit("state.per_pixel", st.per_pixel, True))
+            if st.shade_model != "smooth":
+                edits.append(Edit("state.shade_model", st.shade_model, "smooth"))
+        else:
+            if st.per_pixel:
+                edits.append(Edit("state.per_pixel", True, False))
+            model = "flat" if new == 0 else "smooth"
+            if model != st.shade_model:
+                edits.append(Edit("state.shade_model", st.shade_model, model))
+    _add(edits, checkbox("GL_NORMALIZE", scene, ui, "state.normalize"))
+    imgui.same_line()
+    _add(edits, checkbox("GL_RESCALE_NORMAL", scene, ui, "state.rescale_normal"))
+    _add(edits, combo("cull face", scene, ui, "state.cull_face", CULL_FACES))
+    on = st.color_material is not None
+    changed, v = imgui.checkbox("GL_COLOR_MATERIAL", on)
+    if changed:
+        edits.append(Edit("state.color_material", st.color_material, None if on else ColorMaterial()))
+    if on:
+        _add(edits, combo("face##cm", scene, ui, "state.color_material.face", FACES))
+        _add(edits, combo("mode##cm", scene, ui, "state.color_material.mode", COLOR_MATERIAL_MODES))
+    _add(edits, color("clear color", scene, ui, "clear_color"))
+
+
+def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) -> None:
+    obj = scene.objects[i]
+    front, back = object_materials(scene, obj)
+    mat = front if which == "material" else back
+    ref = getattr(obj, which)
+    p = f"objects[{i}].{which}"
+    name = ref if isinstance(ref, str) else ("GL default" if ref is None else "inline")
+    if imgui.begin_combo(f"preset##{p}", name):
+        for m in presets.material_names():
+            if imgui.selectable(m, m == ref)[0]:
+                edits.append(Edit(p, ref, presets.material(m)))
+        imgui.end_combo()
+    imgui.set_item_tooltip("Copies a preset material (from the lecture's tables) into this object; then every value is editable.")
+    if which == "back_material":
+        imgui.same_line()
+        if ref is None:
+            if imgui.small_button(f"separate back##{p}"):
+                edits.append(Edit(p, None, front))
+            imgui.text_colored(DIM, "The back face uses the front material.")
+            return
+        if imgui.small_button(f"same as front##{p}"):
+            edits.append(Edit(p, ref, None))
+            return
+    if not isinstance(ref, Material):
+        # a named or default material: show it, and make it inline on the first change
+        if imgui.small_button(f"make editable##{p}"):
+            edits.append(Edit(p, ref, mat))
+        imgui.text_colored(DIM, f"ambient {tuple(round(v, 3) for v in mat.ambient)}  diffuse {tuple(round(v, 3) for v in mat.diffuse)}")
+        imgui.text_colored(DIM, f"specular {tuple(round(v, 3) for v in mat.specular)}  shininess {mat.shininess:g}")
+        return
+    for f in ("ambient", "diffuse", "specular", "emission"):
+        _add(edits, color(f, scene, ui, f"{p}.{f}"))
+    _add(edits, drag("shininess", scene, ui, f"{p}.shininess"))
+
+
+def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    n = len(scene.objects)
+    if n:
+        ui.selected_object = min(ui.selected_object, n - 1)
+        names = [f"{k}: {o.shape}" for k, o in enumerate(scene.objects)]
+        imgui.set_next_item_width(imgui.get_font_size() * 10)
+        _, ui.selected_object = imgui.combo("object", ui.selected_object, names)
+        imgui.same_line()
+    if imgui.begin_combo("##add", "add a GLUT solid", imgui.ComboFlags_.width_fit_preview):
+        for s in SHAPES:
+            if imgui.selectable(s, False)[0]:
+                edits.append(Edit("objects", scene.objects, scene.objects + (Object(shape=s, material=Material()),)))
+                ui.selected_object = n
+        imgui.end_combo()
+    if not n:
+        return
+    i = ui.selected_object
+    obj = scene.objects[i]
+    p = f"objects[{i}]"
+    if imgui.small_button(f"remove##{p}"):
+        edits.append(Edit("objects", scene.objects, scene.objects[:i] + scene.objects[i + 1 :]))
+        return
+    if obj.shape != "triangles":
+        cur = SHAPES.index(obj.shape) if obj.shape in SHAPES else 0
+        changed, new = imgui.combo(f"shape##{p}", cur, list(SHAPES))
+        if changed and SHAPES[new] != obj.shape:
+            o2 = Object(shape=SHAPES[new], transform=obj.transform, material=obj.material, back_material=obj.back_material, color=obj.color)
+            edits.append(Edit(p, obj, o2))
+        for name, _ in obj.args:
+            _add(edits, drag(name, scene, ui, f"{p}.{name}"))
+    _add(edits, combo("front face", scene, ui, f"{p}.front_face", ("ccw", "cw")))
+    _add(edits, color("glColor", scene, ui, f"{p}.color"))
+    imgui.text("transforms (applied in this order, as in the code):")
+    for j, t in enumerate(obj.transform):
+        _add(edits, drag_vec(t.kind, scene, ui, f"{p}.transform[{j}].values", speed=0.5 if t.kind == "rotate" else 0.02))
+        imgui.same_line()
+        if imgui.small_button(f"x##{p}t{j}"):
+            edits.append(Edit(f"{p}.transform", obj.transform, obj.transform[:j] + obj.transform[j + 1 :]))
+    for kind, values in (("translate", (0.0, 0.0, 0.0)), ("rotate", (0.0, 0.0, 1.0, 0.0)), ("scale", (1.0, 1.0, 1.0))):
+        if imgui.small_button(f"+ {kind}##{p}"):
+            edits.append(Edit(f"{p}.transform", obj.transform, obj.transform + (Transform(kind, values),)))
+        imgui.same_line()
+    imgui.new_line()
+    if imgui.tree_node(f"front material##{p}"):
+        _material(scene, ui, edits, i, "material")
+        imgui.tree_pop()
+    if imgui.tree_node(f"back material##{p}"):
+        _material(scene, ui, edits, i, "back_material")
+        imgui.tree_pop()
+
+
+def _camera(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    cam = scene.camera
+    if cam.look_at is None:
+        if imgui.button("add gluLookAt"):
+            edits.append(Edit("camera.look_at", None, LookAt(eye=(0.0, 0.0, 3.0), center=(0.0, 0.0, 0.0))))
+    else:
+        for f in ("eye", "center", "up"):
+            _add(edits, drag_vec(f, scene, ui, f"camera.look_at.{f}"))
+    if cam.perspective is not None:
+        _add(edits, drag("fovy", scene, ui, "camera.perspective.fovy"))
+        _add(edits, drag("near", scene, ui, "camera.perspective.near"))
+        _add(edits, drag("far", scene, ui, "camera.perspective.far"))
+    elif imgui.button("use gluPerspective"):
+        edits.append(Edit("camera", cam, dataclasses.replace(cam, perspective=Perspective(), ortho=None)))
+
+
+def show(scene: Scene, ui: UiState) -> list[Edit]:
+    edits: list[Edit] = []
+    imgui.push_item_width(-imgui.get_font_size() * 7.5)
+    if imgui.collapsing_header("Lights", imgui.TreeNodeFlags_.default_open):
+        _lights(scene, ui, edits)
+    if imgui.collapsing_header("Objects and materials", imgui.TreeNodeFlags_.default_open):
+        _objects(scene, ui, edits)
+    if imgui.collapsing_header("Light model"):
+        _light_model(scene, ui, edits)
+    if imgui.collapsing_header("State: shading, normals, color material"):
+        _state(scene, ui, edits)
+    if imgui.collapsing_header("Camera"):
+        _camera(scene, ui, edits)
+    imgui.pop_item_width()
+    return edits

@@ -1,0 +1,103 @@
+"""The screen-space and world-space view panels: show the view's texture, turn mouse input into view changes."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from imgui_bundle import imgui
+
+from ...scene import Scene
+from ..state import Edit, UiState, spin_by
+from .widgets import DIM, ERROR
+
+TERM_LABELS = {
+    "all": "everything",
+    "emission": "emission only",
+    "ambient": "ambient only",
+    "diffuse": "diffuse only",
+    "specular": "specular only",
+    "attenuation": "attenuation factor",
+    "spot": "spot factor",
+}
+
+_press: dict[str, float] = {}
+
+
+def _image_area(name: str, ui: UiState, height_reserved: float = 0.0):
+    avail = imgui.get_content_region_avail()
+    w, h = int(max(avail.x, 16)), int(max(avail.y - height_reserved, 16))
+    ui.view_sizes[name] = (w, h)
+    pos = imgui.get_cursor_screen_pos()
+    ui.view_rects[name] = (pos.x, pos.y, w, h)
+    imgui.invisible_button(f"##{name}view", imgui.ImVec2(w, h),
+                           imgui.ButtonFlags_.mouse_button_left | imgui.ButtonFlags_.mouse_button_right)
+    ui.widget_ids[f"view:{name}"] = imgui.get_item_id()
+    tex = ui.textures.get(name)
+    if tex:
+        dl = imgui.get_window_draw_list()
+        dl.add_image(imgui.ImTextureRef(tex), pos, imgui.ImVec2(pos.x + w, pos.y + h), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
+    return pos, w, h
+
+
+def _travel(name: str) -> float:
+    """How far the mouse moved since this press began (pixels)."""
+    io = imgui.get_io()
+    if imgui.is_item_activated():
+        _press[name] = 0.0
+    if imgui.is_item_active():
+        _press[name] = _press.get(name, 0.0) + abs(io.mouse_delta.x) + abs(io.mouse_delta.y)
+    return _press.get(name, 0.0)
+
+
+def screen(scene: Scene, ui: UiState) -> list[Edit]:
+    if len(ui.terms_available) > 1:
+        imgui.set_next_item_width(imgui.get_font_size() * 10)
+        cur = ui.terms_available.index(ui.term) if ui.term in ui.terms_available else 0
+        changed, new = imgui.combo("show##term", cur, [TERM_LABELS.get(t, t) for t in ui.terms_available])
+        if changed:
+            ui.term = ui.terms_available[new]
+        imgui.same_line()
+    if imgui.small_button("reset spin/zoom"):
+        ui.spin, ui.zoom = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), 1.0
+    imgui.same_line()
+    imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
+    pos, w, h = _image_area("screen", ui)
+    io = imgui.get_io()
+    travel = _travel("screen")
+    if imgui.is_item_active() and imgui.is_mouse_dragging(0, 2.0):
+        d = io.mouse_delta
+        if d.x or d.y:
+            ui.spin = spin_by(ui.spin, d.x, d.y)
+    if imgui.is_item_deactivated() and travel < 3.0:
+        m = io.mouse_pos
+        ui.request("pick", ((m.x - pos.x) / w, (m.y - pos.y) / h), (w, h))
+    if imgui.is_item_hovered() and io.mouse_wheel:
+        ui.zoom = min(4.0, max(0.05, ui.zoom * math.pow(0.9, io.mouse_wheel)))
+    if ui.pick is not None:
+        # a cross where the picked point is
+        dl = imgui.get_window_draw_list()
+        x, y = pos.x + ui.pick.uv[0] * w, pos.y + ui.pick.uv[1] * h
+        col = imgui.get_color_u32(imgui.ImVec4(1.0, 1.0, 0.2, 1.0))
+        dl.add_line(imgui.ImVec2(x - 6, y), imgui.ImVec2(x + 6, y), col, 1.5)
+        dl.add_line(imgui.ImVec2(x, y - 6), imgui.ImVec2(x, y + 6), col, 1.5)
+    return []
+
+
+def world(scene: Scene, ui: UiState) -> list[Edit]:
+    if imgui.small_button("reset camera"):
+        ui.world_camera = None
+        ui.request("frame_world")
+    imgui.same_line()
+    imgui.text_colored(DIM, "drag: orbit  wheel: distance   N yellow, L orange, H cyan")
+    _image_area("world", ui)
+    io = imgui.get_io()
+    cam = ui.world_camera
+    if cam is not None and imgui.is_item_active() and imgui.is_mouse_dragging(0, 1.0):
+        d = io.mouse_delta
+        if d.x or d.y:
+            ui.world_camera = dataclasses.replace(
+                cam, yaw=cam.yaw - d.x * 0.4, pitch=max(-89.0, min(89.0, cam.pitch + d.y * 0.4)))
+    if cam is not None and imgui.is_item_hovered() and io.mouse_wheel:
+        ui.world_camera = dataclasses.replace(cam, distance=max(0.05, cam.distance * math.pow(0.9, io.mouse_wheel)))
+    return []

@@ -1,0 +1,117 @@
+"""Small widgets bound to scene fields: each returns an Edit (or None) for the main loop."""
+
+from __future__ import annotations
+
+from imgui_bundle import imgui
+
+from ...scene import Scene, get_path
+from ..help import component_name, drag_speed, help_text, value_range
+from ..state import Edit, UiState
+
+NUMBER = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
+COMMENT = imgui.ImVec4(0.55, 0.58, 0.62, 1.0)
+ERROR = imgui.ImVec4(1.0, 0.35, 0.3, 1.0)
+DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
+
+
+def tooltip_for(scene: Scene, path: str) -> None:
+    if not imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+        return
+    what, default = help_text(path)
+    comp = component_name(path)
+    imgui.begin_tooltip()
+    imgui.push_text_wrap_pos(imgui.get_font_size() * 30)
+    imgui.text_colored(NUMBER, path + (f"  ({comp})" if comp else ""))
+    if what:
+        imgui.text_unformatted(what)
+    if default:
+        imgui.text_colored(DIM, "GL default: " + default)
+    imgui.text_colored(DIM, "Drag to change; ctrl-click or double-click to type.")
+    imgui.pop_text_wrap_pos()
+    imgui.end_tooltip()
+
+
+def _mark(ui: UiState, path: str) -> None:
+    ui.widget_ids[path] = imgui.get_item_id()
+    if imgui.is_item_active():
+        ui.active_field = path
+
+
+def _fmt_for(text: str) -> str:
+    body = text[:-1] if text.endswith("f") and not text.endswith("0xf") else text
+    suffix = "f" if body != text else ""
+    if "e" in body.lower():
+        return "%g" + suffix
+    decimals = len(body.split(".", 1)[1]) if "." in body else 0
+    return f"%.{min(max(decimals, 1), 6)}f" + suffix
+
+
+def code_number(scene: Scene, ui: UiState, path: str, text: str) -> Edit | None:
+    """A number in the C code: looks like text, press and drag to change it."""
+    value = float(get_path(scene, path))
+    fmt = _fmt_for(text)
+    width = imgui.calc_text_size(text).x + 2.0
+    imgui.push_style_color(imgui.Col_.frame_bg, imgui.ImVec4(0, 0, 0, 0))
+    imgui.push_style_color(imgui.Col_.frame_bg_hovered, imgui.ImVec4(0.25, 0.35, 0.28, 1.0))
+    imgui.push_style_color(imgui.Col_.frame_bg_active, imgui.ImVec4(0.2, 0.45, 0.3, 1.0))
+    imgui.push_style_color(imgui.Col_.text, NUMBER)
+    imgui.push_style_var(imgui.StyleVar_.frame_padding, imgui.ImVec2(1, 0))
+    imgui.set_next_item_width(width)
+    lo, hi = value_range(path)
+    changed, new = imgui.drag_float("##" + path, value, drag_speed(path), lo, hi, fmt,
+                                    imgui.SliderFlags_.no_round_to_format)
+    imgui.pop_style_var()
+    imgui.pop_style_color(4)
+    _mark(ui, path)
+    tooltip_for(scene, path)
+    if changed and new != value:
+        return Edit(path, get_path(scene, path), float(new))
+    return None
+
+
+def drag(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str = "%.3f") -> Edit | None:
+    old = get_path(scene, path)
+    if isinstance(old, int) and not isinstance(old, bool):
+        changed, new = imgui.drag_int(f"{label}##{path}", old, 0.2 if speed is None else speed)
+        _mark(ui, path)
+        tooltip_for(scene, path)
+        return Edit(path, old, int(new)) if changed and new != old else None
+    lo, hi = value_range(path)
+    changed, new = imgui.drag_float(f"{label}##{path}", float(old), drag_speed(path) if speed is None else speed, lo, hi, fmt)
+    _mark(ui, path)
+    tooltip_for(scene, path)
+    return Edit(path, old, float(new)) if changed and new != old else None
+
+
+def drag_vec(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str = "%.3f") -> Edit | None:
+    old = tuple(get_path(scene, path))
+    fn = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[len(old)]
+    changed, new = fn(f"{label}##{path}", list(old), drag_speed(path + "[0]") if speed is None else speed, 0.0, 0.0, fmt)
+    _mark(ui, path)
+    tooltip_for(scene, path)
+    new = tuple(float(v) for v in new)
+    return Edit(path, old, new) if changed and new != old else None
+
+
+def color(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
+    old = tuple(get_path(scene, path))
+    changed, new = imgui.color_edit4(f"{label}##{path}", list(old), imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.hdr)
+    _mark(ui, path)
+    tooltip_for(scene, path)
+    new = tuple(float(v) for v in new)
+    return Edit(path, old, new) if changed and new != old else None
+
+
+def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
+    old = bool(get_path(scene, path))
+    changed, new = imgui.checkbox(f"{label}##{path}", old)
+    ui.widget_ids[path] = imgui.get_item_id()
+    return Edit(path, old, bool(new)) if changed and new != old else None
+
+
+def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, ...]) -> Edit | None:
+    old = get_path(scene, path)
+    idx = options.index(old) if old in options else 0
+    changed, new = imgui.combo(f"{label}##{path}", idx, list(options))
+    ui.widget_ids[path] = imgui.get_item_id()
+    return Edit(path, old, options[new]) if changed and options[new] != old else None
