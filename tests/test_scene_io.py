@@ -1132,10 +1132,11 @@ REDBOOK = [
 ]  # fmt: skip
 
 
-def test_ten_scene_presets_load():
-    assert PRESET_SCENES == sorted(
-        ["gouraud-fails", "hw5", "light", "lightmaterial", "lightposition", "material", "smooth", "spotlight", "teapots", "two-side"]
-    )
+def test_scene_presets_load():
+    # the ten the foundation issue asked for, and the failure cases of the accuracy issue (fails-*)
+    assert {"gouraud-fails", "hw5", "light", "lightmaterial", "lightposition", "material", "smooth", "spotlight",
+            "teapots", "two-side"} <= set(PRESET_SCENES)
+    assert len([n for n in PRESET_SCENES if n.startswith("fails-")]) == 10
     for name in PRESET_SCENES:
         by_name = load_scene(name)
         assert isinstance(by_name, Scene)

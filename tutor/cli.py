@@ -108,6 +108,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import geometry
 
         return geometry.main(args.rest) or 0
+    if args.what == "accuracy":
+        from .bench import accuracy
+
+        return accuracy.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
@@ -175,7 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=_cmd_render)
 
     c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry)")
-    c.add_argument("what", choices=["speed", "lighting", "geometry"])
+    c.add_argument("what", choices=["speed", "lighting", "geometry", "accuracy"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 

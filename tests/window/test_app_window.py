@@ -13,7 +13,7 @@ import pytest
 pytestmark = pytest.mark.skipif(shutil.which("Xvfb") is None, reason="needs Xvfb")
 
 SHINY = "objects[0].material.shininess"
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 @pytest.fixture(scope="session")
@@ -251,11 +251,15 @@ def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
     assert load_scene(str(tmp_path / "soaked.toml")) == out["scene"]
 
 
-def test_screenshot_for_the_readme(make_app, xdisplay):
+def test_screenshot_for_the_readme(make_app, xdisplay, tmp_path):
+    """A screenshot of the whole window; TUTOR_UPDATE_SCREENSHOT=1 writes it to docs/ for the README."""
     from imgui_bundle import imgui
 
     app = make_app()
-    shot = os.path.join(ROOT, "docs", "screenshot.png")
+    if os.environ.get("TUTOR_UPDATE_SCREENSHOT"):
+        shot = os.path.join(ROOT, "docs", "screenshot.png")
+    else:
+        shot = str(tmp_path / "screenshot.png")
 
     def test(ctx):
         ctx.yield_(5)

@@ -1,0 +1,198 @@
+"""The accuracy benchmark's parts: the ray-cast ground truth, the errors, the rows, auto, the outputs.
+
+Behavior only; no test asserts a time.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses as dc
+
+import numpy as np
+import pytest
+
+from tutor.bench import accuracy
+from tutor.bench.groundtruth import GroundTruthError, errors, ground_truth
+from tutor.scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
+from tutor.tessellation import choose_tessellation, level_args, measure, with_level, with_method
+
+
+@pytest.fixture(scope="module")
+def off():
+    from tutor.render.headless import NoGLError, Offscreen
+
+    try:
+        o = Offscreen(160, 120)
+    except NoGLError as e:
+        pytest.skip(str(e))
+    yield o
+    o.release()
+
+
+def scene_of(*objects, shininess=30.0, size=(160, 120), **state):
+    mat = Material(diffuse=(0.7, 0.4, 0.3, 1.0), specular=(0.8, 0.8, 0.8, 1.0), shininess=shininess)
+    return Scene(
+        size=size, clear_color=(0.05, 0.05, 0.1, 1.0),
+        camera=Camera(look_at=LookAt((0.5, 1.0, 4.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)), perspective=Perspective(45, 1, 20)),
+        state=State(**{"lighting": True, "depth_test": True, "per_pixel": True, **state}),
+        lights=(Light(id=0, position=(1, 1, 1, 0)), Light(id=1, position=(-2, 0.5, 2, 1), diffuse=(0.3, 0.3, 0.5, 1))),
+        objects=tuple(dc.replace(o, material=mat) for o in objects),
+    )
+
+
+SPHERE = Object(shape="sphere", args=(("radius", 1.2),))
+SHAPES = {
+    "sphere": SPHERE,
+    "cube": Object(shape="cube", args=(("size", 1.4),), transform=(Transform("rotate", (30, 1, 1, 0)),)),
+    "torus": Object(shape="torus", args=(("inner_radius", 0.3), ("outer_radius", 0.9)), transform=(Transform("rotate", (60, 1, 0, 0)),)),
+    "cylinder": Object(shape="cylinder", args=(("radius", 0.7), ("height", 1.2)), transform=(Transform("rotate", (-70, 1, 0.3, 0)), Transform("translate", (0, 0, -0.6)))),
+    "cone": Object(shape="cone", args=(("base", 0.8), ("height", 1.5)), transform=(Transform("rotate", (-80, 1, 0.2, 0)), Transform("translate", (0, 0, -0.7)))),
+    "octahedron": Object(shape="octahedron", transform=(Transform("rotate", (20, 0, 1, 0)),)),
+}
+
+
+@pytest.mark.parametrize("shape", list(SHAPES))
+def test_ground_truth_is_what_fine_per_pixel_shading_converges_to(off, shape):
+    s = scene_of(SHAPES[shape])
+    truth = ground_truth(s)
+    assert truth.covered.sum() > 1500 and np.all(np.isfinite(truth.color))
+    e = {n: measure(off, truth, with_level(s, n)) for n in (8, 32, 256)}
+    fine = e[256]
+    assert fine["over2"] < 0.01 and fine["p999_interior"] <= 2  # converged (and the outline too)
+    if shape != "octahedron":  # a flat solid's creases: a pixel center on an edge may pick either face
+        assert fine["max_interior"] <= 2
+    if shape in ("sphere", "torus", "cylinder", "cone"):
+        assert e[8]["mean_interior"] > e[32]["mean_interior"] > fine["mean_interior"]
+
+
+def test_ground_truth_honors_culling_clip_planes_and_two_sided_lighting(off):
+    s = scene_of(SPHERE, clip_planes=((0.0, 0.0, -1.0, 0.3),))  # the front cap cut off: we look inside
+    s = dc.replace(s, light_model=dc.replace(s.light_model, two_side=True),
+                   objects=(dc.replace(s.objects[0], back_material=Material(diffuse=(0.1, 0.8, 0.1, 1.0))),))
+    truth = ground_truth(s)
+    green = (truth.image[..., 1] > truth.image[..., 0] + 40) & truth.covered
+    assert green.sum() > 3000  # the inside (back faces, back material) shows through the clipped cap
+    assert measure(off, truth, with_level(s, 256))["max_interior"] <= 2
+    culled = dc.replace(s, state=dc.replace(s.state, cull_face="back"))
+    ct = ground_truth(culled)
+    assert not ((ct.image[..., 1] > ct.image[..., 0] + 40) & ct.covered).any()
+    from tutor.tessellation import coverage
+
+    rim = coverage(off, with_level(culled, 256)) >= 0  # only a rim of outside faces 1-2 px thin is left
+    assert ct.covered.sum() < 0.2 * truth.covered.sum()
+    assert (rim != ct.covered).sum() <= 0.3 * ct.covered.sum()
+
+
+def test_teapot_has_no_exact_surface():
+    with pytest.raises(GroundTruthError, match="teapot"):
+        ground_truth(scene_of(Object(shape="teapot")))
+
+
+def test_errors_count_pixels_covered_in_either_image():
+    s = scene_of(SPHERE, size=(40, 30))
+    truth = ground_truth(s)
+    blank = np.tile(truth.image[0, 0], (30, 40, 1))  # the background everywhere
+    e = errors(truth, blank, np.zeros((30, 40), bool))
+    assert e["pixels"] == truth.covered.sum() and e["max"] > 100 and e["over2"] > 0.9
+    same = errors(truth, truth.image, truth.covered)
+    assert same["max"] == 0 and same["over2"] == 0 and same["interior_pixels"] < same["pixels"]
+
+
+def test_level_args_respect_glut_minimums():
+    assert level_args("sphere", 4) == {"slices": 4, "stacks": 2}
+    assert level_args("torus", 256) == {"rings": 256, "sides": 128}
+    assert level_args("cone", 3) == {"slices": 3, "stacks": 1}
+    assert level_args("cube", 64) == {}
+
+
+def test_auto_chooses_the_fewest_that_pass_and_explains(off):
+    s = scene_of(SPHERE, per_pixel=False)
+    args, text, meas = choose_tessellation(s, 0, offscreen=off)
+    assert meas[-1]["ok"] and not any(m["ok"] for m in meas[:-1])
+    assert dict(args)["slices"] == meas[-1]["level"]
+    assert "slices" in text and "pixels" in text and "shininess 30" in text
+    # shinier: more slices; smaller on screen: no more (the criterion is mostly angular, see tessellation.py)
+    from tutor.render.headless import Offscreen
+
+    small = Offscreen(48, 36)
+    try:
+        args_small, _, _ = choose_tessellation(dc.replace(s, size=(48, 36)), 0, offscreen=small)
+    finally:
+        small.release()
+    assert dict(args_small)["slices"] <= dict(args)["slices"]
+    args_dull, _, _ = choose_tessellation(scene_of(SPHERE, shininess=5.0, per_pixel=False), 0, offscreen=off)
+    assert dict(args_dull)["slices"] < dict(args)["slices"]
+    fixed, text, meas = choose_tessellation(scene_of(SHAPES["cube"]), 0, offscreen=off)
+    assert meas == [] and "fixed" in text
+
+
+def test_pareto_front_and_verdict():
+    rows = [dict(ms=1.0, e=0.5), dict(ms=2.0, e=0.1), dict(ms=1.5, e=0.6), dict(ms=3.0, e=0.1), dict(ms=4.0, e=0.0)]
+    front = accuracy.pareto_front(rows, "e")
+    assert [r["ms"] for r in front] == [1.0, 2.0, 4.0]
+    ok, fastest, ratio = accuracy.pareto_verdict(rows, rows[3], "e")
+    assert not ok and fastest is rows[1] and ratio == pytest.approx(1.5)
+    assert accuracy.pareto_verdict(rows, rows[1], "e")[0]
+
+
+def test_rows_have_every_field_and_are_finite(off):
+    from tutor.tessellation import METHODS
+
+    bench = accuracy.Bench((160, 120))
+    try:
+        rows = accuracy.accuracy_rows(scene_of(SPHERE), levels=(4, 16), frames=2, bench=bench, auto=True)
+    finally:
+        bench.release()
+    assert [(r["method"], r["level"]) for r in rows[:6]] == [(m, n) for n in (4, 16) for m in METHODS]
+    assert [r["label"] for r in rows[6:]] == ["auto", "auto"]
+    for r in rows:
+        assert set(accuracy.FIELDS) <= set(r)
+        assert all(np.isfinite(r[k]) for k in accuracy.FIELDS if isinstance(r[k], float))
+    by = {(r["method"], r["level"]): r for r in rows}
+    assert by[("per_pixel", 16)]["mean_interior"] < by[("gouraud", 16)]["mean_interior"] < by[("flat", 16)]["mean_interior"]
+
+
+def test_cli_writes_csv_and_chart(tmp_path, capsys):
+    from PIL import Image
+
+    from tutor.cli import main
+
+    c, p = tmp_path / "a.csv", tmp_path / "a.png"
+    rc = main(["bench", "accuracy", "--no-tunables", "--size", "96x72", "--frames", "2", "--levels", "4,8",
+               "--csv", str(c), "--png", str(p), "fails-highlight"])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "Pareto" in out and "per-pixel" in out
+    rows = list(csv.DictReader(open(c)))
+    assert len(rows) == 8 and rows[0]["scene"] == "fails-highlight"
+    assert Image.open(p).size[0] >= 1000
+
+
+def test_interrupt_keeps_the_rows_measured_so_far(tmp_path, monkeypatch, capsys):
+    calls = []
+
+    class Interrupting(accuracy.Progress):
+        def __call__(self, done, total, what=""):
+            calls.append(done)
+            if done == 2:
+                raise KeyboardInterrupt
+
+    monkeypatch.setattr(accuracy, "Progress", Interrupting)
+    c, p = tmp_path / "a.csv", tmp_path / "a.png"
+    rc = accuracy.run(["shiny-sphere"], (4, 8, 16), 2, (96, 72), c, p, auto=False, conv=False)
+    assert rc == 130
+    rows = list(csv.DictReader(open(c)))
+    assert len(rows) == 6 and {r["level"] for r in rows} == {"4", "8"}  # two levels, all three methods
+    assert p.exists()
+    assert "interrupted: 6 rows kept" in capsys.readouterr().err
+
+
+def test_progress_bar_is_plain_text(capsys):
+    import io
+
+    buf = io.StringIO()
+    bar = accuracy.Progress(stream=buf, after=0.0, width=10)
+    bar(3, 10, "level 8")
+    bar(10, 10, "done")
+    text = buf.getvalue()
+    assert "\r[###.......] 3/10 level 8" in text and text.endswith("\n")

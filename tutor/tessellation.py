@@ -1,0 +1,271 @@
+"""How finely to tessellate the curved solids: levels, and ``auto``.
+
+A *level* n sets a curved solid's two tessellation arguments together, with
+about the same angular step both ways: sphere ``slices = n, stacks = n / 2``
+(stacks span half a circle), cone and cylinder ``slices = n, stacks =
+n / 2``, torus ``rings = n, sides = n / 2`` (never below GLUT's minimum).
+
+:func:`choose_tessellation` is ``auto``: the fewest slices and stacks whose
+Gouraud picture, for the current view, lights and material, stays within a
+threshold (default 2/255) of per-pixel shading on the exact surface (the
+ray-cast ground truth of :mod:`tutor.bench.groundtruth`) on at least 99% of
+the object's pixels (those within 1 px of its outline excluded: a polygon's
+outline always differs from the exact one by a fraction of a pixel).  It
+renders each candidate level once (GL, headless) and compares; it returns
+the arguments, a sentence saying why, and every measurement it made.
+
+The projected size and the highlight's width are what decide: a sphere that
+covers 400 pixels across needs more slices than one of 40, and shininess 128
+makes a highlight a few degrees wide that only vertices within those degrees
+can catch; the explanation reports both.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .scene import Scene, object_materials
+
+#: shape -> (argument set to n, argument set to n / 2, the second's GLUT minimum)
+CURVED: dict[str, tuple[str, str, int]] = {
+    "sphere": ("slices", "stacks", 2),
+    "cone": ("slices", "stacks", 1),
+    "cylinder": ("slices", "stacks", 1),
+    "torus": ("rings", "sides", 2),
+}
+AUTO_LEVELS = (4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128, 160, 192, 256)
+AUTO_SHARE = 0.01  # at most 1% of the object's interior pixels may be off by more than the threshold
+METHODS = ("flat", "gouraud", "per_pixel")
+
+
+def level_args(shape: str, level: int) -> dict[str, int]:
+    """The tessellation arguments of ``shape`` at ``level`` (empty for shapes GLUT does not tessellate)."""
+    if shape not in CURVED:
+        return {}
+    first, second, minimum = CURVED[shape]
+    return {first: max(3, int(level)), second: max(minimum, int(level) // 2)}
+
+
+def with_level(scene: Scene, level: int, indices=None) -> Scene:
+    """``scene`` with its curved solids (or only ``indices``) tessellated at ``level``."""
+    objs = list(scene.objects)
+    for i, obj in enumerate(objs):
+        if (indices is None or i in indices) and obj.shape in CURVED:
+            objs[i] = dataclasses.replace(obj, args=tuple({**obj.arg_dict, **level_args(obj.shape, level)}.items()))
+    return dataclasses.replace(scene, objects=tuple(objs))
+
+
+def with_method(scene: Scene, method: str) -> Scene:
+    """``scene`` shaded by ``method``: "flat" (glShadeModel(GL_FLAT)), "gouraud" (GL_SMOOTH), "per_pixel"."""
+    if method not in METHODS:
+        raise ValueError(f"method {method!r} is not one of {', '.join(METHODS)}")
+    state = dataclasses.replace(
+        scene.state, shade_model="flat" if method == "flat" else "smooth", per_pixel=method == "per_pixel"
+    )
+    return dataclasses.replace(scene, state=state)
+
+
+def method_of(scene: Scene) -> str:
+    if scene.state.per_pixel:
+        return "per_pixel"
+    return "flat" if scene.state.shade_model == "flat" else "gouraud"
+
+
+def triangle_count(scene: Scene) -> int:
+    from .geometry import mesh_for
+
+    total = 0
+    for obj in scene.objects:
+        if obj.shape == "triangles":
+            total += len(obj.vertices) // 3
+        else:
+            total += len(mesh_for(obj.shape, **obj.arg_dict).indices)
+    return total
+
+
+def coverage(offscreen, scene: Scene) -> np.ndarray:
+    """(H, W) int: the index of the object the renderer draws at each pixel, -1 for none.
+
+    The same scene drawn unlit, each object in a color that encodes its index.
+    """
+    if len(scene.objects) > 254:
+        raise ValueError("coverage: at most 254 objects")
+    objs = tuple(
+        dataclasses.replace(o, color=((i + 1) / 255.0, 0.0, 0.0, 1.0), colors=None) for i, o in enumerate(scene.objects)
+    )
+    plain = dataclasses.replace(
+        scene,
+        objects=objs,
+        clear_color=(0.0, 0.0, 0.0, 0.0),
+        state=dataclasses.replace(scene.state, lighting=False, per_pixel=False, shade_model="flat", color_material=None),
+    )
+    return offscreen.render(plain)[..., 0].astype(np.int64) - 1
+
+
+def measure(offscreen, truth, scene: Scene, only: int | None = None) -> dict[str, float]:
+    """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.bench.groundtruth.errors`)."""
+    from .bench.groundtruth import errors
+
+    image = offscreen.render(scene)
+    ids = coverage(offscreen, scene)
+    cov = ids >= 0 if only is None else ids == only
+    return errors(truth, image, cov)
+
+
+def _highlight_degrees(shininess: float) -> float | None:
+    """The angle between n and H at which (n.H)^s falls to one half."""
+    if shininess <= 0.0:
+        return None
+    return math.degrees(math.acos(0.5 ** (1.0 / shininess)))
+
+
+def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None,
+                        method: str = "gouraud", offscreen=None, levels=AUTO_LEVELS):
+    """``auto``: the fewest slices and stacks of ``scene.objects[object_index]`` that are good enough.
+
+    Returns ``(args, explanation, measurements)``: ``args`` the object's GLUT
+    arguments, as ``(name, value)`` pairs, at the chosen level; ``explanation``
+    one paragraph for the app; ``measurements`` one dict per level tried (level,
+    args, triangles, the errors of :func:`tutor.bench.groundtruth.errors`,
+    ``ok``).  The object is measured alone (the other objects removed), in
+    this scene's view, lights and state, with ``method`` ("gouraud" by
+    default; "per_pixel" or "flat" to choose for those), at ``size`` (default
+    the scene's).  A shape GLUT does not tessellate returns its own arguments.
+    """
+    from .bench.groundtruth import ground_truth
+    from .render.headless import Offscreen
+
+    obj = scene.objects[object_index]
+    if obj.shape not in CURVED:
+        return obj.args, f"{obj.shape}: GLUT draws it with a fixed mesh; nothing to choose.", []
+    size = tuple(size or scene.size)
+    alone = dataclasses.replace(scene, objects=(obj,))
+    truth = ground_truth(alone, size)
+    own = offscreen is None
+    off = offscreen or Offscreen(*size)
+    limit = threshold * 255.0
+    measurements = []
+    chosen = None
+    try:
+        for level in levels:
+            s = with_method(with_level(alone, level), method)
+            e = measure(off, truth, s)
+            share = _share_over(off, truth, s, limit) if abs(limit - 2.0) > 1e-9 else e["over2_interior"]
+            ok = share <= AUTO_SHARE
+            measurements.append({"level": level, "args": s.objects[0].args, "triangles": triangle_count(s),
+                                 "share_over_threshold": share, **e, "ok": ok})
+            if ok:
+                chosen = measurements[-1]
+                break
+    finally:
+        if own:
+            off.release()
+    pixels = int(truth.covered.sum())
+    radius_px = math.sqrt(pixels / math.pi)
+    front, _ = object_materials(scene, obj)
+    hl = _highlight_degrees(front.shininess) if scene.state.lighting and any(
+        max(L.specular[:3]) > 0 for L in scene.lights if L.enabled) and max(front.specular[:3]) > 0 else None
+    names = CURVED[obj.shape][:2]
+    why_size = f"it covers {pixels:,} pixels (about {2 * radius_px:.0f} px across)"
+    if hl is not None:
+        # a highlight of half-angle a on a curved surface of projected radius R spans about 2 R a pixels
+        why_hl = (f"shininess {front.shininess:g} makes a highlight about {2 * hl:.1f} degrees wide "
+                  f"(about {2 * radius_px * math.radians(hl):.0f} px)")
+    else:
+        why_hl = "no highlight to catch"
+    method_name = {"gouraud": "Gouraud", "per_pixel": "per-pixel", "flat": "flat"}[method]
+    if chosen is not None:
+        a = dict(chosen["args"])
+        prev = measurements[-2] if len(measurements) > 1 else None
+        tail = ""
+        if prev is not None:
+            pa = dict(prev["args"])
+            tail = (f" The next coarser, {names[0]} {pa[names[0]]} x {names[1]} {pa[names[1]]}, left "
+                    f"{100 * prev['share_over_threshold']:.1f}% of them off.")
+        text = (f"{obj.shape}: {names[0]} {a[names[0]]}, {names[1]} {a[names[1]]} ({chosen['triangles']:,} triangles): "
+                f"the fewest whose {method_name} picture stays within {limit:.0f}/255 of per-pixel shading on the "
+                f"exact surface on {100 * (1 - AUTO_SHARE):.0f}% of its pixels in this view "
+                f"({100 * chosen['share_over_threshold']:.2f}% off, worst {chosen['max_interior']:.0f}/255): "
+                f"{why_size}; {why_hl}.{tail}")
+        return chosen["args"], text, measurements
+    last = measurements[-1]
+    a = dict(last["args"])
+    text = (f"{obj.shape}: no tessellation up to {names[0]} {a[names[0]]} x {names[1]} {a[names[1]]} brings "
+            f"{method_name} within {limit:.0f}/255 of per-pixel shading on {100 * (1 - AUTO_SHARE):.0f}% of its "
+            f"pixels ({100 * last['share_over_threshold']:.1f}% still off): {why_size}; {why_hl}. "
+            f"Use per-pixel shading; {names[0]} {a[names[0]]} is the finest tried.")
+    return last["args"], text, measurements
+
+
+def _share_over(off, truth, scene, limit: float) -> float:
+    img = off.render(scene)
+    cov = coverage(off, scene) >= 0
+    mask = (truth.covered | cov) & ~truth.edge
+    if not mask.any():
+        return 0.0
+    diff = np.abs(truth.image.astype(np.int16) - img.astype(np.int16)).max(axis=2)
+    return float((diff[mask] > limit).mean())
+
+
+def apply_auto(scene: Scene, threshold: float = 2 / 255, size=None, method: str = "gouraud") -> tuple[Scene, list[str]]:
+    """``scene`` with every curved solid at its ``auto`` tessellation, and one explanation per object."""
+    objs = list(scene.objects)
+    notes = []
+    for i, obj in enumerate(scene.objects):
+        if obj.shape in CURVED:
+            args, text, _ = choose_tessellation(scene, i, threshold, size=size, method=method)
+            objs[i] = dataclasses.replace(obj, args=args)
+            notes.append(f"objects[{i}] {text}")
+    return dataclasses.replace(scene, objects=tuple(objs)), notes
+
+
+def frame_ms(offscreen, scene: Scene, frames: int = 15, warmup: int = 3) -> float:
+    """Median ms per frame of ``scene`` (ctx.finish() before and after each draw)."""
+    import time
+
+    ctx, r, fbo = offscreen.ctx, offscreen.renderer, offscreen.fbo
+    times = []
+    for f in range(frames + warmup):
+        ctx.finish()
+        t0 = time.perf_counter()
+        r.draw(scene, fbo)
+        ctx.finish()
+        if f >= warmup:
+            times.append(time.perf_counter() - t0)
+    return float(np.median(times) * 1e3)
+
+
+def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None, offscreen=None):
+    """``auto`` choosing the shading too: Gouraud's and per-pixel's ``auto`` tessellations, timed; the faster wins.
+
+    Returns ``(method, args, explanation, measurements)``; ``measurements``
+    maps each method to (ms per frame, its :func:`choose_tessellation` list).
+    On a renderer where per-fragment lighting is cheap next to more vertices
+    (every GPU, and llvmpipe for a highlight that needs many slices), this is
+    per-pixel shading at a moderate tessellation.
+    """
+    from .render.headless import Offscreen
+
+    size = tuple(size or scene.size)
+    own = offscreen is None
+    off = offscreen or Offscreen(*size)
+    try:
+        res = {}
+        for method in ("gouraud", "per_pixel"):
+            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off)
+            obj = dataclasses.replace(scene.objects[object_index], args=args)
+            alone = with_method(dataclasses.replace(scene, objects=(obj,)), method)
+            ok = bool(meas) and meas[-1]["ok"]
+            res[method] = (frame_ms(off, alone), args, text, meas, ok)
+    finally:
+        if own:
+            off.release()
+    good = [m for m in res if res[m][4]] or list(res)
+    best = min(good, key=lambda m: res[m][0])
+    other = "per_pixel" if best == "gouraud" else "gouraud"
+    text = (f"{res[best][2]} Chosen over {other.replace('_', '-')} ({res[other][0]:.2f} ms per frame"
+            f"{'' if res[other][4] else ', never within the threshold'}) because it draws in {res[best][0]:.2f} ms.")
+    return best, res[best][1], text, {m: (v[0], v[3]) for m, v in res.items()}
