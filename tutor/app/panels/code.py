@@ -9,28 +9,56 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
-from .widgets import COMMENT, ERROR, code_number
+from .widgets import COMMENT, ERROR, NumberSpec, code_number
 
 _CACHE: dict = {"scene": None, "lines": []}
 
 
 def _lines(scene: Scene):
-    """The spans split into lines: [[(text, field), ...], ...] (cached per scene)."""
+    """The spans split into lines: [(is_comment, [(text, field, spec), ...]), ...].
+
+    Cached per scene (scenes are immutable): a frame that shows the same scene
+    does no codegen, no field lookups and no formatting.
+    """
     if _CACHE["scene"] is scene:
         return _CACHE["lines"]
-    lines: list[list[tuple[str, str | None]]] = [[]]
+    raw: list[list[tuple[str, str | None]]] = [[]]
     for span in snippet_spans(scene):
         if span.field is not None:
-            lines[-1].append((span.text, span.field))
+            raw[-1].append((span.text, span.field))
             continue
         parts = span.text.split("\n")
         for i, part in enumerate(parts):
             if i:
-                lines.append([])
+                raw.append([])
             if part:
-                lines[-1].append((part, None))
+                raw[-1].append((part, None))
+    lines = []
+    for line in raw:
+        is_comment = bool(line) and line[0][1] is None and line[0][0].lstrip().startswith("/*")
+        lines.append((is_comment, [(text, field, NumberSpec(scene, field, text) if field else None)
+                                   for text, field in line]))
     _CACHE["scene"], _CACHE["lines"] = scene, lines
     return lines
+
+
+def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
+    is_comment, items = line
+    if not items:
+        imgui.dummy(imgui.ImVec2(1, imgui.get_text_line_height()))
+        return
+    for j, (text, field, spec) in enumerate(items):
+        if j:
+            imgui.same_line(0.0, 0.0)
+        if field is None:
+            if is_comment or text.lstrip().startswith("/*"):
+                imgui.text_colored(COMMENT, text)
+            else:
+                imgui.text_unformatted(text)
+        else:
+            e = code_number(scene, ui, field, text, spec)
+            if e is not None:
+                edits.append(e)
 
 
 def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
@@ -56,23 +84,15 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.push_font(mono_font, 0.0)
     imgui.begin_child("code", imgui.ImVec2(0, 0), 0, imgui.WindowFlags_.horizontal_scrollbar)
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
-    for line in _lines(scene):
-        if not line:
-            imgui.dummy(imgui.ImVec2(1, imgui.get_text_line_height() * 0.5))
-            continue
-        is_comment = line[0][1] is None and line[0][0].lstrip().startswith("/*")
-        for j, (text, field) in enumerate(line):
-            if j:
-                imgui.same_line(0.0, 0.0)
-            if field is None:
-                if is_comment or text.lstrip().startswith("/*"):
-                    imgui.text_colored(COMMENT, text)
-                else:
-                    imgui.text_unformatted(text)
-            else:
-                e = code_number(scene, ui, field, text)
-                if e is not None:
-                    edits.append(e)
+    lines = _lines(scene)
+    # Only the lines in view are submitted (all lines are one text line high).
+    # The active widget's line is always submitted, so a drag that scrolls on.
+    clipper = imgui.ListClipper()
+    clipper.begin(len(lines), imgui.get_text_line_height() + 1.0)
+    while clipper.step():
+        for k in range(clipper.display_start, clipper.display_end):
+            _line(scene, ui, lines[k], edits)
+    clipper.end()
     imgui.pop_style_var()
     imgui.end_child()
     if mono_font is not None:

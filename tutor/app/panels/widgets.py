@@ -46,10 +46,25 @@ def _fmt_for(text: str) -> str:
     return f"%.{min(max(decimals, 1), 6)}f" + suffix
 
 
-def code_number(scene: Scene, ui: UiState, path: str, text: str) -> Edit | None:
+class NumberSpec:
+    """What a code number's widget needs, worked out once per scene (not per frame)."""
+
+    __slots__ = ("path", "text", "value", "fmt", "speed", "lo", "hi", "label")
+
+    def __init__(self, scene: Scene, path: str, text: str) -> None:
+        self.path, self.text = path, text
+        self.value = float(get_path(scene, path))
+        self.fmt = _fmt_for(text)
+        self.speed = drag_speed(path)
+        self.lo, self.hi = value_range(path)
+        self.label = "##" + path
+
+
+def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpec | None = None) -> Edit | None:
     """A number in the C code: looks like text, press and drag to change it."""
-    value = float(get_path(scene, path))
-    fmt = _fmt_for(text)
+    if spec is None:
+        spec = NumberSpec(scene, path, text)
+    value = spec.value
     width = imgui.calc_text_size(text).x + 2.0
     imgui.push_style_color(imgui.Col_.frame_bg, imgui.ImVec4(0, 0, 0, 0))
     imgui.push_style_color(imgui.Col_.frame_bg_hovered, imgui.ImVec4(0.25, 0.35, 0.28, 1.0))
@@ -57,15 +72,14 @@ def code_number(scene: Scene, ui: UiState, path: str, text: str) -> Edit | None:
     imgui.push_style_color(imgui.Col_.text, NUMBER)
     imgui.push_style_var(imgui.StyleVar_.frame_padding, imgui.ImVec2(1, 0))
     imgui.set_next_item_width(width)
-    lo, hi = value_range(path)
-    changed, new = imgui.drag_float("##" + path, value, drag_speed(path), lo, hi, fmt,
+    changed, new = imgui.drag_float(spec.label, value, spec.speed, spec.lo, spec.hi, spec.fmt,
                                     imgui.SliderFlags_.no_round_to_format)
     imgui.pop_style_var()
     imgui.pop_style_color(4)
     _mark(ui, path)
     tooltip_for(scene, path)
     if changed and new != value:
-        return Edit(path, get_path(scene, path), float(new))
+        return Edit(path, value, float(new))
     return None
 
 
