@@ -84,15 +84,8 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.push_font(mono_font, 0.0)
     imgui.begin_child("code", imgui.ImVec2(0, 0), 0, imgui.WindowFlags_.horizontal_scrollbar)
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
-    lines = _lines(scene)
-    # Only the lines in view are submitted (all lines are one text line high).
-    # The active widget's line is always submitted, so a drag that scrolls on.
-    clipper = imgui.ListClipper()
-    clipper.begin(len(lines), imgui.get_text_line_height() + 1.0)
-    while clipper.step():
-        for k in range(clipper.display_start, clipper.display_end):
-            _line(scene, ui, lines[k], edits)
-    clipper.end()
+    for line in _lines(scene):
+        _line(scene, ui, line, edits)
     imgui.pop_style_var()
     imgui.end_child()
     if mono_font is not None:
