@@ -28,6 +28,7 @@ keep them in the heap (see shared pitfalls), unless --no-tunables.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import statistics
 import subprocess
@@ -144,7 +145,23 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
     print(f"GL: {ctx.info['GL_RENDERER']} / {ctx.info['GL_VERSION']}; GLIBC_TUNABLES {'set' if os.environ.get('GLIBC_TUNABLES') else 'not set'}")
     print(f"{'scene':16s} {'tris':>8s} {'ours':>8s} {'fixed':>8s} {'pass':>8s} {'ours/fixed':>11s} {'ours/pass':>10s} {'python':>8s}")
     worst = 0.0
+    per_pixel_notes = []
     for name, scene in _scenes(names):
+        if scene.state.per_pixel:
+            # GL 1.x cannot shade per pixel: compare like with like (the per-vertex
+            # equivalent, which is what the C export draws), and time per-pixel apart.
+            per_pixel_scene = scene
+            scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, per_pixel=False))
+            pp = []
+            for f in range(frames // 4 + 3):
+                ctx.finish()
+                t0 = time.perf_counter()
+                renderer.draw(per_pixel_scene, fbo)
+                ctx.finish()
+                if f >= 3:
+                    pp.append((time.perf_counter() - t0) * 1e3)
+            per_pixel_notes.append(f"{name}: per-pixel (as the preset is set) {statistics.median(pp):.2f} ms")
+            name += "*"
         ff = FixedFunctionFrame(GL, GLU, scene, w, h)
         tris = sum(renderer.gpu_mesh(o).count // 3 for o in scene.objects)
 
@@ -186,6 +203,10 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
               f"{r_fixed:11.2f} {r_pass:10.2f} {statistics.median(python_ms):8.3f}")
         ff.release()
         renderer.forget_unused_meshes(scene)
+    if per_pixel_notes:
+        print("* set to per-pixel shading, which GL 1.x cannot do: timed here per vertex, as the C export draws it;")
+        for note in per_pixel_notes:
+            print("  " + note)
     print(f"worst ours/fixed: {worst:.2f} (goal <= 1.0); compiles: {renderer.compiles}")
     return 0
 
