@@ -154,3 +154,167 @@ def test_help_texts_cover_every_number():
             if span.field:
                 what, default = help_text(span.field)
                 assert what and default, span.field
+
+
+# --- dragging a light's glyph in the world view (tutor.app.glyph_drag) -------------------------------
+
+SIZE = (400, 300)
+
+
+def _light_scene(position, frame="world"):
+    import dataclasses
+
+    s = load_scene("lightmaterial")
+    L = dataclasses.replace(s.lights[0], position=tuple(float(v) for v in position), frame=frame)
+    return dataclasses.replace(s, lights=(L,) + s.lights[1:])
+
+
+def _world(scene, cam, grab_or_light):
+    from tutor.app.glyph_drag import light_world
+
+    return light_world(scene, grab_or_light)[0]
+
+
+def test_project_and_mouse_ray_agree():
+    from tutor.app.glyph_drag import mouse_ray, project
+    from tutor.render import world_camera
+
+    scene = load_scene("lightmaterial")
+    cam = world_camera(scene)
+    for p in ([0.0, 0.0, 0.0], [0.5, -0.3, 0.2], [-2.0, 2.0, 2.0]):
+        xy = project(cam, SIZE, p)
+        assert xy is not None and 0 <= xy[0] <= SIZE[0] and 0 <= xy[1] <= SIZE[1]
+        o, d = mouse_ray(cam, SIZE, xy)
+        v = np.asarray(p) - o
+        assert np.linalg.norm(v - (v @ d) * d) < 1e-6  # the point is on the ray
+    # pixel y grows downwards: a point above the center projects higher on screen
+    assert project(cam, SIZE, [0.0, 1.0, 0.0])[1] < project(cam, SIZE, [0.0, 0.0, 0.0])[1]
+
+
+@pytest.mark.parametrize("frame,w", [("world", 1.0), ("world", 2.0), ("eye", 1.0)])
+def test_positional_light_hit_and_drag_in_the_camera_plane(frame, w):
+    from tutor.app.glyph_drag import HIT_PIXELS, drag_light, hit_light, light_world, project
+    from tutor.app.state import Edit
+    from tutor.render import world_camera
+
+    scene = _light_scene((-2.0 * w, 2.0 * w, 2.0 * w, w), frame)
+    if frame == "eye":  # the same world point, given in eye coordinates
+        from tutor.lighting import transforms
+
+        view = transforms.view_matrix(scene.camera)
+        scene = _light_scene(view @ np.array([-2.0, 2.0, 2.0, 1.0]), "eye")
+    cam = world_camera(scene)
+    p0, directional = light_world(scene, 0)
+    assert not directional and np.allclose(p0, [-2.0, 2.0, 2.0])
+    c = project(cam, SIZE, p0)
+    assert hit_light(scene, cam, SIZE, (c[0] + 30, c[1])) is None  # too far: the drag orbits
+    grab = hit_light(scene, cam, SIZE, (c[0] + 5, c[1] - 3))
+    assert grab is not None and grab.light == 0 and not grab.directional and grab.path == "lights[0].position"
+    # no motion: no change (the grab offset is kept, the light does not jump to the cursor)
+    assert np.allclose(drag_light(scene, cam, SIZE, grab, (c[0] + 5, c[1] - 3)), scene.lights[0].position)
+    new = drag_light(scene, cam, SIZE, grab, (c[0] + 45, c[1] + 20))
+    assert new[3] == scene.lights[0].position[3]  # w kept
+    moved = Document(scene)
+    assert moved.apply([Edit("lights[0].position", scene.lights[0].position, new)])
+    p1, _ = light_world(moved.scene, 0)
+    assert np.allclose(project(cam, SIZE, p1), (c[0] + 40, c[1] + 23), atol=1e-6)  # follows the cursor
+    fwd = np.asarray(cam.center) - cam.eye()
+    assert abs((p1 - p0) @ fwd) < 1e-9 * np.linalg.norm(fwd) + 1e-9  # in the plane facing the camera
+    assert HIT_PIXELS >= 8
+
+
+def test_directional_light_ray_turns_about_the_origin():
+    from tutor.app.glyph_drag import _sphere_point, drag_light, glyph_scale, hit_light, light_world, project
+    from tutor.render import world_camera
+
+    scene = _light_scene((1.0, 1.0, 1.0, 0.0))
+    cam = world_camera(scene)
+    d0, directional = light_world(scene, 0)
+    assert directional
+    s = glyph_scale(cam)
+    mid = d0 * 0.95 * s  # halfway along the drawn ray (1.4 s .. 0.5 s)
+    m = project(cam, SIZE, mid)
+    grab = hit_light(scene, cam, SIZE, (m[0] + 3, m[1]))
+    assert grab is not None and grab.directional and abs(grab.radius - 0.95 * s) < 0.05 * s
+    target = (m[0] + 25, m[1] + 15)
+    new = drag_light(scene, cam, SIZE, grab, target)
+    assert new[3] == 0.0
+    assert np.isclose(np.linalg.norm(new[:3]), np.linalg.norm(scene.lights[0].position[:3]))  # length kept
+    d1 = np.asarray(new[:3]) / np.linalg.norm(new[:3])
+    assert np.degrees(np.arccos(np.clip(d1 @ d0, -1, 1))) > 2.0
+    # the grabbed point of the ray stays under the cursor
+    assert np.allclose(project(cam, SIZE, d1 * grab.radius), target, atol=1e-6)
+    # a cursor off the sphere still gives a direction (the sphere's outline)
+    q = _sphere_point(cam, SIZE, (0.0, 0.0), grab.radius, True)
+    assert np.isclose(np.linalg.norm(q), grab.radius)
+    # an eye-frame directional light: the same world direction, given in eye coordinates
+    from tutor.lighting import transforms
+
+    view = transforms.view_matrix(scene.camera)
+    eye_scene = _light_scene(np.append(view[:3, :3] @ np.array([1.0, 1.0, 1.0]), 0.0), "eye")
+    g2 = hit_light(eye_scene, cam, SIZE, (m[0] + 3, m[1]))
+    new2 = np.asarray(drag_light(eye_scene, cam, SIZE, g2, target))
+    assert np.allclose(np.linalg.inv(view)[:3, :3] @ new2[:3], new[:3], atol=1e-9)
+
+
+def test_hit_prefers_the_nearest_glyph_and_none_without_lights():
+    import dataclasses
+
+    from tutor.app.glyph_drag import hit_light, light_world, project
+    from tutor.render import world_camera
+
+    scene = _light_scene((-2.0, 2.0, 2.0, 1.0))
+    L1 = dataclasses.replace(scene.lights[0], id=1, position=(-1.9, 2.0, 2.0, 1.0))
+    two = dataclasses.replace(scene, lights=scene.lights + (L1,))
+    cam = world_camera(two)
+    c1 = project(cam, SIZE, light_world(two, 1)[0])
+    assert hit_light(two, cam, SIZE, c1).light == 1
+    assert hit_light(dataclasses.replace(scene, lights=()), cam, SIZE, c1) is None
+
+
+def test_structure_key_ignores_values_not_objects():
+    import dataclasses
+
+    from tutor.app.state import structure_key
+    from tutor.scene import Object
+
+    scene = load_scene("lightmaterial")
+    k = structure_key(scene)
+    assert structure_key(apply_edits(scene, [Edit(SHINY, 9.84615, 30.0)])) == k
+    assert structure_key(apply_edits(scene, [Edit("objects[0].rings", 28, 40)])) == k
+    more = dataclasses.replace(scene, objects=scene.objects + (Object(shape="cube"),))
+    assert structure_key(more) != k
+
+
+# --- the speed/accuracy sweep, one setting a step (tutor.app.measure), on a headless context --------------
+
+
+def test_accuracy_sweep_steps_one_row_at_a_time():
+    from tutor.app.measure import AccuracySweep
+    from tutor.app.state import AccuracyState
+
+    st = AccuracyState()
+    sweep = AccuracySweep(load_scene("light"), st, None, size=(80, 60), levels=(4, 8), frames=2)
+    assert st.running and st.total == 7
+    steps = 0
+    while sweep.step():
+        steps += 1
+        assert len(st.rows) == steps and 0 < st.fraction <= 1
+    assert not st.running and st.error == "" and len(st.rows) == 6
+    assert {r["method"] for r in st.rows} == {"flat", "gouraud", "per_pixel"}
+    cur = st.current
+    assert cur is not None and cur["label"] == "current" and cur["method"] == "gouraud" and cur["level"] == 20
+    assert cur["ms"] > 0 and cur["mean"] >= 0 and st.fraction == 1.0
+
+
+def test_accuracy_sweep_says_why_it_cannot_measure():
+    from tutor.app.measure import AccuracySweep
+    from tutor.app.state import AccuracyState
+
+    st = AccuracyState()
+    AccuracySweep(load_scene("smooth"), st, None, size=(80, 60), levels=(4,), frames=1)
+    assert not st.running and "no sphere" in st.error and not st.rows
+    st = AccuracyState()
+    sweep = AccuracySweep(load_scene("spotlight"), st, None, size=(80, 60), levels=(4,), frames=1)
+    assert st.running and not sweep.step()
+    assert not st.running and "teapot" in st.error and "Traceback" not in st.error and not st.rows

@@ -362,3 +362,182 @@ def test_only_tutor_app_imports_imgui():
         if "app" in p.relative_to(ROOT).parts[1:2]:
             continue
         assert not re.search(r"^\s*(from|import)\s+imgui", p.read_text(), re.M), p
+
+
+def _focus(name):
+    from imgui_bundle import hello_imgui
+
+    hello_imgui.get_runner_params().docking_params.focus_dockable_window(name)
+
+
+def _measure(app, ctx, frames=400):
+    """Click Measure in the chart window; wait for the sweep; the frames it took and how many ran measuring."""
+    _focus("Speed vs accuracy")
+    ctx.yield_(3)
+    ctx.item_click("//Speed vs accuracy/Measure")
+    start, busy = app.frame_count, 0
+    for _ in range(frames):
+        ctx.yield_(1)
+        if app.ui.accuracy.running:
+            busy += 1
+        elif app.sweep is None:
+            break
+    ctx.yield_(3)
+    return app.frame_count - start, busy
+
+
+def test_speed_vs_accuracy_chart_measures_one_setting_a_frame_and_plots(make_app):
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        out["frames"], out["busy"] = _measure(app, ctx)
+        acc = app.ui.accuracy
+        out["rows"], out["current"], out["plotted"] = list(acc.rows), acc.current, dict(acc.plotted)
+        out["error"], out["status"] = acc.error, app.ui.status
+        out["scene"] = app.doc.scene
+        # a scene with a teapot: the ground truth refuses it; the message is shown, the app goes on
+        app.ui.request("open", "spotlight")
+        ctx.yield_(3)
+        _measure(app, ctx)
+        out["teapot"] = (acc.error, list(acc.rows), dict(acc.plotted), app.sweep)
+        # a scene without a curved solid: nothing to tessellate
+        app.ui.request("open", "smooth")
+        ctx.yield_(3)
+        _measure(app, ctx)
+        out["flat_only"] = (acc.error, list(acc.rows))
+        f0 = app.frame_count
+        ctx.yield_(3)
+        out["alive"] = app.frame_count > f0
+
+    run(app, test)
+    rows = out["rows"]
+    assert out["error"] == "" and len(rows) == 18  # 3 methods x levels 4..128
+    assert {r["method"] for r in rows} == {"flat", "gouraud", "per_pixel"}
+    assert sorted({r["level"] for r in rows}) == [4, 8, 16, 32, 64, 128]
+    assert all(r["ms"] > 0 and r["mean"] >= 0 for r in rows)
+    # one setting a frame: the UI kept drawing while it measured
+    assert out["busy"] >= len(rows) - 1 and out["frames"] >= len(rows)
+    cur = out["current"]
+    torus = out["scene"].objects[0]
+    assert cur is not None and cur["method"] == "gouraud" and cur["level"] == torus.arg("rings")
+    p = out["plotted"]
+    assert p.get("flat") == 6 and p.get("gouraud") == 6 and p.get("per_pixel") == 6
+    assert p.get("current") == 1 and p.get("Pareto front", 0) >= 2
+    # finer is more accurate: the error falls with the level for per-pixel shading
+    pp = sorted((r for r in rows if r["method"] == "per_pixel"), key=lambda r: r["level"])
+    assert pp[-1]["mean"] < pp[0]["mean"] / 5
+    err, trows, tplot, sweep = out["teapot"]
+    assert "teapot" in err and "Traceback" not in err and not trows and not tplot and sweep is None
+    err, frows = out["flat_only"]
+    assert "nothing to tessellate" in err and not frows
+    assert out["alive"]
+
+
+def test_auto_tessellation_is_one_undoable_edit_with_its_explanation(make_app):
+    import dataclasses
+
+    from imgui_bundle import imgui
+
+    from tutor.app.state import Edit
+    from tutor.scene import Object
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        out["before"] = app.doc.scene
+        out["entries0"] = len(app.doc.history.undo_stack)
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids["auto:objects[0]"]))
+        ctx.yield_(5)
+        out["after"] = app.doc.scene
+        out["entries1"] = len(app.doc.history.undo_stack)
+        out["note"] = dict(app.ui.auto_note or {})
+        ctx.yield_(3)
+        out["shown"] = (app.ui.auto_note or {}).get("shown", 0)
+        # a value edit keeps the note; a structural one (an object added) ends it
+        objs = app.doc.scene.objects
+        app.apply([Edit("objects[0].material.shininess", objs[0].material.shininess, 20.0)])
+        ctx.yield_(3)
+        out["kept"] = app.ui.auto_note is not None
+        app.apply([Edit("objects", objs, objs + (Object(shape="cube"),))])
+        ctx.yield_(3)
+        out["gone"] = app.ui.auto_note is None
+        app.doc.undo()
+        app.doc.undo()
+        ctx.yield_(2)
+        out["mid"] = app.doc.scene
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
+        ctx.yield_(3)
+        out["undone"] = app.doc.scene
+
+    run(app, test)
+    before, after = out["before"], out["after"]
+    t0, t1 = before.objects[0], after.objects[0]
+    assert out["entries1"] == out["entries0"] + 1  # one undo entry
+    assert (t1.arg("rings"), t1.arg("sides")) != (t0.arg("rings"), t0.arg("sides"))
+    assert dataclasses.replace(t1, args=t0.args) == t0  # only the tessellation changed
+    assert after.objects[1:] == before.objects[1:] and after.lights == before.lights
+    note = out["note"]
+    assert note["index"] == 0 and not note.get("error")
+    assert f"rings {t1.arg('rings')}" in note["text"] and "pixels" in note["text"]  # what and why
+    assert out["shown"] > 0  # drawn under the button
+    assert out["kept"] and out["gone"]
+    assert out["mid"] == after
+    assert out["undone"] == before
+
+
+def test_drag_a_light_glyph_moves_the_light_as_one_undo_step(make_app):
+    from imgui_bundle import imgui
+
+    from tutor.app.glyph_drag import light_world, project
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(5)
+        scene = app.doc.scene
+        x, y, w, h = app.ui.view_rects["world"]
+        cam = app.ui.world_camera
+        p, directional = light_world(scene, 0)
+        px = project(cam, (w, h), p)
+        out["setup"] = (directional, px, (w, h))
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + px[0] + 2, y + px[1] + 1))
+        ctx.mouse_down(0)
+        ctx.yield_(1)
+        out["grab"] = app.ui.light_drag
+        for k in range(1, 6):
+            ctx.mouse_move_to_pos(imgui.ImVec2(x + px[0] + 2 + 12 * k, y + px[1] + 1 + 6 * k))
+        ctx.mouse_up(0)
+        ctx.yield_(3)
+        out["after"] = app.doc.scene
+        out["cam"] = (cam, app.ui.world_camera)
+        out["entries"] = len(app.doc.history.undo_stack)
+        out["moved_to"] = project(cam, (w, h), light_world(app.doc.scene, 0)[0])
+        out["before"] = scene
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
+        ctx.yield_(3)
+        out["undone"] = app.doc.scene
+        # away from every glyph the same drag orbits the camera and edits nothing
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.85))
+        ctx.mouse_down(0)
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5 + 40, y + h * 0.85))
+        ctx.mouse_up(0)
+        ctx.yield_(3)
+        out["orbit"] = (app.ui.world_camera.yaw, cam.yaw, app.doc.scene is out["undone"])
+
+    run(app, test)
+    directional, px, size = out["setup"]
+    assert not directional and 0 < px[0] < size[0] and 0 < px[1] < size[1]
+    assert out["grab"] is not None and out["grab"].light == 0
+    b, a = out["before"].lights[0].position, out["after"].lights[0].position
+    assert a != b and a[3] == b[3]
+    assert out["cam"][0] == out["cam"][1]  # the camera did not orbit
+    assert out["entries"] == 1  # the whole drag is one undo entry
+    assert np.allclose(out["moved_to"], (px[0] + 60, px[1] + 30), atol=1.5)  # the light followed the cursor
+    assert out["undone"].lights[0].position == b and out["undone"] == out["before"]
+    yaw1, yaw0, same = out["orbit"]
+    assert yaw1 != yaw0 and same

@@ -11,7 +11,7 @@ from pathlib import Path
 from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
 
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, load_scene, save_scene
-from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene
+from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
 APP_NAME = "gl-lighting-tutor"
 AUTOSAVE_DELAY = 2.0
@@ -63,6 +63,8 @@ class App:
         self._display = scene
         self._inspect_key = None
         self.frame_hooks: list = []  # callables(app) run at the start of each frame (bench, tests)
+        self.sweep = None  # the speed/accuracy measurement under way (tutor.app.measure.AccuracySweep)
+        self._idling = None  # fps idling as it was before a sweep turned it off
         self.frame_count = 0
         self.ui.recent = self._load_recent()
         self.ui.save_path = path if path and os.path.sep in path or (path or "").endswith(".toml") else ""
@@ -115,6 +117,8 @@ class App:
         self.doc.replace(scene, path)
         self._autosaved_changes = self.doc.changes
         self.ui.pick = None
+        self.ui.auto_note = None
+        self.ui.light_drag = None
         self.ui.reset_view()
         self.ui.world_camera = world_camera(scene)
         self.ui.status = f"opened {path}"
@@ -221,12 +225,87 @@ class App:
                 from ..render import world_camera
 
                 self.ui.world_camera = world_camera(self.doc.scene)
+            elif cmd == "measure":
+                self.start_measure()
+            elif cmd == "measure_stop" and self.sweep is not None:
+                self.sweep.cancel()
+            elif cmd == "auto_tessellation":
+                self.auto_tessellation(args[0])
             elif cmd == "pick":
                 from .picking import pick
 
                 self.ui.pick = pick(self.display_scene(), args[0], args[1])
                 if self.ui.pick is None:
                     self.ui.status = "no object there"
+
+    # -- GL work beside the views: the speed/accuracy sweep, auto --------------
+    def start_measure(self, size=None, levels=None, frames=None) -> None:
+        """Start measuring the current scene (one setting a frame, see :mod:`tutor.app.measure`)."""
+        from . import measure
+
+        if self.sweep is not None:
+            self.sweep.cancel()
+        self.sweep = measure.AccuracySweep(self.doc.scene, self.ui.accuracy, self.ctx, size or measure.SIZE,
+                                           levels or measure.LEVELS, frames or measure.FRAMES)
+        self._set_idling(False)
+
+    def _set_idling(self, on: bool) -> None:
+        try:
+            fps = hello_imgui.get_runner_params().fps_idling
+        except Exception:  # no runner yet
+            fps = self.runner_params.fps_idling
+        if not on:
+            if self._idling is None:
+                self._idling = fps.enable_idling
+            fps.enable_idling = False
+        elif self._idling is not None:
+            fps.enable_idling = self._idling
+            self._idling = None
+
+    def _step_measure(self) -> None:
+        sweep = self.sweep
+        if sweep is None or self.ctx is None:
+            return
+        try:
+            more = sweep.step()
+        finally:
+            self._restore_gl()
+        if not more:
+            self.sweep = None
+            self._set_idling(True)
+            acc = self.ui.accuracy
+            self.ui.status = acc.error or f"measured {len(acc.rows)} settings and the current one"
+
+    def _restore_gl(self) -> None:
+        import moderngl
+
+        self.ctx.screen.use()
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+
+    def auto_tessellation(self, index: int) -> bool:
+        """``auto`` for ``objects[index]``: one undoable edit, and the note saying what it chose and why."""
+        from ..tessellation import CURVED
+        from .measure import auto_tessellation
+
+        scene = self.doc.scene
+        if self.ctx is None or not 0 <= index < len(scene.objects) or scene.objects[index].shape not in CURVED:
+            return False
+        obj = scene.objects[index]
+        try:
+            new, text = auto_tessellation(scene, index, self.ctx)
+        except Exception as e:  # the ground truth or GL refused: say why
+            self.ui.auto_note = {"index": index, "structure": structure_key(scene), "text": f"auto: {e}", "error": True}
+            self.ui.status = f"auto: {e}"
+            return False
+        finally:
+            self._restore_gl()
+        ok = self.apply([Edit(f"objects[{index}]", obj, new)])
+        if ok and new == obj:
+            text += " (The object was already tessellated so: nothing changed.)"
+        self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
+                             "text": text if ok else f"auto chose {dict(new.args)}, but {self.ui.error}"}
+        self.ui.status = "auto: " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape]) if ok else self.ui.error
+        return ok
 
     # -- per frame -------------------------------------------------------------
     def display_scene(self) -> Scene:
@@ -275,6 +354,7 @@ class App:
         self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows)
         if self.views.last_error:
             self.ui.status = self.views.last_error
+        self._step_measure()
 
     def _post_init(self) -> None:
         import moderngl
@@ -287,6 +367,9 @@ class App:
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic() + AUTOSAVE_DELAY)  # flush a pending autosave
+        if self.sweep is not None:
+            self.sweep.cancel()
+            self.sweep = None
         if self.views is not None:
             self.views.release()
             self.views = None
@@ -340,7 +423,7 @@ class App:
             imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
-        from .panels import code, editors, inspector, views as view_panels
+        from .panels import chart, code, editors, inspector, views as view_panels
 
         rp = hello_imgui.RunnerParams()
         rp.app_window_params.window_title = "OpenGL Lighting Tutor"
@@ -383,6 +466,8 @@ class App:
             hello_imgui.DockableWindow("Command manipulation", "MainDockSpace", self._panel(code_panel)),
             hello_imgui.DockableWindow("Editors", "RightSpace", self._panel(editors.show)),
             hello_imgui.DockableWindow("Why this color", "InspectorSpace", self._panel(inspector.show)),
+            # a tab behind the code (docked after it, so the code shows at start)
+            hello_imgui.DockableWindow("Speed vs accuracy", "MainDockSpace", self._panel(chart.show)),
         ]
         for w in windows:
             w.can_be_closed = False

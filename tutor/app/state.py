@@ -318,6 +318,27 @@ class Pick:
 
 
 @dataclass
+class AccuracyState:
+    """The "Speed vs accuracy" chart's data: rows measured so far (see :mod:`tutor.app.measure`)."""
+
+    rows: list = field(default_factory=list)  # dicts of tutor.bench.accuracy.FIELDS, one per (method, level)
+    current: dict | None = None  # the scene's own method and tessellation, measured the same way
+    error: str = ""  # why nothing can be measured (no curved solid, the ground truth refused the scene)
+    done: int = 0
+    total: int = 0
+    what: str = ""
+    running: bool = False
+    scene: Any = None  # the scene measured (the chart says when the document moved on)
+    size: tuple[int, int] = (320, 240)
+    frames: int = 5
+    plotted: dict = field(default_factory=dict)  # series label -> points drawn last frame (tests)
+
+    @property
+    def fraction(self) -> float:
+        return self.done / self.total if self.total else 0.0
+
+
+@dataclass
 class UiState:
     """Everything the panels show or change that is not the scene."""
 
@@ -347,12 +368,20 @@ class UiState:
     inspection: Any = None  # the picked point's breakdown (main computes it)
     inspector_rows: list = field(default_factory=list)
     view_rects: dict[str, tuple[float, float, int, int]] = field(default_factory=dict)  # screen x, y, w, h
+    accuracy: AccuracyState = field(default_factory=AccuracyState)
+    auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
+    light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)
 
     def reset_view(self) -> None:
         self.spin, self.zoom, self.world_camera = IDENTITY3, 1.0, None
+
+
+def structure_key(scene: Scene) -> tuple:
+    """What a structural change changes: the objects' shapes (added, removed, replaced) and the lights present."""
+    return (tuple(o.shape for o in scene.objects), tuple(L.id for L in scene.lights))
 
 
 def field_value(scene: Scene, path: str) -> Any:

@@ -8,8 +8,9 @@ from imgui_bundle import imgui
 
 from ...scene import ColorMaterial, Light, LookAt, Material, Object, Perspective, Scene, Transform, object_materials, presets
 from ...scene.model import COLOR_CONTROLS, COLOR_MATERIAL_MODES, CULL_FACES, FACES, MAX_LIGHTS, SHAPE_ARGS
-from ..state import Edit, UiState
-from .widgets import DIM, checkbox, color, combo, drag, drag_vec
+from ...tessellation import CURVED
+from ..state import Edit, UiState, structure_key
+from .widgets import DIM, ERROR, checkbox, color, combo, drag, drag_vec
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
 
@@ -140,6 +141,25 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
     _add(edits, drag("shininess", scene, ui, f"{p}.shininess"))
 
 
+def _auto(scene: Scene, ui: UiState, i: int) -> None:
+    """The "auto (choose slices)" button and, until the next structural change, what it chose and why."""
+    p = f"objects[{i}]"
+    if imgui.button(f"auto (choose slices)##{p}"):
+        ui.request("auto_tessellation", i)
+        ui.status = f"auto: measuring {p} ..."
+    ui.widget_ids[f"auto:{p}"] = imgui.get_item_id()
+    imgui.set_item_tooltip("The fewest slices and stacks whose Gouraud picture stays within 2/255 of per-pixel "
+                           "shading on the exact surface, for this view, lights and material (one undoable edit).")
+    note = ui.auto_note
+    if note is not None and note.get("structure") != structure_key(scene):
+        note = ui.auto_note = None  # an object or light added, removed or replaced: the note no longer applies
+    if note is not None and note.get("index") == i:
+        imgui.push_text_wrap_pos(0.0)
+        imgui.text_colored(ERROR if note.get("error") else DIM, note["text"])
+        imgui.pop_text_wrap_pos()
+        note["shown"] = note.get("shown", 0) + 1
+
+
 def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     n = len(scene.objects)
     if n:
@@ -170,6 +190,8 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             edits.append(Edit(p, obj, o2))
         for name, _ in obj.args:
             _add(edits, drag(name, scene, ui, f"{p}.{name}"))
+        if obj.shape in CURVED:
+            _auto(scene, ui, i)
     _add(edits, combo("front face", scene, ui, f"{p}.front_face", ("ccw", "cw")))
     _add(edits, color("glColor", scene, ui, f"{p}.color"))
     imgui.text("transforms (applied in this order, as in the code):")

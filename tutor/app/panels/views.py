@@ -85,19 +85,46 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
 
 
 def world(scene: Scene, ui: UiState) -> list[Edit]:
+    from ..glyph_drag import drag_light, hit_light
+
     if imgui.small_button("reset camera"):
         ui.world_camera = None
         ui.request("frame_world")
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: orbit  wheel: distance   N yellow, L orange, H cyan")
-    _image_area("world", ui)
+    imgui.text_colored(DIM, "drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan")
+    pos, w, h = _image_area("world", ui)
     io = imgui.get_io()
     cam = ui.world_camera
-    if cam is not None and imgui.is_item_active() and imgui.is_mouse_dragging(0, 1.0):
+    edits: list[Edit] = []
+    m = io.mouse_pos
+    xy = (m.x - pos.x, m.y - pos.y)
+    if imgui.is_item_activated():
+        ui.light_drag = None
+        if cam is not None and imgui.is_mouse_down(0) and scene.lights:
+            ui.light_drag = hit_light(scene, cam, (w, h), xy)
+    if not imgui.is_item_active():
+        ui.light_drag = None
+    grab = ui.light_drag
+    if grab is not None and grab.light >= len(scene.lights):
+        grab = ui.light_drag = None
+    if grab is not None:
+        ui.active_field = grab.path  # one undo entry per drag
+        if imgui.is_mouse_dragging(0, 0.0) and (io.mouse_delta.x or io.mouse_delta.y):
+            old = scene.lights[grab.light].position
+            new = drag_light(scene, cam, (w, h), grab, xy)
+            if new != old:
+                edits.append(Edit(grab.path, old, new))
+    elif cam is not None and imgui.is_item_active() and imgui.is_mouse_dragging(0, 1.0):
         d = io.mouse_delta
         if d.x or d.y:
             ui.world_camera = dataclasses.replace(
                 cam, yaw=cam.yaw - d.x * 0.4, pitch=max(-89.0, min(89.0, cam.pitch + d.y * 0.4)))
     if cam is not None and imgui.is_item_hovered() and io.mouse_wheel:
         ui.world_camera = dataclasses.replace(cam, distance=max(0.05, cam.distance * math.pow(0.9, io.mouse_wheel)))
-    return []
+    if cam is not None and grab is None and imgui.is_item_hovered() and not imgui.is_item_active() and scene.lights:
+        hover = hit_light(scene, cam, (w, h), xy)
+        if hover is not None:
+            imgui.set_mouse_cursor(imgui.MouseCursor_.hand)
+            imgui.set_tooltip(f"GL_LIGHT{scene.lights[hover.light].id}: drag to "
+                              f"{'turn its direction' if hover.directional else 'move it'}")
+    return edits

@@ -1,0 +1,133 @@
+"""GL work the app does beside its views, one short step per frame: the speed/accuracy sweep and ``auto``.
+
+GL must stay on the main thread (the window's context is current there), so
+nothing here runs in a thread: :class:`AccuracySweep` advances
+:func:`tutor.bench.accuracy.iter_rows` by one row per :meth:`step`, which
+the app calls once per frame, and the UI keeps drawing in between.  Both
+draw into their own offscreen framebuffer of the context they are given
+(the window's; a standalone EGL one when ``ctx`` is None, for the tests).
+
+No imgui here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from ..bench.accuracy import METHOD_NAMES, Bench, _row, iter_rows
+from ..render.headless import Offscreen
+from ..tessellation import CURVED, METHODS, choose_tessellation, measure, method_of, with_method
+from .state import AccuracyState
+
+LEVELS = (4, 8, 16, 32, 64, 128)
+SIZE = (320, 240)
+FRAMES = 8
+
+
+class _SharedBench(Bench):
+    """:class:`tutor.bench.accuracy.Bench` on a context that already exists (the window's)."""
+
+    def __init__(self, size: tuple[int, int], ctx=None) -> None:
+        self.size = size
+        self.off = Offscreen(*size, ctx=ctx)
+        self.ctx = self.off.ctx
+
+
+def first_curved(scene) -> int | None:
+    return next((i for i, o in enumerate(scene.objects) if o.shape in CURVED), None)
+
+
+def no_curved_message(scene) -> str:
+    return (f"nothing to tessellate: this scene has no {', '.join(CURVED)} "
+            f"({', '.join(sorted({o.shape for o in scene.objects})) or 'no objects'}); "
+            "the levels would all draw the same picture.")
+
+
+class AccuracySweep:
+    """Flat, Gouraud and per-pixel shading at each level, then the scene's own setting; one row per step.
+
+    The scene is measured whole (what the screen view shows), its curved
+    solids tessellated at each level; the level reported is the first curved
+    solid's.  Results go to ``state`` (an :class:`AccuracyState`) as they come.
+    """
+
+    def __init__(self, scene, state: AccuracyState, ctx=None, size=SIZE, levels=LEVELS, frames: int = FRAMES) -> None:
+        self.scene, self.state, self.ctx = scene, state, ctx
+        self.size, self.levels, self.frames = tuple(size), tuple(levels), frames
+        state.rows, state.current, state.error, state.plotted = [], None, "", {}
+        state.scene, state.size, state.frames = scene, self.size, frames
+        state.done, state.total, state.what = 0, 3 * len(self.levels) + 1, "ground truth"
+        self.bench = None
+        self.rows = None
+        state.running = True
+        if first_curved(scene) is None:
+            self._finish(no_curved_message(scene))
+
+    def _finish(self, error: str = "") -> None:
+        self.state.error = error
+        self.state.running = False
+        self.state.what = "stopped" if error else "done"
+        if self.rows is not None:
+            self.rows.close()
+            self.rows = None
+        if self.bench is not None:
+            self.bench.release()
+            self.bench = None
+
+    @property
+    def running(self) -> bool:
+        return self.state.running
+
+    def step(self) -> bool:
+        """Measure one more setting; False once there is nothing left (or it failed)."""
+        st = self.state
+        if not st.running:
+            return False
+        try:
+            if self.bench is None:
+                self.bench = _SharedBench(self.size, self.ctx)
+                self.rows = iter_rows(self.scene, "app", self.levels, self.frames, self.size, auto=False, bench=self.bench)
+            row = next(self.rows, None)
+            if row is not None:
+                st.rows.append(row)
+                st.done = len(st.rows)
+                st.what = f"{METHOD_NAMES[row['method']]} level {row['level']}"
+                return True
+            st.current = self.measure_current()
+            st.done = st.total
+            self._finish()
+            return False
+        except Exception as e:  # the ground truth refuses a teapot, GL refuses a scene: say why, stop
+            msg = str(e) or type(e).__name__
+            self._finish(f"cannot measure this scene: {msg}")
+            return False
+
+    def measure_current(self) -> dict:
+        """The scene as it is set (its method and tessellation), timed and compared like the sweep's rows."""
+        from ..bench.groundtruth import ground_truth
+
+        s = self.scene
+        truth = ground_truth(s, self.size)
+        # timed as the sweep times its rows: interleaved with the two other methods at this tessellation
+        method = method_of(s)
+        variants = [s if m == method else with_method(s, m) for m in METHODS]
+        times = self.bench.time_frames(variants, self.frames)[METHODS.index(method)]
+        i = first_curved(s)
+        obj = s.objects[i]
+        level = int(obj.arg(CURVED[obj.shape][0]))
+        return _row("app", method, level, "current", s, times, measure(self.bench.off, truth, s))
+
+    def cancel(self) -> None:
+        if self.state.running:
+            self._finish("stopped")
+
+
+def auto_tessellation(scene, index: int, ctx=None):
+    """``choose_tessellation`` for ``scene.objects[index]`` drawn on ``ctx``: (new object, explanation)."""
+    obj = scene.objects[index]
+    off = Offscreen(*scene.size, ctx=ctx)
+    try:
+        args, text, _ = choose_tessellation(scene, index, offscreen=off)
+    finally:
+        off.release()
+    return dataclasses.replace(obj, args=tuple(args)), text

@@ -1,0 +1,126 @@
+"""The "Speed vs accuracy" panel: measure flat, Gouraud and per-pixel shading at each tessellation; plot them (ImPlot).
+
+The measuring itself is GL work the main loop does, one setting per frame
+(:mod:`tutor.app.measure`); this panel only asks for it and draws what is in
+``ui.accuracy``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from imgui_bundle import imgui, implot
+
+from ...bench.accuracy import METHOD_NAMES, pareto_front
+from ...scene import Scene
+from ...tessellation import CURVED
+from ..state import Edit, UiState
+from .widgets import DIM, ERROR
+
+MIN_ERROR = 1e-3  # log axis: a zero error is drawn here
+COLORS = {
+    "flat": imgui.ImVec4(0.95, 0.55, 0.25, 1.0),
+    "gouraud": imgui.ImVec4(0.35, 0.75, 1.0, 1.0),
+    "per_pixel": imgui.ImVec4(0.5, 0.95, 0.45, 1.0),
+}
+MARKERS = {"flat": implot.Marker_.square, "gouraud": implot.Marker_.circle, "per_pixel": implot.Marker_.diamond}
+CURRENT = imgui.ImVec4(1.0, 0.95, 0.2, 1.0)
+_fit = {"rows": -1}
+
+
+def _xy(rows) -> tuple[np.ndarray, np.ndarray]:
+    xs = np.array([r["ms"] for r in rows], dtype=np.float64)
+    ys = np.maximum(np.array([r["mean"] for r in rows], dtype=np.float64), MIN_ERROR)
+    return xs, ys
+
+
+def setting_name(row: dict) -> str:
+    return f"{METHOD_NAMES[row['method']]}, level {row['level']}"
+
+
+def show(scene: Scene, ui: UiState) -> list[Edit]:
+    acc = ui.accuracy
+    if acc.running:
+        if imgui.button("Stop"):
+            ui.request("measure_stop")
+        imgui.same_line()
+        imgui.progress_bar(acc.fraction, imgui.ImVec2(-1, 0), f"{acc.done}/{acc.total} {acc.what}")
+    else:
+        if imgui.button("Measure"):
+            ui.request("measure")
+        ui.widget_ids["measure"] = imgui.get_item_id()
+        imgui.same_line()
+        imgui.text_colored(DIM, f"{acc.size[0]}x{acc.size[1]}, {acc.frames} frames a setting, error against the "
+                                "ray-cast ground truth")
+        imgui.set_item_tooltip("Draws the scene flat, Gouraud and per pixel with its curved solids at levels 4..128 "
+                               "(slices = n, stacks = n / 2), one setting per frame, then the scene as it is set; "
+                               "each picture is compared with the lighting equation evaluated per pixel on the exact "
+                               "surfaces.")
+    if acc.error:
+        imgui.push_text_wrap_pos(0.0)
+        imgui.text_colored(ERROR, acc.error)
+        imgui.pop_text_wrap_pos()
+    if acc.scene is not None and acc.scene is not scene and acc.rows and not acc.running:
+        imgui.text_colored(DIM, "(measured for an earlier version of the scene: Measure again to update)")
+    plotted: dict[str, int] = {}
+    rows = acc.rows
+    if rows or acc.current is not None:
+        if _fit["rows"] != len(rows) + (acc.current is not None):
+            implot.set_next_axes_to_fit()
+            _fit["rows"] = len(rows) + (acc.current is not None)
+        avail = imgui.get_content_region_avail()
+        height = max(160.0, avail.y - imgui.get_text_line_height_with_spacing() * 3.2)
+        if implot.begin_plot("##speed-accuracy", imgui.ImVec2(-1, height)):
+            implot.setup_axes("ms per frame", "mean error per channel (1/255)")
+            implot.setup_axis_scale(implot.ImAxis_.x1, implot.Scale_.log10)
+            implot.setup_axis_scale(implot.ImAxis_.y1, implot.Scale_.log10)
+            implot.setup_legend(implot.Location_.north_east)
+            for method in ("flat", "gouraud", "per_pixel"):
+                mine = sorted((r for r in rows if r["method"] == method), key=lambda r: r["level"])
+                if not mine:
+                    continue
+                xs, ys = _xy(mine)
+                spec = implot.Spec(line_color=COLORS[method], line_weight=1.5, marker=MARKERS[method], marker_size=4,
+                                   marker_fill_color=COLORS[method])
+                implot.plot_line(METHOD_NAMES[method], xs, ys, spec)
+                plotted[method] = len(mine)
+                # the levels at the ends (the coarsest once: the three start close together)
+                implot.plot_text(str(mine[-1]["level"]), float(xs[-1]), float(ys[-1]), imgui.ImVec2(0, -10))
+                if method == "flat":
+                    implot.plot_text(f"level {mine[0]['level']}", float(xs[0]), float(ys[0]), imgui.ImVec2(0, -10))
+            if rows:
+                front = pareto_front(rows, key="mean")
+                xs, ys = _xy(front)
+                spec = implot.Spec(line_color=imgui.ImVec4(1, 1, 1, 0.45), line_weight=4.0, marker=implot.Marker_.circle,
+                                   marker_size=7, marker_fill_color=imgui.ImVec4(0, 0, 0, 0),
+                                   marker_line_color=imgui.ImVec4(1, 1, 1, 0.8))
+                implot.plot_line("Pareto front", xs, ys, spec)
+                plotted["Pareto front"] = len(front)
+            cur = acc.current
+            if cur is not None:
+                xs, ys = _xy([cur])
+                spec = implot.Spec(marker=implot.Marker_.asterisk, marker_size=12, marker_line_color=CURRENT,
+                                   marker_fill_color=CURRENT, line_weight=2.5)
+                implot.plot_scatter("current setting", xs, ys, spec)
+                implot.plot_text("current", float(xs[0]), float(ys[0]), imgui.ImVec2(0, 14))
+                plotted["current"] = 1
+            implot.end_plot()
+        cur = acc.current
+        if cur is not None:
+            imgui.push_text_wrap_pos(0.0)
+            imgui.text_colored(CURRENT, f"current: {setting_name(cur)} ({cur['args']}): {cur['ms']:.2f} ms, "
+                                        f"mean error {cur['mean']:.2f}/255, "
+                                        f"{100 * cur['over2_interior']:.1f}% of interior pixels off by > 2/255")
+            front = pareto_front(rows, key="mean") if rows else []
+            faster = [r for r in rows if r["mean"] <= cur["mean"] and r["ms"] < cur["ms"] / 1.1]
+            if faster:
+                best = min(faster, key=lambda r: r["ms"])
+                imgui.text_colored(DIM, f"{setting_name(best)} is as accurate in {best['ms']:.2f} ms")
+            elif front:
+                imgui.text_colored(DIM, "the current setting is on (or within 10% of) the Pareto front")
+            imgui.pop_text_wrap_pos()
+    elif not acc.running and not acc.error:
+        curved = [o.shape for o in scene.objects if o.shape in CURVED]
+        imgui.text_colored(DIM, "Measure draws each setting and plots error against time per frame."
+                           if curved else "This scene has no curved solid (sphere, cone, cylinder, torus) to tessellate.")
+    acc.plotted = plotted
+    return []
