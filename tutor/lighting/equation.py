@@ -94,10 +94,15 @@ class LightTerms:
     spot: np.ndarray  # (N,)
     n_dot_l: np.ndarray  # (N,) n . L, unclamped
     n_dot_h: np.ndarray  # (N,) n . H, unclamped
-    specular_factor: np.ndarray  # (N,) f * max(n . H, 0) ** shininess
     light: Light
     material: dict
     _geometry: _LightGeometry
+    shininess: float = 0.0
+
+    @property
+    def specular_factor(self) -> np.ndarray:
+        """(N,) f * max(n . H, 0) ** shininess: 0 where n . L <= 0, and 0^0 = 1."""
+        return _specular_factor(self.n_dot_l, self.n_dot_h, self.shininess)
 
     @property
     def l_eye(self) -> np.ndarray:
@@ -174,6 +179,21 @@ class Shading:
     n_eye: np.ndarray
     front_terms: FaceTerms | None = None
     back_terms: FaceTerms | None = None
+
+
+def _specular_factor(n_dot_l: np.ndarray, n_dot_h: np.ndarray, shininess: float, where=None) -> np.ndarray:
+    """f * max(n.H, 0)^s, capped at MAX_SPECULAR_FACTOR; ``where`` False rows are left 0."""
+    lit = n_dot_l > 0.0
+    if where is not None:
+        lit &= where
+    if shininess == 0.0:
+        return lit.astype(np.float64)
+    out = np.zeros(n_dot_l.shape[0])
+    base = np.maximum(n_dot_h, 0.0)
+    with np.errstate(over="ignore"):
+        np.power(base, shininess, out=out, where=lit)
+    np.minimum(out, MAX_SPECULAR_FACTOR, out=out)
+    return out
 
 
 def _normalize_rows(v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -326,8 +346,12 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
                 cos_spot[zero] = -(n_hat @ s)
         att = None
         if light.attenuated:
-            denom = light.constant_attenuation + dist * (light.linear_attenuation + light.quadratic_attenuation * dist)
-            att = 1.0 / np.maximum(denom, MIN_ATTENUATION_DENOMINATOR)
+            att = dist * light.quadratic_attenuation  # in place: kc + d (kl + kq d), floored, inverted
+            att += light.linear_attenuation
+            att *= dist
+            att += light.constant_attenuation
+            np.maximum(att, MIN_ATTENUATION_DENOMINATOR, out=att)
+            np.divide(1.0, att, out=att)
         direction = None
     else:
         lp = dist = None
@@ -350,7 +374,8 @@ def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexS
         if light.spot_exponent == 0.0:
             spot[inside] = 1.0
         else:
-            np.power(np.maximum(cos_spot, 0.0), light.spot_exponent, out=spot, where=inside)
+            np.maximum(cos_spot, 0.0, out=cos_spot)
+            np.power(cos_spot, light.spot_exponent, out=spot, where=inside)
     if att is None and spot is None:
         att_arr = spot_arr = scale = np.ones(n)
     else:
@@ -385,23 +410,22 @@ def _face(
         att, spot, scale = geom.factors
         n_dot_l = n_dot_l_front if sign > 0 else -n_dot_l_front
         # |L + E| = sqrt(|L|^2 + 2 L.E + 1) (E is unit); n.H = (n.L + n.E) / |L + E|
-        half_len = np.sqrt(np.maximum(geom.l_sq + 1.0 + 2.0 * geom.l_dot_e, 0.0))
-        n_dot_h = np.divide(n_dot_l + n_dot_e, half_len, out=np.zeros(n), where=half_len > 0.0)
-        lit = n_dot_l > 0.0
-        if shininess == 0.0:
-            spec_factor = lit.astype(np.float64)
-        else:
-            spec_factor = np.zeros(n)
-            with np.errstate(over="ignore"):
-                np.power(np.maximum(n_dot_h, 0.0), shininess, out=spec_factor, where=lit)
-            np.minimum(spec_factor, MAX_SPECULAR_FACTOR, out=spec_factor)
+        half_len = geom.l_dot_e * 2.0
+        half_len += geom.l_sq + 1.0
+        np.maximum(half_len, 0.0, out=half_len)
+        np.sqrt(half_len, out=half_len)
+        n_dot_h = n_dot_l + n_dot_e
+        np.divide(n_dot_h, half_len, out=n_dot_h, where=half_len > 0.0)
+        n_dot_h[half_len == 0.0] = 0.0
+        # the specular power only where it counts: lit, and inside the light's reach
+        spec_factor = _specular_factor(n_dot_l, n_dot_h, shininess, where=scale != 0.0)
         w_amb[i] = scale
         np.multiply(scale, np.maximum(n_dot_l, 0.0), out=w_diff[i])
         np.multiply(scale, spec_factor, out=w_spec[i])
         colors["ambient"][i] = light.ambient
         colors["diffuse"][i] = light.diffuse
         colors["specular"][i] = light.specular
-        terms.lights.append(LightTerms(light.id, att, spot, n_dot_l, n_dot_h, spec_factor, light, mat, geom))
+        terms.lights.append(LightTerms(light.id, att, spot, n_dot_l, n_dot_h, light, mat, geom, shininess))
     # Sum over lights: sum_i w_i (m * l_i) = m * (W @ L); one matrix product per term.
     primary = mat["ambient"] * (w_amb.T @ colors["ambient"])
     primary += emission
