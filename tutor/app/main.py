@@ -450,6 +450,23 @@ class App:
         cb.show_menus = self._menus
         cb.show_status = self._status
         cb.load_additional_fonts = self._load_fonts
+        default_style = cb.setup_imgui_style
+
+        def setup_style() -> None:
+            # On a software renderer every pixel imgui fills costs: an opaque
+            # window background over the whole window was about 15 ms a frame at
+            # 1280 x 800. The backgrounds are made transparent (imgui then skips
+            # them) and the window is cleared to their color instead: the same
+            # picture, a fraction of the fill. Popups and tooltips stay opaque.
+            default_style()
+            style = imgui.get_style()
+            bg = style.color_(imgui.Col_.window_bg)
+            for col in (imgui.Col_.window_bg, imgui.Col_.child_bg, imgui.Col_.docking_empty_bg):
+                c = style.color_(col)
+                style.set_color_(col, imgui.ImVec4(c.x, c.y, c.z, 0.0))
+            rp.imgui_window_params.background_color = imgui.ImVec4(bg.x, bg.y, bg.z, 1.0)
+
+        cb.setup_imgui_style = setup_style
 
         def code_panel(scene, ui):
             return code.show(scene, ui, self.mono_font)
