@@ -68,15 +68,23 @@ def _parse_size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def _cmd_render(args: argparse.Namespace) -> int:
-    from .render import RenderError
+def _load(name: str):
+    """The scene ``name`` (a file or preset), or None after one line per problem on stderr."""
     from .scene import SceneError, load_scene
 
     try:
-        scene = load_scene(args.scene)
+        return load_scene(name)
     except SceneError as e:
         for p in e.problems:
-            print(f"{args.scene}: {p}", file=sys.stderr)
+            print(f"{name}: {p}", file=sys.stderr)
+        return None
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from .render import RenderError
+
+    scene = _load(args.scene)
+    if scene is None:
         return 1
     try:
         from .render.headless import render_scene, save_png
@@ -118,13 +126,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 def _cmd_export_c(args: argparse.Namespace) -> int:
     from .codegen import program_text, snippet_text
-    from .scene import SceneError, load_scene
+    from .scene import atomic_write
 
-    try:
-        scene = load_scene(args.scene)
-    except SceneError as e:
-        for p in e.problems:
-            print(f"{args.scene}: {p}", file=sys.stderr)
+    scene = _load(args.scene)
+    if scene is None:
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")
@@ -134,8 +139,7 @@ def _cmd_export_c(args: argparse.Namespace) -> int:
         sys.stdout.buffer.flush()
         return 0
     try:
-        with open(args.output, "wb") as f:
-            f.write(data)
+        atomic_write(args.output, data)
     except OSError as e:
         print(f"tutor export-c: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
         return 1

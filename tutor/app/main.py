@@ -10,7 +10,7 @@ from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
 
-from ..scene import Light, LightModel, Material, Scene, SceneError, State, load_scene, save_scene
+from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
 APP_NAME = "gl-lighting-tutor"
@@ -94,9 +94,7 @@ class App:
         path = os.path.abspath(path)
         self.ui.recent = [path] + [p for p in self.ui.recent if p != path][:9]
         try:
-            tmp = self.config / "recent.json.tmp"
-            tmp.write_text(json.dumps(self.ui.recent))
-            os.replace(tmp, self.config / "recent.json")
+            atomic_write(self.config / "recent.json", json.dumps(self.ui.recent).encode("utf-8"))
         except OSError:
             pass
 
@@ -148,10 +146,7 @@ class App:
         from ..codegen import program_text
 
         try:
-            tmp = path + ".tmp"
-            with open(tmp, "w", encoding="utf-8") as f:
-                f.write(program_text(self.doc.scene))
-            os.replace(tmp, path)
+            atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
             self.ui.status = f"wrote {path}"
         except OSError as e:
             self.ui.status = f"cannot write {path}: {e.strerror or e}"

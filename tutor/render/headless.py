@@ -92,20 +92,12 @@ def render_scene(scene: Scene, size: tuple[int, int] | None = None, view: str = 
 
 def save_png(image: np.ndarray, path: str | Path) -> None:
     """Write an (H, W, 3) uint8 image as PNG, atomically."""
-    import os
-    import tempfile
+    import io
 
     from PIL import Image
 
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=path.parent if str(path.parent) else ".")
-    os.close(fd)
-    try:
-        Image.fromarray(image, "RGB").save(tmp, format="PNG")
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    from ..scene import atomic_write
+
+    buf = io.BytesIO()
+    Image.fromarray(image, "RGB").save(buf, format="PNG")
+    atomic_write(path, buf.getvalue())

@@ -816,13 +816,14 @@ def dumps_scene(scene: Scene) -> str:
     return tomli_w.dumps(scene_to_dict(scene))
 
 
-def save_scene(scene: Scene, path: str | os.PathLike) -> None:
-    """Write the scene atomically: a temp file beside the target, fsync, rename.
+def atomic_write(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically: a temp file beside it, fsync, rename.
 
-    Either the old file or the complete new one is on disk, never half of one.
+    Either the old file or the complete new one is on disk, never half of one;
+    the file keeps the old file's permissions (or a new file's usual ones).
+    Every file the tutor writes goes through here (scenes, PNGs, C, settings).
     """
     path = Path(path)
-    text = dumps_scene(scene)
     directory = path.parent if str(path.parent) else Path(".")
     # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
     try:
@@ -833,10 +834,10 @@ def save_scene(scene: Scene, path: str | os.PathLike) -> None:
         mode = 0o666 & ~umask
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+        with os.fdopen(fd, "wb") as f:
             if hasattr(os, "fchmod"):  # POSIX
                 os.fchmod(f.fileno(), mode)
-            f.write(text)
+            f.write(data)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
@@ -854,3 +855,8 @@ def save_scene(scene: Scene, path: str | os.PathLike) -> None:
             os.close(dfd)
     except OSError:
         pass
+
+
+def save_scene(scene: Scene, path: str | os.PathLike) -> None:
+    """Write the scene atomically (see :func:`atomic_write`)."""
+    atomic_write(path, dumps_scene(scene).encode("utf-8"))
