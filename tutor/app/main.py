@@ -432,6 +432,14 @@ class App:
         rp.imgui_window_params.show_status_fps = True
         rp.imgui_window_params.remember_theme = False
         rp.fps_idling.fps_idle = 4.0
+        # hello_imgui asks for an 8x multisampled window by default. The UI is
+        # axis-aligned text and rectangles (imgui anti-aliases its own edges) and
+        # the 3D views render into their own textures, so multisampling the
+        # window buys nothing visible; on llvmpipe it multiplied every pixel the
+        # UI fills: 21 -> 8 ms an idle frame, 27 -> 14 ms a drag, at 1280 x 800.
+        gl_options = hello_imgui.OpenGlOptions()
+        gl_options.anti_aliasing_samples = 0
+        rp.renderer_backend_options.open_gl_options = gl_options
         if use_ini:
             rp.ini_folder_type = hello_imgui.IniFolderType.absolute_path
             rp.ini_filename = str(self.config / "layout.ini")
