@@ -82,6 +82,24 @@ def _snap(app, ctx):
     raise AssertionError("no snapshot")
 
 
+def _reveal(app, ctx, field):
+    """Scroll the command panel with the mouse wheel until ``field``'s number is
+    drawn (the panel submits only the lines in view)."""
+    from imgui_bundle import imgui
+
+    if field in app.ui.widget_ids:
+        return
+    win = imgui.internal.find_window_by_name("Command manipulation")
+    assert win is not None
+    ctx.mouse_move_to_pos(imgui.ImVec2(win.pos.x + win.size.x * 0.5, win.pos.y + win.size.y * 0.6))
+    for _ in range(40):
+        ctx.mouse_wheel_y(-2.0)
+        ctx.yield_(2)
+        if field in app.ui.widget_ids:
+            return
+    raise AssertionError(f"{field} never came into view in the command panel")
+
+
 def test_drag_shininess_changes_scene_code_and_pixels_then_undo(make_app):
     from imgui_bundle import imgui
 
@@ -95,6 +113,7 @@ def test_drag_shininess_changes_scene_code_and_pixels_then_undo(make_app):
         ctx.yield_(5)
         before_scene = app.doc.scene
         before_img = _snap(app, ctx)
+        _reveal(app, ctx, SHINY)
         ref = imgui.test_engine.TestRef(app.ui.widget_ids[SHINY])
         ctx.item_drag_with_delta(ref, imgui.ImVec2(120, 0))
         ctx.yield_(3)

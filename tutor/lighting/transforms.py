@@ -8,6 +8,7 @@ applies in order, like the GL calls that follow gluLookAt.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -106,12 +107,38 @@ def projection(camera: Camera, width: int, height: int) -> np.ndarray:
     return ortho(*widened_ortho(camera.ortho_box(), width, height))
 
 
+def _memo(fn):
+    """Cache a pure function of frozen (hashable) scene values; the matrices it
+    returns are read-only, so a caller cannot change the cached copy.  Dragging
+    one number builds a new scene that shares every other part, so the same
+    camera and transform lists come back frame after frame."""
+
+    def frozen(arg):
+        m = fn(arg)
+        m.flags.writeable = False
+        return m
+
+    cached = functools.lru_cache(maxsize=512)(frozen)
+
+    @functools.wraps(fn)
+    def wrapper(arg):
+        try:
+            return cached(arg)
+        except TypeError:  # not hashable (a list from a caller): compute it
+            return fn(arg)
+
+    wrapper.cache_clear = cached.cache_clear
+    return wrapper
+
+
+@_memo
 def view_matrix(camera: Camera) -> np.ndarray:
     """The viewing transform: gluLookAt, or the identity when there is none."""
     la = camera.look_at
     return np.eye(4) if la is None else look_at(la.eye, la.center, la.up)
 
 
+@_memo
 def transform_matrix(steps: tuple[Transform, ...]) -> np.ndarray:
     """The product of an object's transform list, in order (first call leftmost)."""
     m = np.eye(4)

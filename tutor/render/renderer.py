@@ -19,7 +19,7 @@ import numpy as np
 
 from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
-from ..scene import Object, Scene
+from ..scene import Object, Scene, object_materials
 from ..shaders import variants
 from . import glyphs
 from .uniforms import _mat4, object_uniforms, scene_uniforms
@@ -116,6 +116,7 @@ class Renderer:
         self._scene: Scene | None = None
         self._scene_uniforms: dict[str, bytes] = {}
         self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
+        self._object_cache: dict[tuple, tuple[bytes, np.ndarray]] = {}
         self._line_prog: moderngl.Program | None = None
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
@@ -153,9 +154,30 @@ class Renderer:
         if scene is self._scene:
             return
         self._scene_uniforms = scene_uniforms(scene)
-        self._objects = [object_uniforms(scene, i) for i in range(len(scene.objects))]
+        self._objects = [self._object_uniforms(scene, i) for i in range(len(scene.objects))]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
+
+    def _object_uniforms(self, scene: Scene, index: int) -> tuple[bytes, np.ndarray]:
+        """object_uniforms, remembered by everything it reads: dragging a light's
+        position or one object's number leaves the other objects' values as
+        they were, so they are not folded again (24 teapots: 24 foldings a frame)."""
+        obj = scene.objects[index]
+        lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
+                       for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
+        try:
+            key = (obj, scene.camera, scene.state.lighting, object_materials(scene, obj), lights,
+                   scene.light_model.ambient)
+            hit = self._object_cache.get(key)
+        except TypeError:
+            key, hit = None, None
+        if hit is None:
+            hit = object_uniforms(scene, index)
+            if key is not None:
+                if len(self._object_cache) > 1024:
+                    self._object_cache.clear()
+                self._object_cache[key] = hit
+        return hit
 
     def forget_unused_meshes(self, scene: Scene) -> None:
         """Release GPU meshes the scene no longer draws (after a structural edit)."""

@@ -18,7 +18,9 @@ def _lines(scene: Scene):
     """The spans split into lines: [(is_comment, [(text, field, spec), ...]), ...].
 
     Cached per scene (scenes are immutable): a frame that shows the same scene
-    does no codegen, no field lookups and no formatting.
+    does no codegen, no field lookups and no formatting.  A number's
+    NumberSpec is made when its line is first drawn (see _spec): a drag makes
+    a new scene every frame, and most of the lines are scrolled out of view.
     """
     if _CACHE["scene"] is scene:
         return _CACHE["lines"]
@@ -36,10 +38,18 @@ def _lines(scene: Scene):
     lines = []
     for line in raw:
         is_comment = bool(line) and line[0][1] is None and line[0][0].lstrip().startswith("/*")
-        lines.append((is_comment, [(text, field, NumberSpec(scene, field, text) if field else None)
-                                   for text, field in line]))
-    _CACHE["scene"], _CACHE["lines"] = scene, lines
+        lines.append((is_comment, line))
+    _CACHE["scene"], _CACHE["lines"], _CACHE["specs"] = scene, lines, {}
     return lines
+
+
+def _spec(scene: Scene, field: str, text: str) -> NumberSpec:
+    """The NumberSpec of a number of the cached scene, made once."""
+    specs = _CACHE["specs"]
+    spec = specs.get((field, text))
+    if spec is None:
+        spec = specs[(field, text)] = NumberSpec(scene, field, text)
+    return spec
 
 
 def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
@@ -47,7 +57,7 @@ def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
     if not items:
         imgui.dummy(imgui.ImVec2(1, imgui.get_text_line_height()))
         return
-    for j, (text, field, spec) in enumerate(items):
+    for j, (text, field) in enumerate(items):
         if j:
             imgui.same_line(0.0, 0.0)
         if field is None:
@@ -56,7 +66,7 @@ def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
             else:
                 imgui.text_unformatted(text)
         else:
-            e = code_number(scene, ui, field, text, spec)
+            e = code_number(scene, ui, field, text, _spec(scene, field, text))
             if e is not None:
                 edits.append(e)
 
@@ -84,8 +94,15 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.push_font(mono_font, 0.0)
     imgui.begin_child("code", imgui.ImVec2(0, 0), 0, imgui.WindowFlags_.horizontal_scrollbar)
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
-    for line in _lines(scene):
-        _line(scene, ui, line, edits)
+    lines = _lines(scene)
+    # Only the lines in view are submitted (every line is one text line high):
+    # teapots' code is 350 lines, of which about 40 show.
+    clipper = imgui.ListClipper()
+    clipper.begin(len(lines), imgui.get_text_line_height_with_spacing())
+    while clipper.step():
+        for k in range(clipper.display_start, clipper.display_end):
+            _line(scene, ui, lines[k], edits)
+    clipper.end()
     imgui.pop_style_var()
     imgui.end_child()
     if mono_font is not None:
