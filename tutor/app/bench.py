@@ -45,11 +45,13 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
     idle_frames = min(30, frames)
     idle: list[float] = []
     times: list[float] = []
+    cpu: list[float] = []  # the whole process's CPU time a frame (llvmpipe's threads too)
     info: dict = {}
-    state = {"last": None, "i": 0}
+    state = {"last": None, "i": 0, "cpu": None}
 
     def hook(app: App) -> None:
         now = time.perf_counter()
+        now_cpu = time.process_time()
         i = state["i"]
         state["i"] += 1
         if warmup <= i <= warmup + idle_frames and state["last"] is not None and i > warmup:
@@ -62,17 +64,17 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
             info["renders_before"] = dict(app.views.renders) if app.views else {}
         if i > warmup + idle_frames:
             times.append((now - state["last"]) * 1000.0)
-        state["last"] = now
-        if True:
-            k = i - warmup - idle_frames
-            if k >= frames:
-                info["compiles_after"] = app.views.renderer.compiles
-                info["renders_after"] = dict(app.views.renders)
-                info["gpu"] = app.views.gpu_objects()
-                app.runner_params.app_shall_exit = True
-                return
-            old = get_path(app.doc.scene, path)
-            app.apply([Edit(path, old, script_value(path, start, k + 1))], key=path)
+            cpu.append((now_cpu - state["cpu"]) * 1000.0)
+        state["last"], state["cpu"] = now, now_cpu
+        k = i - warmup - idle_frames
+        if k >= frames:
+            info["compiles_after"] = app.views.renderer.compiles
+            info["renders_after"] = dict(app.views.renders)
+            info["gpu"] = app.views.gpu_objects()
+            app.runner_params.app_shall_exit = True
+            return
+        old = get_path(app.doc.scene, path)
+        app.apply([Edit(path, old, script_value(path, start, k + 1))], key=path)
 
     app.frame_hooks.append(hook)
     app.run()
@@ -88,6 +90,8 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
             f"p50 {p50:.2f} ms, p90 {p90:.2f} ms, p99 {p99:.2f} ms")
     print(line, flush=True)
     if stats:
+        print(f"  CPU time a drag frame, all threads: p50 {np.percentile(cpu, 50):.2f} ms "
+              f"(2 cores: a frame takes at least half of it)", flush=True)
         if idle:
             print(f"  idle frames (nothing changed, nothing re-rendered): p50 {np.percentile(idle, 50):.2f} ms", flush=True)
         print(f"  programs compiled during the drag: {compiled} "

@@ -17,6 +17,7 @@ trigraphs, or make the compiler warn.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 import unicodedata
@@ -28,6 +29,14 @@ __all__ = ["c_double", "c_float", "c_int", "comment_lines", "comment_text", "ide
 
 def c_float(x: float) -> str:
     """A GLfloat literal for ``np.float32(x)``: shortest round trip, ``f`` suffix."""
+    # cached: the command panel writes the whole snippet again for every frame of
+    # a drag, and nearly all of its numbers are the same as in the last frame
+    # (the sign is part of the key: -0.0 == 0.0, but they print differently)
+    return _c_float(float(x), math.copysign(1.0, x) < 0)
+
+
+@functools.lru_cache(maxsize=8192)
+def _c_float(x: float, negative: bool) -> str:
     with np.errstate(over="ignore", under="ignore"):
         f = np.float32(x)
     if np.isnan(f):
@@ -78,6 +87,7 @@ def _safe_char(ch: str) -> str:
     return ch
 
 
+@functools.lru_cache(maxsize=4096)  # pure, and the command panel asks again every frame of a drag
 def comment_text(text: str) -> str:
     """One line of text that is safe inside ``/* ... */`` (no newline in the result).
 

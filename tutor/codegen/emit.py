@@ -523,11 +523,20 @@ def _emit(out: list[Span], lines: list, indent: str = "") -> None:
 def _merge(spans: list[Span]) -> list[Span]:
     """Adjacent plain-text spans joined into one."""
     out: list[Span] = []
+    run: list[str] = []  # the plain text since the last number, joined once
     for s in spans:
-        if s.field is None and out and out[-1].field is None:
-            out[-1] = Span(out[-1].text + s.text, None)
-        elif s.text:
-            out.append(s)
+        if s.field is None:
+            run.append(s.text)
+        else:
+            text = "".join(run)
+            if text:
+                out.append(Span(text, None))
+            run = []
+            if s.text:
+                out.append(s)
+    text = "".join(run)
+    if text:
+        out.append(Span(text, None))
     return out
 
 

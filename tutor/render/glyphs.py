@@ -8,6 +8,7 @@ axes are red x, green y, blue z.  :func:`world_camera` frames all of it.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -34,11 +35,19 @@ class WorldCamera:
         return np.asarray(self.center) + self.distance * d
 
     def view(self) -> np.ndarray:
-        return transforms.look_at(self.eye(), self.center, (0.0, 1.0, 0.0))
+        return _orbit_view(self)
 
     def projection(self, width: int, height: int) -> np.ndarray:
         near = max(self.distance * 0.01, 1e-3)
         return transforms.perspective(self.fovy, width / height, near, self.distance * 20.0)
+
+
+@functools.lru_cache(maxsize=64)
+def _orbit_view(cam: WorldCamera) -> np.ndarray:
+    """The world camera's gluLookAt (read-only: it is shared)."""
+    m = transforms.look_at(cam.eye(), cam.center, (0.0, 1.0, 0.0))
+    m.flags.writeable = False
+    return m
 
 
 def scene_points(scene: Scene) -> np.ndarray:
@@ -89,6 +98,12 @@ class _Lines:
         if not self.pts:
             return np.zeros((0, 3), np.float32), np.zeros((0, 4), np.float32)
         return np.asarray(self.pts, np.float32), np.asarray(self.cols, np.float32)
+
+
+def glyph_key(scene: Scene, size: float) -> tuple:
+    """Everything :func:`glyph_lines` reads: equal keys, equal lines (a drag of a
+    material number leaves the glyphs as they were)."""
+    return (scene.lights, scene.camera, scene.size, tuple(o.transform for o in scene.objects), size)
 
 
 def glyph_lines(scene: Scene, size: float) -> tuple[np.ndarray, np.ndarray]:

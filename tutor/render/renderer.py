@@ -121,7 +121,7 @@ class Renderer:
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
         self._list: list[_Item] = []
-        self._lines: tuple | None = None  # (scene, size, vbo, vao, count)
+        self._lines: tuple | None = None  # (glyph_key, vbo, vao, count)
 
     # -- caches -----------------------------------------------------------------
     def program(self, key: variants.ProgramKey) -> moderngl.Program:
@@ -285,18 +285,24 @@ class Renderer:
             vs, fs = variants.line_sources()
             self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
         size = cam.distance / 2.6
-        if self._lines is None or self._lines[0] is not scene or self._lines[1] != size:
-            if self._lines is not None:
-                self._lines[2].release()
-                self._lines[3].release()
+        key = glyphs.glyph_key(scene, size)
+        if self._lines is None or self._lines[0] != key:
             pos, col = glyphs.glyph_lines(scene, size)
             data = np.hstack([pos, col]).astype("f4") if len(pos) else np.zeros((2, 7), "f4")
-            vbo = ctx.buffer(data.tobytes())
-            vao = ctx.vertex_array(self._line_prog, [(vbo, "3f 4f", "in_position", "in_color")])
-            self._lines = (scene, size, vbo, vao, len(pos))
+            if self._lines is not None and self._lines[1].size >= data.nbytes:
+                vbo, vao = self._lines[1], self._lines[2]  # dragging a light: same buffer, new lines
+                vbo.write(data.tobytes())
+            else:
+                if self._lines is not None:
+                    self._lines[1].release()
+                    self._lines[2].release()
+                vbo = ctx.buffer(reserve=max(data.nbytes * 2, 4096))
+                vbo.write(data.tobytes())
+                vao = ctx.vertex_array(self._line_prog, [(vbo, "3f 4f", "in_position", "in_color")])
+            self._lines = (key, vbo, vao, len(pos))
         self._line_prog["u_mvp"].write(_mat4(cam.projection(w, h) @ cam.view()))
-        if self._lines[4]:
-            self._lines[3].render(moderngl.LINES, vertices=self._lines[4])
+        if self._lines[3]:
+            self._lines[2].render(moderngl.LINES, vertices=self._lines[3])
 
     def release(self) -> None:
         self._list_scene, self._list_params, self._list = None, None, []
@@ -308,8 +314,8 @@ class Renderer:
         self.programs.clear()
         self._uniforms.clear()
         if self._lines is not None:
+            self._lines[1].release()
             self._lines[2].release()
-            self._lines[3].release()
             self._lines = None
         if self._line_prog is not None:
             self._line_prog.release()

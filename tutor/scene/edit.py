@@ -13,6 +13,7 @@ scene; the old one is untouched (undo keeps it).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import re
 from typing import Any
 
@@ -21,7 +22,9 @@ from .model import Object, Scene
 _TOKEN = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\.")
 
 
-def _parse(path: str) -> list[str | int]:
+@functools.lru_cache(maxsize=4096)
+def _parse(path: str) -> tuple[str | int, ...]:
+    """The keys of a path (cached: the code panel looks up every number's field)."""
     parts: list[str | int] = []
     pos = 0
     while pos < len(path):
@@ -33,7 +36,7 @@ def _parse(path: str) -> list[str | int]:
         elif m.group(2) is not None:
             parts.append(int(m.group(2)))
         pos = m.end()
-    return parts
+    return tuple(parts)
 
 
 def _get(node: Any, key: str | int) -> Any:
@@ -52,8 +55,13 @@ def _get(node: Any, key: str | int) -> Any:
     return getattr(node, key)
 
 
-def _field_names(node: Any) -> set[str]:
-    return {f.name for f in dataclasses.fields(node)}
+def _field_names(node: Any) -> frozenset[str]:
+    return _type_field_names(type(node))
+
+
+@functools.lru_cache(maxsize=None)
+def _type_field_names(cls: type) -> frozenset[str]:
+    return frozenset(f.name for f in dataclasses.fields(cls))
 
 
 def _set(node: Any, key: str | int, value: Any) -> Any:

@@ -9,7 +9,7 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
-from .widgets import COMMENT, ERROR, NumberSpec, code_number
+from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
 
 _CACHE: dict = {"scene": None, "lines": []}
 
@@ -94,6 +94,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.push_font(mono_font, 0.0)
     imgui.begin_child("code", imgui.ImVec2(0, 0), 0, imgui.WindowFlags_.horizontal_scrollbar)
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
+    push_code_style()
     lines = _lines(scene)
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
@@ -103,6 +104,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         for k in range(clipper.display_start, clipper.display_end):
             _line(scene, ui, lines[k], edits)
     clipper.end()
+    pop_code_style()
     imgui.pop_style_var()
     imgui.end_child()
     if mono_font is not None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 from imgui_bundle import imgui
 
 from ...scene import Scene, get_path
@@ -54,28 +56,41 @@ class NumberSpec:
     def __init__(self, scene: Scene, path: str, text: str) -> None:
         self.path, self.text = path, text
         self.value = float(get_path(scene, path))
-        self.fmt = _fmt_for(text)
-        self.speed = drag_speed(path)
-        self.lo, self.hi = value_range(path)
-        self.label = "##" + path
+        self.fmt, self.speed, self.lo, self.hi, self.label = _number_style(path, text)
 
 
-def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpec | None = None) -> Edit | None:
-    """A number in the C code: looks like text, press and drag to change it."""
-    if spec is None:
-        spec = NumberSpec(scene, path, text)
-    value = spec.value
-    width = imgui.calc_text_size(text).x + 2.0
+@functools.lru_cache(maxsize=4096)
+def _number_style(path: str, text: str) -> tuple[str, float, float, float, str]:
+    """What a number's widget needs besides its value: the same from frame to frame of a drag."""
+    lo, hi = value_range(path)
+    return _fmt_for(text), drag_speed(path), lo, hi, "##" + path
+
+
+def push_code_style() -> None:
+    """The look of code numbers (frames invisible until hovered); pop_code_style() undoes it.
+    Pushed once around the whole code listing, not once a number."""
     imgui.push_style_color(imgui.Col_.frame_bg, imgui.ImVec4(0, 0, 0, 0))
     imgui.push_style_color(imgui.Col_.frame_bg_hovered, imgui.ImVec4(0.25, 0.35, 0.28, 1.0))
     imgui.push_style_color(imgui.Col_.frame_bg_active, imgui.ImVec4(0.2, 0.45, 0.3, 1.0))
-    imgui.push_style_color(imgui.Col_.text, NUMBER)
     imgui.push_style_var(imgui.StyleVar_.frame_padding, imgui.ImVec2(1, 0))
-    imgui.set_next_item_width(width)
+
+
+def pop_code_style() -> None:
+    imgui.pop_style_var()
+    imgui.pop_style_color(3)
+
+
+def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpec | None = None) -> Edit | None:
+    """A number in the C code: looks like text, press and drag to change it (between
+    push_code_style() and pop_code_style())."""
+    if spec is None:
+        spec = NumberSpec(scene, path, text)
+    value = spec.value
+    imgui.set_next_item_width(imgui.calc_text_size(text).x + 2.0)
+    imgui.push_style_color(imgui.Col_.text, NUMBER)
     changed, new = imgui.drag_float(spec.label, value, spec.speed, spec.lo, spec.hi, spec.fmt,
                                     imgui.SliderFlags_.no_round_to_format)
-    imgui.pop_style_var()
-    imgui.pop_style_color(4)
+    imgui.pop_style_color()
     _mark(ui, path)
     tooltip_for(scene, path)
     if changed and new != value:
