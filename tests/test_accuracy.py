@@ -126,6 +126,35 @@ def test_auto_chooses_the_fewest_that_pass_and_explains(off):
     assert meas == [] and "fixed" in text
 
 
+def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, monkeypatch):
+    """choose_setting (the app's auto): each shading's own fewest slices, then the faster;
+    the times are injected here, so the choice is checked for both outcomes."""
+    from tutor import tessellation as tess
+
+    s = scene_of(SPHERE, shininess=60.0, per_pixel=False)
+    own = {m: choose_tessellation(s, 0, method=m, offscreen=off)[0] for m in ("gouraud", "per_pixel")}
+    assert dict(own["per_pixel"])["slices"] < dict(own["gouraud"])["slices"]  # per pixel needs fewer slices
+
+    def timed(ms):
+        monkeypatch.setattr(tess, "frame_ms", lambda o, scene, **k: ms["per_pixel" if scene.state.per_pixel else "gouraud"])
+
+    timed({"gouraud": 1.0, "per_pixel": 2.0})
+    method, args, text, meas = tess.choose_setting(s, 0, offscreen=off)
+    assert (method, args) == ("gouraud", own["gouraud"])
+    assert text.startswith("Gouraud shading.") and "per-pixel shading would need" in text and "auto takes it" in text
+    timed({"gouraud": 3.0, "per_pixel": 2.0})
+    method, args, text, meas = tess.choose_setting(s, 0, offscreen=off)
+    assert (method, args) == ("per_pixel", own["per_pixel"])
+    assert set(meas) == {"gouraud", "per_pixel"} and meas["per_pixel"][0] == 2.0
+    # a shading that never meets the threshold is not chosen, however fast: with levels
+    # only up to per-pixel's own, Gouraud (which needs more slices) never gets there
+    levels = tuple(n for n in tess.AUTO_LEVELS if n <= dict(own["per_pixel"])["slices"])
+    timed({"gouraud": 1.0, "per_pixel": 9.0})
+    method, args, text, meas = tess.choose_setting(s, 0, offscreen=off, levels=levels)
+    assert not meas["gouraud"][1][-1]["ok"] and meas["per_pixel"][1][-1]["ok"]
+    assert method == "per_pixel" and "Gouraud shading never got within the threshold" in text
+
+
 def test_pareto_front_and_verdict():
     rows = [dict(ms=1.0, e=0.5), dict(ms=2.0, e=0.1), dict(ms=1.5, e=0.6), dict(ms=3.0, e=0.1), dict(ms=4.0, e=0.0)]
     front = accuracy.pareto_front(rows, "e")
@@ -133,6 +162,17 @@ def test_pareto_front_and_verdict():
     ok, fastest, ratio = accuracy.pareto_verdict(rows, rows[3], "e")
     assert not ok and fastest is rows[1] and ratio == pytest.approx(1.5)
     assert accuracy.pareto_verdict(rows, rows[1], "e")[0]
+
+
+def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
+    from tutor.tessellation import AUTO_SHARE
+
+    slow_good = dict(ms=5.0, over2_interior=AUTO_SHARE / 2)
+    fast_good = dict(ms=2.0, over2_interior=AUTO_SHARE)
+    fast_bad = dict(ms=1.0, over2_interior=AUTO_SHARE * 3)
+    assert accuracy.choose_auto([slow_good, fast_good, fast_bad]) is fast_good
+    assert accuracy.choose_auto([slow_good, fast_bad]) is slow_good  # never one that misses the threshold
+    assert accuracy.choose_auto([dict(ms=3.0, over2_interior=0.5), fast_bad]) is fast_bad  # none meets it: the fastest
 
 
 def test_rows_have_every_field_and_are_finite(off):
@@ -144,7 +184,10 @@ def test_rows_have_every_field_and_are_finite(off):
     finally:
         bench.release()
     assert [(r["method"], r["level"]) for r in rows[:6]] == [(m, n) for n in (4, 16) for m in METHODS]
-    assert [r["label"] for r in rows[6:]] == ["auto", "auto"]
+    autos = rows[6:]
+    assert sorted(r["label"] for r in autos) == ["auto", "auto-alone"]  # one per shading, one chosen
+    assert {r["method"] for r in autos} == {"gouraud", "per_pixel"}
+    assert accuracy.choose_auto(autos)["label"] == "auto"
     for r in rows:
         assert set(accuracy.FIELDS) <= set(r)
         assert all(np.isfinite(r[k]) for k in accuracy.FIELDS if isinstance(r[k], float))

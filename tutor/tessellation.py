@@ -5,8 +5,14 @@ about the same angular step both ways: sphere ``slices = n, stacks = n / 2``
 (stacks span half a circle), cone and cylinder ``slices = n, stacks =
 n / 2``, torus ``rings = n, sides = n / 2`` (never below GLUT's minimum).
 
-:func:`choose_tessellation` is ``auto``: the fewest slices and stacks whose
-Gouraud picture, for the current view, lights and material, stays within a
+``auto`` is :func:`choose_setting`, the coarsest model that is good enough:
+for Gouraud and for per-pixel shading it asks :func:`choose_tessellation`
+for the fewest slices, times both, and takes the faster (on llvmpipe a small
+highlight makes per-pixel shading at a moderate tessellation cheaper than
+Gouraud at a fine one).
+
+:func:`choose_tessellation` is one shading's part: the fewest slices and stacks whose
+picture (Gouraud by default), for the current view, lights and material, stays within a
 threshold (default 2/255) of per-pixel shading on the exact surface (the
 ray-cast ground truth of :mod:`tutor.bench.groundtruth`) on at least 99% of
 the object's pixels (those within 1 px of its outline excluded: a polygon's
@@ -238,7 +244,8 @@ def frame_ms(offscreen, scene: Scene, frames: int = 15, warmup: int = 3) -> floa
     return float(np.median(times) * 1e3)
 
 
-def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None, offscreen=None):
+def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None, offscreen=None,
+                   levels=AUTO_LEVELS):
     """``auto`` choosing the shading too: Gouraud's and per-pixel's ``auto`` tessellations, timed; the faster wins.
 
     Returns ``(method, args, explanation, measurements)``; ``measurements``
@@ -255,7 +262,7 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     try:
         res = {}
         for method in ("gouraud", "per_pixel"):
-            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off)
+            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off, levels)
             obj = dataclasses.replace(scene.objects[object_index], args=args)
             alone = with_method(dataclasses.replace(scene, objects=(obj,)), method)
             ok = bool(meas) and meas[-1]["ok"]
@@ -266,6 +273,11 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     good = [m for m in res if res[m][4]] or list(res)
     best = min(good, key=lambda m: res[m][0])
     other = "per_pixel" if best == "gouraud" else "gouraud"
-    text = (f"{res[best][2]} Chosen over {other.replace('_', '-')} ({res[other][0]:.2f} ms per frame"
-            f"{'' if res[other][4] else ', never within the threshold'}) because it draws in {res[best][0]:.2f} ms.")
+    names = {"gouraud": "Gouraud", "per_pixel": "per-pixel"}
+    first, second = CURVED[scene.objects[object_index].shape][:2]
+    oa = dict(res[other][1])
+    text = (f"{names[best]} shading. {res[best][2]} {names[other]} shading"
+            f"{' would need' if res[other][4] else ' never got within the threshold, even at'} "
+            f"{first} {oa[first]} x {second} {oa[second]} and draws in {res[other][0]:.2f} ms a frame; "
+            f"{names[best]} draws in {res[best][0]:.2f} ms, so auto takes it.")
     return best, res[best][1], text, {m: (v[0], v[3]) for m, v in res.items()}

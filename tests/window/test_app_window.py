@@ -497,11 +497,15 @@ def test_auto_tessellation_is_one_undoable_edit_with_its_explanation(make_app):
     t0, t1 = before.objects[0], after.objects[0]
     assert out["entries1"] == out["entries0"] + 1  # one undo entry
     assert (t1.arg("rings"), t1.arg("sides")) != (t0.arg("rings"), t0.arg("sides"))
-    assert dataclasses.replace(t1, args=t0.args) == t0  # only the tessellation changed
+    assert dataclasses.replace(t1, args=t0.args) == t0  # only the tessellation changed, and maybe the shading
     assert after.objects[1:] == before.objects[1:] and after.lights == before.lights
+    shading = "per-pixel" if after.state.per_pixel else "Gouraud"
+    assert dataclasses.replace(after.state, per_pixel=before.state.per_pixel) == before.state
     note = out["note"]
     assert note["index"] == 0 and not note.get("error")
-    assert f"rings {t1.arg('rings')}" in note["text"] and "pixels" in note["text"]  # what and why
+    text = note["text"]
+    assert text.startswith(f"{shading} shading.") and "auto takes it" in text  # which shading, and why
+    assert f"rings {t1.arg('rings')}" in text and "pixels" in text  # what and why
     assert out["shown"] > 0  # drawn under the button
     assert out["kept"] and out["gone"]
     assert out["mid"] == after

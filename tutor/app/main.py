@@ -287,19 +287,24 @@ class App:
             return False
         obj = scene.objects[index]
         try:
-            new, text = auto_tessellation(scene, index, self.ctx)
+            new, state, text = auto_tessellation(scene, index, self.ctx)
         except Exception as e:  # the ground truth or GL refused: say why
             self.ui.auto_note = {"index": index, "structure": structure_key(scene), "text": f"auto: {e}", "error": True}
             self.ui.status = f"auto: {e}"
             return False
         finally:
             self._restore_gl()
-        ok = self.apply([Edit(f"objects[{index}]", obj, new)])
-        if ok and new == obj:
-            text += " (The object was already tessellated so: nothing changed.)"
+        edits = [Edit(f"objects[{index}]", obj, new)]
+        if state != scene.state:
+            edits.append(Edit("state", scene.state, state))
+        ok = self.apply(edits)
+        if ok and new == obj and state == scene.state:
+            text += " (The object was already tessellated and shaded so: nothing changed.)"
         self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
                              "text": text if ok else f"auto chose {dict(new.args)}, but {self.ui.error}"}
-        self.ui.status = "auto: " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape]) if ok else self.ui.error
+        shading = "per-pixel" if state.per_pixel else ("flat" if state.shade_model == "flat" else "Gouraud")
+        self.ui.status = ("auto: " + shading + ", " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape])
+                          if ok else self.ui.error)
         return ok
 
     # -- per frame -------------------------------------------------------------

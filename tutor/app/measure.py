@@ -16,7 +16,7 @@ import dataclasses
 
 from ..bench.accuracy import METHOD_NAMES, Bench, _row, iter_rows
 from ..render.headless import Offscreen
-from ..tessellation import CURVED, METHODS, choose_tessellation, measure, method_of, with_method
+from ..tessellation import CURVED, METHODS, choose_setting, measure, method_of, with_method
 from .state import AccuracyState
 
 LEVELS = (4, 8, 16, 32, 64, 128)
@@ -123,11 +123,22 @@ class AccuracySweep:
 
 
 def auto_tessellation(scene, index: int, ctx=None):
-    """``choose_tessellation`` for ``scene.objects[index]`` drawn on ``ctx``: (new object, explanation)."""
+    """``auto`` for ``scene.objects[index]`` drawn on ``ctx``: the coarsest model that is good enough.
+
+    :func:`tutor.tessellation.choose_setting`: Gouraud's and per-pixel
+    shading's fewest slices (each :func:`choose_tessellation`), timed, the
+    faster of those that meet the threshold.  Returns (new object, new state,
+    explanation); the state differs from the scene's only when the shading
+    changes (per-pixel shading is scene-wide, and the explanation says so).
+    """
     obj = scene.objects[index]
     off = Offscreen(*scene.size, ctx=ctx)
     try:
-        args, text, _ = choose_tessellation(scene, index, offscreen=off)
+        method, args, text, _ = choose_setting(scene, index, offscreen=off)
     finally:
         off.release()
-    return dataclasses.replace(obj, args=tuple(args)), text
+    state = with_method(scene, method).state
+    if state != scene.state and len(scene.objects) > 1:
+        text += (f" The shading is the whole scene's: the other objects are now "
+                 f"{'shaded per pixel' if method == 'per_pixel' else 'Gouraud shaded'} too.")
+    return dataclasses.replace(obj, args=tuple(args)), state, text

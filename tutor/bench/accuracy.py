@@ -18,10 +18,14 @@ reports:
   share of pixels off by more than 2/255, all pixels and "interior" (the
   pixels within 1 px of the exact silhouette left out).
 
-Then ``auto`` (:func:`tutor.tessellation.choose_tessellation`) for Gouraud
-and for per-pixel shading, measured the same way, and whether each lands on
-the Pareto front: within 10% of the fastest setting that reaches the same
-error (share of interior pixels off by more than 2/255).
+Then ``auto``, the coarsest model that is good enough: for Gouraud and for
+per-pixel shading the fewest slices that meet the threshold
+(:func:`tutor.tessellation.choose_tessellation`), measured the same way; auto
+takes the faster of the two (:func:`choose_auto`, as
+:func:`tutor.tessellation.choose_setting` does in the app), and the report
+says whether it lands on the Pareto front: within 10% of the fastest setting
+that reaches the same error (share of interior pixels off by more than
+2/255).  The shading not chosen is reported too ("auto-alone").
 
 Rows go to the CSV as they are measured (an interrupted sweep keeps them);
 the chart (error against ms per frame, log scales, the Pareto front drawn,
@@ -156,6 +160,12 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
             for m, s, t in zip(METHODS, variants, times):
                 yield _row(name, m, level, "", s, t, measure(b.off, truth, s))
         if auto and curved:
+            # auto is the coarsest model that is good enough: each shading's own
+            # fewest slices (choose_tessellation), then the faster of the two that
+            # meet the threshold (as tessellation.choose_setting decides).  Both
+            # rows come out; the chosen one is labelled "auto", the other
+            # "auto-alone" (that shading's tessellation, not chosen).
+            autos = []
             for k, method in enumerate(("gouraud", "per_pixel")):
                 if progress:
                     progress(len(levels) + k, steps, f"auto {method}")
@@ -166,7 +176,11 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
                 s = with_method(dataclasses.replace(scene, objects=tuple(objs)), method)
                 lvl = s.objects[curved[0]].arg(CURVED[s.objects[curved[0]].shape][0])
                 t = b.time_frames([s], frames)[0]
-                yield _row(name, method, lvl, "auto", s, t, measure(b.off, truth, s))
+                autos.append(_row(name, method, lvl, "auto-alone", s, t, measure(b.off, truth, s)))
+            chosen = choose_auto(autos)
+            for r in autos:
+                r["label"] = "auto" if r is chosen else "auto-alone"
+                yield r
         if progress:
             progress(steps, steps, "done")
     finally:
@@ -194,6 +208,14 @@ def pareto_front(rows: list[dict], key: str = ERROR_KEY) -> list[dict]:
             front.append(r)
             best = r[key]
     return front
+
+
+def choose_auto(autos: list[dict]) -> dict:
+    """Of each shading's auto row, the one auto picks: the fastest of those that
+    meet the threshold (at most AUTO_SHARE of interior pixels off by > 2/255),
+    else the fastest of all."""
+    meet = [r for r in autos if r[ERROR_KEY] <= AUTO_SHARE] or autos
+    return min(meet, key=lambda r: r["ms"])
 
 
 def pareto_verdict(rows: list[dict], auto_row: dict, key: str = ERROR_KEY) -> tuple[bool, dict, float]:
@@ -336,20 +358,18 @@ def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: P
 
 def report_pareto(rows: list[dict], out=None) -> list[tuple[dict, bool, dict, float]]:
     out = out or sys.stdout
-    plain = [r for r in rows if r["label"] != "auto"]
+    plain = [r for r in rows if not r["label"].startswith("auto")]
     verdicts = []
-    for a in (r for r in rows if r["label"] == "auto"):
+    # the shading auto did not choose first, then auto itself
+    for a in sorted((r for r in rows if r["label"].startswith("auto")), key=lambda r: r["label"] == "auto"):
         ok, fastest, ratio = pareto_verdict(plain + [a], a)
         verdicts.append((a, ok, fastest, ratio))
-        print(f"auto {METHOD_NAMES[a['method']]} ({a['args']}): {a['ms']:.2f} ms, {100 * a[ERROR_KEY]:.2f}% of interior "
+        what = ("auto (the shading and the slices)" if a["label"] == "auto"
+                else f"{METHOD_NAMES[a['method']]}'s own fewest slices (not chosen)")
+        print(f"{what}: {METHOD_NAMES[a['method']]} ({a['args']}): {a['ms']:.2f} ms, {100 * a[ERROR_KEY]:.2f}% of interior "
               f"pixels off by > 2/255; fastest setting at least as accurate: {METHOD_NAMES[fastest['method']]} "
               f"level {fastest['level']}{' (auto)' if fastest['label'] else ''} {fastest['ms']:.2f} ms: "
-              f"auto/fastest = {ratio:.2f} -> {'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
-    if len(verdicts) == 2:  # tessellation.choose_setting: the faster of the two autos that meet the threshold
-        meet = [v for v in verdicts if v[0][ERROR_KEY] <= AUTO_SHARE] or verdicts
-        a, ok, fastest, ratio = min(meet, key=lambda v: v[0]["ms"])
-        print(f"auto choosing the shading too (choose_setting): {METHOD_NAMES[a['method']]} {a['args']}, "
-              f"auto/fastest = {ratio:.2f} -> {'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
+              f"ratio {ratio:.2f} -> {'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
     return verdicts
 
 

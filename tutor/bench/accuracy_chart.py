@@ -101,14 +101,17 @@ def _panel(draw: ImageDraw.ImageDraw, x0: int, y0: int, rows, key, title, floor,
     for r in rows:
         x, y = X(r["ms"]), Y(r[key])
         c = COLORS[r["method"]]
-        if r["label"] == "auto":
+        if r["label"].startswith("auto"):
+            chosen = r["label"] == "auto"
             star = []
             for k in range(10):
                 a = -math.pi / 2 + k * math.pi / 5
-                rad = 10 if k % 2 == 0 else 4.5
+                rad = (10 if chosen else 8) if k % 2 == 0 else (4.5 if chosen else 3.5)
                 star.append((x + rad * math.cos(a), y + rad * math.sin(a)))
-            draw.polygon(star, fill=c, outline=(0, 0, 0))
-            draw.text((x + 9, y + 6), f"auto {r['level']}", fill=(0, 0, 0), font=small, anchor="lt")
+            # auto's choice filled; the other shading's own auto tessellation hollow
+            draw.polygon(star, fill=c if chosen else (246, 246, 246), outline=(0, 0, 0) if chosen else c)
+            draw.text((x + 9, y + 6), f"auto {r['level']}" if chosen else f"({r['level']})",
+                      fill=(0, 0, 0) if chosen else c, font=small, anchor="lt")
         else:
             on = id(r) in front_ids.get(key, ())
             rad = 5 if on else 4
@@ -130,7 +133,7 @@ def save_chart(rows: list[dict], path) -> None:
         srows = [r for r in rows if r["scene"] == name]
         y0 = si * (PH + head)
         draw.text((10, y0 + 8), f"{name}: error against the ray-cast ground truth vs frame time; "
-                  f"dark line = Pareto front, stars = auto, numbers = slices", fill=(0, 0, 0), font=fonts[2])
+                  f"dark line = Pareto front, filled star = auto, hollow = the other shading's fewest slices, numbers = slices", fill=(0, 0, 0), font=fonts[2])
         front_ids = {key: {id(r) for r in pareto_front(srows, key)} for key, _, _ in PANELS}
         for pi, (key, title, floor) in enumerate(PANELS):
             _panel(draw, pi * PW, y0 + head, srows, key, title, floor, fonts, front_ids)

@@ -144,12 +144,13 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
 def _auto(scene: Scene, ui: UiState, i: int) -> None:
     """The "auto (choose slices)" button and, until the next structural change, what it chose and why."""
     p = f"objects[{i}]"
-    if imgui.button(f"auto (choose slices)##{p}"):
+    if imgui.button(f"auto (choose shading and slices)##{p}"):
         ui.request("auto_tessellation", i)
         ui.status = f"auto: measuring {p} ..."
     ui.widget_ids[f"auto:{p}"] = imgui.get_item_id()
-    imgui.set_item_tooltip("The fewest slices and stacks whose Gouraud picture stays within 2/255 of per-pixel "
-                           "shading on the exact surface, for this view, lights and material (one undoable edit).")
+    imgui.set_item_tooltip("The coarsest model that is good enough: for Gouraud and for per-pixel shading, the fewest "
+                           "slices and stacks whose picture stays within 2/255 of the lighting equation on the exact "
+                           "surface, for this view, lights and material; then the faster of the two (one undoable edit).")
     note = ui.auto_note
     if note is not None and note.get("structure") != structure_key(scene):
         note = ui.auto_note = None  # an object or light added, removed or replaced: the note no longer applies
