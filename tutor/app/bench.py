@@ -30,8 +30,6 @@ def script_value(path: str, start: float, frame: int) -> float:
 
 
 def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800), quiet: bool = False) -> int:
-    from imgui_bundle import hello_imgui
-
     from .main import App
 
     app = App(scene, name, size=size, use_ini=False, offer_autosave=False)

@@ -116,7 +116,7 @@ def breakdown(scene: Scene, p: Pick):
         rows.append((f"GL_LIGHT{lt.id}", None,
                      f"attenuation {lt.attenuation[0]:.4g}   spot {lt.spot[0]:.4g}   "
                      f"N.L {lt.n_dot_l[0]:.4g}   N.H {lt.n_dot_h[0]:.4g}"))
-        rows.append((f"  ambient", tuple(lt.ambient[0]), "att * spot * a_cm * a_cl"))
-        rows.append((f"  diffuse", tuple(lt.diffuse[0]), "att * spot * max(N.L,0) * d_cm * d_cl"))
-        rows.append((f"  specular", tuple(lt.specular[0]), "att * spot * max(N.H,0)^s * s_cm * s_cl"))
+        rows.append(("  ambient", tuple(lt.ambient[0]), "att * spot * a_cm * a_cl"))
+        rows.append(("  diffuse", tuple(lt.diffuse[0]), "att * spot * max(N.L,0) * d_cm * d_cl"))
+        rows.append(("  specular", tuple(lt.specular[0]), "att * spot * max(N.H,0)^s * s_cm * s_cl"))
     return shading, terms, rows, tuple(total)

@@ -27,7 +27,6 @@ from typing import NamedTuple
 import numpy as np
 
 from ..scene import Material, Object, Scene, presets
-from ..scene.model import Light
 from . import cfmt
 
 

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 from imgui_bundle import imgui
 
 from ...codegen import snippet_spans

@@ -9,7 +9,7 @@ from imgui_bundle import imgui
 
 from ...scene import Scene
 from ..state import Edit, UiState, spin_by
-from .widgets import DIM, ERROR
+from .widgets import DIM
 
 TERM_LABELS = {
     "all": "everything",
