@@ -164,6 +164,17 @@ def test_pareto_front_and_verdict():
     assert accuracy.pareto_verdict(rows, rows[1], "e")[0]
 
 
+def test_verdict_uses_the_side_by_side_times_when_there_are_some():
+    rival = dict(ms=1.0, over2_interior=0.001, method="per_pixel", level=64)
+    auto = dict(ms=3.0, over2_interior=0.005, paired={"ms": 1.05, "rivals": [(rival, 1.0)]})
+    ok, fastest, ratio = accuracy.pareto_verdict([rival, auto], auto)
+    assert ok and fastest is rival and ratio == pytest.approx(1.05)  # not 3.0: the paired run decides
+    auto["paired"] = {"ms": 1.3, "rivals": [(rival, 1.0)]}
+    assert not accuracy.pareto_verdict([rival, auto], auto)[0]
+    auto["paired"] = {"ms": 0.9, "rivals": [(rival, 1.0)]}
+    assert accuracy.pareto_verdict([rival, auto], auto) == (True, auto, 1.0)
+
+
 def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
     from tutor.tessellation import AUTO_SHARE
 

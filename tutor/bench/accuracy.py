@@ -152,20 +152,23 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
         if progress:
             progress(0, steps, "ground truth")
         truth = ground_truth(scene, size)
+        swept = []  # (row, scene): auto is re-timed against these
         for done, level in enumerate(levels):
             if progress:
                 progress(done, steps, f"level {level}")
             variants = [with_method(with_level(scene, level), m) for m in METHODS]
             times = b.time_frames(variants, frames)
             for m, s, t in zip(METHODS, variants, times):
-                yield _row(name, m, level, "", s, t, measure(b.off, truth, s))
+                row = _row(name, method=m, level=level, label="", scene=s, times=t, err=measure(b.off, truth, s))
+                swept.append((row, s))
+                yield row
         if auto and curved:
             # auto is the coarsest model that is good enough: each shading's own
             # fewest slices (choose_tessellation), then the faster of the two that
             # meet the threshold (as tessellation.choose_setting decides).  Both
             # rows come out; the chosen one is labelled "auto", the other
-            # "auto-alone" (that shading's tessellation, not chosen).
-            autos = []
+            # "auto-alone" (that shading's own tessellation, not chosen).
+            found = []
             for k, method in enumerate(("gouraud", "per_pixel")):
                 if progress:
                     progress(len(levels) + k, steps, f"auto {method}")
@@ -173,13 +176,16 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
                 for i in curved:
                     args, _, _ = choose_tessellation(scene, i, size=size, method=method, offscreen=b.off)
                     objs[i] = dataclasses.replace(objs[i], args=args)
-                s = with_method(dataclasses.replace(scene, objects=tuple(objs)), method)
+                found.append((method, with_method(dataclasses.replace(scene, objects=tuple(objs)), method)))
+            times = b.time_frames([s for _, s in found], frames)  # the two interleaved: a fair choice
+            autos = []
+            for (method, s), t in zip(found, times):
                 lvl = s.objects[curved[0]].arg(CURVED[s.objects[curved[0]].shape][0])
-                t = b.time_frames([s], frames)[0]
-                autos.append(_row(name, method, lvl, "auto-alone", s, t, measure(b.off, truth, s)))
-            chosen = choose_auto(autos)
-            for r in autos:
+                autos.append((_row(name, method, lvl, "auto-alone", s, t, measure(b.off, truth, s)), s))
+            chosen = choose_auto([r for r, _ in autos])
+            for r, s in autos:
                 r["label"] = "auto" if r is chosen else "auto-alone"
+                _pair(b, r, s, swept, frames)
                 yield r
         if progress:
             progress(steps, steps, "done")
@@ -210,6 +216,20 @@ def pareto_front(rows: list[dict], key: str = ERROR_KEY) -> list[dict]:
     return front
 
 
+def _pair(bench, auto_row: dict, auto_scene, swept: list, frames: int, rivals: int = 3) -> None:
+    """Time an auto setting again, interleaved frame by frame with the fastest
+    swept settings that are at least as accurate (``rivals`` of them, by their
+    sweep times): the Pareto verdict compares times measured side by side, not
+    minutes apart on a noisy machine.  Stores ``auto_row["paired"]``: the
+    rivals' rows and the paired medians (auto's first)."""
+    reach = sorted((p for p in swept if p[0][ERROR_KEY] <= auto_row[ERROR_KEY]), key=lambda p: p[0]["ms"])[:rivals]
+    if not reach:
+        return
+    times = bench.time_frames([auto_scene] + [s for _, s in reach], frames)
+    meds = [float(np.median(t)) for t in times]
+    auto_row["paired"] = {"ms": meds[0], "rivals": [(r, m) for (r, _), m in zip(reach, meds[1:])]}
+
+
 def choose_auto(autos: list[dict]) -> dict:
     """Of each shading's auto row, the one auto picks: the fastest of those that
     meet the threshold (at most AUTO_SHARE of interior pixels off by > 2/255),
@@ -219,7 +239,17 @@ def choose_auto(autos: list[dict]) -> dict:
 
 
 def pareto_verdict(rows: list[dict], auto_row: dict, key: str = ERROR_KEY) -> tuple[bool, dict, float]:
-    """(within 10%?, the fastest row reaching auto's error, auto's ms / that row's ms)."""
+    """(within 10%?, the fastest row reaching auto's error, auto's ms / that row's ms).
+
+    Where the auto row was re-timed side by side with its rivals (``paired``,
+    see :func:`_pair`), those paired times decide; else the rows' own."""
+    paired = auto_row.get("paired")
+    if paired and key == ERROR_KEY:
+        fastest, ms = min(paired["rivals"], key=lambda p: p[1])
+        if paired["ms"] <= ms:  # auto itself is the fastest that accurate
+            return True, auto_row, 1.0
+        ratio = paired["ms"] / ms
+        return ratio <= PARETO_SLACK, fastest, ratio
     reach = [r for r in rows if r[key] <= auto_row[key]]
     fastest = min(reach, key=lambda r: r["ms"])
     ratio = auto_row["ms"] / fastest["ms"]
@@ -279,10 +309,12 @@ def print_table(rows: list[dict], out=None) -> None:
     print(f"{'method':10s} {'level':>5s} {'tessellation':>18s} {'tris':>7s} {'ms':>7s} | "
           f"{'mean':>6s} {'max':>4s} {'>2/255':>7s} | {'mean_in':>7s} {'max_in':>6s} {'>2_in':>7s}", file=out)
     for r in rows:
-        tag = METHOD_NAMES[r["method"]] + ("*" if r["label"] == "auto" else "")
+        tag = METHOD_NAMES[r["method"]] + {"auto": "*", "auto-alone": "+"}.get(r["label"], "")
         print(f"{tag:10s} {r['level']:5d} {r['args'][-18:]:>18s} {r['triangles']:7d} {r['ms']:7.2f} | "
               f"{r['mean']:6.2f} {r['max']:4.0f} {100 * r['over2']:6.2f}% | {r['mean_interior']:7.3f} "
               f"{r['max_interior']:6.0f} {100 * r['over2_interior']:6.2f}%", file=out)
+    if any(r["label"].startswith("auto") for r in rows):
+        print("* auto's choice (shading and slices); + the other shading at its own fewest slices", file=out)
 
 
 def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> list[tuple[int, dict]]:
@@ -366,10 +398,17 @@ def report_pareto(rows: list[dict], out=None) -> list[tuple[dict, bool, dict, fl
         verdicts.append((a, ok, fastest, ratio))
         what = ("auto (the shading and the slices)" if a["label"] == "auto"
                 else f"{METHOD_NAMES[a['method']]}'s own fewest slices (not chosen)")
+        paired = a.get("paired")
+        if paired:
+            rivals = ", ".join(f"{METHOD_NAMES[r['method']]} {r['level']} {ms:.2f} ms" for r, ms in paired["rivals"])
+            timing = (f"timed side by side with the fastest settings at least as accurate: auto {paired['ms']:.2f} ms, "
+                      f"{rivals}")
+        else:
+            timing = (f"fastest setting at least as accurate: {METHOD_NAMES[fastest['method']]} level "
+                      f"{fastest['level']} {fastest['ms']:.2f} ms")
         print(f"{what}: {METHOD_NAMES[a['method']]} ({a['args']}): {a['ms']:.2f} ms, {100 * a[ERROR_KEY]:.2f}% of interior "
-              f"pixels off by > 2/255; fastest setting at least as accurate: {METHOD_NAMES[fastest['method']]} "
-              f"level {fastest['level']}{' (auto)' if fastest['label'] else ''} {fastest['ms']:.2f} ms: "
-              f"ratio {ratio:.2f} -> {'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
+              f"pixels off by > 2/255; {timing}: ratio {ratio:.2f} -> "
+              f"{'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
     return verdicts
 
 
