@@ -436,7 +436,7 @@ class App:
         rp.imgui_window_params.show_status_bar = True
         rp.imgui_window_params.show_status_fps = True
         rp.imgui_window_params.remember_theme = False
-        rp.fps_idling.fps_idle = 4.0
+        rp.fps_idling.fps_idle = 1.0  # idle (no input for a few seconds): one frame a second
         # hello_imgui asks for an 8x multisampled window by default. The UI is
         # axis-aligned text and rectangles (imgui anti-aliases its own edges) and
         # the 3D views render into their own textures, so multisampling the
