@@ -237,3 +237,28 @@ def test_gl_errors_are_not_swallowed(off):
 def test_unknown_view_is_an_error(off):
     with pytest.raises(RenderError, match="not 'screen' or 'world'"):
         off.renderer.draw(load_scene("light"), off.fbo, view="side")
+
+
+def test_flushing_in_runs_draws_the_same_picture(off, monkeypatch):
+    """A mesh bigger than two flush runs is drawn in runs with a glFlush between
+    them (llvmpipe rasterizes one run while it bins the next): not one pixel changes,
+    for one big mesh and for many small ones."""
+    from tutor.render import renderer
+    from tutor.render.glflush import gl_flush
+
+    big = dc.replace(load_scene("lightmaterial"),
+                     objects=(Object(shape="sphere", args=(("radius", 1.0), ("slices", 128), ("stacks", 96)),
+                                     material=Material(specular=(1, 1, 1, 1), shininess=40.0)),))
+    calls = []
+    monkeypatch.setattr(renderer, "gl_flush", lambda: calls.append(1) or gl_flush())
+    for scene in (big, load_scene("teapots")):
+        monkeypatch.setattr(renderer, "FLUSH_TRIANGLES", 10**9)
+        off.renderer._list_scene = None
+        whole = off.render(scene)
+        assert not calls
+        monkeypatch.setattr(renderer, "FLUSH_TRIANGLES", 1000)
+        off.renderer._list_scene = None
+        runs = off.render(scene)
+        assert len(calls) >= 10
+        assert np.array_equal(whole, runs)
+        calls.clear()

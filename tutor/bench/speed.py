@@ -111,21 +111,23 @@ class _PassThrough:
         import moderngl
 
         from ..lighting import transforms
+        from ..render.renderer import render_flushed
         from ..render.uniforms import _mat4
 
         w, h = fbo.size
         if scene is not self._scene:  # prepared once, as the renderer prepares its draw list
             proj = transforms.projection(scene.camera, w, h)
-            self._items = [(self.renderer.gpu_mesh(o).vao(self.ctx, self.prog), _mat4(proj @ transforms.modelview(scene, o)))
-                           for o in scene.objects]
+            self._items = [(self.renderer.gpu_mesh(o).vao(self.ctx, self.prog), _mat4(proj @ transforms.modelview(scene, o)),
+                            self.renderer.gpu_mesh(o).count // 3) for o in scene.objects]
             self._scene = scene
         fbo.use()
         fbo.clear(*scene.clear_color, depth=1.0)
         self.ctx.enable(moderngl.DEPTH_TEST) if scene.state.depth_test else self.ctx.disable(moderngl.DEPTH_TEST)
         mvp = self.prog["u_mvp"]
-        for vao, m in self._items:
+        unflushed = 0
+        for vao, m, triangles in self._items:
             mvp.write(m)
-            vao.render()
+            unflushed = render_flushed(vao, triangles, unflushed)  # flushed as the renderer flushes
 
 
 def run(frames: int, size: tuple[int, int], names: list[str]) -> int:

@@ -22,7 +22,12 @@ from ..lighting import transforms
 from ..scene import Object, Scene, object_materials
 from ..shaders import variants
 from . import glyphs
+from .glflush import gl_flush
 from .uniforms import _mat4, object_uniforms, scene_uniforms
+
+#: Triangles drawn between two glFlush calls (see tutor.render.glflush): 24
+#: teapots (3,136 triangles each) flushed every 4 teapots drew fastest.
+FLUSH_TRIANGLES = 12000
 
 GL_CLIP_DISTANCE0 = 0x3000
 
@@ -35,6 +40,24 @@ def _object_mesh(obj: Object):
     if obj.shape == "triangles":
         return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
     return mesh_for(obj.shape, **obj.arg_dict)
+
+
+def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0) -> int:
+    """Draw an indexed triangle list, with a glFlush every FLUSH_TRIANGLES triangles
+    (a big mesh in runs of that many, in order: the same picture).  ``unflushed``
+    counts the triangles drawn since the last flush; the new count is returned."""
+    if triangles <= 2 * FLUSH_TRIANGLES:
+        vao.render(moderngl.TRIANGLES)
+        unflushed += triangles
+        if unflushed >= FLUSH_TRIANGLES:  # let llvmpipe rasterize these while the next are binned
+            gl_flush()
+            unflushed = 0
+        return unflushed
+    for first in range(0, triangles, FLUSH_TRIANGLES):
+        n = min(FLUSH_TRIANGLES, triangles - first)
+        vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * first)
+        gl_flush()
+    return 0
 
 
 def _mesh_key(obj: Object):
@@ -74,10 +97,11 @@ class _GpuMesh:
 class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
-    __slots__ = ("vao", "uniforms", "values", "front_face")
+    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles")
 
-    def __init__(self, vao, uniforms, values, front_face) -> None:
+    def __init__(self, vao, uniforms, values, front_face, triangles: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
+        self.triangles = triangles
 
 
 class _Uniforms:
@@ -230,6 +254,7 @@ class Renderer:
             ctx.enable(moderngl.CULL_FACE)
             ctx.cull_face = cull
         front_face = None
+        unflushed = 0
         for item in items:
             uniforms = item.uniforms
             if uniforms.last is not item:  # a program keeps its uniforms: write only what changed
@@ -241,7 +266,7 @@ class Renderer:
             if item.front_face != front_face:
                 ctx.front_face = front_face = item.front_face
             t0 = time.perf_counter()
-            item.vao.render(moderngl.TRIANGLES)
+            unflushed = render_flushed(item.vao, item.triangles, unflushed)
             self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
@@ -275,7 +300,7 @@ class Renderer:
             prog = self.program(key)
             slots, modelview = self._objects[index]
             items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
-                               {"u_object": _mat4(outer @ modelview) + slots}, obj.front_face))
+                               {"u_object": _mat4(outer @ modelview) + slots}, obj.front_face, gm.count // 3))
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 
