@@ -318,3 +318,22 @@ def test_accuracy_sweep_says_why_it_cannot_measure():
     sweep = AccuracySweep(load_scene("spotlight"), st, None, size=(80, 60), levels=(4,), frames=1)
     assert st.running and not sweep.step()
     assert not st.running and "teapot" in st.error and "Traceback" not in st.error and not st.rows
+
+
+@pytest.mark.parametrize("bad", ["lights[0]..", "lights[0].", ".lights", "lights..diffuse", "lights[0]diffuse",
+                                 "lights[x]", "", "lights[0].diffuse[2]."])
+def test_malformed_field_paths_are_refused(bad):
+    from tutor.scene import set_path
+
+    scene = load_scene("light")
+    with pytest.raises(KeyError, match="bad field path"):
+        get_path(scene, bad)
+    with pytest.raises(KeyError, match="bad field path"):
+        set_path(scene, bad, 1.0)
+
+
+def test_well_formed_paths_still_read():
+    scene = load_scene("hw5")
+    assert get_path(scene, "lights[0].diffuse[2]") == scene.lights[0].diffuse[2]
+    assert get_path(scene, "materials.wood.diffuse") == scene.material_dict["wood"].diffuse
+    assert get_path(scene, "objects[6].slices") == scene.objects[6].arg("slices")

@@ -20,11 +20,16 @@ from typing import Any
 from .model import Object, Scene
 
 _TOKEN = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\.")
+#: a name, then any number of ``.name`` and ``[index]``: ``lights[0].diffuse[2]``
+_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*")
 
 
 @functools.lru_cache(maxsize=4096)
 def _parse(path: str) -> tuple[str | int, ...]:
     """The keys of a path (cached: the code panel looks up every number's field)."""
+    if not _PATH.fullmatch(path):
+        raise KeyError(f"bad field path {path!r}: expected a name, then .name or [index] parts, "
+                       f"as in 'lights[0].diffuse[2]'")
     parts: list[str | int] = []
     pos = 0
     while pos < len(path):
