@@ -13,7 +13,7 @@ Gouraud at a fine one).
 
 :func:`choose_tessellation` is one shading's part: the fewest slices and stacks whose
 picture (Gouraud by default), for the current view, lights and material, stays within a
-threshold (default 2/255) of per-pixel shading on the exact surface (the
+threshold (default 2/255) of the equation evaluated per pixel on the exact surface (the
 ray-cast ground truth of :mod:`tutor.bench.groundtruth`) on at least 99% of
 the object's pixels (those within 1 px of its outline excluded: a polygon's
 outline always differs from the exact one by a fraction of a pixel).  It
@@ -192,17 +192,18 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
             tail = (f" The next coarser, {names[0]} {pa[names[0]]} x {names[1]} {pa[names[1]]}, left "
                     f"{100 * prev['share_over_threshold']:.1f}% of them off.")
         text = (f"{obj.shape}: {names[0]} {a[names[0]]}, {names[1]} {a[names[1]]} ({chosen['triangles']:,} triangles): "
-                f"the fewest whose {method_name} picture stays within {limit:.0f}/255 of per-pixel shading on the "
-                f"exact surface on {100 * (1 - AUTO_SHARE):.0f}% of its pixels in this view "
+                f"the fewest whose {method_name} picture stays within {limit:.0f}/255 of the equation evaluated "
+                f"per pixel on the exact surface on {100 * (1 - AUTO_SHARE):.0f}% of its pixels in this view "
                 f"({100 * chosen['share_over_threshold']:.2f}% off, worst {chosen['max_interior']:.0f}/255): "
                 f"{why_size}; {why_hl}.{tail}")
         return chosen["args"], text, measurements
     last = measurements[-1]
     a = dict(last["args"])
     text = (f"{obj.shape}: no tessellation up to {names[0]} {a[names[0]]} x {names[1]} {a[names[1]]} brings "
-            f"{method_name} within {limit:.0f}/255 of per-pixel shading on {100 * (1 - AUTO_SHARE):.0f}% of its "
-            f"pixels ({100 * last['share_over_threshold']:.1f}% still off): {why_size}; {why_hl}. "
-            f"Use per-pixel shading; {names[0]} {a[names[0]]} is the finest tried.")
+            f"{method_name} within {limit:.0f}/255 of the equation evaluated per pixel on the exact surface on "
+            f"{100 * (1 - AUTO_SHARE):.0f}% of its pixels ({100 * last['share_over_threshold']:.1f}% still off): "
+            f"{why_size}; {why_hl}. {'Use per-pixel shading; ' if method != 'per_pixel' else ''}"
+            f"{names[0]} {a[names[0]]} is the finest tried.")
     return last["args"], text, measurements
 
 
