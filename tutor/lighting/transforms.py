@@ -107,9 +107,9 @@ def projection(camera: Camera, width: int, height: int) -> np.ndarray:
     return ortho(*widened_ortho(camera.ortho_box(), width, height))
 
 
-def _memo(fn):
-    """Cache a pure function of frozen (hashable) scene values; the matrices it
-    returns are read-only, so a caller cannot change the cached copy.  Dragging
+def frozen_cache(fn):
+    """Cache a one-argument pure function of frozen (hashable) values; the matrices
+    it returns are read-only, so a caller cannot change the cached copy.  Dragging
     one number builds a new scene that shares every other part, so the same
     camera and transform lists come back frame after frame."""
 
@@ -127,18 +127,17 @@ def _memo(fn):
         except TypeError:  # not hashable (a list from a caller): compute it
             return fn(arg)
 
-    wrapper.cache_clear = cached.cache_clear
     return wrapper
 
 
-@_memo
+@frozen_cache
 def view_matrix(camera: Camera) -> np.ndarray:
     """The viewing transform: gluLookAt, or the identity when there is none."""
     la = camera.look_at
     return np.eye(4) if la is None else look_at(la.eye, la.center, la.up)
 
 
-@_memo
+@frozen_cache
 def transform_matrix(steps: tuple[Transform, ...]) -> np.ndarray:
     """The product of an object's transform list, in order (first call leftmost)."""
     m = np.eye(4)

@@ -8,7 +8,6 @@ axes are red x, green y, blue z.  :func:`world_camera` frames all of it.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 
@@ -42,12 +41,10 @@ class WorldCamera:
         return transforms.perspective(self.fovy, width / height, near, self.distance * 20.0)
 
 
-@functools.lru_cache(maxsize=64)
+@transforms.frozen_cache
 def _orbit_view(cam: WorldCamera) -> np.ndarray:
-    """The world camera's gluLookAt (read-only: it is shared)."""
-    m = transforms.look_at(cam.eye(), cam.center, (0.0, 1.0, 0.0))
-    m.flags.writeable = False
-    return m
+    """The world camera's gluLookAt (cached, read-only)."""
+    return transforms.look_at(cam.eye(), cam.center, (0.0, 1.0, 0.0))
 
 
 def scene_points(scene: Scene) -> np.ndarray:

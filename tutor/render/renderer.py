@@ -178,17 +178,19 @@ class Renderer:
         if scene is self._scene:
             return
         self._scene_uniforms = scene_uniforms(scene)
-        self._objects = [self._object_uniforms(scene, i) for i in range(len(scene.objects))]
+        # what object_uniforms reads of the lights: the same for every object
+        lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
+                       for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
+        self._objects = [self._object_uniforms(scene, i, lights) for i in range(len(scene.objects))]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
-    def _object_uniforms(self, scene: Scene, index: int) -> tuple[bytes, np.ndarray]:
-        """object_uniforms, remembered by everything it reads: dragging a light's
-        position or one object's number leaves the other objects' values as
-        they were, so they are not folded again (24 teapots: 24 foldings a frame)."""
+    def _object_uniforms(self, scene: Scene, index: int, lights: tuple) -> tuple[bytes, np.ndarray]:
+        """object_uniforms, remembered by everything it reads (``lights``: the enabled
+        lights' ids and colors): dragging a light's position or one object's number
+        leaves the other objects' values as they were, so they are not folded again
+        (24 teapots: 24 foldings a frame)."""
         obj = scene.objects[index]
-        lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
-                       for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
         try:
             key = (obj, scene.camera, scene.state.lighting, object_materials(scene, obj), lights,
                    scene.light_model.ambient)

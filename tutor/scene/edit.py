@@ -19,7 +19,7 @@ from typing import Any
 
 from .model import Object, Scene
 
-_TOKEN = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\.")
+_TOKEN = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]")
 #: a name, then any number of ``.name`` and ``[index]``: ``lights[0].diffuse[2]``
 _PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*")
 
@@ -30,18 +30,7 @@ def _parse(path: str) -> tuple[str | int, ...]:
     if not _PATH.fullmatch(path):
         raise KeyError(f"bad field path {path!r}: expected a name, then .name or [index] parts, "
                        f"as in 'lights[0].diffuse[2]'")
-    parts: list[str | int] = []
-    pos = 0
-    while pos < len(path):
-        m = _TOKEN.match(path, pos)
-        if m is None:
-            raise KeyError(f"bad field path {path!r} at {pos}")
-        if m.group(1) is not None:
-            parts.append(m.group(1))
-        elif m.group(2) is not None:
-            parts.append(int(m.group(2)))
-        pos = m.end()
-    return tuple(parts)
+    return tuple(name if name else int(index) for name, index in _TOKEN.findall(path))
 
 
 def _get(node: Any, key: str | int) -> Any:

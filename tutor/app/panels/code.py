@@ -9,7 +9,7 @@ from ...scene import Scene
 from ..state import Edit, UiState
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
 
-_CACHE: dict = {"scene": None, "lines": []}
+_CACHE: dict = {"scene": None, "lines": [], "specs": {}}
 
 
 def _lines(scene: Scene):
