@@ -14,7 +14,7 @@ import pytest
 from tutor.bench import accuracy
 from tutor.bench.groundtruth import GroundTruthError, errors, ground_truth
 from tutor.scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
-from tutor.tessellation import choose_tessellation, level_args, measure, with_level, with_method
+from tutor.tessellation import choose_tessellation, level_args, measure, with_level, with_shading
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,7 @@ def scene_of(*objects, shininess=30.0, size=(160, 120), **state):
     return Scene(
         size=size, clear_color=(0.05, 0.05, 0.1, 1.0),
         camera=Camera(look_at=LookAt((0.5, 1.0, 4.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)), perspective=Perspective(45, 1, 20)),
-        state=State(**{"lighting": True, "depth_test": True, "per_pixel": True, **state}),
+        state=State(**{"lighting": True, "depth_test": True, "shading": "per-pixel", **state}),
         lights=(Light(id=0, position=(1, 1, 1, 0)), Light(id=1, position=(-2, 0.5, 2, 1), diffuse=(0.3, 0.3, 0.5, 1))),
         objects=tuple(dc.replace(o, material=mat) for o in objects),
     )
@@ -106,7 +106,7 @@ def test_level_args_respect_glut_minimums():
 
 
 def test_auto_chooses_the_fewest_that_pass_and_explains(off):
-    s = scene_of(SPHERE, per_pixel=False)
+    s = scene_of(SPHERE, shading="smooth")
     args, text, meas = choose_tessellation(s, 0, offscreen=off)
     assert meas[-1]["ok"] and not any(m["ok"] for m in meas[:-1])
     assert dict(args)["slices"] == meas[-1]["level"]
@@ -120,7 +120,7 @@ def test_auto_chooses_the_fewest_that_pass_and_explains(off):
     finally:
         small.release()
     assert dict(args_small)["slices"] <= dict(args)["slices"]
-    args_dull, _, _ = choose_tessellation(scene_of(SPHERE, shininess=5.0, per_pixel=False), 0, offscreen=off)
+    args_dull, _, _ = choose_tessellation(scene_of(SPHERE, shininess=5.0, shading="smooth"), 0, offscreen=off)
     assert dict(args_dull)["slices"] < dict(args)["slices"]
     fixed, text, meas = choose_tessellation(scene_of(SHAPES["cube"]), 0, offscreen=off)
     assert meas == [] and "fixed" in text
@@ -131,28 +131,28 @@ def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, mon
     the times are injected here, so the choice is checked for both outcomes."""
     from tutor import tessellation as tess
 
-    s = scene_of(SPHERE, shininess=60.0, per_pixel=False)
-    own = {m: choose_tessellation(s, 0, method=m, offscreen=off)[0] for m in ("gouraud", "per_pixel")}
-    assert dict(own["per_pixel"])["slices"] < dict(own["gouraud"])["slices"]  # per pixel needs fewer slices
+    s = scene_of(SPHERE, shininess=60.0, shading="smooth")
+    own = {m: choose_tessellation(s, 0, method=m, offscreen=off)[0] for m in ("smooth", "per-pixel")}
+    assert dict(own["per-pixel"])["slices"] < dict(own["smooth"])["slices"]  # per pixel needs fewer slices
 
     def timed(ms):
-        monkeypatch.setattr(tess, "frame_ms", lambda o, scene, **k: ms["per_pixel" if scene.state.per_pixel else "gouraud"])
+        monkeypatch.setattr(tess, "frame_ms", lambda o, scene, **k: ms["per-pixel" if scene.state.shading == "per-pixel" else "smooth"])
 
-    timed({"gouraud": 1.0, "per_pixel": 2.0})
+    timed({"smooth": 1.0, "per-pixel": 2.0})
     method, args, text, meas = tess.choose_setting(s, 0, offscreen=off)
-    assert (method, args) == ("gouraud", own["gouraud"])
-    assert text.startswith("Gouraud shading.") and "per-pixel shading would need" in text and "auto takes it" in text
-    timed({"gouraud": 3.0, "per_pixel": 2.0})
+    assert (method, args) == ("smooth", own["smooth"])
+    assert text.startswith("Smooth shading.") and "Per-pixel shading would need" in text and "auto takes it" in text
+    timed({"smooth": 3.0, "per-pixel": 2.0})
     method, args, text, meas = tess.choose_setting(s, 0, offscreen=off)
-    assert (method, args) == ("per_pixel", own["per_pixel"])
-    assert set(meas) == {"gouraud", "per_pixel"} and meas["per_pixel"][0] == 2.0
+    assert (method, args) == ("per-pixel", own["per-pixel"])
+    assert set(meas) == {"smooth", "per-pixel"} and meas["per-pixel"][0] == 2.0
     # a shading that never meets the threshold is not chosen, however fast: with levels
     # only up to per-pixel's own, Gouraud (which needs more slices) never gets there
-    levels = tuple(n for n in tess.AUTO_LEVELS if n <= dict(own["per_pixel"])["slices"])
-    timed({"gouraud": 1.0, "per_pixel": 9.0})
+    levels = tuple(n for n in tess.AUTO_LEVELS if n <= dict(own["per-pixel"])["slices"])
+    timed({"smooth": 1.0, "per-pixel": 9.0})
     method, args, text, meas = tess.choose_setting(s, 0, offscreen=off, levels=levels)
-    assert not meas["gouraud"][1][-1]["ok"] and meas["per_pixel"][1][-1]["ok"]
-    assert method == "per_pixel" and "Gouraud shading never got within the threshold" in text
+    assert not meas["smooth"][1][-1]["ok"] and meas["per-pixel"][1][-1]["ok"]
+    assert method == "per-pixel" and "Smooth shading never got within the threshold" in text
 
 
 def test_pareto_front_and_verdict():
@@ -165,7 +165,7 @@ def test_pareto_front_and_verdict():
 
 
 def test_verdict_uses_the_side_by_side_times_when_there_are_some():
-    rival = dict(ms=1.0, over2_interior=0.001, method="per_pixel", level=64)
+    rival = dict(ms=1.0, over2_interior=0.001, method="per-pixel", level=64)
     auto = dict(ms=3.0, over2_interior=0.005, paired={"ms": 1.05, "rivals": [(rival, 1.0)]})
     ok, fastest, ratio = accuracy.pareto_verdict([rival, auto], auto)
     assert ok and fastest is rival and ratio == pytest.approx(1.05)  # not 3.0: the paired run decides
@@ -187,7 +187,7 @@ def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
 
 
 def test_rows_have_every_field_and_are_finite(off):
-    from tutor.tessellation import METHODS
+    from tutor.scene.model import SHADINGS as METHODS
 
     bench = accuracy.Bench((160, 120))
     try:
@@ -197,13 +197,13 @@ def test_rows_have_every_field_and_are_finite(off):
     assert [(r["method"], r["level"]) for r in rows[:6]] == [(m, n) for n in (4, 16) for m in METHODS]
     autos = rows[6:]
     assert sorted(r["label"] for r in autos) == ["auto", "auto-alone"]  # one per shading, one chosen
-    assert {r["method"] for r in autos} == {"gouraud", "per_pixel"}
+    assert {r["method"] for r in autos} == {"smooth", "per-pixel"}
     assert accuracy.choose_auto(autos)["label"] == "auto"
     for r in rows:
         assert set(accuracy.FIELDS) <= set(r)
         assert all(np.isfinite(r[k]) for k in accuracy.FIELDS if isinstance(r[k], float))
     by = {(r["method"], r["level"]): r for r in rows}
-    assert by[("per_pixel", 16)]["mean_interior"] < by[("gouraud", 16)]["mean_interior"] < by[("flat", 16)]["mean_interior"]
+    assert by[("per-pixel", 16)]["mean_interior"] < by[("smooth", 16)]["mean_interior"] < by[("flat", 16)]["mean_interior"]
 
 
 def test_cli_writes_csv_and_chart(tmp_path, capsys):

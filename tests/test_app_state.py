@@ -301,9 +301,9 @@ def test_accuracy_sweep_steps_one_row_at_a_time():
         steps += 1
         assert len(st.rows) == steps and 0 < st.fraction <= 1
     assert not st.running and st.error == "" and len(st.rows) == 6
-    assert {r["method"] for r in st.rows} == {"flat", "gouraud", "per_pixel"}
+    assert {r["method"] for r in st.rows} == {"flat", "smooth", "per-pixel"}
     cur = st.current
-    assert cur is not None and cur["label"] == "current" and cur["method"] == "gouraud" and cur["level"] == 20
+    assert cur is not None and cur["label"] == "current" and cur["method"] == "smooth" and cur["level"] == 20
     assert cur["ms"] > 0 and cur["mean"] >= 0 and st.fraction == 1.0
 
 

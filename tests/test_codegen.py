@@ -279,8 +279,8 @@ def test_program_state_calls():
     scene = dataclasses.replace(
         _two_frame_scene(),
         state=State(
-            lighting=True, shade_model="flat", normalize=True, rescale_normal=True, cull_face="front",
-            color_material=ColorMaterial("back", "specular"), per_pixel=True,
+            lighting=True, shading="flat", normalize=True, rescale_normal=True, cull_face="front",
+            color_material=ColorMaterial("back", "specular"),
         ),
         objects=(
             Object(shape="teapot", args=(("size", 0.5),), transform=(Transform("translate", (1.0, 2.0, 3.0)), Transform("rotate", (30.0, 0.0, 1.0, 0.0)), Transform("scale", (2.0, 1.0, 1.0)))),
@@ -292,7 +292,9 @@ def test_program_state_calls():
                  "glEnable(GL_CULL_FACE);", "glEnable(GL_LIGHTING);", "glDisable(GL_DEPTH_TEST);"):
         assert call in prog, call
     assert prog.index("glColorMaterial(GL_BACK, GL_SPECULAR);") < prog.index("glEnable(GL_COLOR_MATERIAL);")
-    assert "per-pixel" in prog and "per-vertex" in prog
+    assert "per-pixel" not in prog
+    per_pixel = program_text(dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading="per-pixel")))
+    assert "glShadeModel(GL_SMOOTH);" in per_pixel and "per-pixel" in per_pixel and "per-vertex" in per_pixel
     assert "#include <GL/freeglut.h>" in prog  # glutSolidCylinder
     teapot = prog[prog.index("/* objects[0]"):prog.index("/* objects[1]")]
     order = [teapot.index(s) for s in ("glPushMatrix();", "glTranslatef(1.0f, 2.0f, 3.0f);", "glRotatef(30.0f, 0.0f, 1.0f, 0.0f);",

@@ -16,7 +16,7 @@ import pytest
 from tutor.bench.groundtruth import ground_truth
 from tutor.lighting import shade
 from tutor.scene import load_scene
-from tutor.tessellation import measure, with_level, with_method
+from tutor.tessellation import measure, with_level, with_shading
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # a NaN or an overflow fails the test
 
@@ -74,9 +74,9 @@ def test_gouraud_misses_a_highlight_smaller_than_a_triangle(offscreens):
     gouraud = off.render(s)
     assert diff(gouraud, truth.image)[region].max() > 100  # the highlight is missing
     assert gouraud[..., 1].max() < 60  # no pixel of the Gouraud sphere is anywhere near white
-    coarse_pp = off.render(with_method(s, "per_pixel"))
+    coarse_pp = off.render(with_shading(s, "per-pixel"))
     assert coarse_pp[..., 1].max() > 200  # per-pixel on the same 8 x 6 mesh shows it (displaced)
-    fine_pp = off.render(with_method(with_level(s, 64), "per_pixel"))
+    fine_pp = off.render(with_shading(with_level(s, 64), "per-pixel"))
     assert diff(fine_pp, truth.image)[region & ~truth.edge].max() <= 3  # and on a fine mesh recovers it
 
 
@@ -91,7 +91,7 @@ def test_narrow_spot_between_vertices_lights_nothing(offscreens):
     assert np.array_equal(lit, dark)  # Gouraud: exactly as if the spot were off
     truth = ground_truth(s)
     assert (diff(truth.image, dark) > 100).sum() > 500  # the truth has a pool of light
-    e = measure(off, truth, with_method(s, "per_pixel"))
+    e = measure(off, truth, with_shading(s, "per-pixel"))
     assert e["max_interior"] <= 2  # per-pixel shading recovers it
 
 
@@ -107,8 +107,8 @@ def test_flat_shading_facets(offscreens):
     colors = np.unique(flat[obj].reshape(-1, 3), axis=0)
     assert len(colors) <= 16 * 8 * 2  # one color per triangle at most
     ef = measure(off, truth, s)
-    eg = measure(off, truth, with_method(s, "gouraud"))
-    ep = measure(off, truth, with_method(s, "per_pixel"))
+    eg = measure(off, truth, with_shading(s, "smooth"))
+    ep = measure(off, truth, with_shading(s, "per-pixel"))
     assert ef["max_interior"] > 30
     assert eg["mean_interior"] < ef["mean_interior"] / 3
     assert ep["mean_interior"] < eg["mean_interior"]
@@ -125,7 +125,7 @@ def test_unnormalized_normals_under_a_scale(offscreens):
     assert wrong["mean_interior"] > 20 and wrong["over2_interior"] > 0.5
     assert np.all(np.isfinite(ground_truth(s).color))
     for fix in (dict(normalize=True), dict(rescale_normal=True)):
-        e = measure(off, meant, with_method(state(s, **fix), "per_pixel"))
+        e = measure(off, meant, with_shading(state(s, **fix), "per-pixel"))
         assert e["max_interior"] <= 3, fix
     # the eye-space normals are 2 long without the fix
     sh = shade(s, 0, np.array([[0.0, 0.0, 2.0]]), np.array([[0.0, 0.0, 1.0]]))
@@ -158,7 +158,7 @@ def test_shininess_zero_is_the_limit_of_small_shininess(offscreens):
     pos = c_small.front_terms.lights[0].n_dot_h > 0.01
     assert np.abs(c0.front - c_small.front)[pos].max() <= 2 / 255
     off = offscreens(*s.size)
-    e = measure(off, ground_truth(s), with_method(with_level(s, 64), "per_pixel"))
+    e = measure(off, ground_truth(s), with_shading(with_level(s, 64), "per-pixel"))
     assert e["over2_interior"] < 0.005  # only the hard edge at the terminator
 
 
@@ -170,8 +170,8 @@ def test_cutoff_180_is_no_spot_exactly(offscreens):
     off = offscreens(*s.size)
     spot180 = dc.replace(s, lights=(dc.replace(s.lights[0], spot_cutoff=180.0),))
     plain = dc.replace(s, lights=(dc.replace(s.lights[0], spot_cutoff=180.0, spot_direction=(0.0, 0.0, -1.0)),))
-    for method in ("gouraud", "per_pixel"):
-        assert np.array_equal(off.render(with_method(spot180, method)), off.render(with_method(plain, method)))
+    for method in ("smooth", "per-pixel"):
+        assert np.array_equal(off.render(with_shading(spot180, method)), off.render(with_shading(plain, method)))
     assert np.array_equal(ground_truth(spot180).image, ground_truth(plain).image)
 
 
@@ -189,7 +189,7 @@ def test_cutoff_90_is_a_half_space(offscreens):
     e = measure(off, truth, s)  # the preset draws per pixel
     assert e["max_interior"] <= 2
     # Gouraud: the floor's vertices at x = -2 get nothing, at x = 2 full light, so the edge is smeared
-    g = measure(off, truth, with_method(s, "gouraud"))
+    g = measure(off, truth, with_shading(s, "smooth"))
     assert g["max_interior"] > 30
 
 
@@ -247,9 +247,9 @@ def test_highlight_under_one_pixel(offscreens):
     truth = ground_truth(s)
     peak = truth.image[..., 1].max()
     assert peak > 130
-    fine_pp = off.render(with_method(with_level(s, 128), "per_pixel"))
+    fine_pp = off.render(with_shading(with_level(s, 128), "per-pixel"))
     assert abs(int(fine_pp[..., 1].max()) - int(peak)) <= 3  # per-pixel samples the same pixel centers
-    gouraud = off.render(with_method(s, "gouraud"))
+    gouraud = off.render(with_shading(s, "smooth"))
     assert peak - int(gouraud[..., 1].max()) > 80  # Gouraud at 16 slices loses it (measured 163 vs 55)
     from tutor.scene import Transform
 
@@ -273,7 +273,7 @@ def test_sphere_pole_and_cone_tip(offscreens):
     assert pole.sum() > 20
     g = off.render(s)
     assert diff(g, truth.image)[pole].max() > 40  # the 12-pointed star
-    pp = off.render(with_method(with_level(s, 64), "per_pixel"))
+    pp = off.render(with_shading(with_level(s, 64), "per-pixel"))
     assert diff(pp, truth.image)[pole].max() <= 3
     # the cone's apex: the normal is undefined at one point; nothing there is NaN
     cone = s.objects[1]
@@ -289,5 +289,5 @@ def test_sphere_pole_and_cone_tip(offscreens):
     assert all(np.all(np.isfinite(nrm)) for nrm in normals)
     assert np.all(np.isfinite(shade(s, 1, apex, normals[0][None, :]).front))
     cone_px = (truth.object_id == 1) & ~truth.edge
-    e = diff(off.render(with_method(with_level(s, 128), "per_pixel")), truth.image)[cone_px]
+    e = diff(off.render(with_shading(with_level(s, 128), "per-pixel")), truth.image)[cone_px]
     assert (e > 2).mean() < 0.01

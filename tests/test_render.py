@@ -40,7 +40,7 @@ def test_key_holds_structure_not_numbers():
     assert variants.key_for(set_path(s, "light_model.two_side", True), s.objects[0]) != k
     assert variants.key_for(set_path(s, "lights[0].enabled", False), s.objects[0]) != k
     assert variants.key_for(set_path(s, "lights[0].position", (1.0, 1.0, 1.0, 0.0)), s.objects[0]) != k
-    assert variants.key_for(set_path(s, "state.per_pixel", True), s.objects[0]).shading == "per_pixel"
+    assert variants.key_for(set_path(s, "state.shading", "per-pixel"), s.objects[0]).shading == "per-pixel"
 
 
 def test_sources_are_the_chunks_with_defines():
@@ -110,7 +110,7 @@ def _plane_scene(per_pixel: bool, shininess=60.0, local_viewer=True) -> Scene:
     return Scene(
         size=(200, 150),
         camera=Camera(look_at=LookAt((0.0, 0.0, 3.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)), perspective=Perspective(40.0, 1.0, 10.0)),
-        state=State(lighting=True, depth_test=True, per_pixel=per_pixel),
+        state=State(lighting=True, depth_test=True, shading="per-pixel" if per_pixel else "smooth"),
         light_model=LightModel(ambient=(0.1, 0.1, 0.1, 1.0), local_viewer=local_viewer),
         lights=(Light(id=0, position=(0.3, 0.2, 0.8, 1.0), spot_direction=(-0.2, -0.1, -1.0), spot_cutoff=40.0,
                       spot_exponent=4.0, linear_attenuation=0.4),),
@@ -174,7 +174,7 @@ def test_term_pictures_add_up_to_the_whole(off):
 def test_flat_shading_uses_the_last_vertex(off):
     """GL_FLAT: each triangle takes its last vertex's color (checked per triangle)."""
     verts = ((-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (0.0, 1.0, 0.0))
-    scene = Scene(size=(64, 64), state=State(shade_model="flat"),
+    scene = Scene(size=(64, 64), state=State(shading="flat"),
                   objects=(Object(shape="triangles", vertices=verts,
                                   colors=((1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0))),))
     img = Offscreen(64, 64, ctx=off.ctx).render(scene)

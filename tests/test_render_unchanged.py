@@ -25,9 +25,7 @@ SHADINGS = ("flat", "smooth", "per-pixel")
 
 
 def _with_shading(scene, shading: str):
-    st = dataclasses.replace(scene.state, shade_model="flat" if shading == "flat" else "smooth",
-                             per_pixel=shading == "per-pixel")
-    return dataclasses.replace(scene, state=st)
+    return dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading=shading))
 
 
 def _cases():

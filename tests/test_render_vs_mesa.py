@@ -91,11 +91,11 @@ def _ours(cache, scene):
 def test_preset_matches_mesa(display, offscreen_cache, tmp_path, name):
     scene = load_scene(name)
     ref = ch.compile_and_dump(scene, tmp_path, display=display)
-    if scene.state.per_pixel:
+    if scene.state.shading == "per-pixel":
         # GL 1.x has no per-pixel lighting: the export writes the per-vertex
         # equivalent (and says so), so that is what must match. Per-pixel
         # shading itself is checked against the numpy equation (test_render.py).
-        scene = dc.replace(scene, state=dc.replace(scene.state, per_pixel=False))
+        scene = dc.replace(scene, state=dc.replace(scene.state, shading="smooth"))
     stats = compare(ref, _ours(offscreen_cache, scene), name)
     print(name, stats)
     assert stats["ok"], stats

@@ -130,10 +130,9 @@ def rich_scene(rng: np.random.Generator) -> Scene:
         camera=camera,
         state=dataclasses.replace(
             base.state,
-            shade_model=["smooth", "flat"][int(rng.integers(2))],
+            shading=["smooth", "flat", "per-pixel"][int(rng.integers(3))],
             cull_face=["none", "back", "front", "front_and_back"][int(rng.integers(4))],
             depth_test=bool(rng.random() < 0.5),
-            per_pixel=bool(rng.random() < 0.5),
             clip_planes=planes,
         ),
         materials=mats,
@@ -208,8 +207,8 @@ def test_empty_file_is_gl_defaults(text):
     assert scene.camera == Camera(None, None, None)
     assert scene.camera.ortho_box() == (-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     st_ = scene.state
-    assert (st_.lighting, st_.depth_test, st_.normalize, st_.rescale_normal, st_.per_pixel) == (False,) * 5
-    assert (st_.shade_model, st_.cull_face, st_.color_material, st_.clip_planes) == ("smooth", "none", None, ())
+    assert (st_.lighting, st_.depth_test, st_.normalize, st_.rescale_normal) == (False,) * 4
+    assert (st_.shading, st_.cull_face, st_.color_material, st_.clip_planes) == ("smooth", "none", None, ())
     lm = scene.light_model
     assert lm.ambient == (0.2, 0.2, 0.2, 1.0)
     assert (lm.local_viewer, lm.two_side, lm.color_control) == (False, False, "single_color")
@@ -497,6 +496,8 @@ def test_colors_of_wrong_length(template, path, n):
         ("[light_model]\nambient = [0, 'a', 0]\n", "light_model.ambient[1]", ["'a'", "number"]),
         ("[light_model]\nambient = 0.5\n", "light_model.ambient", ["0.5", "a list"]),
         ("[state]\nshade_model = 'phong'\n", "state.shade_model", ["'phong'", "'smooth'", "'flat'"]),
+        ("[state]\nshading = 'phong'\n", "state.shading", ["'phong'", "'flat'", "'smooth'", "'per-pixel'"]),
+        ("[state]\nshading = 'flat'\nper_pixel = true\n", "state.shading", ["shade_model or per_pixel", "alone"]),
         ("[state]\ncull_face = 1\n", "state.cull_face", ["1 ", "'back'"]),
         ("[[lights]]\nframe = 'object'\n", "lights[0].frame", ["'object'", "'world'", "'eye'"]),
         ("[light_model]\ncolor_control = 'separate'\n", "light_model.color_control", ["'separate'", "'separate_specular_color'"]),
@@ -811,7 +812,7 @@ KEYS = sorted(
     {
         *"format title notes size clear_color camera state light_model lights materials objects".split(),
         *"look_at eye center up perspective fovy near far ortho".split(),
-        *"lighting shade_model normalize rescale_normal depth_test cull_face color_material face mode clip_planes per_pixel".split(),
+        *"lighting shading shade_model normalize rescale_normal depth_test cull_face color_material face mode clip_planes per_pixel".split(),
         *"ambient local_viewer two_side color_control id enabled frame position diffuse specular".split(),
         *"spot_direction spot_exponent spot_cutoff constant_attenuation linear_attenuation quadratic_attenuation".split(),
         *"emission shininess ambient_and_diffuse shape transform translate rotate scale material back_material".split(),
@@ -1247,3 +1248,23 @@ def test_preset_material_by_name_in_a_scene_resolves():
     assert front.shininess == pytest.approx(76.8)
     with pytest.raises(KeyError):
         presets.material("unobtainium")
+
+
+@pytest.mark.parametrize(
+    "old,shading",
+    [
+        ("shade_model = 'flat'", "flat"),
+        ("shade_model = 'smooth'", "smooth"),
+        ("per_pixel = true", "per-pixel"),
+        ("shade_model = 'flat'\nper_pixel = false", "flat"),
+        ("shade_model = 'flat'\nper_pixel = true", "per-pixel"),  # per_pixel drew per pixel whatever the model
+        ("per_pixel = false", "smooth"),
+    ],
+)
+def test_old_shading_fields_still_load(old, shading):
+    """Files written before the one shading field (shade_model + per_pixel) load as the shading
+    they drew, and are written back with the one field."""
+    scene = parse_scene(f"[state]\n{old}\n")
+    assert scene.state.shading == shading
+    text = dumps_scene(scene)
+    assert f'shading = "{shading}"' in text and "shade_model" not in text and "per_pixel" not in text

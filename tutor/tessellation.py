@@ -34,17 +34,17 @@ import math
 import numpy as np
 
 from .scene import Scene, object_materials
+from .scene.model import MIN_TESSELLATION, SHADINGS
 
 #: shape -> (argument set to n, argument set to n / 2, the second's GLUT minimum)
+# The curved solids' (level, half-level) arguments, and GLUT's minimum of the second.
 CURVED: dict[str, tuple[str, str, int]] = {
-    "sphere": ("slices", "stacks", 2),
-    "cone": ("slices", "stacks", 1),
-    "cylinder": ("slices", "stacks", 1),
-    "torus": ("rings", "sides", 2),
+    shape: (first, second, MIN_TESSELLATION[(shape, second)])
+    for shape, first, second in (("sphere", "slices", "stacks"), ("cone", "slices", "stacks"),
+                                 ("cylinder", "slices", "stacks"), ("torus", "rings", "sides"))
 }
 AUTO_LEVELS = (4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128, 160, 192, 256)
 AUTO_SHARE = 0.01  # at most 1% of the object's interior pixels may be off by more than the threshold
-METHODS = ("flat", "gouraud", "per_pixel")
 
 
 def level_args(shape: str, level: int) -> dict[str, int]:
@@ -64,20 +64,15 @@ def with_level(scene: Scene, level: int, indices=None) -> Scene:
     return dataclasses.replace(scene, objects=tuple(objs))
 
 
-def with_method(scene: Scene, method: str) -> Scene:
-    """``scene`` shaded by ``method``: "flat" (glShadeModel(GL_FLAT)), "gouraud" (GL_SMOOTH), "per_pixel"."""
-    if method not in METHODS:
-        raise ValueError(f"method {method!r} is not one of {', '.join(METHODS)}")
-    state = dataclasses.replace(
-        scene.state, shade_model="flat" if method == "flat" else "smooth", per_pixel=method == "per_pixel"
-    )
-    return dataclasses.replace(scene, state=state)
+def with_shading(scene: Scene, shading: str) -> Scene:
+    """``scene`` with ``state.shading`` set: "flat", "smooth" or "per-pixel"."""
+    if shading not in SHADINGS:
+        raise ValueError(f"shading {shading!r} is not one of {', '.join(SHADINGS)}")
+    return dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading=shading))
 
 
-def method_of(scene: Scene) -> str:
-    if scene.state.per_pixel:
-        return "per_pixel"
-    return "flat" if scene.state.shade_model == "flat" else "gouraud"
+def shading_of(scene: Scene) -> str:
+    return scene.state.shading
 
 
 def triangle_count(scene: Scene) -> int:
@@ -106,7 +101,7 @@ def coverage(offscreen, scene: Scene) -> np.ndarray:
         scene,
         objects=objs,
         clear_color=(0.0, 0.0, 0.0, 0.0),
-        state=dataclasses.replace(scene.state, lighting=False, per_pixel=False, shade_model="flat", color_material=None),
+        state=dataclasses.replace(scene.state, lighting=False, shading="flat", color_material=None),
     )
     return offscreen.render(plain)[..., 0].astype(np.int64) - 1
 
@@ -129,7 +124,7 @@ def _highlight_degrees(shininess: float) -> float | None:
 
 
 def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None,
-                        method: str = "gouraud", offscreen=None, levels=AUTO_LEVELS):
+                        method: str = "smooth", offscreen=None, levels=AUTO_LEVELS):
     """``auto``: the fewest slices and stacks of ``scene.objects[object_index]`` that are good enough.
 
     Returns ``(args, explanation, measurements)``: ``args`` the object's GLUT
@@ -137,8 +132,8 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     one paragraph for the app; ``measurements`` one dict per level tried (level,
     args, triangles, the errors of :func:`tutor.bench.groundtruth.errors`,
     ``ok``).  The object is measured alone (the other objects removed), in
-    this scene's view, lights and state, with ``method`` ("gouraud" by
-    default; "per_pixel" or "flat" to choose for those), at ``size`` (default
+    this scene's view, lights and state, with ``method`` ("smooth" by
+    default; "per-pixel" or "flat" to choose for those), at ``size`` (default
     the scene's).  A shape GLUT does not tessellate returns its own arguments.
     """
     from .bench.groundtruth import ground_truth
@@ -157,7 +152,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     chosen = None
     try:
         for level in levels:
-            s = with_method(with_level(alone, level), method)
+            s = with_shading(with_level(alone, level), method)
             e = measure(off, truth, s)
             share = _share_over(off, truth, s, limit) if abs(limit - 2.0) > 1e-9 else e["over2_interior"]
             ok = share <= AUTO_SHARE
@@ -182,7 +177,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
                   f"(about {2 * radius_px * math.radians(hl):.0f} px)")
     else:
         why_hl = "no highlight to catch"
-    method_name = {"gouraud": "Gouraud", "per_pixel": "per-pixel", "flat": "flat"}[method]
+    method_name = f"{method} shading's"
     if chosen is not None:
         a = dict(chosen["args"])
         prev = measurements[-2] if len(measurements) > 1 else None
@@ -192,7 +187,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
             tail = (f" The next coarser, {names[0]} {pa[names[0]]} x {names[1]} {pa[names[1]]}, left "
                     f"{100 * prev['share_over_threshold']:.1f}% of them off.")
         text = (f"{obj.shape}: {names[0]} {a[names[0]]}, {names[1]} {a[names[1]]} ({chosen['triangles']:,} triangles): "
-                f"the fewest whose {method_name} picture stays within {limit:.0f}/255 of the equation evaluated "
+                f"the fewest for which {method_name} picture stays within {limit:.0f}/255 of the equation evaluated "
                 f"per pixel on the exact surface on {100 * (1 - AUTO_SHARE):.0f}% of its pixels in this view "
                 f"({100 * chosen['share_over_threshold']:.2f}% off, worst {chosen['max_interior']:.0f}/255): "
                 f"{why_size}; {why_hl}.{tail}")
@@ -200,9 +195,9 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     last = measurements[-1]
     a = dict(last["args"])
     text = (f"{obj.shape}: no tessellation up to {names[0]} {a[names[0]]} x {names[1]} {a[names[1]]} brings "
-            f"{method_name} within {limit:.0f}/255 of the equation evaluated per pixel on the exact surface on "
+            f"{method_name} picture within {limit:.0f}/255 of the equation evaluated per pixel on the exact surface on "
             f"{100 * (1 - AUTO_SHARE):.0f}% of its pixels ({100 * last['share_over_threshold']:.1f}% still off): "
-            f"{why_size}; {why_hl}. {'Use per-pixel shading; ' if method != 'per_pixel' else ''}"
+            f"{why_size}; {why_hl}. {'Use per-pixel shading; ' if method != 'per-pixel' else ''}"
             f"{names[0]} {a[names[0]]} is the finest tried.")
     return last["args"], text, measurements
 
@@ -217,7 +212,7 @@ def _share_over(off, truth, scene, limit: float) -> float:
     return float((diff[mask] > limit).mean())
 
 
-def apply_auto(scene: Scene, threshold: float = 2 / 255, size=None, method: str = "gouraud") -> tuple[Scene, list[str]]:
+def apply_auto(scene: Scene, threshold: float = 2 / 255, size=None, method: str = "smooth") -> tuple[Scene, list[str]]:
     """``scene`` with every curved solid at its ``auto`` tessellation, and one explanation per object."""
     objs = list(scene.objects)
     notes = []
@@ -262,10 +257,10 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     off = offscreen or Offscreen(*size)
     try:
         res = {}
-        for method in ("gouraud", "per_pixel"):
+        for method in ("smooth", "per-pixel"):
             args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off, levels)
             obj = dataclasses.replace(scene.objects[object_index], args=args)
-            alone = with_method(dataclasses.replace(scene, objects=(obj,)), method)
+            alone = with_shading(dataclasses.replace(scene, objects=(obj,)), method)
             ok = bool(meas) and meas[-1]["ok"]
             res[method] = (frame_ms(off, alone), args, text, meas, ok)
     finally:
@@ -273,12 +268,11 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
             off.release()
     good = [m for m in res if res[m][4]] or list(res)
     best = min(good, key=lambda m: res[m][0])
-    other = "per_pixel" if best == "gouraud" else "gouraud"
-    names = {"gouraud": "Gouraud", "per_pixel": "per-pixel"}
+    other = "per-pixel" if best == "smooth" else "smooth"
     first, second = CURVED[scene.objects[object_index].shape][:2]
     oa = dict(res[other][1])
-    text = (f"{names[best]} shading. {res[best][2]} {names[other]} shading"
+    text = (f"{best.capitalize()} shading. {res[best][2]} {other.capitalize()} shading"
             f"{' would need' if res[other][4] else ' never got within the threshold, even at'} "
             f"{first} {oa[first]} x {second} {oa[second]} and draws in {res[other][0]:.2f} ms a frame; "
-            f"{names[best]} draws in {res[best][0]:.2f} ms, so auto takes it.")
+            f"{best} shading draws in {res[best][0]:.2f} ms, so auto takes it.")
     return best, res[best][1], text, {m: (v[0], v[3]) for m, v in res.items()}

@@ -8,9 +8,9 @@
  * normalize = true (GL_NORMALIZE) rescales them to unit length; turn it off
  * and the legs and top come out too dark or too bright, because the lighting
  * equation assumes unit normals. Switch the lights on and off one at a time
- * to see what each adds, and try per_pixel: the spot light's pool on the
- * table top only appears per pixel, because the top's four corner vertices
- * all lie outside the cone.
+ * to see what each adds, and try shading "per-pixel": the spot light's pool
+ * on the table top only appears per pixel, because the top's four corner
+ * vertices all lie outside the cone.
  *
  * Written by the OpenGL lighting tutor (tutor export-c): the scene's GL state, exactly.
  * Build: gcc -Wall -Wextra -std=c99 scene.c -lglut -lGLU -lGL -lm

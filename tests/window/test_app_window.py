@@ -222,7 +222,7 @@ def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
     rng = np.random.default_rng(7)
     fields = [SHINY, "lights[0].position[0]", "lights[0].diffuse[0]", "lights[0].spot_cutoff",
               "light_model.ambient[1]", "objects[0].material.specular[2]", "lights[0].quadratic_attenuation",
-              "objects[0].sides", "objects[0].rings", "state.shade_model", "state.per_pixel", "light_model.two_side"]
+              "objects[0].sides", "objects[0].rings", "state.shading", "light_model.two_side"]
     out = {"stats": []}
     counter = {"n": 0}
 
@@ -235,8 +235,8 @@ def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
             old = get_path(a.doc.scene, f)
             if isinstance(old, bool):
                 new = not old
-            elif f == "state.shade_model":
-                new = "flat" if old == "smooth" else "smooth"
+            elif f == "state.shading":
+                new = {"flat": "smooth", "smooth": "per-pixel", "per-pixel": "flat"}[old]
             elif isinstance(old, int):
                 new = int(rng.integers(3, 40))
             else:
@@ -433,19 +433,19 @@ def test_speed_vs_accuracy_chart_measures_one_setting_a_frame_and_plots(make_app
     run(app, test)
     rows = out["rows"]
     assert out["error"] == "" and len(rows) == 18  # 3 methods x levels 4..128
-    assert {r["method"] for r in rows} == {"flat", "gouraud", "per_pixel"}
+    assert {r["method"] for r in rows} == {"flat", "smooth", "per-pixel"}
     assert sorted({r["level"] for r in rows}) == [4, 8, 16, 32, 64, 128]
     assert all(r["ms"] > 0 and r["mean"] >= 0 for r in rows)
     # one setting a frame: the UI kept drawing while it measured
     assert out["busy"] >= len(rows) - 1 and out["frames"] >= len(rows)
     cur = out["current"]
     torus = out["scene"].objects[0]
-    assert cur is not None and cur["method"] == "gouraud" and cur["level"] == torus.arg("rings")
+    assert cur is not None and cur["method"] == "smooth" and cur["level"] == torus.arg("rings")
     p = out["plotted"]
-    assert p.get("flat") == 6 and p.get("gouraud") == 6 and p.get("per_pixel") == 6
+    assert p.get("flat") == 6 and p.get("smooth") == 6 and p.get("per-pixel") == 6
     assert p.get("current") == 1 and p.get("Pareto front", 0) >= 2
     # finer is more accurate: the error falls with the level for per-pixel shading
-    pp = sorted((r for r in rows if r["method"] == "per_pixel"), key=lambda r: r["level"])
+    pp = sorted((r for r in rows if r["method"] == "per-pixel"), key=lambda r: r["level"])
     assert pp[-1]["mean"] < pp[0]["mean"] / 5
     err, trows, tplot, sweep = out["teapot"]
     assert "teapot" in err and "Traceback" not in err and not trows and not tplot and sweep is None
@@ -499,12 +499,13 @@ def test_auto_tessellation_is_one_undoable_edit_with_its_explanation(make_app):
     assert (t1.arg("rings"), t1.arg("sides")) != (t0.arg("rings"), t0.arg("sides"))
     assert dataclasses.replace(t1, args=t0.args) == t0  # only the tessellation changed, and maybe the shading
     assert after.objects[1:] == before.objects[1:] and after.lights == before.lights
-    shading = "per-pixel" if after.state.per_pixel else "Gouraud"
-    assert dataclasses.replace(after.state, per_pixel=before.state.per_pixel) == before.state
+    shading = after.state.shading
+    assert shading in ("smooth", "per-pixel")
+    assert dataclasses.replace(after.state, shading=before.state.shading) == before.state
     note = out["note"]
     assert note["index"] == 0 and not note.get("error")
     text = note["text"]
-    assert text.startswith(f"{shading} shading.") and "auto takes it" in text  # which shading, and why
+    assert text.startswith(f"{shading.capitalize()} shading.") and "auto takes it" in text  # which shading, and why
     assert f"rings {t1.arg('rings')}" in text and "pixels" in text  # what and why
     assert out["shown"] > 0  # drawn under the button
     assert out["kept"] and out["gone"]

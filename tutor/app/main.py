@@ -302,7 +302,7 @@ class App:
             text += " (The object was already tessellated and shaded so: nothing changed.)"
         self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
                              "text": text if ok else f"auto chose {dict(new.args)}, but {self.ui.error}"}
-        shading = "per-pixel" if state.per_pixel else ("flat" if state.shade_model == "flat" else "Gouraud")
+        shading = state.shading
         self.ui.status = ("auto: " + shading + ", " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape])
                           if ok else self.ui.error)
         return ok

@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..bench.accuracy import METHOD_NAMES, Bench, _row, iter_rows
+from ..bench.accuracy import Bench, _row, iter_rows
 from ..render.headless import Offscreen
-from ..tessellation import CURVED, METHODS, choose_setting, measure, method_of, with_method
+from ..scene.model import SHADINGS
+from ..tessellation import CURVED, choose_setting, measure, shading_of, with_shading
 from .state import AccuracyState
 
 LEVELS = (4, 8, 16, 32, 64, 128)
@@ -91,7 +92,7 @@ class AccuracySweep:
             if row is not None:
                 st.rows.append(row)
                 st.done = len(st.rows)
-                st.what = f"{METHOD_NAMES[row['method']]} level {row['level']}"
+                st.what = f"{row['method']} level {row['level']}"
                 return True
             st.current = self.measure_current()
             st.done = st.total
@@ -109,9 +110,9 @@ class AccuracySweep:
         s = self.scene
         truth = ground_truth(s, self.size)
         # timed as the sweep times its rows: interleaved with the two other methods at this tessellation
-        method = method_of(s)
-        variants = [s if m == method else with_method(s, m) for m in METHODS]
-        times = self.bench.time_frames(variants, self.frames)[METHODS.index(method)]
+        method = shading_of(s)
+        variants = [s if m == method else with_shading(s, m) for m in SHADINGS]
+        times = self.bench.time_frames(variants, self.frames)[SHADINGS.index(method)]
         i = first_curved(s)
         obj = s.objects[i]
         level = int(obj.arg(CURVED[obj.shape][0]))
@@ -137,8 +138,8 @@ def auto_tessellation(scene, index: int, ctx=None):
         method, args, text, _ = choose_setting(scene, index, offscreen=off)
     finally:
         off.release()
-    state = with_method(scene, method).state
+    state = with_shading(scene, method).state
     if state != scene.state and len(scene.objects) > 1:
         text += (f" The shading is the whole scene's: the other objects are now "
-                 f"{'shaded per pixel' if method == 'per_pixel' else 'Gouraud shaded'} too.")
+                 f"{'shaded per pixel' if method == 'per-pixel' else 'Gouraud shaded'} too.")
     return dataclasses.replace(obj, args=tuple(args)), state, text

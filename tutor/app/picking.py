@@ -80,7 +80,7 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
             nrm = np.asarray(mesh.normals, dtype=np.float64)
             i0, i1, i2 = tri[k]
             n = (1 - u - v) * nrm[i0] + u * nrm[i1] + v * nrm[i2]
-            if scene.state.shade_model == "flat" and not scene.state.per_pixel:
+            if scene.state.shading == "flat":
                 n = nrm[i2]  # GL_FLAT: the provoking (last) vertex's normal
             # which side the viewer sees: the triangle's winding on screen
             e1 = pos[i1] - pos[i0]

@@ -53,8 +53,6 @@ PARETO_SLACK = 1.10
 FIELDS = ("scene", "method", "level", "label", "args", "triangles", "ms", "ms_p10", "ms_p90", "frames",
           "mean", "max", "over2", "mean_interior", "max_interior", "over2_interior", "p999_interior",
           "pixels", "interior_pixels")
-METHOD_NAMES = {"flat": "flat", "gouraud": "Gouraud", "per_pixel": "per-pixel"}
-
 
 def shiny_sphere():
     """The default scene: one sphere, shininess 50, a directional key light and a point fill light."""
@@ -140,7 +138,8 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
     ``progress(done, total, what)`` is called before each step.  The app can
     plot the rows as they come (a generator: stop iterating to stop).
     """
-    from ..tessellation import METHODS, choose_tessellation, measure, with_level, with_method, CURVED
+    from ..scene.model import SHADINGS
+    from ..tessellation import choose_tessellation, measure, with_level, with_shading, CURVED
     from .groundtruth import ground_truth
 
     size = tuple(size or scene.size)
@@ -156,9 +155,9 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
         for done, level in enumerate(levels):
             if progress:
                 progress(done, steps, f"level {level}")
-            variants = [with_method(with_level(scene, level), m) for m in METHODS]
+            variants = [with_shading(with_level(scene, level), m) for m in SHADINGS]
             times = b.time_frames(variants, frames)
-            for m, s, t in zip(METHODS, variants, times):
+            for m, s, t in zip(SHADINGS, variants, times):
                 row = _row(name, method=m, level=level, label="", scene=s, times=t, err=measure(b.off, truth, s))
                 swept.append((row, s))
                 yield row
@@ -169,14 +168,14 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
             # rows come out; the chosen one is labelled "auto", the other
             # "auto-alone" (that shading's own tessellation, not chosen).
             found = []
-            for k, method in enumerate(("gouraud", "per_pixel")):
+            for k, method in enumerate(("smooth", "per-pixel")):
                 if progress:
                     progress(len(levels) + k, steps, f"auto {method}")
                 objs = list(scene.objects)
                 for i in curved:
                     args, _, _ = choose_tessellation(scene, i, size=size, method=method, offscreen=b.off)
                     objs[i] = dataclasses.replace(objs[i], args=args)
-                found.append((method, with_method(dataclasses.replace(scene, objects=tuple(objs)), method)))
+                found.append((method, with_shading(dataclasses.replace(scene, objects=tuple(objs)), method)))
             times = b.time_frames([s for _, s in found], frames)  # the two interleaved: a fair choice
             autos = []
             for (method, s), t in zip(found, times):
@@ -309,7 +308,7 @@ def print_table(rows: list[dict], out=None) -> None:
     print(f"{'method':10s} {'level':>5s} {'tessellation':>18s} {'tris':>7s} {'ms':>7s} | "
           f"{'mean':>6s} {'max':>4s} {'>2/255':>7s} | {'mean_in':>7s} {'max_in':>6s} {'>2_in':>7s}", file=out)
     for r in rows:
-        tag = METHOD_NAMES[r["method"]] + {"auto": "*", "auto-alone": "+"}.get(r["label"], "")
+        tag = r["method"] + {"auto": "*", "auto-alone": "+"}.get(r["label"], "")
         print(f"{tag:10s} {r['level']:5d} {r['args'][-18:]:>18s} {r['triangles']:7d} {r['ms']:7.2f} | "
               f"{r['mean']:6.2f} {r['max']:4.0f} {100 * r['over2']:6.2f}% | {r['mean_interior']:7.3f} "
               f"{r['max_interior']:6.0f} {100 * r['over2_interior']:6.2f}%", file=out)
@@ -319,7 +318,7 @@ def print_table(rows: list[dict], out=None) -> None:
 
 def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> list[tuple[int, dict]]:
     """Per-pixel shading of finer and finer tessellations against the ray-cast truth (prints it)."""
-    from ..tessellation import measure, with_level, with_method
+    from ..tessellation import measure, with_level, with_shading
     from ..render.headless import Offscreen
     from .groundtruth import ground_truth
 
@@ -331,7 +330,7 @@ def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> li
         print("convergence: per-pixel shading of level n against the ray-cast ground truth", file=out)
         print(f"{'level':>6s} {'mean':>7s} {'max':>5s} {'>2/255':>8s} {'mean_in':>8s} {'max_in':>7s}", file=out)
         for n in levels:
-            e = measure(off, truth, with_method(with_level(scene, n), "per_pixel"))
+            e = measure(off, truth, with_shading(with_level(scene, n), "per-pixel"))
             res.append((n, e))
             print(f"{n:6d} {e['mean']:7.3f} {e['max']:5.0f} {100 * e['over2']:7.3f}% {e['mean_interior']:8.4f} "
                   f"{e['max_interior']:7.0f}", file=out)
@@ -397,16 +396,16 @@ def report_pareto(rows: list[dict], out=None) -> list[tuple[dict, bool, dict, fl
         ok, fastest, ratio = pareto_verdict(plain + [a], a)
         verdicts.append((a, ok, fastest, ratio))
         what = ("auto (the shading and the slices)" if a["label"] == "auto"
-                else f"{METHOD_NAMES[a['method']]}'s own fewest slices (not chosen)")
+                else f"{a['method']}'s own fewest slices (not chosen)")
         paired = a.get("paired")
         if paired:
-            rivals = ", ".join(f"{METHOD_NAMES[r['method']]} {r['level']} {ms:.2f} ms" for r, ms in paired["rivals"])
+            rivals = ", ".join(f"{r['method']} {r['level']} {ms:.2f} ms" for r, ms in paired["rivals"])
             timing = (f"timed side by side with the fastest settings at least as accurate: auto {paired['ms']:.2f} ms, "
                       f"{rivals}")
         else:
-            timing = (f"fastest setting at least as accurate: {METHOD_NAMES[fastest['method']]} level "
+            timing = (f"fastest setting at least as accurate: {fastest['method']} level "
                       f"{fastest['level']} {fastest['ms']:.2f} ms")
-        print(f"{what}: {METHOD_NAMES[a['method']]} ({a['args']}): {a['ms']:.2f} ms, {100 * a[ERROR_KEY]:.2f}% of interior "
+        print(f"{what}: {a['method']} ({a['args']}): {a['ms']:.2f} ms, {100 * a[ERROR_KEY]:.2f}% of interior "
               f"pixels off by > 2/255; {timing}: ratio {ratio:.2f} -> "
               f"{'on the Pareto front (within 10%)' if ok else 'NOT within 10%'}", file=out)
     return verdicts

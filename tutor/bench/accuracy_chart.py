@@ -15,8 +15,7 @@ from pathlib import Path
 
 from PIL import Image, ImageDraw, ImageFont
 
-COLORS = {"flat": (230, 120, 20), "gouraud": (40, 100, 220), "per_pixel": (20, 150, 60)}
-NAMES = {"flat": "flat", "gouraud": "Gouraud", "per_pixel": "per-pixel"}
+COLORS = {"flat": (230, 120, 20), "smooth": (40, 100, 220), "per-pixel": (20, 150, 60)}
 PANELS = (
     ("mean_interior", "mean error (1/255)", 0.01),
     ("max_interior", "max error (1/255)", 0.5),
@@ -141,7 +140,7 @@ def save_chart(rows: list[dict], path) -> None:
     x = 12
     for m, c in COLORS.items():
         draw.ellipse([x, y + 3, x + 10, y + 13], fill=c)
-        draw.text((x + 16, y), NAMES[m], fill=(0, 0, 0), font=fonts[1])
+        draw.text((x + 16, y), m, fill=(0, 0, 0), font=fonts[1])
         x += 130
     draw.text((x, y), "interior = pixels within 1 px of the exact silhouette left out; 0 drawn on the floor",
               fill=(0, 0, 0), font=fonts[0])

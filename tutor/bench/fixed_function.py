@@ -17,24 +17,42 @@ import numpy as np
 from ..geometry import mesh_for
 from ..lighting import transforms
 from ..scene import Object, Scene, object_materials
+from ..scene.fields import described, info
+from ..scene.model import ColorMaterial, Light, LightModel, Material, State
 
-_FACE = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
-_MODE = {
-    "ambient": "GL_AMBIENT",
-    "diffuse": "GL_DIFFUSE",
-    "specular": "GL_SPECULAR",
-    "emission": "GL_EMISSION",
-    "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE",
-}
-_CULL = {"back": "GL_BACK", "front": "GL_FRONT", "front_and_back": "GL_FRONT_AND_BACK"}
+
+def _enum(GL, name: str) -> int:
+    return getattr(GL, name)
 
 
 def _set_material(GL, face, m) -> None:
-    GL.glMaterialfv(face, GL.GL_AMBIENT, m.ambient)
-    GL.glMaterialfv(face, GL.GL_DIFFUSE, m.diffuse)
-    GL.glMaterialfv(face, GL.GL_SPECULAR, m.specular)
-    GL.glMaterialfv(face, GL.GL_EMISSION, m.emission)
-    GL.glMaterialf(face, GL.GL_SHININESS, m.shininess)
+    for d in described(Material):
+        value = getattr(m, d.name)
+        if d.info.kind == "color":
+            GL.glMaterialfv(face, _enum(GL, d.info.gl), value)
+        else:
+            GL.glMaterialf(face, _enum(GL, d.info.gl), value)
+
+
+def _set_light_model(GL, lm) -> None:
+    for d in described(LightModel):
+        value = getattr(lm, d.name)
+        if d.info.kind == "color":
+            GL.glLightModelfv(_enum(GL, d.info.gl), value)
+        elif d.info.kind == "bool":
+            GL.glLightModeli(_enum(GL, d.info.gl), int(value))
+        else:
+            GL.glLightModeli(_enum(GL, d.info.gl), _enum(GL, d.info.gl_choice(value)))
+
+
+def _set_light(GL, L) -> None:
+    lid = GL.GL_LIGHT0 + L.id
+    for d in described(Light):
+        if d.info.call == "glLightfv":
+            GL.glLightfv(lid, _enum(GL, d.info.gl), getattr(L, d.name))
+        elif d.info.call == "glLightf":
+            GL.glLightf(lid, _enum(GL, d.info.gl), getattr(L, d.name))
+    (GL.glEnable if L.enabled else GL.glDisable)(lid)
 
 
 def set_lighting(GL, GLU, scene: Scene) -> None:
@@ -43,18 +61,12 @@ def set_lighting(GL, GLU, scene: Scene) -> None:
     GL.glLoadIdentity()
     for i in range(8):
         GL.glDisable(GL.GL_LIGHT0 + i)
-    st, lm = scene.state, scene.light_model
-    (GL.glEnable if st.lighting else GL.glDisable)(GL.GL_LIGHTING)
-    (GL.glEnable if st.normalize else GL.glDisable)(GL.GL_NORMALIZE)
-    (GL.glEnable if st.rescale_normal else GL.glDisable)(GL.GL_RESCALE_NORMAL)
-    GL.glShadeModel(GL.GL_FLAT if st.shade_model == "flat" else GL.GL_SMOOTH)
-    GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, lm.ambient)
-    GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, int(lm.local_viewer))
-    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(lm.two_side))
-    GL.glLightModeli(
-        GL.GL_LIGHT_MODEL_COLOR_CONTROL,
-        GL.GL_SEPARATE_SPECULAR_COLOR if lm.color_control == "separate_specular_color" else GL.GL_SINGLE_COLOR,
-    )
+    st = scene.state
+    for d in described(State):  # depth test and culling are the frame's, set where it draws
+        if d.info.call == "glEnable" and d.name != "depth_test":
+            (GL.glEnable if getattr(st, d.name) else GL.glDisable)(_enum(GL, d.info.gl))
+    GL.glShadeModel(_enum(GL, info(State, "shading").gl_choice(st.shading)))
+    _set_light_model(GL, scene.light_model)
     for frame in ("eye", "world"):  # eye-frame lights before gluLookAt, world-frame ones after
         if frame == "world":
             la = scene.camera.look_at
@@ -63,18 +75,7 @@ def set_lighting(GL, GLU, scene: Scene) -> None:
         for L in scene.lights:
             if L.frame != frame:
                 continue
-            lid = GL.GL_LIGHT0 + L.id
-            GL.glLightfv(lid, GL.GL_POSITION, L.position)
-            GL.glLightfv(lid, GL.GL_AMBIENT, L.ambient)
-            GL.glLightfv(lid, GL.GL_DIFFUSE, L.diffuse)
-            GL.glLightfv(lid, GL.GL_SPECULAR, L.specular)
-            GL.glLightfv(lid, GL.GL_SPOT_DIRECTION, L.spot_direction)
-            GL.glLightf(lid, GL.GL_SPOT_EXPONENT, L.spot_exponent)
-            GL.glLightf(lid, GL.GL_SPOT_CUTOFF, L.spot_cutoff)
-            GL.glLightf(lid, GL.GL_CONSTANT_ATTENUATION, L.constant_attenuation)
-            GL.glLightf(lid, GL.GL_LINEAR_ATTENUATION, L.linear_attenuation)
-            GL.glLightf(lid, GL.GL_QUADRATIC_ATTENUATION, L.quadratic_attenuation)
-            (GL.glEnable if L.enabled else GL.glDisable)(lid)
+            _set_light(GL, L)
 
 
 def set_object(GL, scene: Scene, obj: Object) -> None:
@@ -88,10 +89,11 @@ def set_object(GL, scene: Scene, obj: Object) -> None:
         _set_material(GL, GL.GL_BACK, back)
     cm = scene.state.color_material
     if cm is not None:
-        GL.glColorMaterial(getattr(GL, _FACE[cm.face]), getattr(GL, _MODE[cm.mode]))
+        GL.glColorMaterial(_enum(GL, info(ColorMaterial, "face").gl_choice(cm.face)),
+                           _enum(GL, info(ColorMaterial, "mode").gl_choice(cm.mode)))
         GL.glEnable(GL.GL_COLOR_MATERIAL)
     GL.glColor4fv(obj.color)
-    GL.glFrontFace(GL.GL_CW if obj.front_face == "cw" else GL.GL_CCW)
+    GL.glFrontFace(_enum(GL, info(Object, "front_face").gl_choice(obj.front_face)))
     for t in obj.transform:
         if t.kind == "translate":
             GL.glTranslated(*t.values)
@@ -131,7 +133,7 @@ class FixedFunctionFrame:
         if st.cull_face == "none":
             GL.glDisable(GL.GL_CULL_FACE)
         else:
-            GL.glCullFace(getattr(GL, _CULL[st.cull_face]))
+            GL.glCullFace(_enum(GL, info(State, "cull_face").gl_choice(st.cull_face)))
             GL.glEnable(GL.GL_CULL_FACE)
         for i, plane in enumerate(st.clip_planes):
             GL.glClipPlane(GL.GL_CLIP_PLANE0 + i, plane)

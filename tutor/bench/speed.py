@@ -149,11 +149,11 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
     worst = 0.0
     per_pixel_notes = []
     for name, scene in _scenes(names):
-        if scene.state.per_pixel:
+        if scene.state.shading == "per-pixel":
             # GL 1.x cannot shade per pixel: compare like with like (the per-vertex
             # equivalent, which is what the C export draws), and time per-pixel apart.
             per_pixel_scene = scene
-            scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, per_pixel=False))
+            scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading="smooth"))
             pp = []
             for f in range(frames // 4 + 3):
                 ctx.finish()

@@ -27,6 +27,8 @@ from typing import NamedTuple
 import numpy as np
 
 from ..scene import Material, Object, Scene, presets
+from ..scene.fields import described, info
+from ..scene.model import ColorMaterial, Light, LightModel, State
 from . import cfmt
 
 
@@ -40,14 +42,6 @@ class Span(NamedTuple):
 Line = list  # list[Span], no newline
 
 _BARE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_GL_FACE = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
-_GL_CM_MODE = {
-    "ambient": "GL_AMBIENT",
-    "diffuse": "GL_DIFFUSE",
-    "specular": "GL_SPECULAR",
-    "emission": "GL_EMISSION",
-    "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE",
-}
 _GLUT_NAME = {
     "sphere": "Sphere",
     "cube": "Cube",
@@ -62,7 +56,12 @@ _GLUT_NAME = {
     "rhombic_dodecahedron": "RhombicDodecahedron",
 }
 _FREEGLUT_ONLY = {"cylinder", "rhombic_dodecahedron"}  # declared in <GL/freeglut_ext.h>
-_MAT_PARAMS = (("ambient", "GL_AMBIENT"), ("diffuse", "GL_DIFFUSE"), ("specular", "GL_SPECULAR"), ("emission", "GL_EMISSION"))
+# The glMaterialfv colors and the glLightf numbers, as the scene's descriptions name them.
+_MAT_PARAMS = tuple((d.name, d.info.gl) for d in described(Material) if d.info.kind == "color")
+_LIGHT_VECTORS = tuple(d.name for d in described(Light) if d.info.call == "glLightfv")
+_LIGHT_COLORS = tuple((d.name, d.info.gl) for d in described(Light) if d.info.call == "glLightfv" and not d.info.modelview)
+_LIGHT_NUMBERS = tuple((d.name, d.info.gl) for d in described(Light) if d.info.call == "glLightf")
+_ENABLES = tuple((d.name, d.info.gl) for d in described(State) if d.info.call == "glEnable")
 #: Triangle lists longer than this are written as arrays and a loop, not one call per vertex.
 TRIANGLE_ARRAY_THRESHOLD = 300
 
@@ -149,8 +148,8 @@ class Section(NamedTuple):
     calls: list  # list[Line]
 
 
-_LIGHT_SUFFIXES = ("position", "ambient", "diffuse", "specular", "spot_direction")
-_MAT_SUFFIXES = ("ambient", "diffuse", "specular", "emission", "shininess")
+_LIGHT_SUFFIXES = _LIGHT_VECTORS
+_MAT_SUFFIXES = tuple(d.name for d in described(Material))
 
 
 class _Gen:
@@ -230,7 +229,7 @@ class _Gen:
     def _mat_calls(self, key, face: str) -> list:
         prefix = self.mat_info[key][0]
         lines = [_call("glMaterialfv", face, gl, f"{prefix}_{param}") for param, gl in _MAT_PARAMS]
-        lines.append(_call("glMaterialfv", face, "GL_SHININESS", f"{prefix}_shininess"))
+        lines.append(_call("glMaterialfv", face, info(Material, "shininess").gl, f"{prefix}_shininess"))
         return lines
 
     def object_material_calls(self, i: int) -> list:
@@ -243,16 +242,14 @@ class _Gen:
     def light_model_section(self) -> Section:
         lm = self.scene.light_model
         decls = [_array("GLfloat", f"{self.lmodel}_ambient", lm.ambient, "light_model.ambient")]
-        calls = [
-            _call("glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", f"{self.lmodel}_ambient"),
-            _call("glLightModeli", "GL_LIGHT_MODEL_LOCAL_VIEWER", _bool(lm.local_viewer)),
-            _call("glLightModeli", "GL_LIGHT_MODEL_TWO_SIDE", _bool(lm.two_side)),
-            _call(
-                "glLightModeli",
-                "GL_LIGHT_MODEL_COLOR_CONTROL",
-                "GL_SEPARATE_SPECULAR_COLOR" if lm.color_control == "separate_specular_color" else "GL_SINGLE_COLOR",
-            ),
-        ]
+        calls = []
+        for d in described(LightModel):
+            value = getattr(lm, d.name)
+            if d.info.kind == "color":
+                calls.append(_call(d.info.call, d.info.gl, f"{self.lmodel}_{d.name}"))
+            else:
+                arg = _bool(value) if d.info.kind == "bool" else d.info.gl_choice(value)
+                calls.append(_call(d.info.call, d.info.gl, arg))
         return Section("light model", decls, calls)
 
     def light_sections(self) -> list[Section]:
@@ -262,21 +259,10 @@ class _Gen:
             gl = f"GL_LIGHT{light.id}"
             base = f"lights[{n}]"
             decls = [
-                _array("GLfloat", f"{p}_{param}", getattr(light, param), f"{base}.{param}")
-                for param in ("position", "ambient", "diffuse", "specular", "spot_direction")
+                _array("GLfloat", f"{p}_{param}", getattr(light, param), f"{base}.{param}") for param in _LIGHT_VECTORS
             ]
-            calls = [
-                _call("glLightfv", gl, "GL_AMBIENT", f"{p}_ambient"),
-                _call("glLightfv", gl, "GL_DIFFUSE", f"{p}_diffuse"),
-                _call("glLightfv", gl, "GL_SPECULAR", f"{p}_specular"),
-            ]
-            for param, glname in (
-                ("spot_exponent", "GL_SPOT_EXPONENT"),
-                ("spot_cutoff", "GL_SPOT_CUTOFF"),
-                ("constant_attenuation", "GL_CONSTANT_ATTENUATION"),
-                ("linear_attenuation", "GL_LINEAR_ATTENUATION"),
-                ("quadratic_attenuation", "GL_QUADRATIC_ATTENUATION"),
-            ):
+            calls = [_call("glLightfv", gl, glname, f"{p}_{param}") for param, glname in _LIGHT_COLORS]
+            for param, glname in _LIGHT_NUMBERS:
                 calls.append(_call("glLightf", gl, glname, _f(getattr(light, param), f"{base}.{param}")))
             calls.append(_enable(gl, light.enabled))
             kind = "directional" if light.directional else "positional"
@@ -411,7 +397,7 @@ class _Gen:
             lines.append(_call(fn, *[_f(v, f"{base}.transform[{j}].values[{k}]") for k, v in enumerate(t.values)]))
         lines += self.object_material_calls(i)
         lines.append(_call("glColor4f", *[_f(v, f"{base}.color[{k}]") for k, v in enumerate(obj.color)]))
-        lines.append(_call("glFrontFace", "GL_CW" if obj.front_face == "cw" else "GL_CCW"))
+        lines.append(_call("glFrontFace", info(Object, "front_face").gl_choice(obj.front_face)))
         if obj.shape == "triangles":
             d, body = self._triangles(i, obj)
             decls += d
@@ -481,29 +467,28 @@ class _Gen:
         s = self.scene.state
         lines = [
             _call("glClearColor", *[_f(v, f"clear_color[{k}]") for k, v in enumerate(self.scene.clear_color)]),
-            _call("glShadeModel", "GL_FLAT" if s.shade_model == "flat" else "GL_SMOOTH"),
+            _call("glShadeModel", info(State, "shading").gl_choice(s.shading)),
         ]
-        if s.per_pixel:
+        if s.shading == "per-pixel":
             lines.append(
                 _comment(
-                    "per_pixel = true in the scene: GL 1.x cannot light per pixel (Phong shading); "
+                    'shading = "per-pixel" in the scene: GL 1.x cannot light per pixel (Phong shading); '
                     "this program lights per vertex (Gouraud), the per-vertex equivalent"
                 )
             )
-        lines.append(_enable("GL_LIGHTING", s.lighting))
-        lines.append(_enable("GL_NORMALIZE", s.normalize))
-        lines.append(_enable("GL_RESCALE_NORMAL", s.rescale_normal))
-        lines.append(_enable("GL_DEPTH_TEST", s.depth_test))
+        lines += [_enable(gl, getattr(s, name)) for name, gl in _ENABLES]
+        cull = info(State, "cull_face")
         if s.cull_face == "none":
-            lines.append(_enable("GL_CULL_FACE", False))
+            lines.append(_enable(cull.gl, False))
         else:
-            lines.append(_call("glCullFace", _GL_FACE[s.cull_face]))
-            lines.append(_enable("GL_CULL_FACE", True))
+            lines.append(_call("glCullFace", cull.gl_choice(s.cull_face)))
+            lines.append(_enable(cull.gl, True))
         if s.color_material is None:
             lines.append(_enable("GL_COLOR_MATERIAL", False))
         else:
             cm = s.color_material
-            lines.append(_call("glColorMaterial", _GL_FACE[cm.face], _GL_CM_MODE[cm.mode]))
+            lines.append(_call("glColorMaterial", info(ColorMaterial, "face").gl_choice(cm.face),
+                               info(ColorMaterial, "mode").gl_choice(cm.mode)))
             lines.append(_enable("GL_COLOR_MATERIAL", True))
         return lines
 
@@ -575,10 +560,10 @@ def _header(scene: Scene) -> list:
         [_t(" * Run:   ./a.out                  a window; Esc quits")],
         [_t(" *        ./a.out --dump out.ppm   draw one frame, write it as a binary PPM, exit")],
     ]
-    if scene.state.per_pixel:
+    if scene.state.shading == "per-pixel":
         lines += [
             [_t(" *")],
-            [_t(" * The scene asks for per-pixel lighting (per_pixel = true), which OpenGL 1.x cannot do:")],
+            [_t(' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:')],
             [_t(" * this program lights per vertex instead (the fixed-function equivalent).")],
         ]
     lines.append([_t(" */")])

@@ -25,6 +25,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from . import glut, platonic, teapot_bezier as _teapot
+from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh, check_float, check_int, check_triangle_budget
 
 __all__ = [
@@ -50,20 +51,8 @@ __all__ = [
     "triangles",
 ]
 
-#: The tutor's default arguments per shape, in GLUT's argument order.
-DEFAULTS: dict[str, dict[str, float | int]] = {
-    "sphere": {"radius": 1.0, "slices": 20, "stacks": 16},
-    "cube": {"size": 1.0},
-    "cone": {"base": 1.0, "height": 1.0, "slices": 20, "stacks": 16},
-    "torus": {"inner_radius": 0.25, "outer_radius": 0.75, "sides": 28, "rings": 28},
-    "cylinder": {"radius": 1.0, "height": 1.0, "slices": 20, "stacks": 16},
-    "teapot": {"size": 1.0},
-    "tetrahedron": {},
-    "octahedron": {},
-    "dodecahedron": {},
-    "icosahedron": {},
-    "rhombic_dodecahedron": {},
-}
+#: The tutor's default arguments per shape, in GLUT's argument order (the scene's own table).
+DEFAULTS: dict[str, dict[str, float | int]] = {shape: dict(args) for shape, args in SHAPE_ARGS.items() if shape != "triangles"}
 
 
 # --- argument normalization: (shape, args) -> canonical cache key ----------
@@ -71,8 +60,8 @@ DEFAULTS: dict[str, dict[str, float | int]] = {
 
 def _sphere_args(radius, slices, stacks):
     radius = check_float("radius", radius)
-    slices = check_int("slices", slices, 1)
-    stacks = check_int("stacks", stacks, 2)
+    slices = check_int("slices", slices, MIN_TESSELLATION[("sphere", "slices")])
+    stacks = check_int("stacks", stacks, MIN_TESSELLATION[("sphere", "stacks")])
     check_triangle_budget(2 * slices * stacks, f"sphere(slices={slices}, stacks={stacks})")
     return (radius, slices, stacks)
 
@@ -80,8 +69,8 @@ def _sphere_args(radius, slices, stacks):
 def _cone_args(base, height, slices, stacks):
     base = check_float("base", base)
     height = check_float("height", height)
-    slices = check_int("slices", slices, 1)
-    stacks = check_int("stacks", stacks, 1)
+    slices = check_int("slices", slices, MIN_TESSELLATION[("cone", "slices")])
+    stacks = check_int("stacks", stacks, MIN_TESSELLATION[("cone", "stacks")])
     if base == 0.0 and height == 0.0:
         raise GeometryError("cone base and height cannot both be 0 (the side normals would be 0/0)")
     check_triangle_budget(2 * slices * (stacks + 1), f"cone(slices={slices}, stacks={stacks})")
@@ -91,8 +80,8 @@ def _cone_args(base, height, slices, stacks):
 def _cylinder_args(radius, height, slices, stacks):
     radius = check_float("radius", radius)
     height = check_float("height", height)
-    slices = check_int("slices", slices, 1)
-    stacks = check_int("stacks", stacks, 1)
+    slices = check_int("slices", slices, MIN_TESSELLATION[("cylinder", "slices")])
+    stacks = check_int("stacks", stacks, MIN_TESSELLATION[("cylinder", "stacks")])
     check_triangle_budget(2 * slices * (stacks + 2), f"cylinder(slices={slices}, stacks={stacks})")
     return (radius, height, slices, stacks)
 
@@ -100,8 +89,8 @@ def _cylinder_args(radius, height, slices, stacks):
 def _torus_args(inner_radius, outer_radius, sides, rings):
     inner_radius = check_float("inner_radius", inner_radius)
     outer_radius = check_float("outer_radius", outer_radius)
-    sides = check_int("sides", sides, 2)
-    rings = check_int("rings", rings, 2)
+    sides = check_int("sides", sides, MIN_TESSELLATION[("torus", "sides")])
+    rings = check_int("rings", rings, MIN_TESSELLATION[("torus", "rings")])
     check_triangle_budget(2 * sides * rings, f"torus(sides={sides}, rings={rings})")
     return (inner_radius, outer_radius, sides, rings)
 

@@ -20,21 +20,15 @@ from typing import Any
 
 import tomli_w
 
-from . import presets
+from . import fields, presets
 from .model import (
-    COLOR_CONTROLS,
-    COLOR_MATERIAL_MODES,
-    CULL_FACES,
-    FACES,
     FORMAT_VERSION,
-    FRAMES,
-    FRONT_FACES,
-    INT_ARGS,
     MAX_CLIP_PLANES,
     MAX_LIGHTS,
     MAX_TESSELLATION,
     MIN_TESSELLATION,
-    SHADE_MODELS,
+    ORTHO_NAMES,
+    SHAPE_ARG_INFO,
     SHAPE_ARGS,
     Camera,
     ColorMaterial,
@@ -246,13 +240,16 @@ def _join(path: str, key: str) -> str:
 
 
 # -- the sections ------------------------------------------------------------
+# Each section's plain fields are read by their description (tutor.scene.fields);
+# the code below adds only what one description cannot say: defaults that depend
+# on another field, checks across fields, and the tables inside tables.
 
 TOP_KEYS = (
     "format",
     "title",
     "notes",
     "size",
-    "clear_color",
+    *fields.names(Scene),
     "camera",
     "state",
     "light_model",
@@ -260,133 +257,155 @@ TOP_KEYS = (
     "materials",
     "objects",
 )
-LIGHT_KEYS = (
-    "id",
-    "enabled",
-    "frame",
-    "position",
-    "ambient",
-    "diffuse",
-    "specular",
-    "spot_direction",
-    "spot_exponent",
-    "spot_cutoff",
-    "constant_attenuation",
-    "linear_attenuation",
-    "quadratic_attenuation",
-)
-MATERIAL_KEYS = ("ambient", "diffuse", "specular", "emission", "shininess", "ambient_and_diffuse")
-STATE_KEYS = (
-    "lighting",
-    "shade_model",
-    "normalize",
-    "rescale_normal",
-    "depth_test",
-    "cull_face",
-    "color_material",
-    "clip_planes",
-    "per_pixel",
-)
-OBJECT_COMMON_KEYS = ("shape", "transform", "material", "back_material", "color", "front_face")
+# Old files said the shading as two fields; they still load (docs/scene-format.md).
+LEGACY_SHADING_KEYS = ("shade_model", "per_pixel")
+LEGACY_SHADE_MODELS = ("smooth", "flat")
+OBJECT_COMMON_KEYS = ("shape", "transform", "material", "back_material", *fields.names(Object))
+
+
+def _read_value(r: _Reader, info: fields.FieldInfo, value: Any, path: str) -> Any:
+    """One value of a described field, converted and checked (None, with a problem, if bad)."""
+    kind = info.kind
+    if kind == "bool":
+        return r.boolean(value, path)
+    if kind == "choice":
+        return r.choice(value, path, info.choice_values)
+    if kind == "text":
+        return r.string(value, path)
+    if kind == "int":
+        rng = info.range
+        return r.integer(value, path, None if rng is None else rng.lo, None if rng is None else rng.hi)
+    if kind in fields.VECTOR_SIZES:
+        return r.color(value, path) if kind == "color" else r.vector(value, path, fields.VECTOR_SIZES[kind])
+    if kind == "number":
+        x = r.number(value, path)
+        message = None if x is None or info.range is None else info.range.problem(x)
+        if message is not None:
+            r.problem(path, message)
+            return None
+        return x
+    raise AssertionError(f"no reader for the kind {kind!r} ({path})")
+
+
+def _read_fields(r: _Reader, cls: type, t: dict, path: str, skip: tuple[str, ...] = ()) -> dict[str, Any]:
+    """The described fields of ``cls`` that the table ``t`` gives (bad ones left out)."""
+    kw: dict[str, Any] = {}
+    for d in fields.described(cls):
+        if d.name in t and d.name not in skip and d.info.kind != "planes":
+            value = _read_value(r, d.info, t[d.name], _join(path, d.name))
+            if value is not None:
+                kw[d.name] = value
+    return kw
+
+
+def _read_look_at(r: _Reader, value: Any) -> LookAt | None:
+    la = r.table(value, "camera.look_at", fields.names(LookAt))
+    if la is None:
+        return None
+    before = len(r.problems)
+    parts = {d.name: d.default for d in fields.described(LookAt)}
+    parts.update(_read_fields(r, LookAt, la, "camera.look_at"))
+    if len(r.problems) != before:
+        return None
+    eye, center, up = parts["eye"], parts["center"], parts["up"]
+    f = [c - e for c, e in zip(center, eye)]
+    if math.sqrt(sum(x * x for x in f)) < 1e-12:
+        r.problem("camera.look_at", "eye and center are the same point; gluLookAt needs a direction")
+        return None
+    cross = (f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0])
+    if math.sqrt(sum(x * x for x in cross)) < 1e-12:
+        r.problem("camera.look_at.up", f"{_fmt(list(up))} is parallel to the view direction (or zero)")
+        return None
+    return LookAt(**parts)
+
+
+def _read_perspective(r: _Reader, value: Any) -> Perspective | None:
+    p = r.table(value, "camera.perspective", fields.names(Perspective))
+    if p is None:
+        return None
+    before = len(r.problems)
+    kw = _read_fields(r, Perspective, p, "camera.perspective")
+    if len(r.problems) != before:
+        return None
+    made = Perspective(**kw)
+    if made.far <= made.near:
+        r.problem("camera.perspective.far", f"{_fmt(made.far)} must be greater than near ({_fmt(made.near)})")
+        return None
+    return made
+
+
+def _read_ortho(r: _Reader, value: Any) -> tuple[float, ...] | None:
+    o = _read_value(r, fields.info(Camera, "ortho"), value, "camera.ortho")
+    if o is None:
+        return None
+    ok = True
+    for i in (0, 2, 4):
+        if o[i] == o[i + 1]:
+            r.problem("camera.ortho", f"{ORTHO_NAMES[i]} and {ORTHO_NAMES[i + 1]} are both {_fmt(o[i])}; "
+                                      "glOrtho needs them to differ")
+            ok = False
+    return o if ok else None
 
 
 def _read_camera(r: _Reader, value: Any) -> Camera:
     t = r.table(value, "camera", ("look_at", "perspective", "ortho"))
     if t is None:
         return Camera()
-    look_at = None
-    if "look_at" in t:
-        la = r.table(t["look_at"], "camera.look_at", ("eye", "center", "up"))
-        if la is not None:
-            parts = {}
-            for key, default in (("eye", (0.0, 0.0, 0.0)), ("center", (0.0, 0.0, -1.0)), ("up", (0.0, 1.0, 0.0))):
-                parts[key] = r.vector(la[key], f"camera.look_at.{key}", (3,)) if key in la else default
-            if all(v is not None for v in parts.values()):
-                eye, center, up = parts["eye"], parts["center"], parts["up"]
-                f = [c - e for c, e in zip(center, eye)]
-                if math.sqrt(sum(x * x for x in f)) < 1e-12:
-                    r.problem("camera.look_at", "eye and center are the same point; gluLookAt needs a direction")
-                else:
-                    cross = (f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0])
-                    if math.sqrt(sum(x * x for x in cross)) < 1e-12:
-                        r.problem("camera.look_at.up", f"{_fmt(list(up))} is parallel to the view direction (or zero)")
-                    else:
-                        look_at = LookAt(eye, center, up)  # type: ignore[arg-type]
-    perspective = None
-    if "perspective" in t:
-        p = r.table(t["perspective"], "camera.perspective", ("fovy", "near", "far"))
-        if p is not None:
-            fovy = r.number(
-                p.get("fovy", 60.0), "camera.perspective.fovy", 0.0, 180.0, lo_open=True, range_text="0..180 (exclusive)"
-            )
-            if fovy is not None and fovy >= 180.0:
-                r.problem("camera.perspective.fovy", f"{_fmt(fovy)} is outside 0..180 (exclusive)")
-                fovy = None
-            near = r.number(p.get("near", 0.5), "camera.perspective.near", 0.0, lo_open=True)
-            far = r.number(p.get("far", 50.0), "camera.perspective.far", 0.0, lo_open=True)
-            if near is not None and far is not None and far <= near:
-                r.problem("camera.perspective.far", f"{_fmt(far)} must be greater than near ({_fmt(near)})")
-            elif None not in (fovy, near, far):
-                perspective = Perspective(fovy, near, far)  # type: ignore[arg-type]
-    ortho = None
-    if "ortho" in t:
-        o = r.vector(t["ortho"], "camera.ortho", (6,))
-        if o is not None:
-            names = ("left", "right", "bottom", "top", "near", "far")
-            ok = True
-            for i in (0, 2, 4):
-                if o[i] == o[i + 1]:
-                    r.problem("camera.ortho", f"{names[i]} and {names[i + 1]} are both {_fmt(o[i])}; glOrtho needs them to differ")
-                    ok = False
-            if ok:
-                ortho = o
+    look_at = _read_look_at(r, t["look_at"]) if "look_at" in t else None
+    perspective = _read_perspective(r, t["perspective"]) if "perspective" in t else None
+    ortho = _read_ortho(r, t["ortho"]) if "ortho" in t else None
     if "perspective" in t and "ortho" in t:
         r.problem("camera", "has both perspective and ortho; give one")
     return Camera(look_at, perspective, ortho)  # type: ignore[arg-type]
 
 
+def _read_legacy_shading(r: _Reader, t: dict) -> str | None:
+    """``shade_model`` + ``per_pixel`` (format 1 before the one shading field) as a shading."""
+    if "shading" in t:
+        r.problem("state.shading", "given together with shade_model or per_pixel (its old form); give shading alone")
+        return None
+    model = r.choice(t.get("shade_model", "smooth"), "state.shade_model", LEGACY_SHADE_MODELS)
+    per_pixel = r.boolean(t.get("per_pixel", False), "state.per_pixel")
+    if model is None or per_pixel is None:
+        return None
+    return "per-pixel" if per_pixel else model
+
+
+def _read_clip_planes(r: _Reader, planes: Any) -> tuple | None:
+    if not isinstance(planes, list):
+        r.problem("state.clip_planes", f"{_fmt(planes)} is {_kind(planes)}; expected a list of [a, b, c, d] planes")
+        return None
+    if len(planes) > MAX_CLIP_PLANES:
+        r.problem("state.clip_planes", f"{len(planes)} planes; OpenGL has at most {MAX_CLIP_PLANES}")
+        return None
+    return tuple(r.vector(p, f"state.clip_planes[{i}]", (4,)) for i, p in enumerate(planes))
+
+
 def _read_state(r: _Reader, value: Any) -> State:
-    t = r.table(value, "state", STATE_KEYS)
+    t = r.table(value, "state", (*fields.names(State), "color_material", *LEGACY_SHADING_KEYS))
     if t is None:
         return State()
-    kw: dict[str, Any] = {}
-    for key in ("lighting", "normalize", "rescale_normal", "depth_test", "per_pixel"):
-        if key in t:
-            kw[key] = r.boolean(t[key], f"state.{key}")
-    if "shade_model" in t:
-        kw["shade_model"] = r.choice(t["shade_model"], "state.shade_model", SHADE_MODELS)
-    if "cull_face" in t:
-        kw["cull_face"] = r.choice(t["cull_face"], "state.cull_face", CULL_FACES)
+    kw = _read_fields(r, State, t, "state")
+    if any(key in t for key in LEGACY_SHADING_KEYS):
+        shading = _read_legacy_shading(r, t)
+        if shading is not None:
+            kw["shading"] = shading
     if "color_material" in t:
-        cm = r.table(t["color_material"], "state.color_material", ("face", "mode"))
+        cm = r.table(t["color_material"], "state.color_material", fields.names(ColorMaterial))
         if cm is not None:
-            face = r.choice(cm.get("face", "front_and_back"), "state.color_material.face", FACES)
-            mode = r.choice(cm.get("mode", "ambient_and_diffuse"), "state.color_material.mode", COLOR_MATERIAL_MODES)
-            kw["color_material"] = ColorMaterial(face, mode) if face and mode else None  # type: ignore[arg-type]
+            kw["color_material"] = ColorMaterial(**_read_fields(r, ColorMaterial, cm, "state.color_material"))
     if "clip_planes" in t:
-        planes = t["clip_planes"]
-        if not isinstance(planes, list):
-            r.problem("state.clip_planes", f"{_fmt(planes)} is {_kind(planes)}; expected a list of [a, b, c, d] planes")
-        elif len(planes) > MAX_CLIP_PLANES:
-            r.problem("state.clip_planes", f"{len(planes)} planes; OpenGL has at most {MAX_CLIP_PLANES}")
-        else:
-            kw["clip_planes"] = tuple(r.vector(p, f"state.clip_planes[{i}]", (4,)) for i, p in enumerate(planes))
-    return State(**{k: v for k, v in kw.items() if v is not None or k == "color_material"})
+        planes = _read_clip_planes(r, t["clip_planes"])
+        if planes is not None:
+            kw["clip_planes"] = planes
+    return State(**kw)
 
 
 def _read_light_model(r: _Reader, value: Any) -> LightModel:
-    t = r.table(value, "light_model", ("ambient", "local_viewer", "two_side", "color_control"))
+    t = r.table(value, "light_model", fields.names(LightModel))
     if t is None:
         return LightModel()
-    kw: dict[str, Any] = {}
-    if "ambient" in t:
-        kw["ambient"] = r.color(t["ambient"], "light_model.ambient")
-    for key in ("local_viewer", "two_side"):
-        if key in t:
-            kw[key] = r.boolean(t[key], f"light_model.{key}")
-    if "color_control" in t:
-        kw["color_control"] = r.choice(t["color_control"], "light_model.color_control", COLOR_CONTROLS)
-    return LightModel(**{k: v for k, v in kw.items() if v is not None})
+    return LightModel(**_read_fields(r, LightModel, t, "light_model"))
 
 
 def _read_lights(r: _Reader, value: Any) -> tuple[Light, ...]:
@@ -400,58 +419,42 @@ def _read_lights(r: _Reader, value: Any) -> tuple[Light, ...]:
     seen: dict[int, int] = {}
     for i, item in enumerate(value):
         path = f"lights[{i}]"
-        t = r.table(item, path, LIGHT_KEYS)
+        t = r.table(item, path, fields.names(Light))
         if t is None:
             continue
-        kw: dict[str, Any] = {}
-        light_id = r.integer(t.get("id", i), f"{path}.id", 0, MAX_LIGHTS - 1)
+        kw = _read_fields(r, Light, t, path, skip=("id",))
+        # a light without an id is GL_LIGHT0 + its place in the list
+        light_id = _read_value(r, fields.info(Light, "id"), t.get("id", i), f"{path}.id")
         if light_id is not None:
             if light_id in seen:
                 r.problem(f"{path}.id", f"{light_id} is already used by lights[{seen[light_id]}]")
             seen[light_id] = i
             kw["id"] = light_id
-        if "enabled" in t:
-            kw["enabled"] = r.boolean(t["enabled"], f"{path}.enabled")
-        if "frame" in t:
-            kw["frame"] = r.choice(t["frame"], f"{path}.frame", FRAMES)
-        if "position" in t:
-            kw["position"] = r.vector(t["position"], f"{path}.position", (4,))
-        for key in ("ambient", "diffuse", "specular"):
-            if key in t:
-                kw[key] = r.color(t[key], f"{path}.{key}")
-        if "spot_direction" in t:
-            kw["spot_direction"] = r.vector(t["spot_direction"], f"{path}.spot_direction", (3,))
-        if "spot_exponent" in t:
-            kw["spot_exponent"] = r.number(t["spot_exponent"], f"{path}.spot_exponent", 0.0, 128.0)
-        if "spot_cutoff" in t:
-            kw["spot_cutoff"] = r.number(
-                t["spot_cutoff"], f"{path}.spot_cutoff", 0.0, 90.0, extra=(180.0,), range_text="0..90 (or 180)"
-            )
-        for key in ("constant_attenuation", "linear_attenuation", "quadratic_attenuation"):
-            if key in t:
-                kw[key] = r.number(t[key], f"{path}.{key}", 0.0, range_text=">= 0")
-        lights.append(Light(**{k: v for k, v in kw.items() if v is not None}))
+        lights.append(Light(**kw))
     return tuple(lights)
 
 
 def _read_material(r: _Reader, value: Any, path: str) -> Material | None:
-    t = r.table(value, path, MATERIAL_KEYS)
+    t = r.table(value, path, (*fields.names(Material), "ambient_and_diffuse"))
     if t is None:
         return None
     kw: dict[str, Any] = {}
-    if "ambient_and_diffuse" in t:
+    if "ambient_and_diffuse" in t:  # glMaterialfv(GL_AMBIENT_AND_DIFFUSE): one color for both
         c = r.color(t["ambient_and_diffuse"], f"{path}.ambient_and_diffuse")
         if c is not None:
             kw["ambient"] = kw["diffuse"] = c
         for key in ("ambient", "diffuse"):
             if key in t:
                 r.problem(f"{path}.{key}", "given together with ambient_and_diffuse; give one or the other")
-    for key in ("ambient", "diffuse", "specular", "emission"):
-        if key in t and key not in kw:
-            kw[key] = r.color(t[key], f"{path}.{key}")
-    if "shininess" in t:
-        kw["shininess"] = r.number(t["shininess"], f"{path}.shininess", 0.0, 128.0)
-    return Material(**{k: v for k, v in kw.items() if v is not None})
+    kw.update(_read_fields(r, Material, t, path, skip=tuple(kw)))
+    return Material(**kw)
+
+
+def read_material(value: Any, path: str) -> tuple[Material | None, list[Problem]]:
+    """A material table (a preset's, or a scene's), checked: (material, []) or (None, problems)."""
+    r = _Reader()
+    m = _read_material(r, value, path)
+    return (None, r.problems) if r.problems else (m, [])
 
 
 def _read_materials(r: _Reader, value: Any) -> tuple[tuple[str, Material], ...]:
@@ -500,6 +503,14 @@ def _read_transform(r: _Reader, value: Any, path: str) -> tuple[Transform, ...]:
     return tuple(out)
 
 
+def _read_shape_arg(r: _Reader, shape: str, name: str, value: Any, path: str) -> float | int | None:
+    """One GLUT argument: a tessellation count from GLUT's minimum for the shape, or a size > 0."""
+    info = SHAPE_ARG_INFO[name]
+    if info.kind == "int":
+        return r.integer(value, path, MIN_TESSELLATION.get((shape, name), 1), MAX_TESSELLATION)
+    return _read_value(r, info, value, path)
+
+
 def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Material]) -> Object | None:
     if not isinstance(item, dict):
         r.problem(path, f"{_fmt(item)} is {_kind(item)}; expected an [[objects]] table")
@@ -520,26 +531,17 @@ def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Ma
     kw: dict[str, Any] = {"shape": shape}
     args = []
     for name, default in SHAPE_ARGS[shape]:
-        if name not in t:
-            continue
-        p = f"{path}.{name}"
-        if name in INT_ARGS:
-            lo = MIN_TESSELLATION.get((shape, name), 1)
-            v = r.integer(t[name], p, lo, MAX_TESSELLATION)
-        else:
-            v = r.number(t[name], p, 0.0, lo_open=True, range_text="> 0")
-        if v is not None:
-            args.append((name, v))
+        if name in t:
+            v = _read_shape_arg(r, shape, name, t[name], f"{path}.{name}")
+            if v is not None:
+                args.append((name, v))
     kw["args"] = tuple(args)
     if "transform" in t:
         kw["transform"] = _read_transform(r, t["transform"], f"{path}.transform")
     for key in ("material", "back_material"):
         if key in t:
             kw[key] = _read_material_ref(r, t[key], f"{path}.{key}", scene_materials)
-    if "color" in t:
-        kw["color"] = r.color(t["color"], f"{path}.color")
-    if "front_face" in t:
-        kw["front_face"] = r.choice(t["front_face"], f"{path}.front_face", FRONT_FACES)
+    kw.update(_read_fields(r, Object, t, path))
     if shape == "triangles":
         _read_triangles(r, t, path, kw)
     if len(r.problems) != before:
@@ -613,8 +615,7 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
             h = r.integer(s[1], "size[1]", 1, MAX_SIZE)
             if w is not None and h is not None:
                 kw["size"] = (w, h)
-    if "clear_color" in t:
-        kw["clear_color"] = r.color(t["clear_color"], "clear_color")
+    kw.update(_read_fields(r, Scene, t, ""))
     if "camera" in t:
         kw["camera"] = _read_camera(r, t["camera"])
     if "state" in t:
@@ -714,101 +715,86 @@ def _vec(v) -> list:
     return [float(x) for x in v]
 
 
-def material_to_dict(m: Material) -> dict[str, Any]:
-    return {
-        "ambient": _vec(m.ambient),
-        "diffuse": _vec(m.diffuse),
-        "specular": _vec(m.specular),
-        "emission": _vec(m.emission),
-        "shininess": float(m.shininess),
-    }
+def _write_value(info: fields.FieldInfo, value: Any) -> Any:
+    kind = info.kind
+    if kind == "int":
+        return int(value)
+    if kind == "number":
+        return float(value)
+    if kind in fields.VECTOR_SIZES:
+        return _vec(value)
+    if kind == "planes":
+        return [_vec(p) for p in value]
+    return value  # bool, choice, text
+
+
+def _write_fields(obj: Any) -> dict[str, Any]:
+    """The described fields of a scene dataclass, TOML-ready (a None or empty list left out)."""
+    out: dict[str, Any] = {}
+    for d in fields.described(type(obj)):
+        value = getattr(obj, d.name)
+        if value is None or (d.info.kind == "planes" and not value):
+            continue
+        out[d.name] = _write_value(d.info, value)
+    return out
+
+
+def _write_camera(cam: Camera) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    if cam.look_at is not None:
+        out["look_at"] = _write_fields(cam.look_at)
+    if cam.perspective is not None:
+        out["perspective"] = _write_fields(cam.perspective)
+    out.update(_write_fields(cam))
+    return out
+
+
+def _write_state(st: State) -> dict[str, Any]:
+    out = _write_fields(st)
+    if st.color_material is not None:
+        out["color_material"] = _write_fields(st.color_material)
+    return out
+
+
+def _write_object(o: Object) -> dict[str, Any]:
+    d: dict[str, Any] = {"shape": o.shape}
+    for name, value in o.args:
+        d[name] = _write_value(SHAPE_ARG_INFO[name], value)
+    if o.shape == "triangles":
+        d["vertices"] = [_vec(v) for v in o.vertices]
+        if o.normals is not None:
+            d["normals"] = [_vec(v) for v in o.normals]
+        if o.colors is not None:
+            d["colors"] = [_vec(v) for v in o.colors]
+    if o.transform:
+        d["transform"] = [{t.kind: _vec(t.values)} for t in o.transform]
+    for key in ("material", "back_material"):
+        ref = getattr(o, key)
+        if ref is not None:
+            d[key] = ref if isinstance(ref, str) else _write_fields(ref)
+    d.update(_write_fields(o))
+    return d
 
 
 def scene_to_dict(scene: Scene) -> dict[str, Any]:
     """The scene as a TOML-ready dict; every field written, so files are explicit."""
     doc: dict[str, Any] = {"format": FORMAT_VERSION}
-    if scene.title:
-        doc["title"] = scene.title
-    if scene.notes:
-        doc["notes"] = scene.notes
+    for key in ("title", "notes"):
+        if getattr(scene, key):
+            doc[key] = getattr(scene, key)
     doc["size"] = list(scene.size)
-    doc["clear_color"] = _vec(scene.clear_color)
-    cam: dict[str, Any] = {}
-    if scene.camera.look_at is not None:
-        la = scene.camera.look_at
-        cam["look_at"] = {"eye": _vec(la.eye), "center": _vec(la.center), "up": _vec(la.up)}
-    if scene.camera.perspective is not None:
-        p = scene.camera.perspective
-        cam["perspective"] = {"fovy": float(p.fovy), "near": float(p.near), "far": float(p.far)}
-    if scene.camera.ortho is not None:
-        cam["ortho"] = _vec(scene.camera.ortho)
+    doc.update(_write_fields(scene))
+    cam = _write_camera(scene.camera)
     if cam:
         doc["camera"] = cam
-    st = scene.state
-    state: dict[str, Any] = {
-        "lighting": st.lighting,
-        "shade_model": st.shade_model,
-        "normalize": st.normalize,
-        "rescale_normal": st.rescale_normal,
-        "depth_test": st.depth_test,
-        "cull_face": st.cull_face,
-        "per_pixel": st.per_pixel,
-    }
-    if st.color_material is not None:
-        state["color_material"] = {"face": st.color_material.face, "mode": st.color_material.mode}
-    if st.clip_planes:
-        state["clip_planes"] = [_vec(p) for p in st.clip_planes]
-    doc["state"] = state
-    lm = scene.light_model
-    doc["light_model"] = {
-        "ambient": _vec(lm.ambient),
-        "local_viewer": lm.local_viewer,
-        "two_side": lm.two_side,
-        "color_control": lm.color_control,
-    }
+    doc["state"] = _write_state(scene.state)
+    doc["light_model"] = _write_fields(scene.light_model)
     if scene.lights:
-        doc["lights"] = [
-            {
-                "id": L.id,
-                "enabled": L.enabled,
-                "frame": L.frame,
-                "position": _vec(L.position),
-                "ambient": _vec(L.ambient),
-                "diffuse": _vec(L.diffuse),
-                "specular": _vec(L.specular),
-                "spot_direction": _vec(L.spot_direction),
-                "spot_exponent": float(L.spot_exponent),
-                "spot_cutoff": float(L.spot_cutoff),
-                "constant_attenuation": float(L.constant_attenuation),
-                "linear_attenuation": float(L.linear_attenuation),
-                "quadratic_attenuation": float(L.quadratic_attenuation),
-            }
-            for L in scene.lights
-        ]
+        doc["lights"] = [_write_fields(L) for L in scene.lights]
     if scene.materials:
-        doc["materials"] = {name: material_to_dict(m) for name, m in scene.materials}
+        doc["materials"] = {name: _write_fields(m) for name, m in scene.materials}
     if scene.objects:
-        objs = []
-        for o in scene.objects:
-            d: dict[str, Any] = {"shape": o.shape}
-            for name, value in o.args:
-                d[name] = int(value) if name in INT_ARGS else float(value)
-            if o.shape == "triangles":
-                d["vertices"] = [_vec(v) for v in o.vertices]
-                if o.normals is not None:
-                    d["normals"] = [_vec(v) for v in o.normals]
-                if o.colors is not None:
-                    d["colors"] = [_vec(v) for v in o.colors]
-            if o.transform:
-                d["transform"] = [{t.kind: _vec(t.values)} for t in o.transform]
-            for key in ("material", "back_material"):
-                ref = getattr(o, key)
-                if ref is not None:
-                    d[key] = ref if isinstance(ref, str) else material_to_dict(ref)
-            d["color"] = _vec(o.color)
-            d["front_face"] = o.front_face
-            objs.append(d)
-        doc["objects"] = objs
+        doc["objects"] = [_write_object(o) for o in scene.objects]
     return doc
 
 

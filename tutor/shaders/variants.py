@@ -49,7 +49,7 @@ class ProgramKey:
     cm_diffuse: int = 0
     cm_specular: int = 0
     cm_emission: int = 0
-    shading: str = "smooth"  # "smooth" | "flat" | "per_pixel"
+    shading: str = "smooth"  # "smooth" | "flat" | "per-pixel"
     normalize: bool = False
     rescale_normal: bool = False
     vertex_colors: bool = False
@@ -69,7 +69,7 @@ class ProgramKey:
             "CM_DIFFUSE": self.cm_diffuse,
             "CM_SPECULAR": self.cm_specular,
             "CM_EMISSION": self.cm_emission,
-            "PER_PIXEL": int(self.shading == "per_pixel"),
+            "PER_PIXEL": int(self.shading == "per-pixel"),
             "FLAT": int(self.shading == "flat"),
             "SHADE": "flat" if self.shading == "flat" else "smooth",
             "NORMALIZE": int(self.normalize),
@@ -117,7 +117,7 @@ def key_for(scene: Scene, obj: Object, vertex_colors: bool = False, term: str = 
     if term not in TERMS:
         raise ValueError(f"term {term!r} is not one of {', '.join(TERMS)}")
     st, lm = scene.state, scene.light_model
-    shading = "per_pixel" if st.per_pixel else st.shade_model
+    shading = st.shading
     common = dict(
         shading=shading,
         normalize=st.normalize,

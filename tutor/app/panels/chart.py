@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from ...bench.accuracy import METHOD_NAMES, pareto_front
+from ...bench.accuracy import pareto_front
 from ...scene import Scene
 from ...tessellation import CURVED
 from ..state import Edit, UiState
@@ -19,10 +19,10 @@ from .widgets import DIM, ERROR
 MIN_ERROR = 1e-3  # log axis: a zero error is drawn here
 COLORS = {
     "flat": imgui.ImVec4(0.95, 0.55, 0.25, 1.0),
-    "gouraud": imgui.ImVec4(0.35, 0.75, 1.0, 1.0),
-    "per_pixel": imgui.ImVec4(0.5, 0.95, 0.45, 1.0),
+    "smooth": imgui.ImVec4(0.35, 0.75, 1.0, 1.0),
+    "per-pixel": imgui.ImVec4(0.5, 0.95, 0.45, 1.0),
 }
-MARKERS = {"flat": implot.Marker_.square, "gouraud": implot.Marker_.circle, "per_pixel": implot.Marker_.diamond}
+MARKERS = {"flat": implot.Marker_.square, "smooth": implot.Marker_.circle, "per-pixel": implot.Marker_.diamond}
 CURRENT = imgui.ImVec4(1.0, 0.95, 0.2, 1.0)
 _fit = {"rows": -1}
 
@@ -34,7 +34,7 @@ def _xy(rows) -> tuple[np.ndarray, np.ndarray]:
 
 
 def setting_name(row: dict) -> str:
-    return f"{METHOD_NAMES[row['method']]}, level {row['level']}"
+    return f"{row['method']}, level {row['level']}"
 
 
 def show(scene: Scene, ui: UiState) -> list[Edit]:
@@ -74,14 +74,14 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
             implot.setup_axis_scale(implot.ImAxis_.x1, implot.Scale_.log10)
             implot.setup_axis_scale(implot.ImAxis_.y1, implot.Scale_.log10)
             implot.setup_legend(implot.Location_.north_east)
-            for method in ("flat", "gouraud", "per_pixel"):
+            for method in ("flat", "smooth", "per-pixel"):
                 mine = sorted((r for r in rows if r["method"] == method), key=lambda r: r["level"])
                 if not mine:
                     continue
                 xs, ys = _xy(mine)
                 spec = implot.Spec(line_color=COLORS[method], line_weight=1.5, marker=MARKERS[method], marker_size=4,
                                    marker_fill_color=COLORS[method])
-                implot.plot_line(METHOD_NAMES[method], xs, ys, spec)
+                implot.plot_line(method, xs, ys, spec)
                 plotted[method] = len(mine)
                 # the levels at the ends (the coarsest once: the three start close together)
                 implot.plot_text(str(mine[-1]["level"]), float(xs[-1]), float(ys[-1]), imgui.ImVec2(0, -10))

@@ -6,11 +6,13 @@ import dataclasses
 
 from imgui_bundle import imgui
 
-from ...scene import ColorMaterial, Light, LookAt, Material, Object, Perspective, Scene, Transform, object_materials, presets
-from ...scene.model import COLOR_CONTROLS, COLOR_MATERIAL_MODES, CULL_FACES, FACES, MAX_LIGHTS, SHAPE_ARGS
+from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
+                      object_materials, presets)
+from ...scene.fields import info
+from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
 from ...tessellation import CURVED
 from ..state import Edit, UiState, structure_key
-from .widgets import DIM, ERROR, checkbox, color, combo, drag, drag_vec
+from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
 
@@ -37,7 +39,7 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             i = present[lid]
             L = scene.lights[i]
             p = f"lights[{i}]"
-            _add(edits, checkbox("on (glEnable)", scene, ui, f"{p}.enabled"))
+            _add(edits, field_widget(scene, ui, f"{p}.enabled", info(Light, "enabled")))
             kind = 0 if L.directional else (2 if L.spot else 1)
             changed, kind_new = imgui.combo(f"type##{p}", kind, ["directional", "point", "spot"])
             if changed and kind_new != kind:
@@ -47,18 +49,7 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
                 cutoff = 30.0 if kind_new == 2 else 180.0
                 if cutoff != L.spot_cutoff:
                     edits.append(Edit(f"{p}.spot_cutoff", L.spot_cutoff, cutoff))
-            _add(edits, combo("frame", scene, ui, f"{p}.frame", ("world", "eye")))
-            imgui.set_item_tooltip("world: GL_POSITION after gluLookAt (fixed in the scene); eye: before it (moves with the eye)")
-            _add(edits, drag_vec("position", scene, ui, f"{p}.position"))
-            _add(edits, color("ambient", scene, ui, f"{p}.ambient"))
-            _add(edits, color("diffuse", scene, ui, f"{p}.diffuse"))
-            _add(edits, color("specular", scene, ui, f"{p}.specular"))
-            _add(edits, drag_vec("spot direction", scene, ui, f"{p}.spot_direction"))
-            _add(edits, drag("spot exponent", scene, ui, f"{p}.spot_exponent"))
-            _add(edits, drag("spot cutoff", scene, ui, f"{p}.spot_cutoff"))
-            _add(edits, drag("constant att.", scene, ui, f"{p}.constant_attenuation"))
-            _add(edits, drag("linear att.", scene, ui, f"{p}.linear_attenuation"))
-            _add(edits, drag("quadratic att.", scene, ui, f"{p}.quadratic_attenuation"))
+            edits += described_widgets(scene, ui, Light, p, skip=("id", "enabled"))
             if imgui.button(f"Remove GL_LIGHT{lid}"):
                 edits.append(Edit("lights", scene.lights, scene.lights[:i] + scene.lights[i + 1 :]))
             imgui.end_tab_item()
@@ -66,44 +57,19 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
 
 
 def _light_model(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
-    _add(edits, color("global ambient", scene, ui, "light_model.ambient"))
-    _add(edits, checkbox("local viewer", scene, ui, "light_model.local_viewer"))
-    imgui.same_line()
-    _add(edits, checkbox("two-sided", scene, ui, "light_model.two_side"))
-    _add(edits, combo("color control", scene, ui, "light_model.color_control", COLOR_CONTROLS))
+    edits += described_widgets(scene, ui, LightModel, "light_model")
 
 
 def _state(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     st = scene.state
-    _add(edits, checkbox("GL_LIGHTING", scene, ui, "state.lighting"))
-    imgui.same_line()
-    _add(edits, checkbox("GL_DEPTH_TEST", scene, ui, "state.depth_test"))
-    modes = ["flat", "smooth (Gouraud)", "per pixel (Phong)"]
-    cur = 2 if st.per_pixel else (0 if st.shade_model == "flat" else 1)
-    changed, new = imgui.combo("shading", cur, modes)
-    if changed and new != cur:
-        if new == 2:
-            edits.append(Edit("state.per_pixel", st.per_pixel, True))
-            if st.shade_model != "smooth":
-                edits.append(Edit("state.shade_model", st.shade_model, "smooth"))
-        else:
-            if st.per_pixel:
-                edits.append(Edit("state.per_pixel", True, False))
-            model = "flat" if new == 0 else "smooth"
-            if model != st.shade_model:
-                edits.append(Edit("state.shade_model", st.shade_model, model))
-    _add(edits, checkbox("GL_NORMALIZE", scene, ui, "state.normalize"))
-    imgui.same_line()
-    _add(edits, checkbox("GL_RESCALE_NORMAL", scene, ui, "state.rescale_normal"))
-    _add(edits, combo("cull face", scene, ui, "state.cull_face", CULL_FACES))
+    edits += described_widgets(scene, ui, State, "state", skip=("clip_planes",))
     on = st.color_material is not None
     changed, v = imgui.checkbox("GL_COLOR_MATERIAL", on)
     if changed:
         edits.append(Edit("state.color_material", st.color_material, None if on else ColorMaterial()))
     if on:
-        _add(edits, combo("face##cm", scene, ui, "state.color_material.face", FACES))
-        _add(edits, combo("mode##cm", scene, ui, "state.color_material.mode", COLOR_MATERIAL_MODES))
-    _add(edits, color("clear color", scene, ui, "clear_color"))
+        edits += described_widgets(scene, ui, ColorMaterial, "state.color_material")
+    _add(edits, field_widget(scene, ui, "clear_color", info(Scene, "clear_color")))
 
 
 def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) -> None:
@@ -136,9 +102,7 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
         imgui.text_colored(DIM, f"ambient {tuple(round(v, 3) for v in mat.ambient)}  diffuse {tuple(round(v, 3) for v in mat.diffuse)}")
         imgui.text_colored(DIM, f"specular {tuple(round(v, 3) for v in mat.specular)}  shininess {mat.shininess:g}")
         return
-    for f in ("ambient", "diffuse", "specular", "emission"):
-        _add(edits, color(f, scene, ui, f"{p}.{f}"))
-    _add(edits, drag("shininess", scene, ui, f"{p}.shininess"))
+    edits += described_widgets(scene, ui, Material, p)
 
 
 def _auto(scene: Scene, ui: UiState, i: int) -> None:
@@ -193,8 +157,7 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             _add(edits, drag(name, scene, ui, f"{p}.{name}"))
         if obj.shape in CURVED:
             _auto(scene, ui, i)
-    _add(edits, combo("front face", scene, ui, f"{p}.front_face", ("ccw", "cw")))
-    _add(edits, color("glColor", scene, ui, f"{p}.color"))
+    edits += described_widgets(scene, ui, Object, p)
     imgui.text("transforms (applied in this order, as in the code):")
     for j, t in enumerate(obj.transform):
         _add(edits, drag_vec(t.kind, scene, ui, f"{p}.transform[{j}].values", speed=0.5 if t.kind == "rotate" else 0.02))
@@ -220,12 +183,9 @@ def _camera(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
         if imgui.button("add gluLookAt"):
             edits.append(Edit("camera.look_at", None, LookAt(eye=(0.0, 0.0, 3.0), center=(0.0, 0.0, 0.0))))
     else:
-        for f in ("eye", "center", "up"):
-            _add(edits, drag_vec(f, scene, ui, f"camera.look_at.{f}"))
+        edits += described_widgets(scene, ui, LookAt, "camera.look_at")
     if cam.perspective is not None:
-        _add(edits, drag("fovy", scene, ui, "camera.perspective.fovy"))
-        _add(edits, drag("near", scene, ui, "camera.perspective.near"))
-        _add(edits, drag("far", scene, ui, "camera.perspective.far"))
+        edits += described_widgets(scene, ui, Perspective, "camera.perspective")
     elif imgui.button("use gluPerspective"):
         edits.append(Edit("camera", cam, dataclasses.replace(cam, perspective=Perspective(), ortho=None)))
 

@@ -6,8 +6,8 @@ import functools
 
 from imgui_bundle import imgui
 
-from ...scene import Scene, get_path
-from ..help import component_name, drag_speed, help_text, value_range
+from ...scene import Scene, fields, get_path
+from ..help import component_name, display_format, drag_speed, help_text, value_range
 from ..state import Edit, UiState
 
 NUMBER = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
@@ -98,8 +98,9 @@ def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpe
     return None
 
 
-def drag(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str = "%.3f") -> Edit | None:
+def drag(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str | None = None) -> Edit | None:
     old = get_path(scene, path)
+    fmt = display_format(path) if fmt is None else fmt
     if isinstance(old, int) and not isinstance(old, bool):
         changed, new = imgui.drag_int(f"{label}##{path}", old, 0.2 if speed is None else speed)
         _mark(ui, path)
@@ -112,8 +113,9 @@ def drag(label: str, scene: Scene, ui: UiState, path: str, speed: float | None =
     return Edit(path, old, float(new)) if changed and new != old else None
 
 
-def drag_vec(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str = "%.3f") -> Edit | None:
+def drag_vec(label: str, scene: Scene, ui: UiState, path: str, speed: float | None = None, fmt: str | None = None) -> Edit | None:
     old = tuple(get_path(scene, path))
+    fmt = display_format(path) if fmt is None else fmt
     fn = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[len(old)]
     changed, new = fn(f"{label}##{path}", list(old), drag_speed(path + "[0]") if speed is None else speed, 0.0, 0.0, fmt)
     _mark(ui, path)
@@ -135,6 +137,7 @@ def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
     old = bool(get_path(scene, path))
     changed, new = imgui.checkbox(f"{label}##{path}", old)
     ui.widget_ids[path] = imgui.get_item_id()
+    tooltip_for(scene, path)
     return Edit(path, old, bool(new)) if changed and new != old else None
 
 
@@ -143,4 +146,33 @@ def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, 
     idx = options.index(old) if old in options else 0
     changed, new = imgui.combo(f"{label}##{path}", idx, list(options))
     ui.widget_ids[path] = imgui.get_item_id()
+    tooltip_for(scene, path)
     return Edit(path, old, options[new]) if changed and options[new] != old else None
+
+
+def field_widget(scene: Scene, ui: UiState, path: str, info: fields.FieldInfo, label: str | None = None) -> Edit | None:
+    """The editor widget a described field's kind calls for, labelled by its description."""
+    label = info.label if label is None else label
+    kind = info.kind
+    if kind == "bool":
+        return checkbox(label, scene, ui, path)
+    if kind == "choice":
+        return combo(label, scene, ui, path, info.choice_values)
+    if kind == "color":
+        return color(label, scene, ui, path)
+    if kind in ("vec3", "vec4", "vec6"):
+        return drag_vec(label, scene, ui, path)
+    if kind in ("number", "int"):
+        return drag(label, scene, ui, path)
+    raise ValueError(f"no widget for the kind {kind!r} ({path})")
+
+
+def described_widgets(scene: Scene, ui: UiState, cls: type, base: str, skip: tuple[str, ...] = ()) -> list[Edit]:
+    """Widgets for the described fields of ``cls`` at ``base`` (in declaration order)."""
+    edits = []
+    for d in fields.described(cls):
+        if d.name not in skip:
+            e = field_widget(scene, ui, f"{base}.{d.name}", d.info)
+            if e is not None:
+                edits.append(e)
+    return edits

@@ -1,0 +1,265 @@
+"""One description of every scene field: what GL calls it, its range, its help, how it drags.
+
+A field of the scene's dataclasses (``tutor.scene.model``) is declared with
+:func:`gl_field`, which keeps a :class:`FieldInfo` in the dataclass field's
+metadata next to its default.  Everything that needs a fact about a field
+reads it here, never restates it:
+
+- the reader and the writer of scene files (``io.py``): which keys a table
+  has, each value's kind and its valid range, with the message's range text;
+- the window: the editors' widgets, ranges, drag speeds and display formats,
+  the hover help and the GL default it shows;
+- codegen and the fixed-function reference: the GL enum or call each field
+  sets, and the GL enum of each choice.
+
+The GL default of a field is the dataclass default itself (read with
+:func:`default_of`); the help never restates it.
+
+This module imports nothing of the tutor (the model imports it).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+import typing
+from dataclasses import dataclass
+from typing import Any
+
+# The kinds of value a field holds, and so which widget, reader and writer it gets.
+KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "choice", "text")
+VECTOR_SIZES = {"color": (3, 4), "vec3": (3,), "vec4": (4,), "vec6": (6,)}
+
+
+def fmt_number(x: float) -> str:
+    """A number as a person writes it: 1 not 1.0, 0.25, 1e-05."""
+    x = float(x)
+    if x.is_integer() and abs(x) < 1e16:
+        return str(int(x))
+    return repr(x)
+
+
+@dataclass(frozen=True)
+class Range:
+    """The values GL accepts for a number (anything else is GL_INVALID_VALUE).
+
+    ``lo``/``hi`` bound it (``lo_open``/``hi_open``: the bound itself is out);
+    ``also`` lists single values accepted outside the bounds (spot cutoff 180).
+    ``text`` is how messages name the range; by default it is made from the
+    bounds (``0..128``, ``>= 0``, ``> 0``).
+    """
+
+    lo: float | None = None
+    hi: float | None = None
+    lo_open: bool = False
+    hi_open: bool = False
+    also: tuple[float, ...] = ()
+    text: str = ""
+
+    def describe(self) -> str:
+        if self.text:
+            return self.text
+        if self.lo is not None and self.hi is not None:
+            return f"{fmt_number(self.lo)}..{fmt_number(self.hi)}"
+        if self.lo is not None:
+            return f"{'> ' if self.lo_open else '>= '}{fmt_number(self.lo)}"
+        if self.hi is not None:
+            return f"{'< ' if self.hi_open else '<= '}{fmt_number(self.hi)}"
+        return "any number"
+
+    def contains(self, x: float) -> bool:
+        if x in self.also:
+            return True
+        if self.lo is not None and (x <= self.lo if self.lo_open else x < self.lo):
+            return False
+        if self.hi is not None and (x >= self.hi if self.hi_open else x > self.hi):
+            return False
+        return True
+
+    def problem(self, x: float) -> str | None:
+        """The message for a value outside the range (None when inside)."""
+        if self.contains(x):
+            return None
+        text = self.describe()
+        verb = "must be" if text[0] in "<>" else "is outside"
+        return f"{fmt_number(x)} {verb} {text}"
+
+    def soft_bounds(self) -> tuple[float, float]:
+        """The bounds a drag keeps to, (0, 0) for none (imgui's convention)."""
+        if self.lo is None or self.hi is None or self.also or self.lo_open or self.hi_open:
+            return 0.0, 0.0
+        return float(self.lo), float(self.hi)
+
+
+NON_NEGATIVE = Range(lo=0.0)
+POSITIVE = Range(lo=0.0, lo_open=True)
+
+
+@dataclass(frozen=True)
+class FieldInfo:
+    """Everything the tutor says about one scene field, in one place.
+
+    ``gl``: the GL enum the field sets (``GL_SPOT_CUTOFF``), or the call for
+    fields that are a call's argument (``gluLookAt eye``); ``call``: the GL
+    function codegen and the fixed-function reference use to set it
+    (``glLightf``, ``glEnable``...; empty where the caller builds it).
+    ``help``: what it means, in the lecture's words.  ``choices``: for a
+    choice, each file value with its GL enum.  ``per_light_default``: the GL
+    default differs between GL_LIGHT0 and the other lights (see
+    ``model.default_light_color``).  ``component_help``: help for one
+    component (GL_POSITION's w).  ``modelview``: GL transforms the value by
+    the modelview matrix current at the call (a light's position and spot
+    direction).
+    """
+
+    kind: str
+    gl: str
+    help: str
+    label: str = ""
+    call: str = ""
+    range: Range | None = None
+    choices: tuple[tuple[str, str], ...] = ()
+    speed: float = 0.02
+    fmt: str = "%.3f"
+    per_light_default: bool = False
+    default_note: str = ""
+    no_default: str = ""
+    component_help: tuple[tuple[int, str, str], ...] = ()
+    modelview: bool = False
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"unknown field kind {self.kind!r}")
+
+    @property
+    def choice_values(self) -> tuple[str, ...]:
+        return tuple(v for v, _ in self.choices)
+
+    def gl_choice(self, value: str) -> str:
+        """The GL enum of a choice's value (``"back"`` -> ``GL_BACK``)."""
+        return dict(self.choices)[value]
+
+
+def gl_field(default: Any = dataclasses.MISSING, *, default_factory: Any = dataclasses.MISSING, **info: Any) -> Any:
+    """A dataclass field with its :class:`FieldInfo` (the keyword arguments) as metadata."""
+    meta = {"gl": FieldInfo(**info)}
+    if default_factory is not dataclasses.MISSING:
+        return dataclasses.field(default_factory=default_factory, metadata=meta)
+    return dataclasses.field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class Described:
+    """One described field of a dataclass: its name, its description and its default."""
+
+    name: str
+    info: FieldInfo
+    default: Any
+
+
+def described(cls: type) -> tuple[Described, ...]:
+    """The described fields of a scene dataclass, in declaration order."""
+    return _described(cls)
+
+
+_CACHE: dict[type, tuple[Described, ...]] = {}
+
+
+def _described(cls: type) -> tuple[Described, ...]:
+    hit = _CACHE.get(cls)
+    if hit is None:
+        out = []
+        for f in dataclasses.fields(cls):
+            info = f.metadata.get("gl")
+            if info is None:
+                continue
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+            out.append(Described(f.name, info, default))
+        hit = _CACHE[cls] = tuple(out)
+    return hit
+
+
+def names(cls: type) -> tuple[str, ...]:
+    """The names of the described fields of ``cls``: the keys of its table in a scene file."""
+    return tuple(d.name for d in described(cls))
+
+
+def info(cls: type, name: str) -> FieldInfo:
+    """The description of ``cls.name`` (KeyError if it has none)."""
+    for d in described(cls):
+        if d.name == name:
+            return d.info
+    raise KeyError(f"{cls.__name__}.{name} has no description")
+
+
+def default_of(cls: type, name: str) -> Any:
+    for d in described(cls):
+        if d.name == name:
+            return d.default
+    raise KeyError(f"{cls.__name__}.{name} has no description")
+
+
+# -- from a field path to its description ------------------------------------------------
+
+_STEP = re.compile(r"([A-Za-z_]\w*)((?:\[\d+\])*)")
+
+
+def _dataclass_in(hint: Any) -> type | None:
+    """The dataclass a type hint names (``Light``, ``tuple[Light, ...]``, ``LookAt | None``)."""
+    if dataclasses.is_dataclass(hint) and isinstance(hint, type):
+        return hint
+    for arg in typing.get_args(hint):
+        found = _dataclass_in(arg)
+        if found is not None:
+            return found
+    return None
+
+
+def _hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def resolve(root: type, path: str, extra: dict[str, FieldInfo] | None = None) -> tuple[type, str, FieldInfo | None, int | None]:
+    """Walk ``path`` (``lights[0].spot_cutoff``, ``objects[2].material.diffuse[1]``,
+    ``materials.gold.shininess``) from the dataclass ``root``: (the class holding the
+    last field, its name, its description or None, the component index or None).
+    ``extra`` describes names that are no dataclass field (a GLUT shape's arguments).
+    Raises KeyError for a path that names no field."""
+    cls: type = root
+    parts = path.split(".")
+    k = 0
+    while k < len(parts):
+        m = _STEP.fullmatch(parts[k])
+        if m is None:
+            raise KeyError(path)
+        name, idx = m.group(1), m.group(2)
+        if k == len(parts) - 1:
+            comp = int(idx.rsplit("[", 1)[1][:-1]) if idx and _is_vector_field(cls, name) else None
+            try:
+                return cls, name, info(cls, name), comp
+            except KeyError:
+                return cls, name, (extra or {}).get(name), comp
+        hint = _hints(cls).get(name)
+        nxt = _dataclass_in(hint)
+        if nxt is None:
+            raise KeyError(path)
+        k += 2 if _is_mapping(hint) else 1  # materials.NAME.field: NAME is a key, not a field
+        cls = nxt
+    raise KeyError(path)
+
+
+def _is_mapping(hint: Any) -> bool:
+    """``tuple[tuple[str, X], ...]``: the scene's named tables ([materials])."""
+    args = typing.get_args(hint)
+    if len(args) == 2 and args[1] is Ellipsis:
+        inner = typing.get_args(args[0])
+        return len(inner) == 2 and inner[0] is str
+    return False
+
+
+def _is_vector_field(cls: type, name: str) -> bool:
+    try:
+        return info(cls, name).kind in VECTOR_SIZES
+    except KeyError:
+        return True
+
