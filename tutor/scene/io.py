@@ -847,6 +847,8 @@ def atomic_write(path: str | os.PathLike, data: bytes) -> None:
         except OSError:
             pass
         raise
+    if os.name != "posix":  # a directory cannot be opened or fsynced on Windows
+        return
     try:  # make the rename itself durable
         dfd = os.open(directory, os.O_RDONLY)
         try:
