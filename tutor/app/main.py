@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 import sys
 import time
 from pathlib import Path
@@ -11,22 +12,40 @@ from pathlib import Path
 from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
 
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
+from . import settings
+from .panels.files import UNSAVED
+from .settings import config_dir
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
-APP_NAME = "gl-lighting-tutor"
 AUTOSAVE_DELAY = 2.0
 
 
-def config_dir() -> Path:
-    """~/.config/gl-lighting-tutor (or $GL_TUTOR_CONFIG_DIR, or under $XDG_CONFIG_HOME)."""
-    d = os.environ.get("GL_TUTOR_CONFIG_DIR")
-    if d:
-        p = Path(d)
-    else:
-        base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
-        p = Path(base) / APP_NAME
-    p.mkdir(parents=True, exist_ok=True)
-    return p
+def _one_line(text: str, limit: int = 300) -> str:
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def read_scene(path: str) -> tuple[Scene | None, list[str]]:
+    """A scene file or preset read for the window: the scene, or the lines saying why not; never raises.
+
+    Only a regular file is read (a FIFO with no writer would block the window
+    for ever); whatever a hostile file provokes in the loader is reported, so
+    the window keeps the scene it has.
+    """
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):  # a preset name, a missing file (the loader says which), a NUL in the name
+        st = None
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        return None, [f"{_one_line(path)}: not a regular file"]
+    try:
+        return load_scene(path), []
+    except SceneError as e:
+        return None, [_one_line(p) for p in e.problems] or [_one_line(e)]
+    except OSError as e:
+        return None, [_one_line(f"{path}: {e.strerror or e}")]
+    except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
+        return None, [_one_line(f"{path}: cannot be read ({type(e).__name__}: {e})")]
 
 
 def gl_defaults(scene: Scene) -> Scene:
@@ -52,7 +71,11 @@ class App:
         self.ui.terms_available = renderer_terms()
         self.ui.world_camera = world_camera(scene)
         self.config = config or config_dir()
-        self.autosave_path = self.config / "autosave.toml"
+        problem = settings.prepare(self.config)
+        self.slot = None if problem else settings.claim_slot(self.config)
+        if self.slot is None:
+            self._autosave_off(problem or f"no autosave slot in {self.config} could be locked")
+        self.autosave_path = self.slot.path if self.slot is not None else None
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -67,10 +90,10 @@ class App:
         self._idling = None  # fps idling as it was before a sweep turned it off
         self.frame_count = 0
         self.ui.recent = self._load_recent()
-        self.ui.save_path = path if path and os.path.sep in path or (path or "").endswith(".toml") else ""
+        self.ui.save_path = path if path and (os.path.dirname(path) or path.endswith(".toml")) else ""
         if offer_autosave:
             self._check_autosave()
-        self.runner_params = self._runner_params(size, use_ini)
+        self.runner_params = self._runner_params(size, use_ini and self.config.is_dir())
 
     # -- the one place edits are applied ---------------------------------------
     def apply(self, edits: list[Edit], key: str | None = None) -> bool:
@@ -84,8 +107,8 @@ class App:
     def _load_recent(self) -> list[str]:
         try:
             data = json.loads((self.config / "recent.json").read_text())
-            return [str(p) for p in data if isinstance(p, str)][:10]
-        except (OSError, ValueError):
+            return [p for p in data if isinstance(p, str)][:10] if isinstance(data, list) else []
+        except Exception:  # missing, unreadable, not JSON, nested too deep, not a list: no recent files
             return []
 
     def _remember(self, path: str) -> None:
@@ -99,37 +122,69 @@ class App:
             pass
 
     def open(self, path: str) -> bool:
-        """Open a file or preset; a bad one shows its problems and changes nothing."""
-        try:
-            scene = load_scene(path)
-        except SceneError as e:
-            self.ui.file_problems = [str(p) for p in e.problems] or [str(e)]
+        """Open a file or preset: a bad one shows its problems and changes nothing; over unsaved edits, ask first."""
+        scene, problems = read_scene(path)
+        if scene is None:
+            self.ui.file_problems = problems
             self.ui.popup = "Cannot open"
             return False
-        except OSError as e:
-            self.ui.file_problems = [f"{path}: {e.strerror or e}"]
-            self.ui.popup = "Cannot open"
+        if self.doc.dirty:
+            has_file = bool(self.doc.path) and os.path.isfile(self.doc.path)
+            self.ui.pending_open = {"path": path, "scene": scene, "save_to": self.doc.path if has_file else ""}
+            self.ui.popup = UNSAVED
             return False
+        return self._open_scene(scene, path)
+
+    def answer_unsaved(self, choice: str, save_path: str | None = None) -> bool:
+        """The answer to :data:`UNSAVED`: "save" (to ``save_path`` or the open file), "discard" or "cancel"."""
+        pending, self.ui.pending_open = self.ui.pending_open, None
+        if pending is None or choice == "cancel":
+            self.ui.status = "open cancelled; the scene is unchanged"
+            return False
+        if choice == "save" and not self.save(save_path or pending["save_to"] or None, ask=False):
+            self.ui.pending_open = pending  # not saved: ask again
+            self.ui.popup = UNSAVED
+            return False
+        return self._open_scene(pending["scene"], pending["path"])
+
+    def _open_scene(self, scene: Scene, path: str) -> bool:
+        self.doc.open(scene, path)
+        self._autosaved_changes = self.doc.changes
+        self._new_scene_view()
+        self.ui.status = f"opened {path}"
+        self.ui.save_path = path if os.path.exists(path) else ""
+        self._remember(path)
+        return True
+
+    def _new_scene_view(self) -> None:
+        """Views, pick and notes reset for a scene that was opened (or an Open undone)."""
         from ..render import world_camera
 
-        self.doc.replace(scene, path)
-        self._autosaved_changes = self.doc.changes
         self.ui.pick = None
         self.ui.auto_note = None
         self.ui.light_drag = None
         self.ui.reset_view()
-        self.ui.world_camera = world_camera(scene)
-        self.ui.status = f"opened {path}"
-        self.ui.save_path = path if os.path.exists(path) else ""
-        self._remember(path)
+        self.ui.world_camera = world_camera(self.doc.scene)
         if self.views is not None:
-            self.views.forget_unused(scene)
-        return True
+            self.views.forget_unused(self.doc.scene)
 
-    def save(self, path: str | None) -> bool:
-        path = path or (self.doc.path if self.doc.path and os.path.exists(self.doc.path) else None)
+    def undo(self, redo: bool = False) -> bool:
+        """Undo (or redo) one step; an Open undone brings back the previous scene and its file."""
+        path = self.doc.path
+        ok = self.doc.redo() if redo else self.doc.undo()
+        if ok and self.doc.path != path:
+            self._new_scene_view()
+            self.ui.status = f"back to {self.doc.path or '(untitled)'}"
+        return ok
+
+    def save(self, path: str | None, ask: bool = True) -> bool:
+        """Save to ``path`` or the open file; with neither, ask for a file (``ask``) or say one is needed."""
+        path = path or (self.doc.path if self.doc.path and os.path.isfile(self.doc.path) else None)
         if not path:
-            self.ui.popup = "Save scene as"
+            if ask:
+                self.ui.popup = "Save scene as"
+            else:
+                self.ui.status = "cannot save: give a file to save to"
             return False
         try:
             save_scene(self.doc.scene, path)
@@ -164,30 +219,50 @@ class App:
             self.ui.status = f"cannot write {path}: {e.strerror or e}"
 
     # -- autosave --------------------------------------------------------------
+    def _autosave_off(self, reason: str) -> None:
+        """Autosave stops; the window says why (a modal now, the status bar for as long as it lasts)."""
+        self.ui.autosave_warning = f"autosave is off: {_one_line(reason)}"
+        self.ui.notices.append(f"Autosave is off: {_one_line(reason)}. The tutor runs on; save your work with File > Save.")
+        if getattr(self, "slot", None) is not None:
+            self.slot.release()
+            self.slot = None
+        self.autosave_path = None
+
     def _check_autosave(self) -> None:
-        if not self.autosave_path.exists():
+        """Offer this window's autosave back; an unreadable one is reported and moved aside."""
+        path = self.autosave_path
+        if path is None or not os.path.lexists(path):
             return
-        try:
-            scene = load_scene(str(self.autosave_path))
-        except SceneError:
+        scene, problems = read_scene(str(path))
+        if scene is None:
+            try:
+                where = f"it was moved to {settings.move_aside(path)}"
+            except OSError as e:
+                where = f"it could not be moved aside ({e.strerror or e})"
+            self.ui.notices.append(f"The autosave {path} could not be read and is not offered; {where}. "
+                                   f"First problem: {problems[0]}")
             return
         if scene != self.doc.scene:
             self.ui.autosave_offer = scene
             self.ui.popup = "Restore autosave?"
 
-    def _autosave(self, now: float) -> None:
+    def _autosave(self, now: float, flush: bool = False) -> None:
+        """Autosave the document once it has rested AUTOSAVE_DELAY seconds (at once with ``flush``)."""
         if self.doc.changes != self._seen_changes:
             self._seen_changes = self.doc.changes
             self._last_change_time = now
-        if self.doc.changes != self._autosaved_changes and now - self._last_change_time >= AUTOSAVE_DELAY:
+        if self.autosave_path is None:
+            return
+        rested = flush or now - self._last_change_time >= AUTOSAVE_DELAY
+        if self.doc.changes != self._autosaved_changes and rested:
             self._autosaved_changes = self.doc.changes
             try:
                 if self.doc.dirty:
                     save_scene(self.doc.scene, self.autosave_path)
                 elif self.autosave_path.exists():
                     self.autosave_path.unlink()
-            except OSError:
-                pass
+            except OSError as e:
+                self._autosave_off(f"{self.autosave_path} cannot be written ({e.strerror or e})")
 
     # -- requests from panels --------------------------------------------------
     def _do_requests(self) -> None:
@@ -201,10 +276,12 @@ class App:
                 self.export_c(args[0])
             elif cmd == "png":
                 self.save_png(args[0])
+            elif cmd == "unsaved":
+                self.answer_unsaved(*args)
             elif cmd == "undo":
-                self.doc.undo()
+                self.undo()
             elif cmd == "redo":
-                self.doc.redo()
+                self.undo(redo=True)
             elif cmd == "reset_defaults":
                 self.apply([Edit(WHOLE_SCENE, self.doc.scene, gl_defaults(self.doc.scene))])
             elif cmd == "restore_autosave" and self.ui.autosave_offer is not None:
@@ -213,7 +290,8 @@ class App:
             elif cmd == "discard_autosave":
                 self.ui.autosave_offer = None
                 try:
-                    self.autosave_path.unlink()
+                    if self.autosave_path is not None:
+                        self.autosave_path.unlink()
                 except OSError:
                     pass
             elif cmd == "frame_world":
@@ -366,13 +444,15 @@ class App:
         self.ui.terms_available = self.views.terms
 
     def _before_exit(self) -> None:
-        self._autosave(time.monotonic() + AUTOSAVE_DELAY)  # flush a pending autosave
+        self._autosave(time.monotonic(), flush=True)  # a pending autosave is written now
         if self.sweep is not None:
             self.sweep.cancel()
             self.sweep = None
         if self.views is not None:
             self.views.release()
             self.views = None
+        if self.slot is not None:
+            self.slot.release()
 
     def _load_fonts(self) -> None:
         hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
@@ -386,9 +466,9 @@ class App:
         if io.want_text_input:
             return
         if io.key_ctrl and imgui.is_key_pressed(imgui.Key.z, False):
-            (self.doc.redo if io.key_shift else self.doc.undo)()
+            self.undo(redo=io.key_shift)
         elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.y, False):
-            self.doc.redo()
+            self.undo(redo=True)
         elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.s, False):
             self.save(None)
         elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.o, False):
@@ -421,6 +501,9 @@ class App:
         if self.ui.status:
             imgui.same_line()
             imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
+        if self.ui.autosave_warning:
+            imgui.same_line()
+            imgui.text_colored(imgui.ImVec4(1.0, 0.7, 0.2, 1.0), "   " + self.ui.autosave_warning)
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
         from .panels import chart, code, editors, inspector, views as view_panels

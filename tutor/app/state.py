@@ -86,6 +86,7 @@ class _Entry:
     after: Scene
     key: str | None  # coalescing key (the field being dragged), None: never merge
     open: bool = True
+    files: tuple | None = None  # an Open: ((path, saved scene) before, (path, saved scene) after)
 
 
 class History:
@@ -96,7 +97,8 @@ class History:
         self.redo_stack: list[_Entry] = []
         self.limit = limit
 
-    def push(self, edits: list[Edit], before: Scene, after: Scene, key: str | None = None) -> None:
+    def push(self, edits: list[Edit], before: Scene, after: Scene, key: str | None = None,
+             files: tuple | None = None) -> None:
         last = self.undo_stack[-1] if self.undo_stack else None
         if key is not None and last is not None and last.open and last.key == key and last.after is before:
             # the same drag goes on: one entry from the drag's start to now
@@ -108,7 +110,7 @@ class History:
             last.after = after
         else:
             self.seal()
-            self.undo_stack.append(_Entry(list(edits), before, after, key))
+            self.undo_stack.append(_Entry(list(edits), before, after, key, files=files))
             if len(self.undo_stack) > self.limit:
                 del self.undo_stack[0]
         self.redo_stack.clear()
@@ -143,10 +145,17 @@ class History:
         self.undo_stack.clear()
         self.redo_stack.clear()
 
+    def files(self, which: str) -> tuple | None:
+        """The ``files`` of the entry that undo (``which="undo"``) or redo would apply next."""
+        stack = self.undo_stack if which == "undo" else self.redo_stack
+        return stack[-1].files if stack else None
+
     def label(self, which: str) -> str:
         stack = self.undo_stack if which == "undo" else self.redo_stack
         if not stack:
             return ""
+        if stack[-1].files is not None:
+            return f"open {stack[-1].files[1][0]}"
         paths = [e.path or "whole scene" for e in stack[-1].edits]
         return paths[0] if len(paths) == 1 else f"{len(paths)} fields"
 
@@ -187,27 +196,34 @@ class Document:
         return True
 
     def undo(self) -> bool:
+        files = self.history.files("undo")
         s = self.history.undo()
         if s is None:
             return False
+        if files is not None:  # undoing an Open: back to the file that was open, saved or not
+            self.path, self.saved_scene = files[0]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
 
     def redo(self) -> bool:
+        files = self.history.files("redo")
         s = self.history.redo()
         if s is None:
             return False
+        if files is not None:
+            self.path, self.saved_scene = files[1]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
 
-    def replace(self, scene: Scene, path: str | None) -> None:
-        """A newly opened scene: history starts over."""
+    def open(self, scene: Scene, path: str | None) -> None:
+        """A newly opened scene, as one undo step: undo brings back the scene, its path and its saved state."""
+        files = ((self.path, self.saved_scene), (path, scene))
+        self.history.push([Edit(WHOLE_SCENE, self.scene, scene)], self.scene, scene, files=files)
         self.scene = scene
         self.saved_scene = scene
         self.path = path
-        self.history.clear()
         self.error = ""
         self.changes += 1
 
@@ -360,6 +376,9 @@ class UiState:
     file_problems: list[str] = field(default_factory=list)
     recent: list[str] = field(default_factory=list)
     autosave_offer: Any = None  # a Scene offered back at start
+    autosave_warning: str = ""  # why autosave is off (shown in the status bar while it is)
+    notices: list[str] = field(default_factory=list)  # messages shown one at a time in a modal
+    pending_open: dict | None = None  # {"path", "scene", "save_to"}: an Open waiting on save / discard / cancel
     selected_object: int = 0
     selected_light: int = 0
     active_field: str | None = None  # the number being dragged (coalescing key)

@@ -1,4 +1,5 @@
-"""Menus and modal dialogs: open, save, recent files, presets, export C, screenshot, autosave."""
+"""Menus and modal dialogs: open, save, recent files, presets, export C, screenshot, autosave,
+the unsaved-changes question before an Open, and notices (autosave off, an autosave moved aside)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from .widgets import ERROR
 
 OPEN, SAVE_AS, EXPORT, PNG, PROBLEMS, AUTOSAVE = (
     "Open scene", "Save scene as", "Export C program", "Save screen view as PNG", "Cannot open", "Restore autosave?")
+UNSAVED, NOTICE = "Unsaved changes", "Notice"
 
 
 def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edit]:
@@ -66,10 +68,53 @@ def _path_dialog(name: str, ui: UiState, attr: str, button: str, command: str) -
         imgui.end_popup()
 
 
+def _unsaved_dialog(ui: UiState) -> None:
+    """Save / Discard / Cancel before an Open replaces a scene with unsaved edits."""
+    if not imgui.begin_popup_modal(UNSAVED, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        return
+    pending = ui.pending_open or {"path": "", "save_to": ""}
+    imgui.text(f"The scene has unsaved changes. Save them before opening {pending['path']}?")
+    imgui.text("(Discarded changes come back with Edit > Undo.)")
+    if pending["save_to"]:
+        imgui.text(f"Save to: {pending['save_to']}")
+    else:
+        imgui.text("Save to file:")
+        imgui.set_next_item_width(imgui.get_font_size() * 28)
+        ui.save_path = imgui.input_text("##unsaved_path", ui.save_path)[1]
+    if imgui.button("Save##unsaved"):
+        ui.request("unsaved", "save", pending["save_to"] or ui.save_path.strip())
+        imgui.close_current_popup()
+    imgui.same_line()
+    if imgui.button("Discard##unsaved"):
+        ui.request("unsaved", "discard")
+        imgui.close_current_popup()
+    imgui.same_line()
+    if imgui.button("Cancel##unsaved") or imgui.is_key_pressed(imgui.Key.escape):
+        ui.request("unsaved", "cancel")
+        imgui.close_current_popup()
+    imgui.end_popup()
+
+
+def _notice_dialog(ui: UiState) -> None:
+    """The oldest notice, in a modal of its own once no other modal is open."""
+    if ui.notices and not imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id):
+        imgui.open_popup(NOTICE)
+    if imgui.begin_popup_modal(NOTICE, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.push_text_wrap_pos(imgui.get_font_size() * 40)
+        imgui.text_wrapped(ui.notices[0] if ui.notices else "")
+        imgui.pop_text_wrap_pos()
+        if imgui.button("OK##notice") or imgui.is_key_pressed(imgui.Key.escape):
+            if ui.notices:
+                ui.notices.pop(0)
+            imgui.close_current_popup()
+        imgui.end_popup()
+
+
 def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     if ui.popup:
         imgui.open_popup(ui.popup)
         ui.popup = ""
+    _unsaved_dialog(ui)
     _path_dialog(OPEN, ui, "open_path", "Open", "open")
     _path_dialog(SAVE_AS, ui, "save_path", "Save", "save")
     _path_dialog(EXPORT, ui, "export_path", "Export", "export_c")
@@ -97,4 +142,5 @@ def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
             ui.request("discard_autosave")
             imgui.close_current_popup()
         imgui.end_popup()
+    _notice_dialog(ui)
     return []

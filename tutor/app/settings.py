@@ -1,0 +1,119 @@
+"""Where the window keeps its settings and autosave, and what it does when it cannot.
+
+The config directory is platformdirs' user config directory for the tutor
+(``$GL_TUTOR_CONFIG_DIR`` overrides it).  Nothing here raises on a config
+directory that is a file, sits under a file, or cannot be written: the caller
+gets a one-line reason and runs on with autosave off.
+
+Each window autosaves to a slot of its own (``autosave.toml``,
+``autosave-2.toml``, ...), claimed with an advisory lock on ``SLOT.lock``
+that the operating system drops when the window's process ends, so a crashed
+window's autosave is offered to the next window that claims its slot and two
+windows never write one file.  The lock is ``msvcrt.locking`` on Windows and
+``fcntl.flock`` elsewhere; nothing here is POSIX-only.
+
+No imgui, no GL here.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from pathlib import Path
+from typing import IO
+
+APP_NAME = "gl-lighting-tutor"
+MAX_SLOTS = 16
+
+
+def config_dir() -> Path:
+    """``$GL_TUTOR_CONFIG_DIR``, or platformdirs' user config directory for the tutor (not created here)."""
+    d = os.environ.get("GL_TUTOR_CONFIG_DIR")
+    if d:
+        return Path(d)
+    import platformdirs
+
+    return Path(platformdirs.user_config_dir(APP_NAME, appauthor=False))
+
+
+def _reason(e: OSError) -> str:
+    return e.strerror or type(e).__name__
+
+
+def prepare(path: Path) -> str:
+    """Create ``path`` and check that a file can be written in it: "" if so, else why not (one line)."""
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as e:  # a file there or above it, a read-only file system, no permission
+        return f"the config directory {path} cannot be created ({_reason(e)})"
+    if not path.is_dir():
+        return f"the config directory {path} is not a directory"
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".probe.", dir=path)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as e:
+        return f"the config directory {path} cannot be written ({_reason(e)})"
+    return ""
+
+
+def _lock(f: IO[bytes]) -> bool:
+    """Take a non-blocking exclusive lock on the open file ``f``; False if another holds it."""
+    try:
+        if os.name == "nt":
+            import msvcrt
+
+            f.seek(0)
+            msvcrt.locking(f.fileno(), msvcrt.LK_NBLCK, 1)
+        else:
+            import fcntl
+
+            fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except OSError:
+        return False
+
+
+class AutosaveSlot:
+    """This window's autosave file, held for as long as the window lives (see the module's docstring)."""
+
+    def __init__(self, path: Path, lock: IO[bytes] | None) -> None:
+        self.path = path
+        self._lock = lock
+
+    def release(self) -> None:
+        """Give the slot back (closing the lock file drops the lock)."""
+        if self._lock is not None:
+            self._lock.close()
+            self._lock = None
+
+
+def slot_name(n: int) -> str:
+    return "autosave.toml" if n == 1 else f"autosave-{n}.toml"
+
+
+def claim_slot(config: Path) -> AutosaveSlot | None:
+    """The first autosave slot in ``config`` no other window holds; None if none can be locked."""
+    for n in range(1, MAX_SLOTS + 1):
+        path = config / slot_name(n)
+        try:
+            f = open(path.with_suffix(".lock"), "ab")
+        except OSError:
+            return None
+        if _lock(f):
+            return AutosaveSlot(path, f)
+        f.close()
+    return None
+
+
+def move_aside(path: Path) -> Path:
+    """Rename an unreadable autosave to ``STEM.broken-DATE.toml`` beside it; the new path."""
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    target = path.with_name(f"{path.stem}.broken-{stamp}{path.suffix}")
+    n = 2
+    while target.exists():
+        target = path.with_name(f"{path.stem}.broken-{stamp}-{n}{path.suffix}")
+        n += 1
+    os.replace(path, target)
+    return target
