@@ -564,3 +564,90 @@ def test_drag_a_light_glyph_moves_the_light_as_one_undo_step(make_app):
     assert out["undone"].lights[0].position == b and out["undone"] == out["before"]
     yaw1, yaw0, same = out["orbit"]
     assert yaw1 != yaw0 and same
+
+
+def test_open_over_unsaved_edits_asks_and_open_is_undoable(make_app):
+    from imgui_bundle import imgui
+
+    from tutor.app.state import Edit
+    from tutor.scene import get_path, load_scene
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.apply([Edit(SHINY, get_path(app.doc.scene, SHINY), 77.0)])
+        out["edited"] = app.doc.scene
+        app.ui.request("open", "hw5")
+        ctx.yield_(3)
+        out["asked"] = ctx.item_exists("//Unsaved changes/Cancel##unsaved")
+        ctx.item_click("//Unsaved changes/Cancel##unsaved")
+        ctx.yield_(3)
+        out["after_cancel"] = app.doc.scene
+        app.ui.request("open", "hw5")
+        ctx.yield_(3)
+        ctx.item_click("//Unsaved changes/Discard##unsaved")
+        ctx.yield_(3)
+        out["after_discard"] = app.doc.scene
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
+        ctx.yield_(3)
+        out["after_undo"], out["path"], out["dirty"] = app.doc.scene, app.doc.path, app.doc.dirty
+
+    run(app, test)
+    assert out["asked"]
+    assert out["after_cancel"] is out["edited"]
+    assert out["after_discard"] == load_scene("hw5")
+    assert out["after_undo"] is out["edited"] and out["path"] == "lightmaterial" and out["dirty"]
+
+
+def test_ctrl_o_on_hostile_files_shows_the_error_and_keeps_the_scene(make_app, tmp_path):
+    from imgui_bundle import imgui
+
+    deep = tmp_path / "deep.toml"
+    deep.write_text("format = 1\nx = " + "[" * 400 + "]" * 400 + "\n")
+    binary = tmp_path / "binary.toml"
+    binary.write_bytes(bytes(range(256)) * 8)
+    fifo = tmp_path / "fifo.toml"
+    os.mkfifo(fifo)
+    app = make_app()
+    out = {"rows": []}
+
+    def test(ctx):
+        ctx.yield_(3)
+        before = app.doc.scene
+        for path in (deep, binary, fifo):
+            ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.o)
+            ctx.yield_(2)
+            ctx.key_chars_replace_enter(str(path))
+            ctx.yield_(3)
+            shown = ctx.item_exists("//Cannot open/OK##problems")
+            out["rows"].append((path.name, shown, app.doc.scene is before, list(app.ui.file_problems)))
+            ctx.item_click("//Cannot open/OK##problems")
+            ctx.yield_(2)
+        out["frames"] = app.frame_count
+
+    run(app, test)
+    assert [r[0] for r in out["rows"]] == ["deep.toml", "binary.toml", "fifo.toml"]
+    for name, shown, kept, problems in out["rows"]:
+        assert shown and kept, name
+        assert problems and all("\n" not in p for p in problems), name
+
+
+def test_config_dir_that_is_a_file_warns_that_autosave_is_off(make_app, tmp_path):
+    (tmp_path / "config").write_text("a file, not a directory")
+    app = make_app(use_ini=True)
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        out["notice"] = ctx.item_exists("//Notice/OK##notice")
+        ctx.item_click("//Notice/OK##notice")
+        ctx.yield_(3)
+        out["notices_left"] = list(app.ui.notices)
+        out["warning"] = app.ui.autosave_warning
+
+    run(app, test)
+    assert out["notice"] and out["notices_left"] == []
+    assert "autosave is off" in out["warning"] and "config" in out["warning"]
+    assert (tmp_path / "config").read_text() == "a file, not a directory"
