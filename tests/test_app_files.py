@@ -341,3 +341,49 @@ def test_no_posix_only_call_when_on_windows(tmp_path, monkeypatch):
     assert load_scene(str(app.autosave_path)) == app.doc.scene == load_scene(str(tmp_path / "saved.toml"))
     assert fake_os.opened_dirs == []
     app._before_exit()
+
+
+@pytest.mark.parametrize("make_file", HOSTILE)
+def test_tutor_open_on_a_hostile_file_says_one_line_per_problem_and_exits_1(tmp_path, make_file):
+    """The file is read before any window is made: a display that is named but absent is never reached."""
+    import subprocess
+
+    path = str(make_file(tmp_path))
+    env = {**os.environ, "DISPLAY": ":9999", "GL_TUTOR_CONFIG_DIR": str(tmp_path / "config")}
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    r = subprocess.run([sys.executable, "-m", "tutor", "open", path], env=env, capture_output=True, text=True,
+                       timeout=60, cwd=root)
+    assert r.returncode == 1, r.stderr
+    lines = r.stderr.splitlines()
+    assert lines and all(line.startswith(path + ": ") for line in lines), r.stderr
+    assert "Traceback" not in r.stderr
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs mkfifo")
+def test_recent_and_layout_files_that_are_fifos_are_not_read(tmp_path):
+    config = tmp_path / "config"
+    config.mkdir()
+    os.mkfifo(config / "recent.json")
+    os.mkfifo(config / "layout.ini")
+    done = []
+    t = threading.Thread(target=lambda: done.append(App(load_scene("light"), "light", config=config)), daemon=True)
+    t.start()
+    t.join(30)
+    assert len(done) == 1
+    app = done[0]
+    assert app.ui.recent == [] and app.runner_params.ini_disable
+    assert len(app.ui.notices) == 1 and "layout.ini is not a regular file" in app.ui.notices[0]
+    app._before_exit()
+
+
+def test_a_huge_layout_file_is_not_read(tmp_path):
+    config = tmp_path / "config"
+    config.mkdir()
+    with open(config / "layout.ini", "wb") as f:
+        f.truncate(settings.MAX_SETTINGS_BYTES + 1)
+    app = App(load_scene("light"), "light", config=config)
+    assert app.runner_params.ini_disable and "the limit is" in app.ui.notices[0]
+    app._before_exit()
+    good = App(load_scene("light"), "light", config=tmp_path / "other")
+    assert not good.runner_params.ini_disable and good.runner_params.ini_filename.endswith("layout.ini")
+    good._before_exit()

@@ -26,11 +26,11 @@ def _one_line(text: str, limit: int = 300) -> str:
 
 
 def read_scene(path: str) -> tuple[Scene | None, list[str]]:
-    """A scene file or preset read for the window: the scene, or the lines saying why not; never raises.
+    """A scene file or preset read for the window: the scene, or one line per problem, each naming the file.
 
     Only a regular file is read (a FIFO with no writer would block the window
     for ever); whatever a hostile file provokes in the loader is reported, so
-    the window keeps the scene it has.
+    the window keeps the scene it has.  Never raises.
     """
     try:
         st = os.stat(path)
@@ -41,7 +41,7 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
     try:
         return load_scene(path), []
     except SceneError as e:
-        return None, [_one_line(p) for p in e.problems] or [_one_line(e)]
+        return None, [_one_line(f"{path}: {p}") for p in e.problems] or [_one_line(e)]
     except OSError as e:
         return None, [_one_line(f"{path}: {e.strerror or e}")]
     except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
@@ -93,7 +93,16 @@ class App:
         self.ui.save_path = path if path and (os.path.dirname(path) or path.endswith(".toml")) else ""
         if offer_autosave:
             self._check_autosave()
-        self.runner_params = self._runner_params(size, use_ini and self.config.is_dir())
+        self.runner_params = self._runner_params(size, use_ini and self._layout_usable())
+
+    def _layout_usable(self) -> bool:
+        """Whether hello_imgui may read and write layout.ini; if not, the default layout, and a notice."""
+        if not self.config.is_dir():
+            return False
+        problem = settings.settings_file_problem(self.config / "layout.ini")
+        if problem:
+            self.ui.notices.append(f"The window layout is not read or saved: {_one_line(problem)}.")
+        return not problem
 
     # -- the one place edits are applied ---------------------------------------
     def apply(self, edits: list[Edit], key: str | None = None) -> bool:
@@ -105,11 +114,12 @@ class App:
 
     # -- files -----------------------------------------------------------------
     def _load_recent(self) -> list[str]:
+        text = settings.read_settings_text(self.config / "recent.json")
         try:
-            data = json.loads((self.config / "recent.json").read_text())
-            return [p for p in data if isinstance(p, str)][:10] if isinstance(data, list) else []
-        except Exception:  # missing, unreadable, not JSON, nested too deep, not a list: no recent files
+            data = json.loads(text) if text is not None else []
+        except Exception:  # not JSON, nested too deep: no recent files
             return []
+        return [p for p in data if isinstance(p, str)][:10] if isinstance(data, list) else []
 
     def _remember(self, path: str) -> None:
         if not (os.path.exists(path)):
@@ -603,14 +613,10 @@ def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool
     if msg:
         print(msg, file=sys.stderr)
         return 2
-    try:
-        scene = load_scene(scene_arg)
-    except SceneError as e:
-        for p in e.problems:
-            print(f"{scene_arg}: {p}", file=sys.stderr)
-        return 1
-    except OSError as e:
-        print(f"tutor: cannot open {scene_arg}: {e.strerror or e}", file=sys.stderr)
+    scene, problems = read_scene(scene_arg)
+    if scene is None:
+        for p in problems:
+            print(p, file=sys.stderr)
         return 1
     if frames is not None:
         from .bench import run_bench

@@ -18,6 +18,7 @@ No imgui, no GL here.
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
 import time
 from pathlib import Path
@@ -25,6 +26,7 @@ from typing import IO
 
 APP_NAME = "gl-lighting-tutor"
 MAX_SLOTS = 16
+MAX_SETTINGS_BYTES = 1 << 20  # recent.json and layout.ini are a few KB
 
 
 def config_dir() -> Path:
@@ -37,15 +39,42 @@ def config_dir() -> Path:
     return Path(platformdirs.user_config_dir(APP_NAME, appauthor=False))
 
 
-def _reason(e: OSError) -> str:
-    return e.strerror or type(e).__name__
+def _reason(e: Exception) -> str:
+    return getattr(e, "strerror", None) or str(e) or type(e).__name__
+
+
+def settings_file_problem(path: Path) -> str:
+    """Why the settings file ``path`` must not be read ("" if it is missing or a small regular file).
+
+    A FIFO would block the window for ever, a device or a huge file would fill memory.
+    """
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return ""
+    if not stat.S_ISREG(st.st_mode):
+        return f"{path} is not a regular file"
+    if st.st_size > MAX_SETTINGS_BYTES:
+        return f"{path} is {st.st_size} bytes; the limit is {MAX_SETTINGS_BYTES}"
+    return ""
+
+
+def read_settings_text(path: Path) -> str | None:
+    """The text of a small regular settings file, or None (missing, unreadable, not a regular file, too big)."""
+    if settings_file_problem(path):
+        return None
+    try:
+        with open(path, "rb") as f:
+            return f.read(MAX_SETTINGS_BYTES).decode("utf-8", errors="replace")
+    except OSError:
+        return None
 
 
 def prepare(path: Path) -> str:
     """Create ``path`` and check that a file can be written in it: "" if so, else why not (one line)."""
     try:
         path.mkdir(parents=True, exist_ok=True)
-    except OSError as e:  # a file there or above it, a read-only file system, no permission
+    except (OSError, ValueError) as e:  # a file there or above it, a read-only file system, no permission
         return f"the config directory {path} cannot be created ({_reason(e)})"
     if not path.is_dir():
         return f"the config directory {path} is not a directory"
@@ -99,8 +128,8 @@ def claim_slot(config: Path) -> AutosaveSlot | None:
         path = config / slot_name(n)
         try:
             f = open(path.with_suffix(".lock"), "ab")
-        except OSError:
-            return None
+        except OSError:  # a directory or an unreadable file at SLOT.lock: try the next slot
+            continue
         if _lock(f):
             return AutosaveSlot(path, f)
         f.close()
