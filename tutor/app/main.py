@@ -232,7 +232,8 @@ class App:
     def _autosave_off(self, reason: str) -> None:
         """Autosave stops; the window says why (a modal now, the status bar for as long as it lasts)."""
         self.ui.autosave_warning = f"autosave is off: {_one_line(reason)}"
-        self.ui.notices.append(f"Autosave is off: {_one_line(reason)}. The tutor runs on; save your work with File > Save.")
+        self.ui.notices.append(f"Autosave is off: {_one_line(reason)}. "
+                               "The tutor runs on; save your work with File > Save.")
         if getattr(self, "slot", None) is not None:
             self.slot.release()
             self.slot = None
