@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from tutor.bench import accuracy
-from tutor.bench.groundtruth import GroundTruthError, errors, ground_truth
+from tutor.accuracy.groundtruth import GroundTruthError, errors, ground_truth
 from tutor.scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
-from tutor.tessellation import choose_tessellation, level_args, measure, with_level, with_method
+from tutor.accuracy.tessellation import choose_tessellation, level_args, measure, with_level, with_method
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +76,7 @@ def test_ground_truth_honors_culling_clip_planes_and_two_sided_lighting(off):
     culled = dc.replace(s, state=dc.replace(s.state, cull_face="back"))
     ct = ground_truth(culled)
     assert not ((ct.image[..., 1] > ct.image[..., 0] + 40) & ct.covered).any()
-    from tutor.tessellation import coverage
+    from tutor.accuracy.tessellation import coverage
 
     rim = coverage(off, with_level(culled, 256)) >= 0  # only a rim of outside faces 1-2 px thin is left
     assert ct.covered.sum() < 0.2 * truth.covered.sum()
@@ -129,7 +129,7 @@ def test_auto_chooses_the_fewest_that_pass_and_explains(off):
 def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, monkeypatch):
     """choose_setting (the app's auto): each shading's own fewest slices, then the faster;
     the times are injected here, so the choice is checked for both outcomes."""
-    from tutor import tessellation as tess
+    from tutor.accuracy import tessellation as tess
 
     s = scene_of(SPHERE, shininess=60.0, per_pixel=False)
     own = {m: choose_tessellation(s, 0, method=m, offscreen=off)[0] for m in ("gouraud", "per_pixel")}
@@ -176,7 +176,7 @@ def test_verdict_uses_the_side_by_side_times_when_there_are_some():
 
 
 def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
-    from tutor.tessellation import AUTO_SHARE
+    from tutor.accuracy.tessellation import AUTO_SHARE
 
     slow_good = dict(ms=5.0, over2_interior=AUTO_SHARE / 2)
     fast_good = dict(ms=2.0, over2_interior=AUTO_SHARE)
@@ -187,7 +187,7 @@ def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
 
 
 def test_rows_have_every_field_and_are_finite(off):
-    from tutor.tessellation import METHODS
+    from tutor.accuracy.tessellation import METHODS
 
     bench = accuracy.Bench((160, 120))
     try:

@@ -13,10 +13,10 @@ import math
 import numpy as np
 import pytest
 
-from tutor.bench.groundtruth import ground_truth
+from tutor.accuracy.groundtruth import ground_truth
 from tutor.lighting import shade
 from tutor.scene import load_scene
-from tutor.tessellation import measure, with_level, with_method
+from tutor.accuracy.tessellation import measure, with_level, with_method
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # a NaN or an overflow fails the test
 
@@ -279,7 +279,7 @@ def test_sphere_pole_and_cone_tip(offscreens):
     cone = s.objects[1]
     h = cone.arg("height")
     apex = np.array([[0.0, 0.0, h]])
-    from tutor.bench.groundtruth import _cone
+    from tutor.accuracy.groundtruth import _cone
     o = np.array([[0.0, 0.0, h + 1.0]])
     d = np.array([[0.0, 0.0, -1.0]])
     hits = _cone(o, d, cone.arg("base"), h)

@@ -279,7 +279,7 @@ class App:
 
     def auto_tessellation(self, index: int) -> bool:
         """``auto`` for ``objects[index]``: one undoable edit, and the note saying what it chose and why."""
-        from ..tessellation import CURVED
+        from ..accuracy.tessellation import CURVED
         from .measure import auto_tessellation
 
         scene = self.doc.scene

@@ -16,7 +16,7 @@ import dataclasses
 
 from ..bench.accuracy import METHOD_NAMES, Bench, _row, iter_rows
 from ..render.headless import Offscreen
-from ..tessellation import CURVED, METHODS, choose_setting, measure, method_of, with_method
+from ..accuracy.tessellation import CURVED, METHODS, choose_setting, measure, method_of, with_method
 from .state import AccuracyState
 
 LEVELS = (4, 8, 16, 32, 64, 128)
@@ -104,7 +104,7 @@ class AccuracySweep:
 
     def measure_current(self) -> dict:
         """The scene as it is set (its method and tessellation), timed and compared like the sweep's rows."""
-        from ..bench.groundtruth import ground_truth
+        from ..accuracy.groundtruth import ground_truth
 
         s = self.scene
         truth = ground_truth(s, self.size)

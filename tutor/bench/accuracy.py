@@ -120,7 +120,7 @@ class Bench:
 
 
 def _row(name, method, level, label, scene, times, err) -> dict:
-    from ..tessellation import CURVED, triangle_count
+    from ..accuracy.tessellation import CURVED, triangle_count
 
     args = ";".join(
         f"{o.shape}:" + "x".join(str(o.arg(a)) for a in CURVED[o.shape][:2]) for o in scene.objects if o.shape in CURVED
@@ -140,8 +140,8 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
     ``progress(done, total, what)`` is called before each step.  The app can
     plot the rows as they come (a generator: stop iterating to stop).
     """
-    from ..tessellation import METHODS, choose_tessellation, measure, with_level, with_method, CURVED
-    from .groundtruth import ground_truth
+    from ..accuracy.tessellation import METHODS, choose_tessellation, measure, with_level, with_method, CURVED
+    from ..accuracy.groundtruth import ground_truth
 
     size = tuple(size or scene.size)
     own = bench is None
@@ -202,7 +202,7 @@ def accuracy_rows(scene, **kwargs) -> list[dict]:
 # --- the Pareto front ---------------------------------------------------------------
 
 ERROR_KEY = "over2_interior"
-from ..tessellation import AUTO_SHARE  # noqa: E402
+from ..accuracy.tessellation import AUTO_SHARE  # noqa: E402
 
 
 def pareto_front(rows: list[dict], key: str = ERROR_KEY) -> list[dict]:
@@ -319,9 +319,9 @@ def print_table(rows: list[dict], out=None) -> None:
 
 def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> list[tuple[int, dict]]:
     """Per-pixel shading of finer and finer tessellations against the ray-cast truth (prints it)."""
-    from ..tessellation import measure, with_level, with_method
+    from ..accuracy.tessellation import measure, with_level, with_method
     from ..render.headless import Offscreen
-    from .groundtruth import ground_truth
+    from ..accuracy.groundtruth import ground_truth
 
     out = out or sys.stdout
     truth = ground_truth(scene, size)

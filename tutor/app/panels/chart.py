@@ -12,7 +12,7 @@ from imgui_bundle import imgui, implot
 
 from ...bench.accuracy import METHOD_NAMES, pareto_front
 from ...scene import Scene
-from ...tessellation import CURVED
+from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState
 from .widgets import DIM, ERROR
 

@@ -8,7 +8,7 @@ from imgui_bundle import imgui
 
 from ...scene import ColorMaterial, Light, LookAt, Material, Object, Perspective, Scene, Transform, object_materials, presets
 from ...scene.model import COLOR_CONTROLS, COLOR_MATERIAL_MODES, CULL_FACES, FACES, MAX_LIGHTS, SHAPE_ARGS
-from ...tessellation import CURVED
+from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, checkbox, color, combo, drag, drag_vec
 

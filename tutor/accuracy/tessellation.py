@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from .scene import Scene, object_materials
+from ..scene import Scene, object_materials
 
 #: shape -> (argument set to n, argument set to n / 2, the second's GLUT minimum)
 CURVED: dict[str, tuple[str, str, int]] = {
@@ -81,7 +81,7 @@ def method_of(scene: Scene) -> str:
 
 
 def triangle_count(scene: Scene) -> int:
-    from .geometry import mesh_for
+    from ..geometry import mesh_for
 
     total = 0
     for obj in scene.objects:
@@ -113,7 +113,7 @@ def coverage(offscreen, scene: Scene) -> np.ndarray:
 
 def measure(offscreen, truth, scene: Scene, only: int | None = None) -> dict[str, float]:
     """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.bench.groundtruth.errors`)."""
-    from .bench.groundtruth import errors
+    from .groundtruth import errors
 
     image = offscreen.render(scene)
     ids = coverage(offscreen, scene)
@@ -141,8 +141,8 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     default; "per_pixel" or "flat" to choose for those), at ``size`` (default
     the scene's).  A shape GLUT does not tessellate returns its own arguments.
     """
-    from .bench.groundtruth import ground_truth
-    from .render.headless import Offscreen
+    from .groundtruth import ground_truth
+    from ..render.headless import Offscreen
 
     obj = scene.objects[object_index]
     if obj.shape not in CURVED:
@@ -255,7 +255,7 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     (every GPU, and llvmpipe for a highlight that needs many slices), this is
     per-pixel shading at a moderate tessellation.
     """
-    from .render.headless import Offscreen
+    from ..render.headless import Offscreen
 
     size = tuple(size or scene.size)
     own = offscreen is None

@@ -1,0 +1,6 @@
+"""What shading and tessellation get wrong, measured at run time (by the app, ``auto`` and the benchmark).
+
+groundtruth.py: the equation per pixel on the exact surfaces (ray-cast) and
+the error of a picture against it; tessellation.py: tessellation levels and
+``auto`` (the coarsest setting that is good enough).
+"""
