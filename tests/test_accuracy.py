@@ -11,6 +11,7 @@ import dataclasses as dc
 import numpy as np
 import pytest
 
+from tutor.accuracy import sweep
 from tutor.bench import accuracy
 from tutor.accuracy.groundtruth import GroundTruthError, errors, ground_truth
 from tutor.scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
@@ -157,22 +158,22 @@ def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, mon
 
 def test_pareto_front_and_verdict():
     rows = [dict(ms=1.0, e=0.5), dict(ms=2.0, e=0.1), dict(ms=1.5, e=0.6), dict(ms=3.0, e=0.1), dict(ms=4.0, e=0.0)]
-    front = accuracy.pareto_front(rows, "e")
+    front = sweep.pareto_front(rows, "e")
     assert [r["ms"] for r in front] == [1.0, 2.0, 4.0]
-    ok, fastest, ratio = accuracy.pareto_verdict(rows, rows[3], "e")
+    ok, fastest, ratio = sweep.pareto_verdict(rows, rows[3], "e")
     assert not ok and fastest is rows[1] and ratio == pytest.approx(1.5)
-    assert accuracy.pareto_verdict(rows, rows[1], "e")[0]
+    assert sweep.pareto_verdict(rows, rows[1], "e")[0]
 
 
 def test_verdict_uses_the_side_by_side_times_when_there_are_some():
     rival = dict(ms=1.0, over2_interior=0.001, method="per_pixel", level=64)
     auto = dict(ms=3.0, over2_interior=0.005, paired={"ms": 1.05, "rivals": [(rival, 1.0)]})
-    ok, fastest, ratio = accuracy.pareto_verdict([rival, auto], auto)
+    ok, fastest, ratio = sweep.pareto_verdict([rival, auto], auto)
     assert ok and fastest is rival and ratio == pytest.approx(1.05)  # not 3.0: the paired run decides
     auto["paired"] = {"ms": 1.3, "rivals": [(rival, 1.0)]}
-    assert not accuracy.pareto_verdict([rival, auto], auto)[0]
+    assert not sweep.pareto_verdict([rival, auto], auto)[0]
     auto["paired"] = {"ms": 0.9, "rivals": [(rival, 1.0)]}
-    assert accuracy.pareto_verdict([rival, auto], auto) == (True, auto, 1.0)
+    assert sweep.pareto_verdict([rival, auto], auto) == (True, auto, 1.0)
 
 
 def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
@@ -181,27 +182,27 @@ def test_choose_auto_takes_the_fastest_that_meets_the_threshold():
     slow_good = dict(ms=5.0, over2_interior=AUTO_SHARE / 2)
     fast_good = dict(ms=2.0, over2_interior=AUTO_SHARE)
     fast_bad = dict(ms=1.0, over2_interior=AUTO_SHARE * 3)
-    assert accuracy.choose_auto([slow_good, fast_good, fast_bad]) is fast_good
-    assert accuracy.choose_auto([slow_good, fast_bad]) is slow_good  # never one that misses the threshold
-    assert accuracy.choose_auto([dict(ms=3.0, over2_interior=0.5), fast_bad]) is fast_bad  # none meets it: the fastest
+    assert sweep.choose_auto([slow_good, fast_good, fast_bad]) is fast_good
+    assert sweep.choose_auto([slow_good, fast_bad]) is slow_good  # never one that misses the threshold
+    assert sweep.choose_auto([dict(ms=3.0, over2_interior=0.5), fast_bad]) is fast_bad  # none meets it: the fastest
 
 
 def test_rows_have_every_field_and_are_finite(off):
     from tutor.accuracy.tessellation import METHODS
 
-    bench = accuracy.Bench((160, 120))
+    bench = sweep.Bench((160, 120))
     try:
-        rows = accuracy.accuracy_rows(scene_of(SPHERE), levels=(4, 16), frames=2, bench=bench, auto=True)
+        rows = list(sweep.iter_rows(scene_of(SPHERE), levels=(4, 16), frames=2, bench=bench, auto=True))
     finally:
         bench.release()
     assert [(r["method"], r["level"]) for r in rows[:6]] == [(m, n) for n in (4, 16) for m in METHODS]
     autos = rows[6:]
     assert sorted(r["label"] for r in autos) == ["auto", "auto-alone"]  # one per shading, one chosen
     assert {r["method"] for r in autos} == {"gouraud", "per_pixel"}
-    assert accuracy.choose_auto(autos)["label"] == "auto"
+    assert sweep.choose_auto(autos)["label"] == "auto"
     for r in rows:
-        assert set(accuracy.FIELDS) <= set(r)
-        assert all(np.isfinite(r[k]) for k in accuracy.FIELDS if isinstance(r[k], float))
+        assert set(sweep.FIELDS) <= set(r)
+        assert all(np.isfinite(r[k]) for k in sweep.FIELDS if isinstance(r[k], float))
     by = {(r["method"], r["level"]): r for r in rows}
     assert by[("per_pixel", 16)]["mean_interior"] < by[("gouraud", 16)]["mean_interior"] < by[("flat", 16)]["mean_interior"]
 

@@ -14,7 +14,7 @@ Gouraud at a fine one).
 :func:`choose_tessellation` is one shading's part: the fewest slices and stacks whose
 picture (Gouraud by default), for the current view, lights and material, stays within a
 threshold (default 2/255) of the equation evaluated per pixel on the exact surface (the
-ray-cast ground truth of :mod:`tutor.bench.groundtruth`) on at least 99% of
+ray-cast ground truth of :mod:`tutor.accuracy.groundtruth`) on at least 99% of
 the object's pixels (those within 1 px of its outline excluded: a polygon's
 outline always differs from the exact one by a fraction of a pixel).  It
 renders each candidate level once (GL, headless) and compares; it returns
@@ -112,7 +112,7 @@ def coverage(offscreen, scene: Scene) -> np.ndarray:
 
 
 def measure(offscreen, truth, scene: Scene, only: int | None = None) -> dict[str, float]:
-    """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.bench.groundtruth.errors`)."""
+    """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.accuracy.groundtruth.errors`)."""
     from .groundtruth import errors
 
     image = offscreen.render(scene)
@@ -135,7 +135,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     Returns ``(args, explanation, measurements)``: ``args`` the object's GLUT
     arguments, as ``(name, value)`` pairs, at the chosen level; ``explanation``
     one paragraph for the app; ``measurements`` one dict per level tried (level,
-    args, triangles, the errors of :func:`tutor.bench.groundtruth.errors`,
+    args, triangles, the errors of :func:`tutor.accuracy.groundtruth.errors`,
     ``ok``).  The object is measured alone (the other objects removed), in
     this scene's view, lights and state, with ``method`` ("gouraud" by
     default; "per_pixel" or "flat" to choose for those), at ``size`` (default

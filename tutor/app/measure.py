@@ -2,7 +2,7 @@
 
 GL must stay on the main thread (the window's context is current there), so
 nothing here runs in a thread: :class:`AccuracySweep` advances
-:func:`tutor.bench.accuracy.iter_rows` by one row per :meth:`step`, which
+:func:`tutor.accuracy.sweep.iter_rows` by one row per :meth:`step`, which
 the app calls once per frame, and the UI keeps drawing in between.  Both
 draw into their own offscreen framebuffer of the context they are given
 (the window's; a standalone EGL one when ``ctx`` is None, for the tests).
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..bench.accuracy import METHOD_NAMES, Bench, _row, iter_rows
+from ..accuracy.sweep import METHOD_NAMES, Bench, iter_rows, make_row
 from ..render.headless import Offscreen
 from ..accuracy.tessellation import CURVED, METHODS, choose_setting, measure, method_of, with_method
 from .state import AccuracyState
@@ -25,7 +25,7 @@ FRAMES = 8
 
 
 class _SharedBench(Bench):
-    """:class:`tutor.bench.accuracy.Bench` on a context that already exists (the window's)."""
+    """:class:`tutor.accuracy.sweep.Bench` on a context that already exists (the window's)."""
 
     def __init__(self, size: tuple[int, int], ctx=None) -> None:
         self.size = size
@@ -115,7 +115,7 @@ class AccuracySweep:
         i = first_curved(s)
         obj = s.objects[i]
         level = int(obj.arg(CURVED[obj.shape][0]))
-        return _row("app", method, level, "current", s, times, measure(self.bench.off, truth, s))
+        return make_row("app", method, level, "current", s, times, measure(self.bench.off, truth, s))
 
     def cancel(self) -> None:
         if self.state.running:
@@ -125,7 +125,7 @@ class AccuracySweep:
 def auto_tessellation(scene, index: int, ctx=None):
     """``auto`` for ``scene.objects[index]`` drawn on ``ctx``: the coarsest model that is good enough.
 
-    :func:`tutor.tessellation.choose_setting`: Gouraud's and per-pixel
+    :func:`tutor.accuracy.tessellation.choose_setting`: Gouraud's and per-pixel
     shading's fewest slices (each :func:`choose_tessellation`), timed, the
     faster of those that meet the threshold.  Returns (new object, new state,
     explanation); the state differs from the scene's only when the shading

@@ -321,7 +321,7 @@ class Pick:
 class AccuracyState:
     """The "Speed vs accuracy" chart's data: rows measured so far (see :mod:`tutor.app.measure`)."""
 
-    rows: list = field(default_factory=list)  # dicts of tutor.bench.accuracy.FIELDS, one per (method, level)
+    rows: list = field(default_factory=list)  # dicts of tutor.accuracy.sweep.FIELDS, one per (method, level)
     current: dict | None = None  # the scene's own method and tessellation, measured the same way
     error: str = ""  # why nothing can be measured (no curved solid, the ground truth refused the scene)
     done: int = 0

@@ -5,14 +5,14 @@
 
 For each scene (default: ``shiny-sphere``, a built-in 800 x 600 sphere of
 shininess 50 under a directional and a point light) and each tessellation
-level (see :mod:`tutor.tessellation`: slices = n, stacks = n / 2) it draws
+level (see :mod:`tutor.accuracy.tessellation`: slices = n, stacks = n / 2) it draws
 the scene flat, Gouraud and per pixel, interleaved frame by frame, and
 reports:
 
 * **ms**: the median time of ``--frames`` frames (>= 30 by default), each
   timed from ctx.finish() to ctx.finish() around ``Renderer.draw``, as
   ``tutor bench speed`` times them;
-* the **error** against the ground truth (:mod:`tutor.bench.groundtruth`:
+* the **error** against the ground truth (:mod:`tutor.accuracy.groundtruth`:
   the equation per pixel on the exact surfaces), per channel in 0..255 over
   the pixels an object covers in either picture: the mean, the max and the
   share of pixels off by more than 2/255, all pixels and "interior" (the
@@ -20,17 +20,17 @@ reports:
 
 Then ``auto``, the coarsest model that is good enough: for Gouraud and for
 per-pixel shading the fewest slices that meet the threshold
-(:func:`tutor.tessellation.choose_tessellation`), measured the same way; auto
-takes the faster of the two (:func:`choose_auto`, as
-:func:`tutor.tessellation.choose_setting` does in the app), and the report
+(:func:`tutor.accuracy.tessellation.choose_tessellation`), measured the same way; auto
+takes the faster of the two (:func:`tutor.accuracy.sweep.choose_auto`, as
+:func:`tutor.accuracy.tessellation.choose_setting` does in the app), and the report
 says whether it lands on the Pareto front: within 10% of the fastest setting
 that reaches the same error (share of interior pixels off by more than
 2/255).  The shading not chosen is reported too ("auto-alone").
 
 Rows go to the CSV as they are measured (an interrupted sweep keeps them);
 the chart (error against ms per frame, log scales, the Pareto front drawn,
-auto marked) is a PNG.  :func:`accuracy_rows` returns the same rows for the
-app.  A sweep longer than a couple of seconds shows a progress bar on
+auto marked) is a PNG.  The measuring is :mod:`tutor.accuracy.sweep`, which
+the app uses too.  A sweep longer than a couple of seconds shows a progress bar on
 stderr; Ctrl+C stops it, keeping what was measured.
 """
 
@@ -38,22 +38,13 @@ from __future__ import annotations
 
 import argparse
 import csv
-import dataclasses
-import math
 import os
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
-DEFAULT_LEVELS = (4, 8, 16, 32, 64, 128, 256)
-PARETO_SLACK = 1.10
-FIELDS = ("scene", "method", "level", "label", "args", "triangles", "ms", "ms_p10", "ms_p90", "frames",
-          "mean", "max", "over2", "mean_interior", "max_interior", "over2_interior", "p999_interior",
-          "pixels", "interior_pixels")
-METHOD_NAMES = {"flat": "flat", "gouraud": "Gouraud", "per_pixel": "per-pixel"}
+from ..accuracy.sweep import DEFAULT_LEVELS, ERROR_KEY, FIELDS, METHOD_NAMES, Bench, iter_rows, pareto_verdict
 
 
 def shiny_sphere():
@@ -84,176 +75,6 @@ def load(name: str):
     if name == "shiny-sphere":
         return shiny_sphere()
     return load_scene(name)
-
-
-# --- timing and measuring -----------------------------------------------------------
-
-
-class Bench:
-    """One GL context, one W x H target, the ground truth of each scene cached."""
-
-    def __init__(self, size: tuple[int, int]) -> None:
-        from ..render.headless import Offscreen
-
-        self.size = size
-        self.off = Offscreen(*size)
-        self.ctx = self.off.ctx
-
-    def time_frames(self, scenes: list, frames: int, warmup: int = 3) -> list[list[float]]:
-        """ms per frame of each scene, drawn interleaved (frame f draws every scene once, rotating the order)."""
-        times = [[] for _ in scenes]
-        r, fbo, ctx = self.off.renderer, self.off.fbo, self.ctx
-        k = len(scenes)
-        for f in range(frames + warmup):
-            for j in range(k):
-                i = (j + f) % k
-                ctx.finish()
-                t0 = time.perf_counter()
-                r.draw(scenes[i], fbo)
-                ctx.finish()
-                if f >= warmup:
-                    times[i].append((time.perf_counter() - t0) * 1e3)
-        return times
-
-    def release(self) -> None:
-        self.off.release()
-
-
-def _row(name, method, level, label, scene, times, err) -> dict:
-    from ..accuracy.tessellation import CURVED, triangle_count
-
-    args = ";".join(
-        f"{o.shape}:" + "x".join(str(o.arg(a)) for a in CURVED[o.shape][:2]) for o in scene.objects if o.shape in CURVED
-    )
-    t = np.asarray(times)
-    return {
-        "scene": name, "method": method, "level": level, "label": label, "args": args,
-        "triangles": triangle_count(scene), "ms": float(np.median(t)), "ms_p10": float(np.percentile(t, 10)),
-        "ms_p90": float(np.percentile(t, 90)), "frames": len(times), **err,
-    }
-
-
-def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 30, size=None, auto: bool = True,
-              bench: Bench | None = None, progress=None):
-    """Yield one row (a dict with :data:`FIELDS`) per (method, level), then the auto rows.
-
-    ``progress(done, total, what)`` is called before each step.  The app can
-    plot the rows as they come (a generator: stop iterating to stop).
-    """
-    from ..accuracy.tessellation import METHODS, choose_tessellation, measure, with_level, with_method, CURVED
-    from ..accuracy.groundtruth import ground_truth
-
-    size = tuple(size or scene.size)
-    own = bench is None
-    b = bench or Bench(size)
-    curved = [i for i, o in enumerate(scene.objects) if o.shape in CURVED]
-    steps = len(levels) + (2 if auto and curved else 0)
-    try:
-        if progress:
-            progress(0, steps, "ground truth")
-        truth = ground_truth(scene, size)
-        swept = []  # (row, scene): auto is re-timed against these
-        for done, level in enumerate(levels):
-            if progress:
-                progress(done, steps, f"level {level}")
-            variants = [with_method(with_level(scene, level), m) for m in METHODS]
-            times = b.time_frames(variants, frames)
-            for m, s, t in zip(METHODS, variants, times):
-                row = _row(name, method=m, level=level, label="", scene=s, times=t, err=measure(b.off, truth, s))
-                swept.append((row, s))
-                yield row
-        if auto and curved:
-            # auto is the coarsest model that is good enough: each shading's own
-            # fewest slices (choose_tessellation), then the faster of the two that
-            # meet the threshold (as tessellation.choose_setting decides).  Both
-            # rows come out; the chosen one is labelled "auto", the other
-            # "auto-alone" (that shading's own tessellation, not chosen).
-            found = []
-            for k, method in enumerate(("gouraud", "per_pixel")):
-                if progress:
-                    progress(len(levels) + k, steps, f"auto {method}")
-                objs = list(scene.objects)
-                for i in curved:
-                    args, _, _ = choose_tessellation(scene, i, size=size, method=method, offscreen=b.off)
-                    objs[i] = dataclasses.replace(objs[i], args=args)
-                found.append((method, with_method(dataclasses.replace(scene, objects=tuple(objs)), method)))
-            times = b.time_frames([s for _, s in found], frames)  # the two interleaved: a fair choice
-            autos = []
-            for (method, s), t in zip(found, times):
-                lvl = s.objects[curved[0]].arg(CURVED[s.objects[curved[0]].shape][0])
-                autos.append((_row(name, method, lvl, "auto-alone", s, t, measure(b.off, truth, s)), s))
-            chosen = choose_auto([r for r, _ in autos])
-            for r, s in autos:
-                r["label"] = "auto" if r is chosen else "auto-alone"
-                _pair(b, r, s, swept, frames)
-                yield r
-        if progress:
-            progress(steps, steps, "done")
-    finally:
-        if own:
-            b.release()
-
-
-def accuracy_rows(scene, **kwargs) -> list[dict]:
-    """All the rows of :func:`iter_rows` for one scene, as a list (for the app's chart)."""
-    return list(iter_rows(scene, **kwargs))
-
-
-# --- the Pareto front ---------------------------------------------------------------
-
-ERROR_KEY = "over2_interior"
-from ..accuracy.tessellation import AUTO_SHARE  # noqa: E402
-
-
-def pareto_front(rows: list[dict], key: str = ERROR_KEY) -> list[dict]:
-    """The rows no other row beats on both time and error (sorted by time)."""
-    front = []
-    best = math.inf
-    for r in sorted(rows, key=lambda r: (r["ms"], r[key])):
-        if r[key] < best:
-            front.append(r)
-            best = r[key]
-    return front
-
-
-def _pair(bench, auto_row: dict, auto_scene, swept: list, frames: int, rivals: int = 3) -> None:
-    """Time an auto setting again, interleaved frame by frame with the fastest
-    swept settings that are at least as accurate (``rivals`` of them, by their
-    sweep times): the Pareto verdict compares times measured side by side, not
-    minutes apart on a noisy machine.  Stores ``auto_row["paired"]``: the
-    rivals' rows and the paired medians (auto's first)."""
-    reach = sorted((p for p in swept if p[0][ERROR_KEY] <= auto_row[ERROR_KEY]), key=lambda p: p[0]["ms"])[:rivals]
-    if not reach:
-        return
-    times = bench.time_frames([auto_scene] + [s for _, s in reach], frames)
-    meds = [float(np.median(t)) for t in times]
-    auto_row["paired"] = {"ms": meds[0], "rivals": [(r, m) for (r, _), m in zip(reach, meds[1:])]}
-
-
-def choose_auto(autos: list[dict]) -> dict:
-    """Of each shading's auto row, the one auto picks: the fastest of those that
-    meet the threshold (at most AUTO_SHARE of interior pixels off by > 2/255),
-    else the fastest of all."""
-    meet = [r for r in autos if r[ERROR_KEY] <= AUTO_SHARE] or autos
-    return min(meet, key=lambda r: r["ms"])
-
-
-def pareto_verdict(rows: list[dict], auto_row: dict, key: str = ERROR_KEY) -> tuple[bool, dict, float]:
-    """(within 10%?, the fastest row reaching auto's error, auto's ms / that row's ms).
-
-    Where the auto row was re-timed side by side with its rivals (``paired``,
-    see :func:`_pair`), those paired times decide; else the rows' own."""
-    paired = auto_row.get("paired")
-    if paired and key == ERROR_KEY:
-        fastest, ms = min(paired["rivals"], key=lambda p: p[1])
-        if paired["ms"] <= ms:  # auto itself is the fastest that accurate
-            return True, auto_row, 1.0
-        ratio = paired["ms"] / ms
-        return ratio <= PARETO_SLACK, fastest, ratio
-    reach = [r for r in rows if r[key] <= auto_row[key]]
-    fastest = min(reach, key=lambda r: r["ms"])
-    ratio = auto_row["ms"] / fastest["ms"]
-    return ratio <= PARETO_SLACK, fastest, ratio
 
 
 # --- output -------------------------------------------------------------------------

@@ -57,7 +57,7 @@ def _fmt(v: float) -> str:
 
 
 def _panel(draw: ImageDraw.ImageDraw, x0: int, y0: int, rows, key, title, floor, fonts, front_ids):
-    from .accuracy import pareto_front
+    from ..accuracy.sweep import pareto_front
 
     small, normal, bold = fonts
     ms = [r["ms"] for r in rows]
@@ -121,7 +121,7 @@ def _panel(draw: ImageDraw.ImageDraw, x0: int, y0: int, rows, key, title, floor,
 
 def save_chart(rows: list[dict], path) -> None:
     """Write the chart of ``rows`` (from one or more scenes) to ``path`` (PNG)."""
-    from .accuracy import pareto_front
+    from ..accuracy.sweep import pareto_front
 
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     head = 34

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from ...bench.accuracy import METHOD_NAMES, pareto_front
+from ...accuracy.sweep import METHOD_NAMES, pareto_front
 from ...scene import Scene
 from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState
