@@ -9,12 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2 by default
-        self.print_usage(sys.stderr)
-        print(f"{self.prog}: error: {message}", file=sys.stderr)
-        raise SystemExit(1)
+from .cliargs import Parser, parse_size
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
@@ -56,16 +51,6 @@ def _cmd_presets(args: argparse.Namespace) -> int:
     for i in range(0, len(names), 6):
         print("  " + ", ".join(names[i : i + 6]))
     return 0
-
-
-def _parse_size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT (e.g. 800x600)") from None
-    if not (1 <= w <= 16384 and 1 <= h <= 16384):
-        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..16384")
-    return w, h
 
 
 def _load(name: str):
@@ -165,8 +150,8 @@ def _add_window_options(c: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="tutor", description="The OpenGL lighting tutor.")
-    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    p = Parser(prog="tutor", description="The OpenGL lighting tutor.")
+    sub = p.add_subparsers(dest="command", parser_class=Parser)
 
     c = sub.add_parser("check", help="validate scene files (or preset names); one line per problem")
     c.add_argument("files", nargs="+", metavar="FILE")
@@ -178,7 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("render", help="render a scene (file or preset name) to PNG, headless")
     c.add_argument("scene", metavar="SCENE")
     c.add_argument("-o", "--output", required=True, metavar="OUT.png")
-    c.add_argument("--size", type=_parse_size, default=None, metavar="WxH", help="default: the scene's size")
+    c.add_argument("--size", type=parse_size, default=None, metavar="WxH", help="default: the scene's size")
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 

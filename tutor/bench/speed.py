@@ -112,12 +112,12 @@ class _PassThrough:
 
         from ..lighting import transforms
         from ..render.renderer import render_flushed
-        from ..render.uniforms import _mat4
+        from ..render.uniforms import mat4_bytes
 
         w, h = fbo.size
         if scene is not self._scene:  # prepared once, as the renderer prepares its draw list
             proj = transforms.projection(scene.camera, w, h)
-            self._items = [(self.renderer.gpu_mesh(o).vao(self.ctx, self.prog), _mat4(proj @ transforms.modelview(scene, o)),
+            self._items = [(self.renderer.gpu_mesh(o).vao(self.ctx, self.prog), mat4_bytes(proj @ transforms.modelview(scene, o)),
                             self.renderer.gpu_mesh(o).count // 3) for o in scene.objects]
             self._scene = scene
         fbo.use()
@@ -214,12 +214,12 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _parse_size
+    from ..cliargs import parse_size
 
     ap = argparse.ArgumentParser(prog="tutor bench speed", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files; stress64, stress256")
     ap.add_argument("--frames", type=int, default=200)
-    ap.add_argument("--size", type=_parse_size, default=(800, 600))
+    ap.add_argument("--size", type=parse_size, default=(800, 600))
     ap.add_argument("--no-tunables", action="store_true", help="do not re-run with GLIBC_TUNABLES set")
     args = ap.parse_args(argv)
     if not args.no_tunables and not os.environ.get("GLIBC_TUNABLES"):
