@@ -15,7 +15,7 @@ import numpy as np
 
 from ..lighting import transforms
 from ..render import Renderer, WorldCamera, world_camera
-from ..render.uniforms import _mat4
+from ..render.uniforms import mat4_bytes
 
 TERMS = ("all", "emission", "ambient", "diffuse", "specular", "attenuation", "spot")
 
@@ -136,7 +136,7 @@ class Views:
         if arrows is not None and len(arrows):
             w, h = target.size
             mvp = cam.projection(w, h) @ cam.view()
-            self._line_prog["u_mvp"].write(_mat4(mvp))
+            self._line_prog["u_mvp"].write(mat4_bytes(mvp))
             data = np.ascontiguousarray(arrows[:64], dtype="f4")
             self._arrow_vbo.write(data.tobytes())
             self.ctx.disable(moderngl.DEPTH_TEST)

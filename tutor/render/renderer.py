@@ -23,7 +23,7 @@ from ..scene import Object, Scene, object_materials
 from ..shaders import variants
 from . import glyphs
 from .glflush import gl_flush
-from .uniforms import _mat4, object_uniforms, scene_uniforms
+from .uniforms import mat4_bytes, object_uniforms, scene_uniforms
 
 #: Triangles drawn between two glFlush calls (see tutor.render.glflush): 24
 #: teapots (3,136 triangles each) flushed every 4 teapots drew fastest.
@@ -302,7 +302,7 @@ class Renderer:
             prog = self.program(key)
             slots, modelview = self._objects[index]
             items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
-                               {"u_object": _mat4(outer @ modelview) + slots}, obj.front_face, gm.count // 3))
+                               {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, gm.count // 3))
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 
@@ -327,7 +327,7 @@ class Renderer:
                 vbo.write(data.tobytes())
                 vao = ctx.vertex_array(self._line_prog, [(vbo, "3f 4f", "in_position", "in_color")])
             self._lines = (key, vbo, vao, len(pos))
-        self._line_prog["u_mvp"].write(_mat4(cam.projection(w, h) @ cam.view()))
+        self._line_prog["u_mvp"].write(mat4_bytes(cam.projection(w, h) @ cam.view()))
         if self._lines[3]:
             self._lines[2].render(moderngl.LINES, vertices=self._lines[3])
 

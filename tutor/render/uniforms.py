@@ -23,8 +23,9 @@ def _f32(a) -> bytes:
     return np.ascontiguousarray(a, dtype=np.float32).tobytes()
 
 
-def _mat4(m: np.ndarray) -> bytes:
-    return _f32(m.T)  # GL is column-major
+def mat4_bytes(m: np.ndarray) -> bytes:
+    """A 4 x 4 matrix as the 64 bytes of a GL ``mat4`` uniform: float32, column-major."""
+    return _f32(m.T)
 
 
 def scene_uniforms(scene: Scene) -> dict[str, bytes]:

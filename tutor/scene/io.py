@@ -466,6 +466,17 @@ def _read_materials(r: _Reader, value: Any) -> tuple[tuple[str, Material], ...]:
     return tuple(out)
 
 
+def materials_from_dict(doc: dict[str, Any]) -> tuple[dict[str, Material], list[Problem]]:
+    """A materials file's tables (``[NAME]``, each a material) read as a scene's materials are; the problems too."""
+    r = _Reader()
+    out = {}
+    for name, table in doc.items():
+        m = _read_material(r, table, name)
+        if m is not None:
+            out[name] = m
+    return out, r.problems
+
+
 def _read_material_ref(
     r: _Reader, value: Any, path: str, scene_materials: dict[str, Material]
 ) -> str | Material | None:

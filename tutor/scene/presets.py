@@ -35,18 +35,12 @@ def scene_path(name: str) -> Path | None:
 @functools.cache
 def _materials() -> dict[str, Material]:
     # Imported here: io imports this module.
-    from .io import SceneError, _Reader, _read_material
+    from .io import SceneError, materials_from_dict
 
     path = presets_dir() / "materials.toml"
-    doc = tomllib.loads(path.read_text(encoding="utf-8"))
-    r = _Reader()
-    out = {}
-    for name, table in doc.items():
-        m = _read_material(r, table, name)
-        if m is not None:
-            out[name] = m
-    if r.problems:
-        raise SceneError(str(path), r.problems)
+    out, problems = materials_from_dict(tomllib.loads(path.read_text(encoding="utf-8")))
+    if problems:
+        raise SceneError(str(path), problems)
     return out
 
 
