@@ -45,7 +45,7 @@ class App:
     def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
                  config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True) -> None:
         from ..render import world_camera
-        from .views import renderer_terms
+        from .view_targets import renderer_terms
 
         self.doc = Document(scene, path)
         self.ui = UiState()
@@ -324,7 +324,7 @@ class App:
         if self._inspect_key is not None and self._inspect_key[0] is scene and self._inspect_key[1] is p:
             return self.ui.inspection
         from .picking import breakdown
-        from .views import arrow_lines
+        from .view_targets import arrow_lines
 
         try:
             if p.object_index >= len(scene.objects):
@@ -359,7 +359,7 @@ class App:
     def _post_init(self) -> None:
         import moderngl
 
-        from .views import Views
+        from .view_targets import Views
 
         self.ctx = moderngl.create_context()
         self.views = Views(self.ctx)
@@ -530,7 +530,7 @@ def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool
         print(f"tutor: cannot open {scene_arg}: {e.strerror or e}", file=sys.stderr)
         return 1
     if frames is not None:
-        from .bench import run_bench
+        from .drag_replay import run_bench
 
         return run_bench(scene, scene_arg, frames, stats)
     app = App(scene, scene_arg)
