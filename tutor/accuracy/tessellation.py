@@ -217,18 +217,6 @@ def _share_over(off, truth, scene, limit: float) -> float:
     return float((diff[mask] > limit).mean())
 
 
-def apply_auto(scene: Scene, threshold: float = 2 / 255, size=None, method: str = "gouraud") -> tuple[Scene, list[str]]:
-    """``scene`` with every curved solid at its ``auto`` tessellation, and one explanation per object."""
-    objs = list(scene.objects)
-    notes = []
-    for i, obj in enumerate(scene.objects):
-        if obj.shape in CURVED:
-            args, text, _ = choose_tessellation(scene, i, threshold, size=size, method=method)
-            objs[i] = dataclasses.replace(obj, args=args)
-            notes.append(f"objects[{i}] {text}")
-    return dataclasses.replace(scene, objects=tuple(objs)), notes
-
-
 def frame_ms(offscreen, scene: Scene, frames: int = 15, warmup: int = 3) -> float:
     """Median ms per frame of ``scene`` (ctx.finish() before and after each draw)."""
     import time

@@ -45,11 +45,11 @@ class App:
     def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
                  config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True) -> None:
         from ..render import world_camera
-        from .view_targets import renderer_terms
+        from ..shaders.variants import TERMS
 
         self.doc = Document(scene, path)
         self.ui = UiState()
-        self.ui.terms_available = renderer_terms()
+        self.ui.terms_available = TERMS
         self.ui.world_camera = world_camera(scene)
         self.config = config or config_dir()
         self.autosave_path = self.config / "autosave.toml"
@@ -363,7 +363,6 @@ class App:
 
         self.ctx = moderngl.create_context()
         self.views = Views(self.ctx)
-        self.ui.terms_available = self.views.terms
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic() + AUTOSAVE_DELAY)  # flush a pending autosave

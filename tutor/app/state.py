@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ..scene import Scene, Transform, get_path, scene_from_dict, scene_to_dict, set_path
+from ..scene import Scene, Transform, scene_from_dict, scene_to_dict, set_path
 
 WHOLE_SCENE = ""  # an Edit whose path is "" replaces the whole scene
 
@@ -382,7 +382,3 @@ class UiState:
 def structure_key(scene: Scene) -> tuple:
     """What a structural change changes: the objects' shapes (added, removed, replaced) and the lights present."""
     return (tuple(o.shape for o in scene.objects), tuple(L.id for L in scene.lights))
-
-
-def field_value(scene: Scene, path: str) -> Any:
-    return get_path(scene, path)

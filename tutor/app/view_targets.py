@@ -8,41 +8,13 @@ names (``UiState.textures``); all GL is here.
 
 from __future__ import annotations
 
-import inspect
-
 import moderngl
 import numpy as np
 
 from ..lighting import transforms
 from ..render import Renderer, WorldCamera, world_camera
 from ..render.uniforms import mat4_bytes
-
-TERMS = ("all", "emission", "ambient", "diffuse", "specular", "attenuation", "spot")
-
-
-def renderer_terms() -> tuple[str, ...]:
-    """The terms ``Renderer.draw`` can show (only "all" before it takes ``term=``)."""
-    try:
-        params = inspect.signature(Renderer.draw).parameters
-    except (TypeError, ValueError):
-        return ("all",)
-    return TERMS if "term" in params else ("all",)
-
-
-_LINE_VS = """
-#version 330
-uniform mat4 u_mvp;
-in vec3 in_position;
-in vec4 in_color;
-out vec4 v_color;
-void main() { gl_Position = u_mvp * vec4(in_position, 1.0); v_color = in_color; }
-"""
-_LINE_FS = """
-#version 330
-in vec4 v_color;
-out vec4 f_color;
-void main() { f_color = v_color; }
-"""
+from ..shaders.variants import TERMS, line_sources
 
 
 class Target:
@@ -77,8 +49,8 @@ class Views:
         self.targets: dict[str, Target] = {}
         self._keys: dict[str, tuple] = {}
         self.renders = {"screen": 0, "world": 0}
-        self.terms = renderer_terms()
-        self._line_prog = ctx.program(vertex_shader=_LINE_VS, fragment_shader=_LINE_FS)
+        vs, fs = line_sources()
+        self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
         self._arrow_vbo = ctx.buffer(reserve=64 * 7 * 4)
         self._arrow_vao = ctx.vertex_array(self._line_prog, [(self._arrow_vbo, "3f 4f", "in_position", "in_color")])
         self.last_error = ""
@@ -99,7 +71,7 @@ class Views:
         """Re-draw the views whose inputs changed; their texture names by view."""
         out = {}
         drew = False
-        term = term if term in self.terms else "all"
+        term = term if term in TERMS else "all"
         for name in ("screen", "world"):
             size = sizes.get(name)
             if size is None or size[0] < 2 or size[1] < 2:
