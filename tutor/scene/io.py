@@ -454,6 +454,13 @@ def _read_material(r: _Reader, value: Any, path: str) -> Material | None:
     return Material(**{k: v for k, v in kw.items() if v is not None})
 
 
+def read_material(value: Any, path: str) -> tuple[Material | None, list[Problem]]:
+    """A material table (a preset's, or a scene's), checked: (material, []) or (None, problems)."""
+    r = _Reader()
+    m = _read_material(r, value, path)
+    return (None, r.problems) if r.problems else (m, [])
+
+
 def _read_materials(r: _Reader, value: Any) -> tuple[tuple[str, Material], ...]:
     if not isinstance(value, dict):
         r.problem("materials", f"{_fmt(value)} is {_kind(value)}; expected [materials.NAME] tables")
@@ -464,17 +471,6 @@ def _read_materials(r: _Reader, value: Any) -> tuple[tuple[str, Material], ...]:
         if m is not None:
             out.append((name, m))
     return tuple(out)
-
-
-def materials_from_dict(doc: dict[str, Any]) -> tuple[dict[str, Material], list[Problem]]:
-    """A materials file's tables (``[NAME]``, each a material) read as a scene's materials are; the problems too."""
-    r = _Reader()
-    out = {}
-    for name, table in doc.items():
-        m = _read_material(r, table, name)
-        if m is not None:
-            out[name] = m
-    return out, r.problems
 
 
 def _read_material_ref(

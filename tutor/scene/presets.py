@@ -35,10 +35,16 @@ def scene_path(name: str) -> Path | None:
 @functools.cache
 def _materials() -> dict[str, Material]:
     # Imported here: io imports this module.
-    from .io import SceneError, materials_from_dict
+    from .io import SceneError, read_material
 
     path = presets_dir() / "materials.toml"
-    out, problems = materials_from_dict(tomllib.loads(path.read_text(encoding="utf-8")))
+    doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    out, problems = {}, []
+    for name, table in doc.items():
+        m, bad = read_material(table, name)
+        problems += bad
+        if m is not None:
+            out[name] = m
     if problems:
         raise SceneError(str(path), problems)
     return out
