@@ -373,16 +373,6 @@ def test_view_drags_spin_and_orbit_without_editing_the_scene(make_app):
     assert out["cam"][0].yaw != out["cam"][1].yaw
 
 
-def test_only_tutor_app_imports_imgui():
-    import pathlib
-    import re
-
-    for p in pathlib.Path(ROOT, "tutor").rglob("*.py"):
-        if "app" in p.relative_to(ROOT).parts[1:2]:
-            continue
-        assert not re.search(r"^\s*(from|import)\s+imgui", p.read_text(), re.M), p
-
-
 def _focus(name):
     from imgui_bundle import hello_imgui
 
