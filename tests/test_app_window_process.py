@@ -1,13 +1,21 @@
-"""Runs the real-window tests (tests/window/) in their own pytest process; see conftest.py."""
+"""Runs the real-window tests (tests/window/) in their own pytest process; see conftest.py.
+
+Without Xvfb every window test would skip and the process would report no
+pass: this test skips instead, saying why.
+"""
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 TESTS = Path(__file__).resolve().parent
 
 
+@pytest.mark.skipif(shutil.which("Xvfb") is None, reason="the window tests need Xvfb (not installed)")
 def test_window_tests_pass_in_their_own_process():
     env = {**os.environ, "TUTOR_WINDOW_TESTS": "1"}
     env.pop("PYOPENGL_PLATFORM", None)  # set by the EGL oracles of this process
