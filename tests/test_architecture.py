@@ -171,7 +171,7 @@ BROKEN = {  # file -> (its text, the rule it breaks)
     "tutor/bench/speed.py": ("from ..cli import main\n", "nothing imports cli"),
     "tutor/app/measure.py": ("from ..bench import speed\n", "only cli imports the benchmarks"),
     "tutor/scene/presets.py": ("from .io import _Reader\n", "no module takes another's private names"),
-    "tutor/app/views.py": ("from ..render import uniforms\nuniforms._mat4\n", "no module takes another's private names"),
+    "tutor/app/view_targets.py": ("from ..render import uniforms\nuniforms._mat4\n", "no module takes another's private names"),
 }
 
 
