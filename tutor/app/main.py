@@ -64,11 +64,11 @@ class App:
     def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
                  config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True) -> None:
         from ..render import world_camera
-        from .views import renderer_terms
+        from ..shaders.variants import TERMS
 
         self.doc = Document(scene, path)
         self.ui = UiState()
-        self.ui.terms_available = renderer_terms()
+        self.ui.terms_available = TERMS
         self.ui.world_camera = world_camera(scene)
         self.config = config or config_dir()
         problem = settings.prepare(self.config)
@@ -368,7 +368,7 @@ class App:
 
     def auto_tessellation(self, index: int) -> bool:
         """``auto`` for ``objects[index]``: one undoable edit, and the note saying what it chose and why."""
-        from ..tessellation import CURVED
+        from ..accuracy.tessellation import CURVED
         from .measure import auto_tessellation
 
         scene = self.doc.scene
@@ -413,7 +413,7 @@ class App:
         if self._inspect_key is not None and self._inspect_key[0] is scene and self._inspect_key[1] is p:
             return self.ui.inspection
         from .picking import breakdown
-        from .views import arrow_lines
+        from .view_targets import arrow_lines
 
         try:
             if p.object_index >= len(scene.objects):
@@ -448,11 +448,10 @@ class App:
     def _post_init(self) -> None:
         import moderngl
 
-        from .views import Views
+        from .view_targets import Views
 
         self.ctx = moderngl.create_context()
         self.views = Views(self.ctx)
-        self.ui.terms_available = self.views.terms
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic(), flush=True)  # a pending autosave is written now
@@ -620,7 +619,7 @@ def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool
             print(p, file=sys.stderr)
         return 1
     if frames is not None:
-        from .bench import run_bench
+        from .drag_replay import run_bench
 
         return run_bench(scene, scene_arg, frames, stats)
     app = App(scene, scene_arg)

@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from ...bench.accuracy import pareto_front
+from ...accuracy.sweep import pareto_front
 from ...scene import Scene
-from ...tessellation import CURVED
+from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState
 from .widgets import DIM, ERROR
 

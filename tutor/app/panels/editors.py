@@ -10,7 +10,7 @@ from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object
                       object_materials, presets)
 from ...scene.fields import info
 from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
-from ...tessellation import CURVED
+from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 

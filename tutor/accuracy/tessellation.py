@@ -14,7 +14,7 @@ Gouraud at a fine one).
 :func:`choose_tessellation` is one shading's part: the fewest slices and stacks whose
 picture (Gouraud by default), for the current view, lights and material, stays within a
 threshold (default 2/255) of the equation evaluated per pixel on the exact surface (the
-ray-cast ground truth of :mod:`tutor.bench.groundtruth`) on at least 99% of
+ray-cast ground truth of :mod:`tutor.accuracy.groundtruth`) on at least 99% of
 the object's pixels (those within 1 px of its outline excluded: a polygon's
 outline always differs from the exact one by a fraction of a pixel).  It
 renders each candidate level once (GL, headless) and compares; it returns
@@ -33,10 +33,9 @@ import math
 
 import numpy as np
 
-from .scene import Scene, object_materials
-from .scene.model import MIN_TESSELLATION, SHADINGS
+from ..scene import Scene, object_materials
+from ..scene.model import MIN_TESSELLATION, SHADINGS
 
-#: shape -> (argument set to n, argument set to n / 2, the second's GLUT minimum)
 # The curved solids' (level, half-level) arguments, and GLUT's minimum of the second.
 CURVED: dict[str, tuple[str, str, int]] = {
     shape: (first, second, MIN_TESSELLATION[(shape, second)])
@@ -76,7 +75,7 @@ def shading_of(scene: Scene) -> str:
 
 
 def triangle_count(scene: Scene) -> int:
-    from .geometry import mesh_for
+    from ..geometry import mesh_for
 
     total = 0
     for obj in scene.objects:
@@ -107,8 +106,8 @@ def coverage(offscreen, scene: Scene) -> np.ndarray:
 
 
 def measure(offscreen, truth, scene: Scene, only: int | None = None) -> dict[str, float]:
-    """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.bench.groundtruth.errors`)."""
-    from .bench.groundtruth import errors
+    """Render ``scene`` once and compare it with ``truth`` (see :func:`tutor.accuracy.groundtruth.errors`)."""
+    from .groundtruth import errors
 
     image = offscreen.render(scene)
     ids = coverage(offscreen, scene)
@@ -130,14 +129,14 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     Returns ``(args, explanation, measurements)``: ``args`` the object's GLUT
     arguments, as ``(name, value)`` pairs, at the chosen level; ``explanation``
     one paragraph for the app; ``measurements`` one dict per level tried (level,
-    args, triangles, the errors of :func:`tutor.bench.groundtruth.errors`,
+    args, triangles, the errors of :func:`tutor.accuracy.groundtruth.errors`,
     ``ok``).  The object is measured alone (the other objects removed), in
     this scene's view, lights and state, with ``method`` ("smooth" by
     default; "per-pixel" or "flat" to choose for those), at ``size`` (default
     the scene's).  A shape GLUT does not tessellate returns its own arguments.
     """
-    from .bench.groundtruth import ground_truth
-    from .render.headless import Offscreen
+    from .groundtruth import ground_truth
+    from ..render.headless import Offscreen
 
     obj = scene.objects[object_index]
     if obj.shape not in CURVED:
@@ -212,18 +211,6 @@ def _share_over(off, truth, scene, limit: float) -> float:
     return float((diff[mask] > limit).mean())
 
 
-def apply_auto(scene: Scene, threshold: float = 2 / 255, size=None, method: str = "smooth") -> tuple[Scene, list[str]]:
-    """``scene`` with every curved solid at its ``auto`` tessellation, and one explanation per object."""
-    objs = list(scene.objects)
-    notes = []
-    for i, obj in enumerate(scene.objects):
-        if obj.shape in CURVED:
-            args, text, _ = choose_tessellation(scene, i, threshold, size=size, method=method)
-            objs[i] = dataclasses.replace(obj, args=args)
-            notes.append(f"objects[{i}] {text}")
-    return dataclasses.replace(scene, objects=tuple(objs)), notes
-
-
 def frame_ms(offscreen, scene: Scene, frames: int = 15, warmup: int = 3) -> float:
     """Median ms per frame of ``scene`` (ctx.finish() before and after each draw)."""
     import time
@@ -250,7 +237,7 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     (every GPU, and llvmpipe for a highlight that needs many slices), this is
     per-pixel shading at a moderate tessellation.
     """
-    from .render.headless import Offscreen
+    from ..render.headless import Offscreen
 
     size = tuple(size or scene.size)
     own = offscreen is None
