@@ -48,25 +48,11 @@ from ..accuracy.sweep import DEFAULT_LEVELS, ERROR_KEY, FIELDS, Bench, iter_rows
 
 
 def shiny_sphere():
-    """The default scene: one sphere, shininess 50, a directional key light and a point fill light."""
-    from ..scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State
+    """The default scene: one sphere, shininess 50, a directional key light and a point fill light
+    (presets/bench/shiny-sphere.toml)."""
+    from ..scene import load_scene, presets
 
-    return Scene(
-        title="shiny-sphere: one sphere, shininess 50, a directional and a point light",
-        size=(800, 600),
-        clear_color=(0.0, 0.0, 0.0, 1.0),
-        camera=Camera(look_at=LookAt((0.0, 0.0, 4.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
-                      perspective=Perspective(45.0, 1.0, 20.0)),
-        state=State(lighting=True, depth_test=True),
-        lights=(
-            Light(id=0, position=(1.0, 1.0, 1.0, 0.0), diffuse=(0.7, 0.7, 0.7, 1.0)),
-            Light(id=1, position=(-2.0, -0.5, 2.0, 1.0), diffuse=(0.3, 0.3, 0.4, 1.0),
-                  specular=(0.5, 0.5, 0.5, 1.0), linear_attenuation=0.1),
-        ),
-        objects=(Object(shape="sphere", args=(("radius", 1.2), ("slices", 20), ("stacks", 16)),
-                        material=Material(ambient=(0.1, 0.05, 0.05, 1.0), diffuse=(0.8, 0.3, 0.2, 1.0),
-                                          specular=(1.0, 1.0, 1.0, 1.0), shininess=50.0)),),
-    )
+    return load_scene(presets.bench_scene_path("shiny-sphere"))
 
 
 def load(name: str):

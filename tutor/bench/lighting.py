@@ -18,32 +18,12 @@ import time
 import numpy as np
 
 from ..lighting import shade
-from ..scene import Light, LightModel, Material, Object, Scene, State
+from ..scene import Scene, load_scene, presets
 
 
 def heavy_scene() -> Scene:
-    lights = tuple(
-        Light(
-            id=i,
-            position=(np.cos(i) * 3.0, 2.0, np.sin(i) * 3.0 + 2.0, 1.0),
-            diffuse=(0.5, 0.4, 0.3, 1.0),
-            specular=(0.3, 0.3, 0.3, 1.0),
-            ambient=(0.02, 0.02, 0.02, 1.0),
-            spot_direction=(-np.cos(i), -1.0, -np.sin(i)),
-            spot_cutoff=40.0,
-            spot_exponent=8.0,
-            constant_attenuation=1.0,
-            linear_attenuation=0.1,
-            quadratic_attenuation=0.02,
-        )
-        for i in range(8)
-    )
-    return Scene(
-        state=State(lighting=True),
-        light_model=LightModel(local_viewer=True),
-        lights=lights,
-        objects=(Object(material=Material(specular=(1, 1, 1, 1), shininess=40.0)),),
-    )
+    """The heaviest state the equation has (presets/bench/lighting-heavy.toml)."""
+    return load_scene(presets.bench_scene_path("lighting-heavy"))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -54,34 +54,14 @@ void main() { frag_color = vec4(abs(v_n), 1.0); }
 
 
 def stress_scene(slices: int):
-    """A sphere of slices x slices under 8 lights: directional, point, spot, attenuated, both frames."""
-    from ..scene import Camera, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State
+    """A sphere of slices x slices under 8 lights: directional, point, spot, attenuated, both frames
+    (presets/bench/stress.toml)."""
+    from ..scene import load_scene, presets, set_path
 
-    kinds = [
-        dict(position=(1.0, 1.0, 1.0, 0.0)),
-        dict(position=(-2.0, 1.0, 2.0, 1.0), linear_attenuation=0.2),
-        dict(position=(0.0, 3.0, 1.0, 1.0), spot_direction=(0.0, -1.0, -0.3), spot_cutoff=30.0, spot_exponent=8.0),
-        dict(position=(2.0, -1.0, 2.0, 1.0), quadratic_attenuation=0.1, frame="eye"),
-        dict(position=(-1.0, -1.0, 1.0, 0.0), frame="eye"),
-        dict(position=(1.5, 2.0, -2.0, 1.0), spot_direction=(-1.0, -1.0, 1.0), spot_cutoff=45.0,
-             constant_attenuation=0.5, linear_attenuation=0.1),
-        dict(position=(0.0, 0.0, 4.0, 1.0)),
-        dict(position=(0.0, -3.0, 0.5, 1.0), spot_direction=(0.0, 1.0, 0.0), spot_cutoff=60.0, spot_exponent=2.0),
-    ]
-    lights = tuple(
-        Light(id=i, diffuse=(0.25, 0.22, 0.2, 1.0), specular=(0.2, 0.2, 0.2, 1.0), ambient=(0.02, 0.02, 0.02, 1.0), **k)
-        for i, k in enumerate(kinds)
-    )
-    return Scene(
-        title=f"stress: sphere {slices} x {slices}, 8 lights",
-        size=(800, 600),
-        camera=Camera(look_at=LookAt((0.0, 0.0, 4.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)), perspective=Perspective(45.0, 1.0, 20.0)),
-        state=State(lighting=True, depth_test=True),
-        light_model=LightModel(local_viewer=True),
-        lights=lights,
-        objects=(Object(shape="sphere", args=(("radius", 1.2), ("slices", slices), ("stacks", slices)),
-                        material=Material(specular=(0.8, 0.8, 0.8, 1.0), shininess=40.0)),),
-    )
+    scene = load_scene(presets.bench_scene_path("stress"))
+    for arg in ("slices", "stacks"):
+        scene = set_path(scene, f"objects[0].{arg}", slices)
+    return dataclasses.replace(scene, title=f"stress: sphere {slices} x {slices}, 8 lights")
 
 
 def _scenes(names: list[str]):

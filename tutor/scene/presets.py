@@ -32,6 +32,11 @@ def scene_path(name: str) -> Path | None:
     return p if p.is_file() else None
 
 
+def bench_scene_path(name: str) -> Path:
+    """A benchmark's own scene (presets/bench/NAME.toml), not listed among the presets."""
+    return presets_dir() / "bench" / f"{name}.toml"
+
+
 @functools.cache
 def _materials() -> dict[str, Material]:
     # Imported here: io imports this module.
