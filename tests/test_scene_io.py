@@ -1,4 +1,4 @@
-"""The scene-file layer against its contract, /work/shared/scene-format.md (docs/scene-format.md).
+"""The scene-file layer against its contract, the course's scene-format.md (docs/scene-format.md).
 
 Round trips (presets, random scenes), one test per validation rule with its exact path and a
 message that names the value and the allowed range, fuzzing of the loader, atomic save,
@@ -47,7 +47,8 @@ from tutor.scene.model import SHAPE_ARGS
 
 PRESET_SCENES = sorted(presets.scene_names())
 PRESET_FILES = {name: presets.scene_path(name) for name in PRESET_SCENES}
-SEED_DIR = Path("/work/shared/seed")
+# the course lecture, in the project's shared folder beside the repository (../shared/seed)
+SEED_DIR = Path(__file__).resolve().parents[2] / "shared" / "seed"
 
 
 # -- helpers -----------------------------------------------------------------------------------
@@ -1199,7 +1200,7 @@ def _lecture_tables() -> list[tuple[tuple, tuple, tuple, float]]:
     return out
 
 
-@pytest.mark.skipif(not SEED_DIR.is_dir(), reason="the course lecture (/work/shared/seed) is not here")
+@pytest.mark.skipif(not SEED_DIR.is_dir(), reason="the course lecture (../shared/seed) is not here")
 def test_redbook_materials_match_the_lecture():
     tables = _lecture_tables()
     assert len(tables) == 24
