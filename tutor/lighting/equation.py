@@ -281,108 +281,150 @@ class _VertexSums:
     p_len: np.ndarray | None  # (N,) |p| with a local viewer, else None
 
 
-def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexSums) -> tuple[_LightGeometry, np.ndarray]:
-    """Distance, attenuation, spot factor and L . E for one light; and n . L.
+def _positional_products(lp: np.ndarray, s: np.ndarray | None, v: _VertexSums):
+    """d^2 = |VP|^2, n . VP, VP . E and VP . s per vertex for a light at ``lp`` (eye space).
 
-    For a positional light every dot product with VP = P - V is expanded
-    (n . VP = n . P - n . V, |VP|^2 = |P|^2 - 2 P . V + |V|^2), so that each
-    costs one matrix-vector product instead of an N x 3 temporary.  Where the
-    expansion loses precision (the light within 1e-4 of a vertex, relative to
-    their distance from the eye) the products are recomputed directly.
+    Expanded (n . VP = n . P - n . V, |VP|^2 = |P|^2 - 2 P . V + |V|^2) so that
+    each costs one matrix-vector product instead of an N x 3 temporary; where
+    the expansion cancels (the light within 1e-4 of a vertex, relative to their
+    distance from the eye) the products are recomputed directly.
     """
     p_eye, n_eye = v.p_eye, v.n_eye
     n = p_eye.shape[0]
+    lp_sq = float(lp @ lp)
+    q = p_eye @ lp  # P . V
+    d_sq = lp_sq - 2.0 * q + v.p_sq
+    n_dot_vp = n_eye @ lp - v.n_dot_p
+    if v.p_len is None:
+        vp_dot_e = lp[2] - p_eye[:, 2]
+    else:
+        vp_dot_e = (v.p_sq - q) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+        at_eye = v.p_len == 0.0
+        if at_eye.any():
+            vp_dot_e[at_eye] = lp[2] - p_eye[at_eye, 2]
+    vp_dot_s = (lp @ s - p_eye @ s) if s is not None else None
+    near = d_sq <= 1e-8 * (lp_sq + v.p_sq)
+    if near.any():  # recompute exactly where the expansion cancels
+        vp = lp - p_eye[near]
+        d_sq[near] = np.einsum("ij,ij->i", vp, vp)
+        n_dot_vp[near] = np.einsum("ij,ij->i", n_eye[near], vp)
+        e_near = v.e_eye[near] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, vp.shape)
+        vp_dot_e[near] = np.einsum("ij,ij->i", vp, e_near)
+        if s is not None:
+            vp_dot_s[near] = vp @ s
+    return d_sq, n_dot_vp, vp_dot_e, vp_dot_s
+
+
+def _light_at_vertex(zero: np.ndarray, s, v: _VertexSums, n_dot_l, l_dot_e, cos_spot) -> np.ndarray:
+    """Where a light is exactly at a vertex (``zero``), L is taken along the normal:
+    fills n . L, L . E and the spot cosine there in place; returns |L|^2 per vertex."""
+    n_eye = v.n_eye
+    n = n_eye.shape[0]
+    l_sq = np.ones(n)
+    l_sq[zero] = (np.einsum("ij,ij->i", n_eye[zero], n_eye[zero]) > 0.0).astype(np.float64)
+    n_hat, _ = _normalize_rows(n_eye[zero])
+    n_dot_l[zero] = np.einsum("ij,ij->i", n_eye[zero], n_hat)
+    e_at = v.e_eye[zero] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, n_hat.shape)
+    l_dot_e[zero] = np.einsum("ij,ij->i", n_hat, e_at)
+    if s is not None:
+        cos_spot[zero] = -(n_hat @ s)
+    return l_sq
+
+
+def _attenuation(light: Light, dist: np.ndarray) -> np.ndarray:
+    """1 / max(kc + kl d + kq d^2, MIN_ATTENUATION_DENOMINATOR) per vertex."""
+    att = dist * light.quadratic_attenuation  # in place: kc + d (kl + kq d), floored, inverted
+    att += light.linear_attenuation
+    att *= dist
+    att += light.constant_attenuation
+    np.maximum(att, MIN_ATTENUATION_DENOMINATOR, out=att)
+    np.divide(1.0, att, out=att)
+    return att
+
+
+def _positional(light: Light, lp: np.ndarray, s: np.ndarray | None, v: _VertexSums):
+    """A light at eye-space point ``lp``: (dist, n . L, L . E, spot cosine, |L|^2, at_vertex, attenuation)."""
+    p_eye = v.p_eye
+    n = p_eye.shape[0]
+    d_sq, n_dot_vp, vp_dot_e, vp_dot_s = _positional_products(lp, s, v)
+    dist = np.sqrt(np.maximum(d_sq, 0.0))
+    far = dist > 0.0  # (divided, not multiplied by 1/d: 49 * (1/49) != 1)
+    n_dot_l = np.divide(n_dot_vp, dist, out=np.zeros(n), where=far)
+    l_dot_e = np.divide(vp_dot_e, dist, out=np.zeros(n), where=far)
+    cos_spot = None
+    if s is not None:
+        cos_spot = np.divide(-vp_dot_s, dist, out=np.zeros(n), where=far)
+        axis = cos_spot > 1.0 - 1e-6  # on the cone's axis (cutoff 0): recompute exactly
+        if axis.any():
+            vp = lp - p_eye[axis]
+            d_axis = np.sqrt(np.einsum("ij,ij->i", vp, vp))
+            cos_spot[axis] = np.divide(-(vp @ s), d_axis, out=np.zeros(len(d_axis)), where=d_axis > 0.0)
+    l_sq = 1.0
     at_vertex = None
+    zero = dist == 0.0
+    if zero.any():
+        at_vertex = zero
+        l_sq = _light_at_vertex(zero, s, v, n_dot_l, l_dot_e, cos_spot)
+    att = _attenuation(light, dist) if light.attenuated else None
+    return dist, n_dot_l, l_dot_e, cos_spot, l_sq, at_vertex, att
+
+
+def _directional(d: np.ndarray, s: np.ndarray | None, v: _VertexSums):
+    """A light in direction ``d`` (eye space): (unit direction, n . L, L . E, spot cosine, |L|^2)."""
+    p_eye, n_eye = v.p_eye, v.n_eye
+    n = p_eye.shape[0]
+    length = np.linalg.norm(d)
+    direction = d / length if length > 0 else d
+    l_sq = 1.0 if length > 0 else 0.0
+    n_dot_l = n_eye @ direction
+    if v.p_len is not None:
+        l_dot_e = -(p_eye @ direction) / np.where(v.p_len > 0.0, v.p_len, 1.0)
+        l_dot_e[v.p_len == 0.0] = direction[2]
+    else:
+        l_dot_e = np.full(n, direction[2])
+    cos_spot = np.full(n, -(direction @ s)) if s is not None else None
+    return direction, n_dot_l, l_dot_e, cos_spot, l_sq
+
+
+def _spot_factor(light: Light, cos_spot: np.ndarray, n: int) -> np.ndarray:
+    """GL's spot factor: max(cos, 0)^exponent inside the cutoff cone, 0 outside (``cos_spot`` is clamped in place)."""
+    inside = cos_spot >= math.cos(math.radians(light.spot_cutoff))
+    spot = np.zeros(n)
+    if light.spot_exponent == 0.0:
+        spot[inside] = 1.0
+    else:
+        np.maximum(cos_spot, 0.0, out=cos_spot)
+        np.power(cos_spot, light.spot_exponent, out=spot, where=inside)
+    return spot
+
+
+def _light_geometry(light: Light, pos: np.ndarray, sdir: np.ndarray, v: _VertexSums) -> tuple[_LightGeometry, np.ndarray]:
+    """Distance, attenuation, spot factor and L . E for one light; and n . L.
+
+    ``pos`` and ``sdir`` are the light's eye-space position and spot direction
+    (:func:`light_eye`); the positional and directional cases are
+    :func:`_positional` and :func:`_directional`.
+    """
+    n = v.p_eye.shape[0]
     s = None
     if light.spot:
         norm = np.linalg.norm(sdir)
         s = sdir / norm if norm > 0 else sdir
     if pos[3] != 0.0:
         lp = pos[:3] / pos[3]
-        lp_sq = float(lp @ lp)
-        q = p_eye @ lp  # P . V
-        d_sq = lp_sq - 2.0 * q + v.p_sq
-        n_dot_vp = n_eye @ lp - v.n_dot_p
-        if v.p_len is None:
-            vp_dot_e = lp[2] - p_eye[:, 2]
-        else:
-            vp_dot_e = (v.p_sq - q) / np.where(v.p_len > 0.0, v.p_len, 1.0)
-            at_eye = v.p_len == 0.0
-            if at_eye.any():
-                vp_dot_e[at_eye] = lp[2] - p_eye[at_eye, 2]
-        vp_dot_s = (lp @ s - p_eye @ s) if s is not None else None
-        near = d_sq <= 1e-8 * (lp_sq + v.p_sq)
-        if near.any():  # recompute exactly where the expansion cancels
-            vp = lp - p_eye[near]
-            d_sq[near] = np.einsum("ij,ij->i", vp, vp)
-            n_dot_vp[near] = np.einsum("ij,ij->i", n_eye[near], vp)
-            e_near = v.e_eye[near] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, vp.shape)
-            vp_dot_e[near] = np.einsum("ij,ij->i", vp, e_near)
-            if s is not None:
-                vp_dot_s[near] = vp @ s
-        dist = np.sqrt(np.maximum(d_sq, 0.0))
-        far = dist > 0.0  # (divided, not multiplied by 1/d: 49 * (1/49) != 1)
-        n_dot_l = np.divide(n_dot_vp, dist, out=np.zeros(n), where=far)
-        l_dot_e = np.divide(vp_dot_e, dist, out=np.zeros(n), where=far)
-        cos_spot = None
-        if s is not None:
-            cos_spot = np.divide(-vp_dot_s, dist, out=np.zeros(n), where=far)
-            axis = cos_spot > 1.0 - 1e-6  # on the cone's axis (cutoff 0): recompute exactly
-            if axis.any():
-                vp = lp - p_eye[axis]
-                d_axis = np.sqrt(np.einsum("ij,ij->i", vp, vp))
-                cos_spot[axis] = np.divide(-(vp @ s), d_axis, out=np.zeros(len(d_axis)), where=d_axis > 0.0)
-        l_sq = 1.0
-        zero = dist == 0.0
-        if zero.any():  # a light exactly at a vertex: L is taken along the normal
-            at_vertex = zero
-            l_sq = np.ones(n)
-            l_sq[zero] = (np.einsum("ij,ij->i", n_eye[zero], n_eye[zero]) > 0.0).astype(np.float64)
-            n_hat, _ = _normalize_rows(n_eye[zero])
-            n_dot_l[zero] = np.einsum("ij,ij->i", n_eye[zero], n_hat)
-            e_at = v.e_eye[zero] if v.e_eye.shape[0] == n else np.broadcast_to(v.e_eye, n_hat.shape)
-            l_dot_e[zero] = np.einsum("ij,ij->i", n_hat, e_at)
-            if s is not None:
-                cos_spot[zero] = -(n_hat @ s)
-        att = None
-        if light.attenuated:
-            att = dist * light.quadratic_attenuation  # in place: kc + d (kl + kq d), floored, inverted
-            att += light.linear_attenuation
-            att *= dist
-            att += light.constant_attenuation
-            np.maximum(att, MIN_ATTENUATION_DENOMINATOR, out=att)
-            np.divide(1.0, att, out=att)
         direction = None
+        dist, n_dot_l, l_dot_e, cos_spot, l_sq, at_vertex, att = _positional(light, lp, s, v)
     else:
-        lp = dist = None
-        d = pos[:3]
-        length = np.linalg.norm(d)
-        direction = d / length if length > 0 else d
-        l_sq = 1.0 if length > 0 else 0.0
-        n_dot_l = n_eye @ direction
-        if v.p_len is not None:
-            l_dot_e = -(p_eye @ direction) / np.where(v.p_len > 0.0, v.p_len, 1.0)
-            l_dot_e[v.p_len == 0.0] = direction[2]
-        else:
-            l_dot_e = np.full(n, direction[2])
-        cos_spot = np.full(n, -(direction @ s)) if s is not None else None
-        att = None
-    spot = None
-    if cos_spot is not None:
-        inside = cos_spot >= math.cos(math.radians(light.spot_cutoff))
-        spot = np.zeros(n)
-        if light.spot_exponent == 0.0:
-            spot[inside] = 1.0
-        else:
-            np.maximum(cos_spot, 0.0, out=cos_spot)
-            np.power(cos_spot, light.spot_exponent, out=spot, where=inside)
+        lp = dist = at_vertex = att = None
+        direction, n_dot_l, l_dot_e, cos_spot, l_sq = _directional(pos[:3], s, v)
+    spot = _spot_factor(light, cos_spot, n) if cos_spot is not None else None
     if att is None and spot is None:
         att_arr = spot_arr = scale = np.ones(n)
     else:
         att_arr = att if att is not None else np.ones(n)
         spot_arr = spot if spot is not None else np.ones(n)
         scale = att_arr * spot_arr
-    geom = _LightGeometry(lp, direction, p_eye, n_eye, dist, v.e_eye, at_vertex, (att_arr, spot_arr, scale), l_dot_e, l_sq)
+    geom = _LightGeometry(lp, direction, v.p_eye, v.n_eye, dist, v.e_eye, at_vertex, (att_arr, spot_arr, scale), l_dot_e, l_sq)
     return geom, n_dot_l
 
 
