@@ -37,7 +37,8 @@ def setting_name(row: dict) -> str:
     return f"{METHOD_NAMES[row['method']]}, level {row['level']}"
 
 
-def show(scene: Scene, ui: UiState) -> list[Edit]:
+def _controls(scene: Scene, ui: UiState) -> None:
+    """Measure / Stop with the progress, why nothing can be measured, and whether the rows are stale."""
     acc = ui.accuracy
     if acc.running:
         if imgui.button("Stop"):
@@ -61,6 +62,59 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
         imgui.pop_text_wrap_pos()
     if acc.scene is not None and acc.scene is not scene and acc.rows and not acc.running:
         imgui.text_colored(DIM, "(measured for an earlier version of the scene: Measure again to update)")
+
+
+def _plot_series(rows: list, cur: dict | None, plotted: dict[str, int]) -> None:
+    """Inside the plot: one line a shading (levels at its ends), the Pareto front, the current setting."""
+    for method in ("flat", "gouraud", "per_pixel"):
+        mine = sorted((r for r in rows if r["method"] == method), key=lambda r: r["level"])
+        if not mine:
+            continue
+        xs, ys = _xy(mine)
+        spec = implot.Spec(line_color=COLORS[method], line_weight=1.5, marker=MARKERS[method], marker_size=4,
+                           marker_fill_color=COLORS[method])
+        implot.plot_line(METHOD_NAMES[method], xs, ys, spec)
+        plotted[method] = len(mine)
+        # the levels at the ends (the coarsest once: the three start close together)
+        implot.plot_text(str(mine[-1]["level"]), float(xs[-1]), float(ys[-1]), imgui.ImVec2(0, -10))
+        if method == "flat":
+            implot.plot_text(f"level {mine[0]['level']}", float(xs[0]), float(ys[0]), imgui.ImVec2(0, -10))
+    if rows:
+        front = pareto_front(rows, key="mean")
+        xs, ys = _xy(front)
+        spec = implot.Spec(line_color=imgui.ImVec4(1, 1, 1, 0.45), line_weight=4.0, marker=implot.Marker_.circle,
+                           marker_size=7, marker_fill_color=imgui.ImVec4(0, 0, 0, 0),
+                           marker_line_color=imgui.ImVec4(1, 1, 1, 0.8))
+        implot.plot_line("Pareto front", xs, ys, spec)
+        plotted["Pareto front"] = len(front)
+    if cur is not None:
+        xs, ys = _xy([cur])
+        spec = implot.Spec(marker=implot.Marker_.asterisk, marker_size=12, marker_line_color=CURRENT,
+                           marker_fill_color=CURRENT, line_weight=2.5)
+        implot.plot_scatter("current setting", xs, ys, spec)
+        implot.plot_text("current", float(xs[0]), float(ys[0]), imgui.ImVec2(0, 14))
+        plotted["current"] = 1
+
+
+def _current_verdict(rows: list, cur: dict) -> None:
+    """Below the plot: the current setting's figures, and a faster setting as accurate if there is one."""
+    imgui.push_text_wrap_pos(0.0)
+    imgui.text_colored(CURRENT, f"current: {setting_name(cur)} ({cur['args']}): {cur['ms']:.2f} ms, "
+                                f"mean error {cur['mean']:.2f}/255, "
+                                f"{100 * cur['over2_interior']:.1f}% of interior pixels off by > 2/255")
+    front = pareto_front(rows, key="mean") if rows else []
+    faster = [r for r in rows if r["mean"] <= cur["mean"] and r["ms"] < cur["ms"] / 1.1]
+    if faster:
+        best = min(faster, key=lambda r: r["ms"])
+        imgui.text_colored(DIM, f"{setting_name(best)} is as accurate in {best['ms']:.2f} ms")
+    elif front:
+        imgui.text_colored(DIM, "the current setting is on (or within 10% of) the Pareto front")
+    imgui.pop_text_wrap_pos()
+
+
+def show(scene: Scene, ui: UiState) -> list[Edit]:
+    acc = ui.accuracy
+    _controls(scene, ui)
     plotted: dict[str, int] = {}
     rows = acc.rows
     if rows or acc.current is not None:
@@ -74,50 +128,10 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
             implot.setup_axis_scale(implot.ImAxis_.x1, implot.Scale_.log10)
             implot.setup_axis_scale(implot.ImAxis_.y1, implot.Scale_.log10)
             implot.setup_legend(implot.Location_.north_east)
-            for method in ("flat", "gouraud", "per_pixel"):
-                mine = sorted((r for r in rows if r["method"] == method), key=lambda r: r["level"])
-                if not mine:
-                    continue
-                xs, ys = _xy(mine)
-                spec = implot.Spec(line_color=COLORS[method], line_weight=1.5, marker=MARKERS[method], marker_size=4,
-                                   marker_fill_color=COLORS[method])
-                implot.plot_line(METHOD_NAMES[method], xs, ys, spec)
-                plotted[method] = len(mine)
-                # the levels at the ends (the coarsest once: the three start close together)
-                implot.plot_text(str(mine[-1]["level"]), float(xs[-1]), float(ys[-1]), imgui.ImVec2(0, -10))
-                if method == "flat":
-                    implot.plot_text(f"level {mine[0]['level']}", float(xs[0]), float(ys[0]), imgui.ImVec2(0, -10))
-            if rows:
-                front = pareto_front(rows, key="mean")
-                xs, ys = _xy(front)
-                spec = implot.Spec(line_color=imgui.ImVec4(1, 1, 1, 0.45), line_weight=4.0, marker=implot.Marker_.circle,
-                                   marker_size=7, marker_fill_color=imgui.ImVec4(0, 0, 0, 0),
-                                   marker_line_color=imgui.ImVec4(1, 1, 1, 0.8))
-                implot.plot_line("Pareto front", xs, ys, spec)
-                plotted["Pareto front"] = len(front)
-            cur = acc.current
-            if cur is not None:
-                xs, ys = _xy([cur])
-                spec = implot.Spec(marker=implot.Marker_.asterisk, marker_size=12, marker_line_color=CURRENT,
-                                   marker_fill_color=CURRENT, line_weight=2.5)
-                implot.plot_scatter("current setting", xs, ys, spec)
-                implot.plot_text("current", float(xs[0]), float(ys[0]), imgui.ImVec2(0, 14))
-                plotted["current"] = 1
+            _plot_series(rows, acc.current, plotted)
             implot.end_plot()
-        cur = acc.current
-        if cur is not None:
-            imgui.push_text_wrap_pos(0.0)
-            imgui.text_colored(CURRENT, f"current: {setting_name(cur)} ({cur['args']}): {cur['ms']:.2f} ms, "
-                                        f"mean error {cur['mean']:.2f}/255, "
-                                        f"{100 * cur['over2_interior']:.1f}% of interior pixels off by > 2/255")
-            front = pareto_front(rows, key="mean") if rows else []
-            faster = [r for r in rows if r["mean"] <= cur["mean"] and r["ms"] < cur["ms"] / 1.1]
-            if faster:
-                best = min(faster, key=lambda r: r["ms"])
-                imgui.text_colored(DIM, f"{setting_name(best)} is as accurate in {best['ms']:.2f} ms")
-            elif front:
-                imgui.text_colored(DIM, "the current setting is on (or within 10% of) the Pareto front")
-            imgui.pop_text_wrap_pos()
+        if acc.current is not None:
+            _current_verdict(rows, acc.current)
     elif not acc.running and not acc.error:
         curved = [o.shape for o in scene.objects if o.shape in CURVED]
         imgui.text_colored(DIM, "Measure draws each setting and plots error against time per frame."
