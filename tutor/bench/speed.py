@@ -130,6 +130,42 @@ class _PassThrough:
             unflushed = render_flushed(vao, triangles, unflushed)  # flushed as the renderer flushes
 
 
+def _per_pixel_ms(ctx, renderer, scene, fbo, frames: int) -> float:
+    """Median ms of ``frames`` draws of ``scene`` as it is set (the first 3 not counted)."""
+    pp = []
+    for f in range(frames):
+        ctx.finish()
+        t0 = time.perf_counter()
+        renderer.draw(scene, fbo)
+        ctx.finish()
+        if f >= 3:
+            pp.append((time.perf_counter() - t0) * 1e3)
+    return statistics.median(pp)
+
+
+def _interleaved(ctx, renderer, runs: dict, frames: int) -> tuple[dict[str, list[float]], list[float]]:
+    """Each run's ms per frame over ``frames`` rounds (after 5 warm-up rounds), the runs taking
+    turns in a rotating order; and our renderer's Python time (its frame less its GL calls)."""
+    times: dict[str, list[float]] = {k: [] for k in runs}
+    python_ms = []
+    for f in range(frames + 5):
+        order = list(runs)[f % 3:] + list(runs)[: f % 3]
+        for k in order:
+            ctx.finish()
+            t0 = time.perf_counter()
+            if k == "ours":
+                renderer.gl_seconds = 0.0
+            runs[k]()
+            t1 = time.perf_counter()
+            ctx.finish()
+            t2 = time.perf_counter()
+            if f >= 5:  # the first frames warm caches up
+                times[k].append((t2 - t0) * 1e3)
+                if k == "ours":
+                    python_ms.append((t1 - t0 - renderer.gl_seconds) * 1e3)
+    return times, python_ms
+
+
 def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
     import moderngl
 
@@ -154,15 +190,8 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
             # equivalent, which is what the C export draws), and time per-pixel apart.
             per_pixel_scene = scene
             scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, per_pixel=False))
-            pp = []
-            for f in range(frames // 4 + 3):
-                ctx.finish()
-                t0 = time.perf_counter()
-                renderer.draw(per_pixel_scene, fbo)
-                ctx.finish()
-                if f >= 3:
-                    pp.append((time.perf_counter() - t0) * 1e3)
-            per_pixel_notes.append(f"{name}: per-pixel (as the preset is set) {statistics.median(pp):.2f} ms")
+            pp = _per_pixel_ms(ctx, renderer, per_pixel_scene, fbo, frames // 4 + 3)
+            per_pixel_notes.append(f"{name}: per-pixel (as the preset is set) {pp:.2f} ms")
             name += "*"
         ff = FixedFunctionFrame(GL, GLU, scene, w, h)
         tris = sum(renderer.gpu_mesh(o).count // 3 for o in scene.objects)
@@ -179,24 +208,7 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
         def passing():
             passthrough.draw(scene, fbo)
 
-        runs = {"ours": ours, "fixed": fixed, "pass": passing}
-        times = {k: [] for k in runs}
-        python_ms = []
-        for f in range(frames + 5):
-            order = list(runs)[f % 3:] + list(runs)[: f % 3]
-            for k in order:
-                ctx.finish()
-                t0 = time.perf_counter()
-                if k == "ours":
-                    renderer.gl_seconds = 0.0
-                runs[k]()
-                t1 = time.perf_counter()
-                ctx.finish()
-                t2 = time.perf_counter()
-                if f >= 5:  # the first frames warm caches up
-                    times[k].append((t2 - t0) * 1e3)
-                    if k == "ours":
-                        python_ms.append((t1 - t0 - renderer.gl_seconds) * 1e3)
+        times, python_ms = _interleaved(ctx, renderer, {"ours": ours, "fixed": fixed, "pass": passing}, frames)
         med = {k: statistics.median(v) for k, v in times.items()}
         r_fixed = statistics.median(np.array(times["ours"]) / np.array(times["fixed"]))
         r_pass = statistics.median(np.array(times["ours"]) / np.array(times["pass"]))
