@@ -138,10 +138,61 @@ def test_pick_matches_shade(scene):
     assert np.hypot(ring, z) == pytest.approx(0.25, abs=0.01)
 
 
-def test_pick_two_objects_takes_the_nearest():
-    s = load_scene("teapots")
-    p = pick(s, (0.5, 0.5), s.size)
-    assert p is None or 0 <= p.object_index < len(s.objects)
+def _two_spheres(near_first: bool):
+    """lightmaterial's camera (eye (0, 0, 3) looking down -z, fovy 60) over a sphere of radius 1 at
+    the origin and a sphere of radius 0.5 at (0.3, 0, 1), in front of it and overlapping it on screen."""
+    import dataclasses
+
+    from tutor.scene import Object, Transform
+
+    s = load_scene("lightmaterial")
+    spheres = [((0.3, 0.0, 1.0), 0.5), ((0.0, 0.0, 0.0), 1.0)]
+    if not near_first:
+        spheres.reverse()
+    objects = tuple(Object("sphere", (("radius", r), ("slices", 64), ("stacks", 32)), (Transform("translate", c),))
+                    for c, r in spheres)
+    return dataclasses.replace(s, objects=objects), spheres
+
+
+def _nearest_sphere(spheres, uv):
+    """(index, world point) of the first sphere the eye ray under ``uv`` meets, worked out here
+    analytically, and how far the ray passes inside each silhouette (to stay clear of the edges)."""
+    t30 = np.tan(np.radians(30.0))
+    d = np.array([(2 * uv[0] - 1) * t30, (1 - 2 * uv[1]) * t30, -1.0])
+    d /= np.linalg.norm(d)
+    eye = np.array([0.0, 0.0, 3.0])
+    best, margins = None, []
+    for i, (c, r) in enumerate(spheres):
+        oc = eye - np.asarray(c)
+        b = oc @ d
+        disc = b * b - (oc @ oc - r * r)
+        margins.append(disc)
+        if disc > 0 and (best is None or -b - np.sqrt(disc) < best[1]):
+            best = (i, -b - np.sqrt(disc))
+    return (None, None, margins) if best is None else (best[0], eye + best[1] * d, margins)
+
+
+@pytest.mark.parametrize("near_first", [True, False])
+def test_pick_two_objects_takes_the_nearest(near_first):
+    s, spheres = _two_spheres(near_first)
+    near = 0 if near_first else 1
+    overlapped = {0: 0, 1: 0}
+    for u in np.linspace(0.1, 0.9, 25):
+        for v in np.linspace(0.1, 0.9, 25):
+            want, point, margins = _nearest_sphere(spheres, (u, v))
+            if any(abs(m) < 0.02 for m in margins):
+                continue  # near a silhouette, where the tessellated sphere and the exact one differ
+            p = pick(s, (u, v), (500, 500))
+            if want is None:
+                assert p is None, (u, v)
+                continue
+            assert p is not None and p.object_index == want, (u, v, want, p)
+            center = np.asarray(spheres[want][0])
+            assert np.allclose(np.asarray(p.position) + center, point, atol=0.01), (u, v)
+            if all(m > 0 for m in margins):
+                overlapped[want] += 1
+    # points where both spheres are under the cursor: the nearer one wins there, and only it
+    assert overlapped[near] > 20 and overlapped[1 - near] == 0
 
 
 def test_help_texts_cover_every_number():
