@@ -341,8 +341,32 @@ def test_snapshot(name, kind):
     assert text == path.read_text(encoding="utf-8"), f"{path} differs: review, then TUTOR_UPDATE_SNAPSHOTS=1"
 
 
+_ALL_PROGRAMS = """
+import sys
+import numpy as np
+sys.path.insert(0, "tests")
+from random_scenes import random_scene
+from tutor.codegen import program_text, snippet_text
+from tutor.scene import load_scene, presets
+scenes = [load_scene(name) for name in sorted(presets.scene_names())]
+scenes += [random_scene(np.random.default_rng(seed)) for seed in range(8)]
+for scene in scenes:
+    sys.stdout.write(program_text(scene) + "\\f" + snippet_text(scene) + "\\f")
+"""
+
+
 def test_program_text_is_deterministic():
-    assert program_text(load_scene("hw5")) == program_text(load_scene("hw5"))
+    """Every preset's program and snippet (and some random scenes') are the same text in two processes
+    with different string hashes (PYTHONHASHSEED), so set or dict order, or ids, cannot leak into them."""
+    outs = []
+    for seed in ("1", "2"):
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        proc = subprocess.run([sys.executable, "-c", _ALL_PROGRAMS], capture_output=True, text=True, cwd=ROOT,
+                              env=env, timeout=120)
+        assert proc.returncode == 0, proc.stderr
+        outs.append(proc.stdout)
+    assert outs[0].count("\f") == 2 * (len(presets.scene_names()) + 8)
+    assert outs[0] == outs[1]
 
 
 # -- hostile scenes ------------------------------------------------------------------------------
