@@ -4,6 +4,18 @@ Each function returns the matrix that the GL call of the same name multiplies
 onto the current matrix, as the OpenGL 2.1 specification (section 2.11.2) and
 GLU 1.3 define them: ``M @ [x, y, z, 1]`` transforms a point.  A transform list
 applies in order, like the GL calls that follow gluLookAt.
+
+These stay hand-written rather than pyrr's (which the app uses for its view
+spin, world-camera orbit and picking rays): they must match GL's and GLU's
+arithmetic to the last bit, since the renderer's pictures are checked against
+Mesa running the same calls (the fixed-function oracle, the exported C
+program) and against golden pictures.  pyrr computes the same matrices in
+another order of operations: on 20,000 random inputs its axis rotation
+(transposed) differs from :func:`rotate` by up to 4 ulp of the largest entry,
+``create_look_at`` from :func:`look_at` by up to 9 ulp and
+``create_perspective_projection`` from :func:`perspective` by up to 7 ulp
+(only its orthogonal projection is bit-equal to :func:`ortho`).  None of that
+changed a pixel of the presets' pictures, but bit-equality is the contract.
 """
 
 from __future__ import annotations
