@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tutor.app.picking import breakdown, pick
-from tutor.app.state import (IDENTITY3, WHOLE_SCENE, Document, Edit, EditRefused, History, apply_edits,
+from tutor.app.state import (NO_SPIN, WHOLE_SCENE, Document, Edit, EditRefused, History, apply_edits,
                              axis_angle, display_scene, spin_by, validate)
 from tutor.lighting import shade
 from tutor.scene import get_path, load_scene
@@ -102,22 +102,35 @@ def test_random_edits_soak_saves_and_reloads(scene, tmp_path):
     assert load_scene(str(tmp_path / "s.toml")) == checked
 
 
-def test_spin_accumulates_and_stays_orthonormal():
-    s = IDENTITY3
+def test_spin_accumulates_and_stays_a_rotation():
+    from tutor.lighting import transforms
+
+    s = NO_SPIN
     for _ in range(2000):
         s = spin_by(s, 3.0, -1.0)
-    r = np.asarray(s).reshape(3, 3)
-    assert np.allclose(r @ r.T, np.eye(3), atol=1e-9)
-    angle, axis = axis_angle(spin_by(IDENTITY3, 180.0, 0.0))  # 90 degrees about y
+    assert np.linalg.norm(s) == pytest.approx(1.0, abs=1e-12)
+    # every drag turned about the same eye axis (dy, dx, 0) = (-1, 3, 0), by hypot(3, 1) / 2 degrees
+    angle, axis = axis_angle(s)
+    want = transforms.rotate(2000 * np.hypot(3.0, 1.0) * 0.5, -1.0, 3.0, 0.0)
+    assert np.allclose(transforms.rotate(angle, *axis), want, atol=1e-9)
+    assert 0.0 <= angle <= 180.0
+    angle, axis = axis_angle(spin_by(NO_SPIN, 180.0, 0.0))  # 90 degrees about y
     assert angle == pytest.approx(90.0) and np.allclose(axis, (0, 1, 0))
+    angle, axis = axis_angle(spin_by(NO_SPIN, 0.0, 90.0))  # a drag down: 45 degrees about x
+    assert angle == pytest.approx(45.0) and np.allclose(axis, (1, 0, 0))
+    # a later drag turns after the earlier one (about the eye's axes, not the turned object's)
+    two = spin_by(spin_by(NO_SPIN, 180.0, 0.0), 0.0, 180.0)
+    angle, axis = axis_angle(two)
+    assert np.allclose(transforms.rotate(angle, *axis), transforms.rotate(90, 1, 0, 0) @ transforms.rotate(90, 0, 1, 0))
+    assert axis_angle(NO_SPIN) == (0.0, (0.0, 0.0, 1.0))
 
 
 def test_display_scene_leaves_the_document_alone(scene):
-    spun = display_scene(scene, spin_by(IDENTITY3, 100.0, 0.0), 0.5)
+    spun = display_scene(scene, spin_by(NO_SPIN, 100.0, 0.0), 0.5)
     assert spun is not scene and scene == load_scene("lightmaterial")
     assert len(spun.objects[0].transform) == len(scene.objects[0].transform) + 3
     assert spun.camera.perspective.fovy == pytest.approx(30.0)
-    assert display_scene(scene, IDENTITY3, 1.0) is scene
+    assert display_scene(scene, NO_SPIN, 1.0) is scene
 
 
 def test_pick_matches_shade(scene):

@@ -365,11 +365,11 @@ def test_view_drags_spin_and_orbit_without_editing_the_scene(make_app):
         out["undo"] = app.doc.history.can_undo()
 
     run(app, test)
-    from tutor.app.state import IDENTITY3
+    from tutor.app.state import NO_SPIN
 
     assert out["idle_renders"] == (0, 0)  # an idle app draws nothing
     assert out["same_scene"] and not out["undo"]
-    assert out["spin"] != IDENTITY3 and out["renders"] > 0
+    assert out["spin"] != NO_SPIN and out["renders"] > 0
     assert out["cam"][0].yaw != out["cam"][1].yaw
 
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from pyrr import quaternion
 
 from ..scene import Scene, Transform, get_path, scene_from_dict, scene_to_dict, set_path
 
@@ -215,52 +216,34 @@ class Document:
 # --- the view state (never part of the scene) --------------------------------
 
 
-def _rot(axis: np.ndarray, angle: float) -> np.ndarray:
-    x, y, z = axis / np.linalg.norm(axis)
-    c, s = math.cos(angle), math.sin(angle)
-    C = 1 - c
-    return np.array(
-        [
-            [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-            [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
-            [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
-        ]
-    )
+NO_SPIN = (0.0, 0.0, 0.0, 1.0)  # the identity quaternion (x, y, z, w), pyrr's order
 
 
 def spin_by(spin: tuple[float, ...], dx: float, dy: float, degrees_per_pixel: float = 0.5) -> tuple[float, ...]:
-    """Accumulate a screen drag of (dx, dy) pixels into the 3x3 rotation ``spin``.
+    """Accumulate a screen drag of (dx, dy) pixels into the unit quaternion ``spin``.
 
     The rotation is about the eye's y axis (horizontal drag) and x axis
-    (vertical drag), applied after what is there: a trackball.
+    (vertical drag), applied after what is there: a trackball.  The product
+    is normalized, so thousands of drags stay a rotation.
     """
-    r = np.asarray(spin, dtype=np.float64).reshape(3, 3)
     a = math.radians(math.hypot(dx, dy) * degrees_per_pixel)
     if a == 0.0:
         return spin
-    axis = np.array([dy, dx, 0.0])
-    r = _rot(axis, a) @ r
-    u, _, vt = np.linalg.svd(r)  # keep it orthonormal over thousands of drags
-    return tuple(float(v) for v in (u @ vt).ravel())
-
-
-IDENTITY3 = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    turn = quaternion.create_from_axis_rotation(np.array([dy, dx, 0.0]) / math.hypot(dx, dy), a)
+    q = quaternion.normalize(quaternion.cross(turn, np.asarray(spin, dtype=np.float64)))
+    return tuple(float(v) for v in q)
 
 
 def axis_angle(spin: tuple[float, ...]) -> tuple[float, tuple[float, float, float]]:
-    """A 3x3 rotation as glRotatef(angle_degrees, x, y, z)."""
-    r = np.asarray(spin, dtype=np.float64).reshape(3, 3)
-    c = max(-1.0, min(1.0, (np.trace(r) - 1.0) / 2.0))
-    angle = math.acos(c)
+    """A unit quaternion as glRotatef(angle_degrees, x, y, z), the angle in 0..180."""
+    q = np.asarray(spin, dtype=np.float64)
+    if q[3] < 0.0:  # q and -q are the same rotation: take the one turning at most 180 degrees
+        q = -q
+    q[3] = min(q[3], 1.0)
+    angle = float(quaternion.rotation_angle(q))
     if angle < 1e-9:
         return 0.0, (0.0, 0.0, 1.0)
-    axis = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
-    n = np.linalg.norm(axis)
-    if n < 1e-9:  # 180 degrees: the axis is the column of r + I with the largest norm
-        m = r + np.eye(3)
-        axis = m[:, int(np.argmax(np.linalg.norm(m, axis=0)))]
-        n = np.linalg.norm(axis)
-    axis = axis / n
+    axis = quaternion.rotation_axis(q)
     return math.degrees(angle), (float(axis[0]), float(axis[1]), float(axis[2]))
 
 
@@ -276,10 +259,10 @@ def display_scene(scene: Scene, spin: tuple[float, ...], zoom: float) -> Scene:
 
     from ..lighting import transforms as tf
 
-    if spin == IDENTITY3 and zoom == 1.0:
+    if spin == NO_SPIN and zoom == 1.0:
         return scene
     objects = scene.objects
-    if spin != IDENTITY3:
+    if spin != NO_SPIN:
         angle, axis = axis_angle(spin)
         view = tf.view_matrix(scene.camera)
         inv = np.linalg.inv(view)
@@ -342,7 +325,7 @@ class AccuracyState:
 class UiState:
     """Everything the panels show or change that is not the scene."""
 
-    spin: tuple[float, ...] = IDENTITY3
+    spin: tuple[float, ...] = NO_SPIN
     zoom: float = 1.0
     world_camera: Any = None  # a WorldCamera, None: frame the scene
     term: str = "all"
@@ -376,7 +359,7 @@ class UiState:
         self.requests.append(cmd)
 
     def reset_view(self) -> None:
-        self.spin, self.zoom, self.world_camera = IDENTITY3, 1.0, None
+        self.spin, self.zoom, self.world_camera = NO_SPIN, 1.0, None
 
 
 def structure_key(scene: Scene) -> tuple:

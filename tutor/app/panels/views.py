@@ -8,7 +8,7 @@ import math
 from imgui_bundle import imgui
 
 from ...scene import Scene
-from ..state import Edit, UiState, spin_by
+from ..state import NO_SPIN, Edit, UiState, spin_by
 from .widgets import DIM
 
 TERM_LABELS = {
@@ -59,7 +59,7 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
             ui.term = ui.terms_available[new]
         imgui.same_line()
     if imgui.small_button("reset spin/zoom"):
-        ui.spin, ui.zoom = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), 1.0
+        ui.spin, ui.zoom = NO_SPIN, 1.0
     imgui.same_line()
     imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
     pos, w, h = _image_area("screen", ui)
