@@ -239,6 +239,23 @@ def _world(scene, cam, grab_or_light):
     return light_world(scene, grab_or_light)[0]
 
 
+def test_world_camera_orbit_is_the_look_at_of_its_eye():
+    from tutor.lighting import transforms
+    from tutor.render import WorldCamera
+
+    for yaw in np.linspace(-400.0, 400.0, 17):
+        for pitch in np.linspace(-89.0, 89.0, 9):
+            cam = WorldCamera((0.1, -0.2, 0.3), 2.5, float(yaw), float(pitch))
+            eye = cam.eye()
+            assert np.linalg.norm(eye - cam.center) == pytest.approx(2.5)
+            y, p = np.radians(yaw), np.radians(pitch)  # yaw about +y from +z, pitch above the horizon
+            assert np.allclose(eye - cam.center, 2.5 * np.array([np.sin(y) * np.cos(p), np.sin(p), np.cos(y) * np.cos(p)]))
+            assert np.allclose(cam.view(), transforms.look_at(eye, cam.center, (0.0, 1.0, 0.0)), atol=1e-12)
+    cam = WorldCamera((0.0, 0.0, 0.0), 1.0)
+    assert cam.orbited(-10.0, 5.0) == WorldCamera((0.0, 0.0, 0.0), 1.0, cam.yaw - 10.0, cam.pitch + 5.0)
+    assert cam.orbited(0.0, 500.0).pitch == 89.0 and cam.orbited(0.0, -500.0).pitch == -89.0
+
+
 def test_project_and_mouse_ray_agree():
     from tutor.app.glyph_drag import mouse_ray, project
     from tutor.render import world_camera

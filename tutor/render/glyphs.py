@@ -1,17 +1,19 @@
-"""The world view's glyphs as line segments in world coordinates (numpy, no GL).
+"""The world view's camera and glyphs, the glyphs as line segments in world coordinates (numpy and pyrr, no GL).
 
 A directional light is a ray coming in from afar, a positional light a
 star-shaped marker, a spot light its cone at the cutoff angle, each in its
 light's diffuse color; the eye is a small camera with its view frustum; the
-axes are red x, green y, blue z.  :func:`world_camera` frames all of it.
+axes are red x, green y, blue z.  :func:`world_camera` frames all of it
+with a :class:`WorldCamera`, an orbit about the scene.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
+from pyrr import quaternion
 
 from ..lighting import transforms
 from ..lighting.equation import light_eye
@@ -20,7 +22,12 @@ from ..scene import Scene
 
 @dataclass(frozen=True)
 class WorldCamera:
-    """The outside camera of the world view: an orbit about ``center``."""
+    """The outside camera of the world view: an orbit about ``center``.
+
+    The camera sits ``distance`` from ``center`` along +z turned by its
+    :meth:`orientation` (``pitch`` above the horizon, then ``yaw`` about +y), and
+    looks at ``center`` with the world's +y up.
+    """
 
     center: tuple[float, float, float]
     distance: float
@@ -28,9 +35,19 @@ class WorldCamera:
     pitch: float = 25.0  # degrees above the horizon
     fovy: float = 45.0
 
+    def orientation(self) -> np.ndarray:
+        """The orbit as a pyrr quaternion: ``pitch`` up about x, then ``yaw`` about y."""
+        return quaternion.cross(quaternion.create_from_y_rotation(math.radians(self.yaw)),
+                                quaternion.create_from_x_rotation(-math.radians(self.pitch)))
+
+    def orbited(self, yaw: float, pitch: float) -> "WorldCamera":
+        """This camera turned ``yaw`` degrees about +y and ``pitch`` up, the pitch held within
+        -89..89 so the orbit never passes over a pole (the world's up stays up)."""
+        return replace(self, yaw=self.yaw + yaw, pitch=max(-89.0, min(89.0, self.pitch + pitch)))
+
     def eye(self) -> np.ndarray:
-        y, p = math.radians(self.yaw), math.radians(self.pitch)
-        d = np.array([math.sin(y) * math.cos(p), math.sin(p), math.cos(y) * math.cos(p)])
+        """``center`` plus ``distance`` along +z turned by :meth:`orientation`."""
+        d = quaternion.apply_to_vector(self.orientation(), np.array([0.0, 0.0, 1.0]))
         return np.asarray(self.center) + self.distance * d
 
     def view(self) -> np.ndarray:
@@ -43,8 +60,13 @@ class WorldCamera:
 
 @transforms.frozen_cache
 def _orbit_view(cam: WorldCamera) -> np.ndarray:
-    """The world camera's gluLookAt (cached, read-only)."""
-    return transforms.look_at(cam.eye(), cam.center, (0.0, 1.0, 0.0))
+    """The world camera's viewing matrix (cached, read-only): its rows are the camera's right, up and
+    back axes in the world (x, y and z turned by the orbit), after moving the eye to the origin."""
+    q = cam.orientation()
+    m = np.eye(4)
+    for row, axis in enumerate(np.eye(3)):
+        m[row, :3] = quaternion.apply_to_vector(q, axis)
+    return m @ transforms.translate(*(-cam.eye()))
 
 
 def scene_points(scene: Scene) -> np.ndarray:
@@ -62,6 +84,7 @@ def scene_points(scene: Scene) -> np.ndarray:
 
 
 def world_camera(scene: Scene) -> WorldCamera:
+    """The default orbit: about the mean of :func:`scene_points`, far enough (2.6 radii) to see them all."""
     pts = scene_points(scene)
     center = pts.mean(axis=0)
     radius = max(float(np.linalg.norm(pts - center, axis=1).max()), 1.0)

@@ -117,8 +117,7 @@ def world(scene: Scene, ui: UiState) -> list[Edit]:
     elif cam is not None and imgui.is_item_active() and imgui.is_mouse_dragging(0, 1.0):
         d = io.mouse_delta
         if d.x or d.y:
-            ui.world_camera = dataclasses.replace(
-                cam, yaw=cam.yaw - d.x * 0.4, pitch=max(-89.0, min(89.0, cam.pitch + d.y * 0.4)))
+            ui.world_camera = cam.orbited(-d.x * 0.4, d.y * 0.4)
     if cam is not None and imgui.is_item_hovered() and io.mouse_wheel:
         ui.world_camera = dataclasses.replace(cam, distance=max(0.05, cam.distance * math.pow(0.9, io.mouse_wheel)))
     if cam is not None and grab is None and imgui.is_item_hovered() and not imgui.is_item_active() and scene.lights:
