@@ -24,9 +24,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from pyrr import geometric_tests, plane, quaternion
 
 from ..lighting import transforms
 from ..scene import Scene
+from .picking import ndc_ray
 
 HIT_PIXELS = 8.0
 
@@ -67,17 +69,12 @@ def project(cam, size, p) -> tuple[float, float] | None:
     return float((x + 1.0) * 0.5 * w), float((1.0 - y) * 0.5 * h)
 
 
-def mouse_ray(cam, size, xy) -> tuple[np.ndarray, np.ndarray]:
-    """The world-space ray (origin on the near plane, unit direction) under pixel ``xy``."""
+def mouse_ray(cam, size, xy) -> np.ndarray:
+    """The world-space pyrr ray (origin on the near plane, unit direction) under pixel ``xy``."""
     w, h = size
     x = 2.0 * xy[0] / w - 1.0
     y = 1.0 - 2.0 * xy[1] / h
-    inv = np.linalg.inv(_mvp(cam, size))
-    a = inv @ np.array([x, y, -1.0, 1.0])
-    b = inv @ np.array([x, y, 1.0, 1.0])
-    a, b = a[:3] / a[3], b[:3] / b[3]
-    d = b - a
-    return a, d / np.linalg.norm(d)
+    return ndc_ray(np.linalg.inv(_mvp(cam, size)), x, y)  # the world camera's w is never 0 there
 
 
 def light_world(scene: Scene, index: int) -> tuple[np.ndarray, bool]:
@@ -150,32 +147,31 @@ def _nearest_on_segment(cam, size, xy, a, b) -> np.ndarray:
 
 
 def _camera_forward(cam) -> np.ndarray:
-    f = np.asarray(cam.center, dtype=np.float64) - cam.eye()
-    return f / np.linalg.norm(f)
+    """The world camera's viewing direction (its -z turned by the orbit), unit length."""
+    return -quaternion.apply_to_vector(cam.orientation(), np.array([0.0, 0.0, 1.0]))
 
 
 def _camera_right(cam) -> np.ndarray:
-    r = np.cross(_camera_forward(cam), [0.0, 1.0, 0.0])
-    n = np.linalg.norm(r)
-    return r / n if n > 1e-9 else np.array([1.0, 0.0, 0.0])
+    """The world camera's right (its x turned by the orbit), unit length."""
+    return quaternion.apply_to_vector(cam.orientation(), np.array([1.0, 0.0, 0.0]))
 
 
 def _plane_point(cam, size, xy, through) -> np.ndarray | None:
     """Where the ray under ``xy`` meets the plane through ``through`` facing the world camera."""
-    o, d = mouse_ray(cam, size, xy)
+    r = mouse_ray(cam, size, xy)
     n = _camera_forward(cam)
-    den = float(d @ n)
-    if abs(den) < 1e-9:
+    if abs(float(r[1] @ n)) < 1e-9:  # (pyrr refuses only an exactly parallel ray)
         return None
-    t = float((np.asarray(through) - o) @ n) / den
-    return o + t * d
+    return geometric_tests.ray_intersect_plane(r, plane.create_from_position(np.asarray(through, dtype=np.float64), n))
 
 
 def _sphere_point(cam, size, xy, radius: float, front: bool = True) -> np.ndarray:
     """The point of the sphere of ``radius`` about the origin under ``xy``: on its near side if ``front``.
 
     A ray that misses the sphere gives the sphere's point nearest the ray
-    (the outline as seen from the camera), so the drag never stops.
+    (the outline as seen from the camera), so the drag never stops.  (Not
+    pyrr's ray_intersect_sphere: it returns nothing for a miss, drops a hit
+    behind the ray's origin, and calls ``np.math``, which numpy 2 removed.)
     """
     o, d = mouse_ray(cam, size, xy)
     b = float(o @ d)

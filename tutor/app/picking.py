@@ -1,14 +1,16 @@
 """Which object is under a point of the screen view, and where: a numpy ray cast.
 
 The ray goes from the click through the scene's projection and each object's
-modelview (inverted) into the object's own coordinates, where it meets the
-object's triangles (Moller-Trumbore, vectorized).  The nearest hit gives the
-object, the point and the normal interpolated as GL interpolates it.
+modelview (inverted) into the object's own coordinates (:func:`ndc_ray`, a
+pyrr ray), where it meets the object's triangles (Moller-Trumbore,
+vectorized).  The hit nearest the eye in clip-space depth gives the object,
+the point and the normal interpolated as GL interpolates it.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from pyrr import ray
 
 from ..geometry import mesh_for
 from ..lighting import transforms
@@ -22,8 +24,21 @@ def _mesh(obj: Object):
     return mesh_for(obj.shape, **obj.arg_dict)
 
 
+def ndc_ray(inv: np.ndarray, x_ndc: float, y_ndc: float) -> np.ndarray | None:
+    """The pyrr ray (origin on the near plane, unit direction) through normalized device point
+    (x_ndc, y_ndc), in the coordinates that ``inv`` (an inverted projection x modelview) maps to;
+    None where a plane maps to infinity (w = 0)."""
+    a = inv @ np.array([x_ndc, y_ndc, -1.0, 1.0])
+    b = inv @ np.array([x_ndc, y_ndc, 1.0, 1.0])
+    if abs(a[3]) < 1e-15 or abs(b[3]) < 1e-15:
+        return None
+    a, b = a[:3] / a[3], b[:3] / b[3]
+    return ray.create(a, b - a)
+
+
 def ray_triangles(orig: np.ndarray, d: np.ndarray, v0: np.ndarray, v1: np.ndarray, v2: np.ndarray):
-    """Ray parameter t and barycentrics (u, v) of the nearest hit, or None."""
+    """(triangle index, ray parameter t, barycentrics u and v) of the ray's nearest hit in front of its
+    origin among the triangles (v0[i], v1[i], v2[i]), or None."""
     e1, e2 = v1 - v0, v2 - v0
     p = np.cross(d, e2)
     det = np.einsum("ij,ij->i", e1, p)
@@ -56,12 +71,10 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
             inv = np.linalg.inv(m)
         except np.linalg.LinAlgError:
             continue
-        a = inv @ np.array([x_ndc, y_ndc, -1.0, 1.0])
-        b = inv @ np.array([x_ndc, y_ndc, 1.0, 1.0])
-        if abs(a[3]) < 1e-15 or abs(b[3]) < 1e-15:
+        r = ndc_ray(inv, x_ndc, y_ndc)
+        if r is None:
             continue
-        a, b = a[:3] / a[3], b[:3] / b[3]
-        d = b - a
+        a, d = r
         try:
             mesh = _mesh(obj)
         except Exception:
@@ -96,9 +109,11 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
 
 
 def breakdown(scene: Scene, p: Pick):
-    """``shade()`` at the picked point: (Shading, the face's terms, a list of rows for the panel).
+    """``shade()`` at the picked point: (Shading, the face's terms, the rows for the panel, the color).
 
-    Each row is (label, rgba tuple or None, extra text).
+    The face is the one the viewer sees (``p.front_facing``); its terms are None
+    with lighting off.  Each row is (label, rgba tuple or None, extra text); the
+    color is the face's rgba, clamped, as GL draws it.
     """
     from ..lighting import shade
 
