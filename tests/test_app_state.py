@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tutor.app.picking import breakdown, pick
-from tutor.app.state import (IDENTITY3, WHOLE_SCENE, Document, Edit, EditRefused, History, apply_edits,
+from tutor.app.state import (NO_SPIN, WHOLE_SCENE, Document, Edit, EditRefused, History, apply_edits,
                              axis_angle, display_scene, spin_by, validate)
 from tutor.lighting import shade
 from tutor.scene import get_path, load_scene
@@ -102,22 +102,35 @@ def test_random_edits_soak_saves_and_reloads(scene, tmp_path):
     assert load_scene(str(tmp_path / "s.toml")) == checked
 
 
-def test_spin_accumulates_and_stays_orthonormal():
-    s = IDENTITY3
+def test_spin_accumulates_and_stays_a_rotation():
+    from tutor.lighting import transforms
+
+    s = NO_SPIN
     for _ in range(2000):
         s = spin_by(s, 3.0, -1.0)
-    r = np.asarray(s).reshape(3, 3)
-    assert np.allclose(r @ r.T, np.eye(3), atol=1e-9)
-    angle, axis = axis_angle(spin_by(IDENTITY3, 180.0, 0.0))  # 90 degrees about y
+    assert np.linalg.norm(s) == pytest.approx(1.0, abs=1e-12)
+    # every drag turned about the same eye axis (dy, dx, 0) = (-1, 3, 0), by hypot(3, 1) / 2 degrees
+    angle, axis = axis_angle(s)
+    want = transforms.rotate(2000 * np.hypot(3.0, 1.0) * 0.5, -1.0, 3.0, 0.0)
+    assert np.allclose(transforms.rotate(angle, *axis), want, atol=1e-9)
+    assert 0.0 <= angle <= 180.0
+    angle, axis = axis_angle(spin_by(NO_SPIN, 180.0, 0.0))  # 90 degrees about y
     assert angle == pytest.approx(90.0) and np.allclose(axis, (0, 1, 0))
+    angle, axis = axis_angle(spin_by(NO_SPIN, 0.0, 90.0))  # a drag down: 45 degrees about x
+    assert angle == pytest.approx(45.0) and np.allclose(axis, (1, 0, 0))
+    # a later drag turns after the earlier one (about the eye's axes, not the turned object's)
+    two = spin_by(spin_by(NO_SPIN, 180.0, 0.0), 0.0, 180.0)
+    angle, axis = axis_angle(two)
+    assert np.allclose(transforms.rotate(angle, *axis), transforms.rotate(90, 1, 0, 0) @ transforms.rotate(90, 0, 1, 0))
+    assert axis_angle(NO_SPIN) == (0.0, (0.0, 0.0, 1.0))
 
 
 def test_display_scene_leaves_the_document_alone(scene):
-    spun = display_scene(scene, spin_by(IDENTITY3, 100.0, 0.0), 0.5)
+    spun = display_scene(scene, spin_by(NO_SPIN, 100.0, 0.0), 0.5)
     assert spun is not scene and scene == load_scene("lightmaterial")
     assert len(spun.objects[0].transform) == len(scene.objects[0].transform) + 3
     assert spun.camera.perspective.fovy == pytest.approx(30.0)
-    assert display_scene(scene, IDENTITY3, 1.0) is scene
+    assert display_scene(scene, NO_SPIN, 1.0) is scene
 
 
 def test_pick_matches_shade(scene):
@@ -138,10 +151,61 @@ def test_pick_matches_shade(scene):
     assert np.hypot(ring, z) == pytest.approx(0.25, abs=0.01)
 
 
-def test_pick_two_objects_takes_the_nearest():
-    s = load_scene("teapots")
-    p = pick(s, (0.5, 0.5), s.size)
-    assert p is None or 0 <= p.object_index < len(s.objects)
+def _two_spheres(near_first: bool):
+    """lightmaterial's camera (eye (0, 0, 3) looking down -z, fovy 60) over a sphere of radius 1 at
+    the origin and a sphere of radius 0.5 at (0.3, 0, 1), in front of it and overlapping it on screen."""
+    import dataclasses
+
+    from tutor.scene import Object, Transform
+
+    s = load_scene("lightmaterial")
+    spheres = [((0.3, 0.0, 1.0), 0.5), ((0.0, 0.0, 0.0), 1.0)]
+    if not near_first:
+        spheres.reverse()
+    objects = tuple(Object("sphere", (("radius", r), ("slices", 64), ("stacks", 32)), (Transform("translate", c),))
+                    for c, r in spheres)
+    return dataclasses.replace(s, objects=objects), spheres
+
+
+def _nearest_sphere(spheres, uv):
+    """(index, world point) of the first sphere the eye ray under ``uv`` meets, worked out here
+    analytically, and how far the ray passes inside each silhouette (to stay clear of the edges)."""
+    t30 = np.tan(np.radians(30.0))
+    d = np.array([(2 * uv[0] - 1) * t30, (1 - 2 * uv[1]) * t30, -1.0])
+    d /= np.linalg.norm(d)
+    eye = np.array([0.0, 0.0, 3.0])
+    best, margins = None, []
+    for i, (c, r) in enumerate(spheres):
+        oc = eye - np.asarray(c)
+        b = oc @ d
+        disc = b * b - (oc @ oc - r * r)
+        margins.append(disc)
+        if disc > 0 and (best is None or -b - np.sqrt(disc) < best[1]):
+            best = (i, -b - np.sqrt(disc))
+    return (None, None, margins) if best is None else (best[0], eye + best[1] * d, margins)
+
+
+@pytest.mark.parametrize("near_first", [True, False])
+def test_pick_two_objects_takes_the_nearest(near_first):
+    s, spheres = _two_spheres(near_first)
+    near = 0 if near_first else 1
+    overlapped = {0: 0, 1: 0}
+    for u in np.linspace(0.1, 0.9, 25):
+        for v in np.linspace(0.1, 0.9, 25):
+            want, point, margins = _nearest_sphere(spheres, (u, v))
+            if any(abs(m) < 0.02 for m in margins):
+                continue  # near a silhouette, where the tessellated sphere and the exact one differ
+            p = pick(s, (u, v), (500, 500))
+            if want is None:
+                assert p is None, (u, v)
+                continue
+            assert p is not None and p.object_index == want, (u, v, want, p)
+            center = np.asarray(spheres[want][0])
+            assert np.allclose(np.asarray(p.position) + center, point, atol=0.01), (u, v)
+            if all(m > 0 for m in margins):
+                overlapped[want] += 1
+    # points where both spheres are under the cursor: the nearer one wins there, and only it
+    assert overlapped[near] > 20 and overlapped[1 - near] == 0
 
 
 def test_help_texts_cover_every_number():
@@ -173,6 +237,23 @@ def _world(scene, cam, grab_or_light):
     from tutor.app.glyph_drag import light_world
 
     return light_world(scene, grab_or_light)[0]
+
+
+def test_world_camera_orbit_is_the_look_at_of_its_eye():
+    from tutor.lighting import transforms
+    from tutor.render import WorldCamera
+
+    for yaw in np.linspace(-400.0, 400.0, 17):
+        for pitch in np.linspace(-89.0, 89.0, 9):
+            cam = WorldCamera((0.1, -0.2, 0.3), 2.5, float(yaw), float(pitch))
+            eye = cam.eye()
+            assert np.linalg.norm(eye - cam.center) == pytest.approx(2.5)
+            y, p = np.radians(yaw), np.radians(pitch)  # yaw about +y from +z, pitch above the horizon
+            assert np.allclose(eye - cam.center, 2.5 * np.array([np.sin(y) * np.cos(p), np.sin(p), np.cos(y) * np.cos(p)]))
+            assert np.allclose(cam.view(), transforms.look_at(eye, cam.center, (0.0, 1.0, 0.0)), atol=1e-12)
+    cam = WorldCamera((0.0, 0.0, 0.0), 1.0)
+    assert cam.orbited(-10.0, 5.0) == WorldCamera((0.0, 0.0, 0.0), 1.0, cam.yaw - 10.0, cam.pitch + 5.0)
+    assert cam.orbited(0.0, 500.0).pitch == 89.0 and cam.orbited(0.0, -500.0).pitch == -89.0
 
 
 def test_project_and_mouse_ray_agree():
