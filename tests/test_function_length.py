@@ -12,13 +12,6 @@ from pathlib import Path
 MAX_LINES = 80
 PACKAGE = Path(__file__).resolve().parents[1] / "tutor"
 
-# Known and pending: the lead rewrites tutor/scene/io.py's readers and writer (one description per
-# scene field).  Functions of that file only may be listed here; remove the entries as they shrink.
-PENDING = {
-    "tutor/scene/io.py": {"scene_to_dict"},
-}
-
-
 def long_functions(source: str, max_lines: int = MAX_LINES) -> list[tuple[str, int]]:
     """(qualified name, lines) of every def in ``source`` longer than ``max_lines``."""
     out: list[tuple[str, int]] = []
@@ -51,16 +44,6 @@ def test_no_function_over_80_lines():
     too_long = []
     for path in sorted(PACKAGE.rglob("*.py")):
         rel = path.relative_to(PACKAGE.parent).as_posix()
-        allowed = PENDING.get(rel, set())
         for name, lines in long_functions(path.read_text(encoding="utf-8")):
-            if name not in allowed:
-                too_long.append(f"{rel}: {name} is {lines} lines (at most {MAX_LINES})")
+            too_long.append(f"{rel}: {name} is {lines} lines (at most {MAX_LINES})")
     assert not too_long, "\n".join(too_long)
-
-
-def test_the_pending_list_names_only_io_functions_that_are_still_long():
-    """The allow-list may not grow outside io.py nor outlive the functions it excuses."""
-    assert set(PENDING) <= {"tutor/scene/io.py"}
-    for rel, names in PENDING.items():
-        long_now = {name for name, _ in long_functions((PACKAGE.parent / rel).read_text(encoding="utf-8"))}
-        assert names <= long_now, f"{rel}: {sorted(names - long_now)} no longer over {MAX_LINES} lines"
