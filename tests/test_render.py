@@ -32,15 +32,15 @@ def off():
 
 def test_key_holds_structure_not_numbers():
     s = load_scene("hw5")
-    k = variants.key_for(s, s.objects[0])
+    k = variants.key_for(s)
     for path, value in (("lights[0].diffuse", (0.1, 0.2, 0.3, 1.0)), ("light_model.ambient", (0.5, 0.5, 0.5, 1.0)),
                         ("lights[1].spot_exponent", 3.0), ("objects[0].color", (1, 0, 0, 1))):
-        assert variants.key_for(set_path(s, path, value), s.objects[0]) == k, path
+        assert variants.key_for(set_path(s, path, value)) == k, path
     # structural changes do change it
-    assert variants.key_for(set_path(s, "light_model.two_side", True), s.objects[0]) != k
-    assert variants.key_for(set_path(s, "lights[0].enabled", False), s.objects[0]) != k
-    assert variants.key_for(set_path(s, "lights[0].position", (1.0, 1.0, 1.0, 0.0)), s.objects[0]) != k
-    assert variants.key_for(set_path(s, "state.per_pixel", True), s.objects[0]).shading == "per_pixel"
+    assert variants.key_for(set_path(s, "light_model.two_side", True)) != k
+    assert variants.key_for(set_path(s, "lights[0].enabled", False)) != k
+    assert variants.key_for(set_path(s, "lights[0].position", (1.0, 1.0, 1.0, 0.0))) != k
+    assert variants.key_for(set_path(s, "state.per_pixel", True)).shading == "per_pixel"
 
 
 def test_sources_are_the_chunks_with_defines():

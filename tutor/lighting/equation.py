@@ -45,9 +45,10 @@ from . import transforms
 
 MIN_ATTENUATION_DENOMINATOR = 1e-12
 # (n.H)^s can overflow for normals far longer than 1 (no GL_NORMALIZE under a
-# small glScale); capped here (and in the shader) so that a zero color
-# channel times it stays 0 instead of inf x 0 = NaN.  1e18 x the largest
-# attenuation (1e12) still fits float32.
+# small glScale); capped here and in the shader (tutor.shaders.variants passes
+# this constant, and MIN_ATTENUATION_DENOMINATOR, to it as a #define) so that a
+# zero color channel times it stays 0 instead of inf x 0 = NaN.  1e18 x the
+# largest attenuation (1e12) still fits float32.
 MAX_SPECULAR_FACTOR = 1e18
 
 

@@ -295,10 +295,10 @@ class Renderer:
         items = []
         for index, obj in enumerate(scene.objects):
             gm = self.gpu_mesh(obj)
-            key = self._keys.get((index, term, term_light))
+            args = (gm.cbo is not None, term, term_light)  # key_for's arguments besides the scene
+            key = self._keys.get(args)
             if key is None:
-                key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
-                self._keys[(index, term, term_light)] = key
+                key = self._keys[args] = variants.key_for(scene, *args)
             prog = self.program(key)
             slots, modelview = self._objects[index]
             items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],

@@ -1,5 +1,6 @@
 // light.glsl: the fixed-function lighting equation (OpenGL 2.1, 2.14.1) for one face.
-// Needs: uniforms.glsl, material.glsl.
+// Needs: uniforms.glsl, material.glsl; MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
+// (tutor.lighting.equation's constants, put here by variants.py).
 // Matches tutor.lighting.shade: attenuation for positional lights only, the spot
 // cone for every light, specular only where n.L > 0, and 0^0 = 1.
 
@@ -34,7 +35,7 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
         if (attenuated) {
             float d = d2 * inv_d;
             vec3 k = u_attenuation[i];
-            att = 1.0 / max(k.x + d * (k.y + k.z * d), 1e-12);
+            att = 1.0 / max(k.x + d * (k.y + k.z * d), MIN_ATTENUATION_DENOMINATOR);
         }
     }
     float spot_factor = 1.0;
@@ -63,8 +64,8 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
         float h2 = dot(h, h);
         n_dot_h = h2 > 0.0 ? dot(n, h) * inversesqrt(h2) : 0.0;
     }
-    // capped as in tutor.lighting (MAX_SPECULAR_FACTOR): a zero channel times it stays 0
-    float spec = n_dot_l > 0.0 ? min(pow0(max(n_dot_h, 0.0), m.shininess), 1e18) : 0.0;
+    // capped as tutor.lighting caps it: a zero channel times it stays 0
+    float spec = n_dot_l > 0.0 ? min(pow0(max(n_dot_h, 0.0), m.shininess), MAX_SPECULAR_FACTOR) : 0.0;
     sums.ambient += att * ambient;
     sums.diffuse += att * max(n_dot_l, 0.0) * diffuse;
     sums.specular += att * spec * specular;

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
-from ..scene import Object, Scene
+from ..lighting.equation import MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
+from ..scene import Scene
 
 SHADER_DIR = Path(__file__).resolve().parent
 GLSL_VERSION = "#version 330 core"
@@ -70,7 +71,6 @@ class ProgramKey:
             "CM_SPECULAR": self.cm_specular,
             "CM_EMISSION": self.cm_emission,
             "PER_PIXEL": int(self.shading == "per_pixel"),
-            "FLAT": int(self.shading == "flat"),
             "SHADE": "flat" if self.shading == "flat" else "smooth",
             "NORMALIZE": int(self.normalize),
             "RESCALE_NORMAL": int(self.rescale_normal),
@@ -79,6 +79,9 @@ class ProgramKey:
             "OBJECT_SLOTS": object_slots(len(self.lights)) if self.lighting else object_slots(None),
             "TERM": TERMS.index(self.term),
             "TERM_LIGHT": self.term_light,
+            # the numpy equation's own constants (tutor.lighting.equation), so both cap alike
+            "MAX_SPECULAR_FACTOR": repr(MAX_SPECULAR_FACTOR),
+            "MIN_ATTENUATION_DENOMINATOR": repr(MIN_ATTENUATION_DENOMINATOR),
         }
         calls = " ".join(
             f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, n_unit, p, e, m, sums);"
@@ -112,8 +115,11 @@ _CM_TERMS = {
 _CM_FACES = {"front": 1, "back": 2, "front_and_back": 3}
 
 
-def key_for(scene: Scene, obj: Object, vertex_colors: bool = False, term: str = "all", term_light: int = 0) -> ProgramKey:
-    """The program key for drawing ``obj`` of ``scene`` (``term``: see :data:`TERMS`)."""
+def key_for(scene: Scene, vertex_colors: bool = False, term: str = "all", term_light: int = 0) -> ProgramKey:
+    """The program key for drawing an object of ``scene`` (``vertex_colors``: its mesh
+    has per-vertex colors; ``term``: see :data:`TERMS`).  Only the scene's state, light
+    model and lights decide it: every object of a scene with the same kind of mesh
+    gets the same program."""
     if term not in TERMS:
         raise ValueError(f"term {term!r} is not one of {', '.join(TERMS)}")
     st, lm = scene.state, scene.light_model

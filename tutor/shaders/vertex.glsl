@@ -1,5 +1,5 @@
 // vertex.glsl: transform, then (per-vertex shading) light both faces.
-// Needs: uniforms.glsl, material.glsl, light.glsl, shade.glsl; PER_PIXEL, FLAT,
+// Needs: uniforms.glsl, material.glsl, light.glsl, shade.glsl; PER_PIXEL, SHADE,
 // TWO_SIDE, VERTEX_COLORS, NORMALIZE, RESCALE_NORMAL, NUM_CLIP_PLANES.
 
 in vec3 in_position;
