@@ -19,11 +19,11 @@ import numpy as np
 
 from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
-from ..scene import Object, Scene, object_materials
+from ..scene import Object, Scene
 from ..shaders import variants
 from . import glyphs
 from .glflush import gl_flush
-from .uniforms import _mat4, object_uniforms, scene_uniforms
+from .uniforms import ObjectInputs, _mat4, object_inputs, object_uniforms, scene_inputs, scene_uniforms
 
 #: Triangles drawn between two glFlush calls (see tutor.render.glflush): 24
 #: teapots (3,136 triangles each) flushed every 4 teapots drew fastest.
@@ -140,7 +140,7 @@ class Renderer:
         self._scene: Scene | None = None
         self._scene_uniforms: dict[str, bytes] = {}
         self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
-        self._object_cache: dict[tuple, tuple[bytes, np.ndarray]] = {}
+        self._object_cache: dict[ObjectInputs, tuple[bytes, np.ndarray]] = {}
         self._line_prog: moderngl.Program | None = None
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
@@ -178,31 +178,25 @@ class Renderer:
         if scene is self._scene:
             return
         self._scene_uniforms = scene_uniforms(scene)
-        # what object_uniforms reads of the lights: the same for every object
-        lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
-                       for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
-        self._objects = [self._object_uniforms(scene, i, lights) for i in range(len(scene.objects))]
+        shared = scene_inputs(scene)  # the same for every object: made once
+        self._objects = [self._object_uniforms(object_inputs(scene, i, shared)) for i in range(len(scene.objects))]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
-    def _object_uniforms(self, scene: Scene, index: int, lights: tuple) -> tuple[bytes, np.ndarray]:
-        """object_uniforms, remembered by everything it reads (``lights``: the enabled
-        lights' ids and colors): dragging a light's position or one object's number
-        leaves the other objects' values as they were, so they are not folded again
-        (24 teapots: 24 foldings a frame)."""
-        obj = scene.objects[index]
+    def _object_uniforms(self, inputs: ObjectInputs) -> tuple[bytes, np.ndarray]:
+        """object_uniforms, remembered by its inputs (the record it reads, nothing
+        else): dragging a light's position or one object's number leaves the other
+        objects' values as they were, so they are not folded again (24 teapots:
+        24 foldings a frame)."""
         try:
-            key = (obj, scene.camera, scene.state.lighting, object_materials(scene, obj), lights,
-                   scene.light_model.ambient)
-            hit = self._object_cache.get(key)
-        except TypeError:
-            key, hit = None, None
+            hit = self._object_cache.get(inputs)
+        except TypeError:  # a scene built with a list somewhere: not hashable, not cached
+            return object_uniforms(inputs)
         if hit is None:
-            hit = object_uniforms(scene, index)
-            if key is not None:
-                if len(self._object_cache) > 1024:
-                    self._object_cache.clear()
-                self._object_cache[key] = hit
+            hit = object_uniforms(inputs)
+            if len(self._object_cache) > 1024:
+                self._object_cache.clear()
+            self._object_cache[inputs] = hit
         return hit
 
     def forget_unused_meshes(self, scene: Scene) -> None:

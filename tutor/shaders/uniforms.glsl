@@ -1,26 +1,16 @@
 // uniforms.glsl: the fixed-function state, as uniforms.
-// Needs: NUM_LIGHTS (>= 1 when LIGHTING), NUM_CLIP_PLANES, OBJECT_SLOTS.
+// Needs: NUM_LIGHTS (>= 1 when LIGHTING), NUM_CLIP_PLANES.
 // Light slots are the enabled lights in id order; every value is in eye
 // coordinates, and the light x material products that do not vary per vertex
 // are folded on the CPU (Mesa's trick), front face at [i], back at [NUM_LIGHTS + i].
 
-// Everything that changes from object to object travels in ONE array, written
-// with one call per object (tutor/render/uniforms.py packs it in this order):
-uniform vec4 u_object[OBJECT_SLOTS];
-#define u_mvp mat4(u_object[0], u_object[1], u_object[2], u_object[3])          // projection * modelview
-#define u_modelview mat4(u_object[4], u_object[5], u_object[6], u_object[7])
-#define u_normal_matrix mat3(u_object[8].xyz, u_object[9].xyz, u_object[10].xyz)  // transpose(inverse(3 x 3))
-#define u_rescale u_object[11].x       // GL_RESCALE_NORMAL factor (1.0 when off)
-#define u_shininess(f) u_object[11][1 + (f)]
-#define u_color u_object[12]           // glColor (when the mesh has no per-vertex colors)
-#define u_scene_color(f) u_object[13 + (f)]   // e_cm + a_cm * a_cs (terms not tracked by color material)
-#define u_mat_ambient(f) u_object[15 + (f)]
-#define u_mat_diffuse(f) u_object[17 + (f)]
-#define u_mat_specular(f) u_object[19 + (f)]
-#define u_mat_emission(f) u_object[21 + (f)]
-#define u_ambient_product(j) u_object[23 + (j)]
-#define u_diffuse_product(j) u_object[23 + 2 * NUM_LIGHTS + (j)]
-#define u_specular_product(j) u_object[23 + 4 * NUM_LIGHTS + (j)]
+// Everything that changes from object to object travels in ONE array, u_object,
+// written with one call per object.  Its layout is declared once, in
+// tutor/shaders/layout.py (OBJECT_FIELDS): variants.sources puts its declaration
+// and one #define per field (u_mvp, u_modelview, u_normal_matrix, u_rescale,
+// u_shininess(f), u_color, u_scene_color(f), u_mat_ambient(f) ... u_mat_emission(f),
+// u_ambient_product(j), u_diffuse_product(j), u_specular_product(j)) in front of
+// this file, and tutor/render/uniforms.py packs the values by the same table.
 
 #if LIGHTING
 uniform vec4 u_model_ambient;   // a_cs

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..lighting.equation import MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
 from ..scene import Scene
+from .layout import glsl_declaration
 
 SHADER_DIR = Path(__file__).resolve().parent
 GLSL_VERSION = "#version 330 core"
@@ -76,7 +77,6 @@ class ProgramKey:
             "RESCALE_NORMAL": int(self.rescale_normal),
             "VERTEX_COLORS": int(self.vertex_colors),
             "NUM_CLIP_PLANES": self.clip_planes,
-            "OBJECT_SLOTS": object_slots(len(self.lights)) if self.lighting else object_slots(None),
             "TERM": TERMS.index(self.term),
             "TERM_LIGHT": self.term_light,
             # the numpy equation's own constants (tutor.lighting.equation), so both cap alike
@@ -89,16 +89,6 @@ class ProgramKey:
         )
         d["APPLY_LIGHTS(f, n, n_unit, p, e, m, sums)"] = calls
         return {k: str(v) for k, v in d.items()}
-
-
-def object_slots(num_lights: int | None) -> int:
-    """Length of the per-object ``u_object`` vec4 array (see uniforms.glsl for the layout).
-
-    ``num_lights`` None: lighting off (matrices and color only).
-    """
-    if num_lights is None:
-        return 13
-    return 23 + 6 * max(num_lights, 1)
 
 
 def _b(x: bool) -> str:
@@ -170,7 +160,9 @@ _COMMON = ("uniforms.glsl", "material.glsl", "light.glsl", "shade.glsl")
 def sources(key: ProgramKey) -> tuple[str, str]:
     """(vertex, fragment) GLSL source for a variant."""
     header = GLSL_VERSION + "\n" + "".join(f"#define {k} {v}\n" for k, v in key.defines().items())
-    common = "".join(f"// ---- {name}\n{chunk(name)}" for name in _COMMON)
+    layout = glsl_declaration(len(key.lights) if key.lighting else None)
+    common = "// ---- u_object (tutor/shaders/layout.py)\n" + layout
+    common += "".join(f"// ---- {name}\n{chunk(name)}" for name in _COMMON)
     vs = header + common + "// ---- vertex.glsl\n" + chunk("vertex.glsl")
     fs = header + common + "// ---- fragment.glsl\n" + chunk("fragment.glsl")
     return vs, fs
