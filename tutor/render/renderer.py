@@ -36,10 +36,12 @@ class RenderError(RuntimeError):
     """A scene the renderer cannot draw, or a GL failure; the message says which."""
 
 
-def _object_mesh(obj: Object):
+def _mesh_inputs(obj: Object) -> tuple:
+    """What an object's mesh is built from, (shape, ((argument, value), ...)): the
+    mesh cache's key, and all that :meth:`Renderer.gpu_mesh` builds the mesh from."""
     if obj.shape == "triangles":
-        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-    return mesh_for(obj.shape, **obj.arg_dict)
+        return "triangles", (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
+    return obj.shape, obj.args
 
 
 def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0) -> int:
@@ -58,12 +60,6 @@ def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0
         vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * first)
         gl_flush()
     return 0
-
-
-def _mesh_key(obj: Object):
-    if obj.shape == "triangles":
-        return ("triangles", obj.vertices, obj.normals, obj.colors)
-    return (obj.shape, obj.args)
 
 
 class _GpuMesh:
@@ -164,11 +160,12 @@ class Renderer:
         return prog
 
     def gpu_mesh(self, obj: Object) -> _GpuMesh:
-        key = _mesh_key(obj)
+        key = _mesh_inputs(obj)
         gm = self.meshes.get(key)
         if gm is None:
+            shape, args = key
             try:
-                gm = _GpuMesh(self.ctx, _object_mesh(obj))
+                gm = _GpuMesh(self.ctx, mesh_for(shape, **dict(args)))
             except GeometryError as e:
                 raise RenderError(f"cannot build {obj.shape}: {e}") from None
             self.meshes[key] = gm
@@ -202,7 +199,7 @@ class Renderer:
     def forget_unused_meshes(self, scene: Scene) -> None:
         """Release GPU meshes the scene no longer draws (after a structural edit)."""
         self._list_scene, self._list = None, []
-        used = {_mesh_key(o) for o in scene.objects}
+        used = {_mesh_inputs(o) for o in scene.objects}
         for key in [k for k in self.meshes if k not in used]:
             self.meshes.pop(key).release()
 
