@@ -1,15 +1,17 @@
 """The renderer's caches are keyed by what the cached function reads, never by a
 hand-kept copy of it: the per-object folding (object_uniforms reads one
-ObjectInputs record, the key), and a drag refolds only the objects whose
-inputs changed."""
+ObjectInputs record, the key), the glyphs (drawn from glyph_inputs alone), and
+a drag refolds only the objects whose inputs changed."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
+from tutor.render import glyphs
 from tutor.render import renderer as renderer_module
 from tutor.render.headless import Offscreen
-from tutor.scene import LookAt, load_scene, set_path
+from tutor.scene import LookAt, load_scene, presets, set_path
 
 
 @pytest.fixture(scope="module")
@@ -47,3 +49,30 @@ def test_a_drag_refolds_only_the_objects_whose_inputs_changed(off, monkeypatch):
     off.render(scene)
     assert len(folded) == n  # the viewing transform is in every modelview
 
+
+@pytest.mark.parametrize("name", presets.scene_names())
+def test_the_glyphs_are_drawn_from_their_key_alone(name):
+    """glyph_lines of the reduced scene the renderer hands it equals glyph_lines of
+    the whole scene: nothing it reads is missing from the key."""
+    scene = load_scene(name)
+    size = glyphs.world_camera(scene).distance / 2.6
+    whole = glyphs.glyph_lines(scene, size)
+    reduced = glyphs.glyph_lines(glyphs.glyph_scene(glyphs.glyph_inputs(scene)), size)
+    for a, b in zip(whole, reduced):
+        assert np.array_equal(a, b)
+
+
+def test_the_world_view_redraws_glyphs_only_when_their_inputs_change(off, monkeypatch):
+    drawn = []
+    real = glyphs.glyph_lines
+    monkeypatch.setattr(glyphs, "glyph_lines", lambda scene, size: drawn.append(size) or real(scene, size))
+    scene = load_scene("lightposition")
+    cam = glyphs.world_camera(scene)
+    off.render(scene, view="world", world_camera=cam)
+    drawn.clear()
+    scene = set_path(scene, "light_model.ambient", (0.3, 0.3, 0.3, 1.0))  # lights the objects, not the glyphs
+    off.render(scene, view="world", world_camera=cam)
+    assert drawn == []
+    scene = set_path(scene, "lights[0].position[0]", 0.25)
+    off.render(scene, view="world", world_camera=cam)
+    assert len(drawn) == 1

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..lighting import transforms
 from ..lighting.equation import light_eye
-from ..scene import Scene
+from ..scene import Object, Scene
 
 
 @dataclass(frozen=True)
@@ -97,10 +97,18 @@ class _Lines:
         return np.asarray(self.pts, np.float32), np.asarray(self.cols, np.float32)
 
 
-def glyph_key(scene: Scene, size: float) -> tuple:
-    """Everything :func:`glyph_lines` reads: equal keys, equal lines (a drag of a
-    material number leaves the glyphs as they were)."""
-    return (scene.lights, scene.camera, scene.size, tuple(o.transform for o in scene.objects), size)
+def glyph_inputs(scene: Scene) -> tuple:
+    """The part of ``scene`` the glyphs show: (window size, camera, lights, the
+    objects' transforms).  The renderer caches the glyphs by it and draws them
+    from :func:`glyph_scene` of it, so the key is all that :func:`glyph_lines`
+    is given (a drag of a material number leaves the glyphs as they were)."""
+    return scene.size, scene.camera, scene.lights, tuple(o.transform for o in scene.objects)
+
+
+def glyph_scene(inputs: tuple) -> Scene:
+    """:func:`glyph_inputs` as a scene of its own, everything else at its default."""
+    size, camera, lights, steps = inputs
+    return Scene(size=size, camera=camera, lights=lights, objects=tuple(Object(transform=t) for t in steps))
 
 
 def glyph_lines(scene: Scene, size: float) -> tuple[np.ndarray, np.ndarray]:

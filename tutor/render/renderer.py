@@ -141,7 +141,7 @@ class Renderer:
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
         self._list: list[_Item] = []
-        self._lines: tuple | None = None  # (glyph_key, vbo, vao, count)
+        self._lines: tuple | None = None  # ((glyph_inputs, size), vbo, vao, count)
 
     # -- caches -----------------------------------------------------------------
     def program(self, key: variants.ProgramKey) -> moderngl.Program:
@@ -303,9 +303,9 @@ class Renderer:
             vs, fs = variants.line_sources()
             self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
         size = cam.distance / 2.6
-        key = glyphs.glyph_key(scene, size)
+        key = (glyphs.glyph_inputs(scene), size)
         if self._lines is None or self._lines[0] != key:
-            pos, col = glyphs.glyph_lines(scene, size)
+            pos, col = glyphs.glyph_lines(glyphs.glyph_scene(key[0]), size)  # drawn from the key alone
             data = np.hstack([pos, col]).astype("f4") if len(pos) else np.zeros((2, 7), "f4")
             if self._lines is not None and self._lines[1].size >= data.nbytes:
                 vbo, vao = self._lines[1], self._lines[2]  # dragging a light: same buffer, new lines
