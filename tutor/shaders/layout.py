@@ -12,8 +12,10 @@ No GL and no numpy here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
+from types import MappingProxyType
 
 
 @dataclass(frozen=True)
@@ -22,10 +24,11 @@ class Field:
 
     ``kind``: "mat4" (4 slots, the columns), "mat3" (3 slots, the columns in
     .xyz), "vec4" (1 slot) or "float" (1 component; consecutive floats share a
-    slot).  ``count``: how many, for a field indexed in GLSL (``u_color`` has 1;
-    the per-face ``u_shininess(f)`` has 2); ``per_light``: ``count`` times
-    NUM_LIGHTS (the products, front face at [i], back at [NUM_LIGHTS + i]);
-    ``lit``: present only in programs with lighting on.
+    slot).  ``count``: how many, for a float or vec4 field indexed in GLSL
+    (``u_color`` has 1; the per-face ``u_shininess(f)`` has 2; 4 floats at
+    most); ``per_light``: ``count`` times NUM_LIGHTS (the products, front face
+    at [i], back at [NUM_LIGHTS + i]); ``lit``: present only in programs with
+    lighting on.
     """
 
     name: str
@@ -80,7 +83,7 @@ def _fields(num_lights: int | None) -> list[tuple[Field, int]]:
 
 
 @cache
-def object_layout(num_lights: int | None) -> dict[str, Place]:
+def object_layout(num_lights: int | None) -> Mapping[str, Place]:
     """Each field's place in ``u_object`` for a program with ``num_lights`` enabled
     lights (None: lighting off, so no lit field; 0 lights lit: slots for one)."""
     out: dict[str, Place] = {}
@@ -96,7 +99,7 @@ def object_layout(num_lights: int | None) -> dict[str, Place]:
             slot, comp = slot + 1, 0
         out[f.name] = Place(slot, 0, f.kind, count, f.index)
         slot += _WIDTH[f.kind] * count
-    return out
+    return MappingProxyType(out)  # cached: read-only
 
 
 @cache
