@@ -5,9 +5,12 @@ camera sees; ``view="world"`` draws the scene from an outside camera with the
 glyphs (lights, spot cones, the eye and its frustum, axes).  GPU objects are
 owned here and released by :meth:`Renderer.release`: programs are cached by
 their :class:`~tutor.shaders.variants.ProgramKey`, meshes by shape and
-arguments, and per-object uniform values by the (immutable) scene, so a frame
-whose scene did not change does no numpy work and no compile, and a number
-dragged rebuilds uniform values only.
+arguments, per-object uniform values by the record they are folded from
+(:class:`~tutor.render.uniforms.ObjectInputs`) and the draw list by the
+(immutable) scene, so a frame whose scene did not change does no numpy work
+and no compile, and a number dragged refolds only the objects that read it.
+Every cache's key is what the cached function is given, never a copy kept by
+hand of what it reads.
 """
 
 from __future__ import annotations
