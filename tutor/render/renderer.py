@@ -138,7 +138,7 @@ class Renderer:
         self.gl_seconds = 0.0  # time spent inside draw calls (the benchmark subtracts it)
         self._scene: Scene | None = None
         self._scene_uniforms: dict[str, bytes] = {}
-        self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
+        self._objects: list[tuple[bytes, np.ndarray]] = []  # per object: its folded slots, its modelview
         self._object_cache: dict[ObjectInputs, tuple[bytes, np.ndarray]] = {}
         self._line_prog: moderngl.Program | None = None
         self._list_scene: Scene | None = None
