@@ -1,16 +1,13 @@
 """Draw a scene into a framebuffer with the fixed-function-emulating programs.
 
 ``Renderer(ctx).draw(scene, fbo, view="screen")`` draws what the scene's
-camera sees; ``view="world"`` draws the scene from an outside camera with the
-glyphs (lights, spot cones, the eye and its frustum, axes).  GPU objects are
-owned here and released by :meth:`Renderer.release`: programs are cached by
-their :class:`~tutor.shaders.variants.ProgramKey`, meshes by shape and
-arguments, per-object uniform values by the record they are folded from
-(:class:`~tutor.render.uniforms.ObjectInputs`) and the draw list by the
-(immutable) scene, so a frame whose scene did not change does no numpy work
-and no compile, and a number dragged refolds only the objects that read it.
-Every cache's key is what the cached function is given, never a copy kept by
-hand of what it reads.
+camera sees; ``view="world"`` adds the glyphs (lights, spot cones, the eye and
+its frustum, axes) seen from outside.  GPU objects are owned here and released
+by :meth:`Renderer.release`.  Every cache is keyed by what its function is
+given, never by a hand-kept copy: programs by ProgramKey, meshes by shape and
+arguments, folded uniforms by their :class:`~.uniforms.ObjectInputs`, draw lists
+by the (immutable) scene; so a frame whose scene did not change does no numpy
+work and no compile, and a drag refolds only the objects that read the number.
 """
 
 from __future__ import annotations
