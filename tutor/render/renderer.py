@@ -1,13 +1,13 @@
 """Draw a scene into a framebuffer with the fixed-function-emulating programs.
 
 ``Renderer(ctx).draw(scene, fbo, view="screen")`` draws what the scene's
-camera sees; ``view="world"`` draws the scene from an outside camera with the
-glyphs (lights, spot cones, the eye and its frustum, axes).  GPU objects are
-owned here and released by :meth:`Renderer.release`: programs are cached by
-their :class:`~tutor.shaders.variants.ProgramKey`, meshes by shape and
-arguments, and per-object uniform values by the (immutable) scene, so a frame
-whose scene did not change does no numpy work and no compile, and a number
-dragged rebuilds uniform values only.
+camera sees; ``view="world"`` adds the glyphs (lights, spot cones, the eye and
+its frustum, axes) seen from outside.  GPU objects are owned here and released
+by :meth:`Renderer.release`.  Every cache is keyed by what its function is
+given, never by a hand-kept copy: programs by ProgramKey, meshes by shape and
+arguments, folded uniforms by their :class:`~.uniforms.ObjectInputs`, draw lists
+by the (immutable) scene; so a frame whose scene did not change does no numpy
+work and no compile, and a drag refolds only the objects that read the number.
 """
 
 from __future__ import annotations
@@ -19,11 +19,11 @@ import numpy as np
 
 from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
-from ..scene import Object, Scene, object_materials
+from ..scene import Object, Scene
 from ..shaders import variants
 from . import glyphs
 from .glflush import gl_flush
-from .uniforms import mat4_bytes, object_uniforms, scene_uniforms
+from .uniforms import ObjectInputs, mat4_bytes, object_inputs, object_uniforms, scene_inputs, scene_uniforms
 
 #: Triangles drawn between two glFlush calls (see tutor.render.glflush): 24
 #: teapots (3,136 triangles each) flushed every 4 teapots drew fastest.
@@ -36,10 +36,12 @@ class RenderError(RuntimeError):
     """A scene the renderer cannot draw, or a GL failure; the message says which."""
 
 
-def _object_mesh(obj: Object):
+def _mesh_inputs(obj: Object) -> tuple:
+    """What an object's mesh is built from, (shape, ((argument, value), ...)): the
+    mesh cache's key, and all that :meth:`Renderer.gpu_mesh` builds the mesh from."""
     if obj.shape == "triangles":
-        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-    return mesh_for(obj.shape, **obj.arg_dict)
+        return "triangles", (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
+    return obj.shape, obj.args
 
 
 def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0) -> int:
@@ -58,12 +60,6 @@ def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0
         vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * first)
         gl_flush()
     return 0
-
-
-def _mesh_key(obj: Object):
-    if obj.shape == "triangles":
-        return ("triangles", obj.vertices, obj.normals, obj.colors)
-    return (obj.shape, obj.args)
 
 
 class _GpuMesh:
@@ -139,13 +135,13 @@ class Renderer:
         self.gl_seconds = 0.0  # time spent inside draw calls (the benchmark subtracts it)
         self._scene: Scene | None = None
         self._scene_uniforms: dict[str, bytes] = {}
-        self._objects: list[tuple[dict[str, bytes], np.ndarray]] = []
-        self._object_cache: dict[tuple, tuple[bytes, np.ndarray]] = {}
+        self._objects: list[tuple[bytes, np.ndarray]] = []  # per object: its folded slots, its modelview
+        self._object_cache: dict[ObjectInputs, tuple[bytes, np.ndarray]] = {}
         self._line_prog: moderngl.Program | None = None
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
         self._list: list[_Item] = []
-        self._lines: tuple | None = None  # (glyph_key, vbo, vao, count)
+        self._lines: tuple | None = None  # ((glyph_inputs, size), vbo, vao, count)
 
     # -- caches -----------------------------------------------------------------
     def program(self, key: variants.ProgramKey) -> moderngl.Program:
@@ -164,11 +160,12 @@ class Renderer:
         return prog
 
     def gpu_mesh(self, obj: Object) -> _GpuMesh:
-        key = _mesh_key(obj)
+        key = _mesh_inputs(obj)
         gm = self.meshes.get(key)
         if gm is None:
+            shape, args = key
             try:
-                gm = _GpuMesh(self.ctx, _object_mesh(obj))
+                gm = _GpuMesh(self.ctx, mesh_for(shape, **dict(args)))
             except GeometryError as e:
                 raise RenderError(f"cannot build {obj.shape}: {e}") from None
             self.meshes[key] = gm
@@ -178,37 +175,31 @@ class Renderer:
         if scene is self._scene:
             return
         self._scene_uniforms = scene_uniforms(scene)
-        # what object_uniforms reads of the lights: the same for every object
-        lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
-                       for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
-        self._objects = [self._object_uniforms(scene, i, lights) for i in range(len(scene.objects))]
+        shared = scene_inputs(scene)  # the same for every object: made once
+        self._objects = [self._object_uniforms(object_inputs(scene, i, shared)) for i in range(len(scene.objects))]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
-    def _object_uniforms(self, scene: Scene, index: int, lights: tuple) -> tuple[bytes, np.ndarray]:
-        """object_uniforms, remembered by everything it reads (``lights``: the enabled
-        lights' ids and colors): dragging a light's position or one object's number
-        leaves the other objects' values as they were, so they are not folded again
-        (24 teapots: 24 foldings a frame)."""
-        obj = scene.objects[index]
+    def _object_uniforms(self, inputs: ObjectInputs) -> tuple[bytes, np.ndarray]:
+        """object_uniforms, remembered by its inputs (the record it reads, nothing
+        else): dragging a light's position or one object's number leaves the other
+        objects' values as they were, so they are not folded again (24 teapots:
+        24 foldings a frame)."""
         try:
-            key = (obj, scene.camera, scene.state.lighting, object_materials(scene, obj), lights,
-                   scene.light_model.ambient)
-            hit = self._object_cache.get(key)
-        except TypeError:
-            key, hit = None, None
+            hit = self._object_cache.get(inputs)
+        except TypeError:  # a scene built with a list somewhere: not hashable, not cached
+            return object_uniforms(inputs)
         if hit is None:
-            hit = object_uniforms(scene, index)
-            if key is not None:
-                if len(self._object_cache) > 1024:
-                    self._object_cache.clear()
-                self._object_cache[key] = hit
+            hit = object_uniforms(inputs)
+            if len(self._object_cache) > 1024:
+                self._object_cache.clear()
+            self._object_cache[inputs] = hit
         return hit
 
     def forget_unused_meshes(self, scene: Scene) -> None:
         """Release GPU meshes the scene no longer draws (after a structural edit)."""
         self._list_scene, self._list = None, []
-        used = {_mesh_key(o) for o in scene.objects}
+        used = {_mesh_inputs(o) for o in scene.objects}
         for key in [k for k in self.meshes if k not in used]:
             self.meshes.pop(key).release()
 
@@ -295,10 +286,10 @@ class Renderer:
         items = []
         for index, obj in enumerate(scene.objects):
             gm = self.gpu_mesh(obj)
-            key = self._keys.get((index, term, term_light))
+            args = (gm.cbo is not None, term, term_light)  # key_for's arguments besides the scene
+            key = self._keys.get(args)
             if key is None:
-                key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
-                self._keys[(index, term, term_light)] = key
+                key = self._keys[args] = variants.key_for(scene, *args)
             prog = self.program(key)
             slots, modelview = self._objects[index]
             items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
@@ -312,9 +303,9 @@ class Renderer:
             vs, fs = variants.line_sources()
             self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
         size = cam.distance / 2.6
-        key = glyphs.glyph_key(scene, size)
+        key = (glyphs.glyph_inputs(scene), size)
         if self._lines is None or self._lines[0] != key:
-            pos, col = glyphs.glyph_lines(scene, size)
+            pos, col = glyphs.glyph_lines(glyphs.glyph_scene(key[0]), size)  # drawn from the key alone
             data = np.hstack([pos, col]).astype("f4") if len(pos) else np.zeros((2, 7), "f4")
             if self._lines is not None and self._lines[1].size >= data.nbytes:
                 vbo, vao = self._lines[1], self._lines[2]  # dragging a light: same buffer, new lines

@@ -16,7 +16,9 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
-from ..scene import Object, Scene
+from ..lighting.equation import MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
+from ..scene import Scene
+from .layout import glsl_declaration
 
 SHADER_DIR = Path(__file__).resolve().parent
 GLSL_VERSION = "#version 330 core"
@@ -70,15 +72,16 @@ class ProgramKey:
             "CM_SPECULAR": self.cm_specular,
             "CM_EMISSION": self.cm_emission,
             "PER_PIXEL": int(self.shading == "per-pixel"),
-            "FLAT": int(self.shading == "flat"),
             "SHADE": "flat" if self.shading == "flat" else "smooth",
             "NORMALIZE": int(self.normalize),
             "RESCALE_NORMAL": int(self.rescale_normal),
             "VERTEX_COLORS": int(self.vertex_colors),
             "NUM_CLIP_PLANES": self.clip_planes,
-            "OBJECT_SLOTS": object_slots(len(self.lights)) if self.lighting else object_slots(None),
             "TERM": TERMS.index(self.term),
             "TERM_LIGHT": self.term_light,
+            # the numpy equation's own constants (tutor.lighting.equation), so both cap alike
+            "MAX_SPECULAR_FACTOR": repr(MAX_SPECULAR_FACTOR),
+            "MIN_ATTENUATION_DENOMINATOR": repr(MIN_ATTENUATION_DENOMINATOR),
         }
         calls = " ".join(
             f"add_light({i}, f, {_b(k.directional)}, {_b(k.spot)}, {_b(k.attenuated)}, n, n_unit, p, e, m, sums);"
@@ -86,16 +89,6 @@ class ProgramKey:
         )
         d["APPLY_LIGHTS(f, n, n_unit, p, e, m, sums)"] = calls
         return {k: str(v) for k, v in d.items()}
-
-
-def object_slots(num_lights: int | None) -> int:
-    """Length of the per-object ``u_object`` vec4 array (see uniforms.glsl for the layout).
-
-    ``num_lights`` None: lighting off (matrices and color only).
-    """
-    if num_lights is None:
-        return 13
-    return 23 + 6 * max(num_lights, 1)
 
 
 def _b(x: bool) -> str:
@@ -112,8 +105,11 @@ _CM_TERMS = {
 _CM_FACES = {"front": 1, "back": 2, "front_and_back": 3}
 
 
-def key_for(scene: Scene, obj: Object, vertex_colors: bool = False, term: str = "all", term_light: int = 0) -> ProgramKey:
-    """The program key for drawing ``obj`` of ``scene`` (``term``: see :data:`TERMS`)."""
+def key_for(scene: Scene, vertex_colors: bool = False, term: str = "all", term_light: int = 0) -> ProgramKey:
+    """The program key for drawing an object of ``scene`` (``vertex_colors``: its mesh
+    has per-vertex colors; ``term``: see :data:`TERMS`).  Only the scene's state, light
+    model and lights decide it: every object of a scene with the same kind of mesh
+    gets the same program."""
     if term not in TERMS:
         raise ValueError(f"term {term!r} is not one of {', '.join(TERMS)}")
     st, lm = scene.state, scene.light_model
@@ -164,7 +160,9 @@ _COMMON = ("uniforms.glsl", "material.glsl", "light.glsl", "shade.glsl")
 def sources(key: ProgramKey) -> tuple[str, str]:
     """(vertex, fragment) GLSL source for a variant."""
     header = GLSL_VERSION + "\n" + "".join(f"#define {k} {v}\n" for k, v in key.defines().items())
-    common = "".join(f"// ---- {name}\n{chunk(name)}" for name in _COMMON)
+    layout = glsl_declaration(len(key.lights) if key.lighting else None)
+    common = "// ---- u_object (tutor/shaders/layout.py)\n" + layout
+    common += "".join(f"// ---- {name}\n{chunk(name)}" for name in _COMMON)
     vs = header + common + "// ---- vertex.glsl\n" + chunk("vertex.glsl")
     fs = header + common + "// ---- fragment.glsl\n" + chunk("fragment.glsl")
     return vs, fs
