@@ -212,3 +212,16 @@ def test_descriptions_are_complete():
     # the plain fields of the lighting state are all described
     for cls in (Light, Material, LightModel, LookAt, Perspective, ColorMaterial):
         assert fields.names(cls) == tuple(f.name for f in dataclasses.fields(cls)), cls.__name__
+
+
+def test_a_light_made_another_kind():
+    light = Light(id=2, position=(1.0, 2.0, 3.0, 0.0))
+    assert light.kind == "directional"
+    spot = light.as_kind("spot")
+    assert spot.kind == "spot" and spot.position == (1.0, 2.0, 3.0, 1.0)
+    assert spot.as_kind("point").kind == "point"
+    assert spot.as_kind("point").spot_cutoff == fields.default_of(Light, "spot_cutoff")
+    assert spot.as_kind("directional").position[3] == 0.0
+    assert light.as_kind("directional") is light
+    with pytest.raises(ValueError):
+        light.as_kind("area")

@@ -57,7 +57,7 @@ _GLUT_NAME = {
 }
 _FREEGLUT_ONLY = {"cylinder", "rhombic_dodecahedron"}  # declared in <GL/freeglut_ext.h>
 # The glMaterialfv colors and the glLightf numbers, as the scene's descriptions name them.
-_MAT_PARAMS = tuple((d.name, d.info.gl) for d in described(Material) if d.info.kind == "color")
+_MAT_PARAMS = tuple((d.name, d.info.gl) for d in described(Material))
 _LIGHT_VECTORS = tuple(d.name for d in described(Light) if d.info.call == "glLightfv")
 _LIGHT_COLORS = tuple((d.name, d.info.gl) for d in described(Light) if d.info.call == "glLightfv" and not d.info.modelview)
 _LIGHT_NUMBERS = tuple((d.name, d.info.gl) for d in described(Light) if d.info.call == "glLightf")
@@ -149,7 +149,7 @@ class Section(NamedTuple):
 
 
 _LIGHT_SUFFIXES = _LIGHT_VECTORS
-_MAT_SUFFIXES = tuple(d.name for d in described(Material))
+_MAT_SUFFIXES = tuple(name for name, _ in _MAT_PARAMS)
 
 
 class _Gen:
@@ -220,17 +220,17 @@ class _Gen:
         prefix, mat, base, heading = self.mat_info[key]
         lines = [_comment(heading)]
         for param, _ in _MAT_PARAMS:
-            lines.append(_array("GLfloat", f"{prefix}_{param}", getattr(mat, param), None if base is None else f"{base}.{param}"))
-        lines.append(
-            [_t(f"GLfloat {prefix}_shininess[] = {{ "), _f(mat.shininess, None if base is None else f"{base}.shininess"), _t(" };")]
-        )
+            field = None if base is None else f"{base}.{param}"
+            value = getattr(mat, param)
+            if isinstance(value, tuple):
+                lines.append(_array("GLfloat", f"{prefix}_{param}", value, field))
+            else:  # a number: an array of one, as the redbook writes GL_SHININESS
+                lines.append([_t(f"GLfloat {prefix}_{param}[] = {{ "), _f(value, field), _t(" };")])
         return lines
 
     def _mat_calls(self, key, face: str) -> list:
         prefix = self.mat_info[key][0]
-        lines = [_call("glMaterialfv", face, gl, f"{prefix}_{param}") for param, gl in _MAT_PARAMS]
-        lines.append(_call("glMaterialfv", face, info(Material, "shininess").gl, f"{prefix}_shininess"))
-        return lines
+        return [_call("glMaterialfv", face, gl, f"{prefix}_{param}") for param, gl in _MAT_PARAMS]
 
     def object_material_calls(self, i: int) -> list:
         front, back = self.obj_mats[i]

@@ -2,7 +2,7 @@
 
 Paths are the ones that validation messages and the code panel use:
 ``light_model.ambient``, ``lights[1].spot_cutoff``, ``lights[0].diffuse[2]``,
-``objects[0].slices`` (a GLUT argument), ``objects[2].material.shininess``
+``objects[0].slices`` (a GLUT argument), ``objects[2].material.diffuse[0]``
 (an inline material), ``materials.wood.diffuse``.  ``set_path`` returns a new
 scene; the old one is untouched (undo keeps it).
 

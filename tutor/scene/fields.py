@@ -221,7 +221,7 @@ def _hints(cls: type) -> dict[str, Any]:
 
 def resolve(root: type, path: str, extra: dict[str, FieldInfo] | None = None) -> tuple[type, str, FieldInfo | None, int | None]:
     """Walk ``path`` (``lights[0].spot_cutoff``, ``objects[2].material.diffuse[1]``,
-    ``materials.gold.shininess``) from the dataclass ``root``: (the class holding the
+    ``materials.gold.specular``) from the dataclass ``root``: (the class holding the
     last field, its name, its description or None, the component index or None).
     ``extra`` describes names that are no dataclass field (a GLUT shape's arguments).
     Raises KeyError for a path that names no field."""

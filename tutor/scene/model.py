@@ -11,8 +11,10 @@ This module imports nothing of the tutor, and nothing of GL.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
+from . import fields
 from .fields import NON_NEGATIVE, POSITIVE, FieldInfo, Range, described, gl_field, info
 
 Color = tuple[float, float, float, float]
@@ -167,6 +169,10 @@ class LightModel:
              "as a second color; single color sums everything into one.")
 
 
+LIGHT_KINDS = ("directional", "point", "spot")
+NEW_SPOT_CUTOFF = 30.0  # the cone a light switched to "spot" starts with (the tutor's choice, not GL's)
+
+
 def default_light_color(light_id: int) -> Color:
     """GL_DIFFUSE's and GL_SPECULAR's default: white for GL_LIGHT0, black for the others."""
     return WHITE if light_id == 0 else BLACK
@@ -259,6 +265,22 @@ class Light:
     @property
     def directional(self) -> bool:
         return self.position[3] == 0.0
+
+    @property
+    def kind(self) -> str:
+        """"directional", "point" or "spot" (one of :data:`LIGHT_KINDS`)."""
+        return "directional" if self.directional else ("spot" if self.spot else "point")
+
+    def as_kind(self, kind: str) -> "Light":
+        """This light made ``kind``: GL_POSITION's w 0 or 1, and a spot cone of
+        :data:`NEW_SPOT_CUTOFF` degrees (or GL's no-spot default)."""
+        if kind not in LIGHT_KINDS:
+            raise ValueError(f"{kind!r} is not one of {', '.join(LIGHT_KINDS)}")
+        if kind == self.kind:
+            return self
+        w = 0.0 if kind == "directional" else 1.0
+        cutoff = NEW_SPOT_CUTOFF if kind == "spot" else fields.default_of(Light, "spot_cutoff")
+        return dataclasses.replace(self, position=(*self.position[:3], w), spot_cutoff=cutoff)
 
     @property
     def spot(self) -> bool:

@@ -7,10 +7,9 @@
 // Everything that changes from object to object travels in ONE array, u_object,
 // written with one call per object.  Its layout is declared once, in
 // tutor/shaders/layout.py (OBJECT_FIELDS): variants.sources puts its declaration
-// and one #define per field (u_mvp, u_modelview, u_normal_matrix, u_rescale,
-// u_shininess(f), u_color, u_scene_color(f), u_mat_ambient(f) ... u_mat_emission(f),
-// u_ambient_product(j), u_diffuse_product(j), u_specular_product(j)) in front of
-// this file, and tutor/render/uniforms.py packs the values by the same table.
+// and one #define per field (u_mvp, u_modelview, u_normal_matrix, u_color, the
+// material's and the light x material products...) in front of this file, and
+// tutor/render/uniforms.py packs the values by the same table.
 
 #if LIGHTING
 uniform vec4 u_model_ambient;   // a_cs

@@ -8,13 +8,18 @@ from imgui_bundle import imgui
 
 from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
                       object_materials, presets)
-from ...scene.fields import info
-from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
+from ...scene.fields import described, info
+from ...scene.fields import names as described_names
+from ...scene.model import LIGHT_KINDS, MAX_LIGHTS, SHAPE_ARGS
 from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
+
+
+def _rounded(value):
+    return tuple(round(v, 3) for v in value) if isinstance(value, tuple) else f"{value:g}"
 
 
 def _add(edits: list[Edit], e: Edit | None) -> None:
@@ -40,15 +45,12 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             L = scene.lights[i]
             p = f"lights[{i}]"
             _add(edits, field_widget(scene, ui, f"{p}.enabled", info(Light, "enabled")))
-            kind = 0 if L.directional else (2 if L.spot else 1)
-            changed, kind_new = imgui.combo(f"type##{p}", kind, ["directional", "point", "spot"])
+            kind = LIGHT_KINDS.index(L.kind)
+            changed, kind_new = imgui.combo(f"type##{p}", kind, list(LIGHT_KINDS))
             if changed and kind_new != kind:
-                pos = list(L.position)
-                pos[3] = 0.0 if kind_new == 0 else 1.0
-                edits.append(Edit(f"{p}.position", L.position, tuple(pos)))
-                cutoff = 30.0 if kind_new == 2 else 180.0
-                if cutoff != L.spot_cutoff:
-                    edits.append(Edit(f"{p}.spot_cutoff", L.spot_cutoff, cutoff))
+                made = L.as_kind(LIGHT_KINDS[kind_new])
+                edits += [Edit(f"{p}.{name}", getattr(L, name), getattr(made, name))
+                          for name in described_names(Light) if getattr(made, name) != getattr(L, name)]
             edits += described_widgets(scene, ui, Light, p, skip=("id", "enabled"))
             if imgui.button(f"Remove GL_LIGHT{lid}"):
                 edits.append(Edit("lights", scene.lights, scene.lights[:i] + scene.lights[i + 1 :]))
@@ -99,8 +101,7 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
         # a named or default material: show it, and make it inline on the first change
         if imgui.small_button(f"make editable##{p}"):
             edits.append(Edit(p, ref, mat))
-        imgui.text_colored(DIM, f"ambient {tuple(round(v, 3) for v in mat.ambient)}  diffuse {tuple(round(v, 3) for v in mat.diffuse)}")
-        imgui.text_colored(DIM, f"specular {tuple(round(v, 3) for v in mat.specular)}  shininess {mat.shininess:g}")
+        imgui.text_colored(DIM, "  ".join(f"{d.name} {_rounded(getattr(mat, d.name))}" for d in described(Material)))
         return
     edits += described_widgets(scene, ui, Material, p)
 
