@@ -5,13 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from float32 import f32, f32s
 from tutor.app.picking import breakdown, pick
 from tutor.app.state import (IDENTITY3, WHOLE_SCENE, Document, Edit, EditRefused, History, apply_edits,
                              axis_angle, display_scene, spin_by, validate)
 from tutor.lighting import shade
-from tutor.scene import get_path, load_scene
+from tutor.scene import get_path, load_scene, set_path
 
 SHINY = "objects[0].material.shininess"
+PEWTER = f32(9.84615)  # the preset's shininess, as GL (and the loader) holds it
 
 
 @pytest.fixture
@@ -20,10 +22,10 @@ def scene():
 
 
 def test_apply_and_refuse(scene):
-    new = apply_edits(scene, [Edit(SHINY, 9.84615, 50.0)])
-    assert get_path(new, SHINY) == 50.0 and get_path(scene, SHINY) == 9.84615
+    new = apply_edits(scene, [Edit(SHINY, PEWTER, 50.0)])
+    assert get_path(new, SHINY) == 50.0 and get_path(scene, SHINY) == PEWTER
     with pytest.raises(EditRefused) as e:
-        apply_edits(scene, [Edit(SHINY, 9.84615, 200.0)])
+        apply_edits(scene, [Edit(SHINY, PEWTER, 200.0)])
     assert any("shininess" in p for p in e.value.problems)
     with pytest.raises(EditRefused):
         apply_edits(scene, [Edit("lights[0].spot_cutoff", 180.0, 120.0)])
@@ -33,15 +35,15 @@ def test_apply_and_refuse(scene):
 
 def test_document_refusal_keeps_old_value(scene):
     doc = Document(scene)
-    assert not doc.apply([Edit(SHINY, 9.84615, -1.0)])
+    assert not doc.apply([Edit(SHINY, PEWTER, -1.0)])
     assert doc.scene is scene and "shininess" in doc.error
-    assert doc.apply([Edit(SHINY, 9.84615, 20.0)])
+    assert doc.apply([Edit(SHINY, PEWTER, 20.0)])
     assert doc.error == ""
 
 
 def test_undo_redo(scene):
     doc = Document(scene)
-    doc.apply([Edit(SHINY, 9.84615, 20.0)])
+    doc.apply([Edit(SHINY, PEWTER, 20.0)])
     doc.apply([Edit("lights[0].position[0]", -2.0, 1.0)])
     assert doc.undo() and get_path(doc.scene, "lights[0].position[0]") == -2.0
     assert doc.undo() and doc.scene is scene
@@ -56,7 +58,7 @@ def test_drag_coalesces_into_one_entry(scene):
     for v in (10.0, 11.0, 12.0, 13.0):
         doc.apply([Edit(SHINY, get_path(doc.scene, SHINY), v)], key=SHINY)
     assert len(doc.history.undo_stack) == 1
-    assert doc.history.undo_stack[0].edits == [Edit(SHINY, 9.84615, 13.0)]
+    assert doc.history.undo_stack[0].edits == [Edit(SHINY, PEWTER, 13.0)]
     doc.history.seal()  # the mouse was released
     doc.apply([Edit(SHINY, 13.0, 14.0)], key=SHINY)
     assert len(doc.history.undo_stack) == 2
@@ -75,7 +77,7 @@ def test_whole_scene_edit_and_noop(scene):
     assert doc.scene is other
     doc.undo()
     assert doc.scene is scene
-    assert doc.apply([Edit(SHINY, 9.84615, 9.84615)]) and not doc.history.can_undo()
+    assert doc.apply([Edit(SHINY, PEWTER, PEWTER)]) and not doc.history.can_undo()
 
 
 def test_history_limit():
@@ -216,7 +218,9 @@ def test_positional_light_hit_and_drag_in_the_camera_plane(frame, w):
     assert new[3] == scene.lights[0].position[3]  # w kept
     moved = Document(scene)
     assert moved.apply([Edit("lights[0].position", scene.lights[0].position, new)])
-    p1, _ = light_world(moved.scene, 0)
+    assert moved.scene.lights[0].position == f32s(*new)  # stored as GL holds it
+    # the drag's own result, before that rounding, follows the cursor in the camera's plane
+    p1, _ = light_world(set_path(scene, "lights[0].position", tuple(float(v) for v in new)), 0)
     assert np.allclose(project(cam, SIZE, p1), (c[0] + 40, c[1] + 23), atol=1e-6)  # follows the cursor
     fwd = np.asarray(cam.center) - cam.eye()
     assert abs((p1 - p0) @ fwd) < 1e-9 * np.linalg.norm(fwd) + 1e-9  # in the plane facing the camera
@@ -280,7 +284,7 @@ def test_structure_key_ignores_values_not_objects():
 
     scene = load_scene("lightmaterial")
     k = structure_key(scene)
-    assert structure_key(apply_edits(scene, [Edit(SHINY, 9.84615, 30.0)])) == k
+    assert structure_key(apply_edits(scene, [Edit(SHINY, PEWTER, 30.0)])) == k
     assert structure_key(apply_edits(scene, [Edit("objects[0].rings", 28, 40)])) == k
     more = dataclasses.replace(scene, objects=scene.objects + (Object(shape="cube"),))
     assert structure_key(more) != k

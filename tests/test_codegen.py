@@ -179,8 +179,9 @@ def _check_spans(scene: Scene, spans: list[Span]) -> set[str]:
                 assert _c_float_value(s.text) == np.float32(value), s
         elif re.fullmatch(r"-?\d+", s.text):
             assert int(s.text) == value, s
-        else:
-            assert float(s.text) == value, s
+        else:  # a GLdouble: GL converts it to a float, so a float32 value need only come back through that cast
+            x = float(s.text)
+            assert x == value or (float(np.float32(value)) == value and float(np.float32(x)) == value), s
         seen.add(s.field)
     return seen
 
@@ -369,7 +370,7 @@ def _hostile_scene() -> Scene:
         f"notes = {_toml_str(title + ' ??/')}",
         "size = [64, 48]",
         "[state]\nlighting = true\ndepth_test = true",
-        "[[lights]]\nposition = [1e39, -1e-50, 1, 0]\ndiffuse = [3.4028235e38, 1e-45, 0.1, 1]",
+        "[[lights]]\nposition = [-3.4028235e38, -1e-50, 1, 0]\ndiffuse = [3.4028235e38, 1e-45, 0.1, 1]",
     ]
     for k, name in enumerate(HOSTILE_NAMES):
         lines.append(f"[materials.{_toml_str(name)}]\ndiffuse = [{0.1 * k}, 0.5, 0.5, 1]\nshininess = {k}")
@@ -388,7 +389,8 @@ def test_hostile_scene_text():
     body = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
     assert "/*" not in body and "*/" not in body
     assert "#include <stdio.h>\n#define" not in text and "\n#define main" not in text
-    assert "INFINITY" in text and "#include <math.h>" in text
+    # a file holds only float32 values (1e39 is refused at load): nothing overflows to INFINITY
+    assert "INFINITY" not in text and "#include <math.h>" not in text
     _check_spans(scene, program_spans(scene))
 
 

@@ -20,6 +20,7 @@ import tomli_w
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from float32 import as_float32, f32, f32s
 from random_scenes import random_material, random_scene, random_transform
 from tutor.scene import (
     Camera,
@@ -157,7 +158,9 @@ def test_preset_round_trip(name, tmp_path):
 
 @pytest.mark.parametrize("seed", range(25))
 def test_random_scene_round_trip(seed, tmp_path):
-    scene = random_scene(np.random.default_rng(seed))
+    drawn = random_scene(np.random.default_rng(seed))
+    scene = parse_scene(dumps_scene(drawn))
+    assert scene == as_float32(drawn)  # each float as GL holds it
     assert parse_scene(dumps_scene(scene)) == scene
     save_scene(scene, tmp_path / "s.toml")
     assert load_scene(tmp_path / "s.toml") == scene
@@ -165,7 +168,9 @@ def test_random_scene_round_trip(seed, tmp_path):
 
 @pytest.mark.parametrize("seed", range(15))
 def test_rich_scene_round_trip(seed, tmp_path):
-    scene = rich_scene(np.random.default_rng(1000 + seed))
+    drawn = rich_scene(np.random.default_rng(1000 + seed))
+    scene = parse_scene(dumps_scene(drawn))
+    assert scene == as_float32(drawn)
     text = dumps_scene(scene)
     back = parse_scene(text)
     assert back == scene
@@ -178,7 +183,7 @@ def test_rich_scene_round_trip(seed, tmp_path):
 def test_random_scene_round_trip_hypothesis(seed):
     for make in (random_scene, rich_scene):
         scene = make(np.random.default_rng(seed))
-        assert parse_scene(dumps_scene(scene)) == scene
+        assert parse_scene(dumps_scene(scene)) == as_float32(scene)
 
 
 @settings(max_examples=60, deadline=None)
@@ -211,7 +216,7 @@ def test_empty_file_is_gl_defaults(text):
     assert (st_.lighting, st_.depth_test, st_.normalize, st_.rescale_normal, st_.per_pixel) == (False,) * 5
     assert (st_.shade_model, st_.cull_face, st_.color_material, st_.clip_planes) == ("smooth", "none", None, ())
     lm = scene.light_model
-    assert lm.ambient == (0.2, 0.2, 0.2, 1.0)
+    assert lm.ambient == f32s(0.2, 0.2, 0.2, 1.0)
     assert (lm.local_viewer, lm.two_side, lm.color_control) == (False, False, "single_color")
 
 
@@ -230,14 +235,14 @@ def test_rgb_color_gets_alpha_one():
         "[[objects]]\nshape = 'cube'\ncolor = [0.9, 0.8, 0.7]\nmaterial = 'm'\n"
         "[[objects]]\nshape = 'triangles'\nvertices = [[0, 0], [1, 0], [0, 1]]\ncolors = [[1, 0, 0], [0, 1, 0, 0.5], [0, 0, 1]]\n"
     )
-    assert s.clear_color == (0.1, 0.2, 0.3, 1.0)
+    assert s.clear_color == f32s(0.1, 0.2, 0.3, 1.0)
     assert s.light_model.ambient == (0.5, 0.5, 0.5, 1.0)
     L = s.lights[0]
     assert (L.diffuse, L.specular, L.ambient) == ((0.25, 0.5, 0.75, 1.0), (1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.5, 1.0))
     m = s.material_dict["m"]
-    assert m.ambient == m.diffuse == (0.3, 0.4, 0.5, 1.0)
-    assert (m.specular, m.emission) == ((1.0, 1.0, 1.0, 1.0), (0.1, 0.0, 0.0, 1.0))
-    assert s.objects[0].color == (0.9, 0.8, 0.7, 1.0)
+    assert m.ambient == m.diffuse == f32s(0.3, 0.4, 0.5, 1.0)
+    assert (m.specular, m.emission) == ((1.0, 1.0, 1.0, 1.0), f32s(0.1, 0.0, 0.0, 1.0))
+    assert s.objects[0].color == f32s(0.9, 0.8, 0.7, 1.0)
     assert s.objects[1].colors == ((1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 0.5), (0.0, 0.0, 1.0, 1.0))
     # 2-D vertices get z = 0
     assert s.objects[1].vertices == ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
@@ -288,7 +293,7 @@ def test_color_material_defaults_and_absence():
 def test_material_defaults():
     s = parse_scene("[materials.plain]\n[[objects]]\nshape = 'cube'\nmaterial = {}\n")
     for m in (s.material_dict["plain"], s.objects[0].material):
-        assert m == Material((0.2, 0.2, 0.2, 1.0), (0.8, 0.8, 0.8, 1.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0)
+        assert m == Material(f32s(0.2, 0.2, 0.2, 1.0), f32s(0.8, 0.8, 0.8, 1.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0)
 
 
 @pytest.mark.parametrize("shape", sorted(SHAPE_ARGS))
@@ -350,8 +355,8 @@ def test_message_names_the_value_exactly():
     path, msg = only_problem("[materials.m]\nshininess = 128.0001\n")
     assert path == "materials.m.shininess"
     assert msg.startswith("128.0001 ") and "0..128" in msg
-    path, msg = only_problem(two_lights("spot_cutoff = 90.000001"))
-    assert msg.startswith("90.000001 ")
+    path, msg = only_problem(two_lights("spot_cutoff = 90.00001"))
+    assert msg.startswith("90.00001 is outside")
 
 
 @pytest.mark.parametrize(
@@ -1059,6 +1064,7 @@ material = "wood"
     ],
 )
 def test_get_and_set_path(edit_scene, path, value, new):
+    value = as_float32(value)  # the file's values, as the loader holds them
     before = dumps_scene(edit_scene)
     assert get_path(edit_scene, path) == value
     changed = set_path(edit_scene, path, new)
@@ -1073,7 +1079,7 @@ def test_get_and_set_path(edit_scene, path, value, new):
 
 def test_set_path_component_keeps_the_rest(edit_scene):
     s = set_path(edit_scene, "lights[0].diffuse[2]", 0.25)
-    assert s.lights[0].diffuse == (0.9, 0.8, 0.25, 1.0)
+    assert s.lights[0].diffuse == f32s(0.9, 0.8) + (0.25, 1.0)
     assert s.lights[1] == edit_scene.lights[1]
     s = set_path(edit_scene, "objects[0].slices", 40)
     assert s.objects[0].arg_dict == {"radius": 1.0, "slices": 40, "stacks": 16}
@@ -1086,7 +1092,7 @@ def test_set_path_component_keeps_the_rest(edit_scene):
 def test_set_path_component_int_becomes_float(edit_scene):
     # colors are tuples of floats (model.py); a slider or a typed "1" must not put an int in one
     s = set_path(edit_scene, "lights[0].diffuse[1]", 1)
-    assert s.lights[0].diffuse == (0.9, 1.0, 0.7, 1.0)
+    assert s.lights[0].diffuse == (f32(0.9), 1.0, f32(0.7), 1.0)
     assert all(type(c) is float for c in s.lights[0].diffuse)
 
 
@@ -1181,9 +1187,9 @@ def test_materials_toml_has_the_24_redbook_names():
 )
 def test_redbook_materials_spot_check(name, a, d, s, shine):
     m = presets.material(name)
-    assert m.ambient == pytest.approx(a + (1.0,), abs=1e-9)
-    assert m.diffuse == pytest.approx(d + (1.0,), abs=1e-9)
-    assert m.specular == pytest.approx(s + (1.0,), abs=1e-9)
+    assert m.ambient == f32s(*a, 1.0)
+    assert m.diffuse == f32s(*d, 1.0)
+    assert m.specular == f32s(*s, 1.0)
     assert m.shininess == pytest.approx(shine * 128.0, abs=1e-5)
 
 
@@ -1205,9 +1211,9 @@ def test_redbook_materials_match_the_lecture():
     assert len(tables) == 24
     for name, (a, d, s, shine) in zip(REDBOOK, tables):
         m = presets.material(name)
-        assert m.ambient[:3] == pytest.approx(a, abs=1e-9), name
-        assert m.diffuse[:3] == pytest.approx(d, abs=1e-9), name
-        assert m.specular[:3] == pytest.approx(s, abs=1e-9), name
+        assert m.ambient[:3] == f32s(*a), name
+        assert m.diffuse[:3] == f32s(*d), name
+        assert m.specular[:3] == f32s(*s), name
         assert m.shininess == pytest.approx(shine * 128.0, abs=1e-5), name
 
 
@@ -1234,7 +1240,7 @@ def test_nate_gems_differ_from_redbook_only_in_alpha():
         r, n = presets.material(gem), presets.material(f"nate_{gem}")
         for key in ("ambient", "diffuse", "specular"):
             assert getattr(n, key)[:3] == getattr(r, key)[:3]
-            assert getattr(n, key)[3] == alpha
+            assert getattr(n, key)[3] == f32(alpha)
         assert n.shininess == r.shininess
 
 

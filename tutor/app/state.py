@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ..scene import Scene, Transform, get_path, scene_from_dict, scene_to_dict, set_path
+from ..scene.numbers import as_float32
 
 WHOLE_SCENE = ""  # an Edit whose path is "" replaces the whole scene
 
@@ -54,10 +55,10 @@ def validate(scene: Scene) -> tuple[Scene | None, list[str]]:
 
 
 def apply_edit(scene: Scene, edit: Edit) -> Scene:
-    """``scene`` with ``edit`` applied, unvalidated."""
+    """``scene`` with ``edit`` applied, unvalidated; a float becomes the float32 GL holds, as at load."""
     if edit.path == WHOLE_SCENE:
         return edit.new
-    return set_path(scene, edit.path, edit.new)
+    return set_path(scene, edit.path, as_float32(edit.new))
 
 
 def apply_edits(scene: Scene, edits: list[Edit], check: bool = True) -> Scene:

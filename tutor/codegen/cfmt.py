@@ -3,7 +3,8 @@
 Numbers are printed so that the C compiler produces exactly the value the
 tutor uses: a ``GLfloat`` argument gets the shortest decimal that rounds back
 to the scene value's float32 (``0.1f``), a ``GLdouble`` argument the shortest
-decimal that rounds back to the float64 (``repr``).  A value beyond the float32
+decimal that rounds back to the float64 (``repr``), or to its float32 when it
+is one (``0.1``: GL converts it to a float).  A value beyond the float32
 range becomes ``INFINITY`` (what GL receives from ``(GLfloat) 1e39``), a value
 below it ``0.0f``, again what the float32 conversion gives; neither makes the
 compiler warn.
@@ -50,11 +51,22 @@ def _c_float(x: float, negative: bool) -> str:
 
 
 def c_double(x: float) -> str:
-    """A GLdouble literal: Python's repr, the shortest decimal that round-trips in float64."""
+    """A GLdouble literal: the shortest decimal that round-trips in float64.
+
+    A value that is a float32 (every float the loader reads is) is written as
+    the shortest decimal that gives that float32 back through ``(GLfloat)``, as
+    GL converts it (``0.1``, not ``0.10000000149011612``).
+    """
     x = float(x)
     if not math.isfinite(x):
         raise ValueError(f"{x!r} cannot be exported")
     s = repr(x)
+    with np.errstate(over="ignore", under="ignore"):
+        f = np.float32(x)
+    if float(f) == x:
+        short = str(f)
+        if len(short) < len(s) and np.float32(float(short)) == f:  # strtod, then the cast GL makes
+            s = short
     if "e" not in s and "." not in s:
         s += ".0"
     return s

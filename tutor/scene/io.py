@@ -20,7 +20,7 @@ from typing import Any
 
 import tomli_w
 
-from . import presets
+from . import numbers, presets
 from .model import (
     COLOR_CONTROLS,
     COLOR_MATERIAL_MODES,
@@ -32,6 +32,7 @@ from .model import (
     INT_ARGS,
     MAX_CLIP_PLANES,
     MAX_LIGHTS,
+    MAX_SIZE,
     MAX_TESSELLATION,
     MIN_TESSELLATION,
     SHADE_MODELS,
@@ -52,7 +53,6 @@ from .model import (
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_OBJECTS = 10_000
 MAX_TRIANGLE_VERTICES = 3 * 2_000_000
-MAX_SIZE = 16384
 
 
 @dataclass(frozen=True)
@@ -88,6 +88,8 @@ def _fmt(value: Any) -> str:
             return "inf" if value > 0 else "-inf"
         if value.is_integer() and abs(value) < 1e16:
             return str(int(value))
+        if numbers.to_float32(value) == value:  # a value as GL holds it: its shortest float32 decimal
+            value = numbers.shortest_decimal(value)
         return repr(value)
     if isinstance(value, str):
         return repr(value) if len(value) < 60 else repr(value[:57] + "...")
@@ -156,6 +158,10 @@ class _Reader:
         if not math.isfinite(x):
             self.problem(path, f"{_fmt(x)} is not a finite number")
             return None
+        written, x = x, numbers.to_float32(x)
+        if x is None:
+            self.problem(path, f"{_fmt(written)} is outside float32's range {numbers.FLOAT32_RANGE} (GL stores it as a GLfloat)")
+            return None
         if x in extra:
             return x
         bad_lo = lo is not None and (x <= lo if lo_open else x < lo)
@@ -169,7 +175,8 @@ class _Reader:
                 else:
                     range_text = f"<= {_fmt(float(hi))}"
             verb = "must be" if range_text[0] in "<>" else "is outside"
-            self.problem(path, f"{_fmt(x)} {verb} {range_text}")
+            as32 = "" if numbers.shortest_decimal(x) == written else f" (as a float32, {_fmt(x)})"
+            self.problem(path, f"{_fmt(written)}{as32} {verb} {range_text}")
             return None
         return x
 
@@ -642,7 +649,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
             )
     if r.problems:
         return None, r.problems
-    return Scene(**{k: v for k, v in kw.items() if v is not None}), []
+    scene = Scene(**{k: v for k, v in kw.items() if v is not None})
+    problems = [Problem(path, reason) for path, reason in numbers.check_numbers(scene)]
+    return (None, problems) if problems else (scene, [])
 
 
 def parse_scene(text: str | bytes, source: str = "<scene>") -> Scene:
@@ -812,8 +821,20 @@ def scene_to_dict(scene: Scene) -> dict[str, Any]:
     return doc
 
 
+def _shortest(node: Any) -> Any:
+    """``node`` with every float written as the shortest decimal of its float32 (0.1, not 0.10000000149011612)."""
+    if isinstance(node, float):
+        return numbers.shortest_decimal(node)
+    if isinstance(node, list):
+        return [_shortest(v) for v in node]
+    if isinstance(node, dict):
+        return {k: _shortest(v) for k, v in node.items()}
+    return node
+
+
 def dumps_scene(scene: Scene) -> str:
-    return tomli_w.dumps(scene_to_dict(scene))
+    """The scene as TOML; each float reads back as the same float32 (see :func:`_shortest`)."""
+    return tomli_w.dumps(_shortest(scene_to_dict(scene)))
 
 
 def atomic_write(path: str | os.PathLike, data: bytes) -> None:

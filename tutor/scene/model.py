@@ -31,6 +31,9 @@ MAX_CLIP_PLANES = 6
 
 WHITE: Color = (1.0, 1.0, 1.0, 1.0)
 BLACK: Color = (0.0, 0.0, 0.0, 1.0)
+# GL holds its defaults as float32, as it holds a value a file gives (tutor.scene.numbers):
+F32_0_2 = 0.20000000298023224  # the float32 nearest 0.2
+F32_0_8 = 0.800000011920929  # the float32 nearest 0.8
 
 
 @dataclass(frozen=True)
@@ -97,7 +100,7 @@ class State:
 class LightModel:
     """glLightModel parameters."""
 
-    ambient: Color = (0.2, 0.2, 0.2, 1.0)
+    ambient: Color = (F32_0_2, F32_0_2, F32_0_2, 1.0)
     local_viewer: bool = False
     two_side: bool = False
     color_control: str = "single_color"
@@ -157,8 +160,8 @@ class Light:
 class Material:
     """glMaterial parameters for one face."""
 
-    ambient: Color = (0.2, 0.2, 0.2, 1.0)
-    diffuse: Color = (0.8, 0.8, 0.8, 1.0)
+    ambient: Color = (F32_0_2, F32_0_2, F32_0_2, 1.0)
+    diffuse: Color = (F32_0_8, F32_0_8, F32_0_8, 1.0)
     specular: Color = (0.0, 0.0, 0.0, 1.0)
     emission: Color = (0.0, 0.0, 0.0, 1.0)
     shininess: float = 0.0
@@ -202,6 +205,8 @@ MIN_TESSELLATION: dict[tuple[str, str], int] = {
     ("torus", "rings"): 2,
 }
 MAX_TESSELLATION = 4096
+#: The largest window width or height (pixels) a scene or `render --size` may ask for.
+MAX_SIZE = 16384
 
 
 @dataclass(frozen=True)
