@@ -18,7 +18,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    from .scene import SceneError, load_scene
+    from .scene import SceneError, load_scene, warnings
 
     bad = 0
     summaries = []
@@ -30,6 +30,8 @@ def _cmd_check(args: argparse.Namespace) -> int:
             for p in e.problems:
                 print(f"{name}: {p}")
             continue
+        for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
+            print(f"{name}: warning: {w}")
         lights = sum(1 for L in scene.lights if L.enabled)
         summaries.append(f"{name}: ok ({len(scene.objects)} objects, {lights} lights on)")
     if bad:

@@ -5,6 +5,7 @@ Imports nothing else of the tutor.
 
 from . import presets
 from .edit import get_path, set_path
+from .undefined import warnings, warnings_at
 from .io import Problem, SceneError, atomic_write, dumps_scene, load_scene, parse_scene, save_scene, scene_from_dict, scene_to_dict
 from .model import (
     Camera,
@@ -44,5 +45,5 @@ __all__ = [
     "Camera", "ColorMaterial", "Light", "LightModel", "LookAt", "Material", "Object", "Perspective",
     "Problem", "Scene", "SceneError", "State", "Transform", "atomic_write", "dumps_scene", "get_path", "load_scene",
     "object_materials", "parse_scene", "presets", "resolve_material", "save_scene", "scene_from_dict",
-    "scene_to_dict", "set_path",
+    "scene_to_dict", "set_path", "warnings", "warnings_at",
 ]

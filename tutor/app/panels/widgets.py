@@ -6,7 +6,7 @@ import functools
 
 from imgui_bundle import imgui
 
-from ...scene import Scene, get_path
+from ...scene import Scene, get_path, warnings, warnings_at
 from ..help import component_name, drag_speed, help_text, value_range
 from ..state import Edit, UiState
 
@@ -16,8 +16,24 @@ ERROR = imgui.ImVec4(1.0, 0.35, 0.3, 1.0)
 DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
 
 
+_warned: list = [None, []]  # [scene, its warnings]: computed once per scene, not once per field
+
+
+def _warnings(scene: Scene, path: str) -> list[str]:
+    if _warned[0] is not scene:
+        _warned[:] = [scene, warnings(scene)]
+    return warnings_at(_warned[1], path)
+
+
 def tooltip_for(scene: Scene, path: str) -> None:
-    if not imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+    """The field's help on hover; a "(!)" beside it, with the reason, where GL leaves its result undefined."""
+    warned = _warnings(scene, path)
+    hovered = imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip)
+    if warned:
+        imgui.same_line()
+        imgui.text_colored(ERROR, "(!)")
+        hovered = hovered or imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip)
+    if not hovered:
         return
     what, default = help_text(path)
     comp = component_name(path)
@@ -28,6 +44,8 @@ def tooltip_for(scene: Scene, path: str) -> None:
         imgui.text_unformatted(what)
     if default:
         imgui.text_colored(DIM, "GL default: " + default)
+    for message in warned:
+        imgui.text_colored(ERROR, "Warning: " + message)
     imgui.text_colored(DIM, "Drag to change; ctrl-click or double-click to type.")
     imgui.pop_text_wrap_pos()
     imgui.end_tooltip()
