@@ -21,7 +21,7 @@ import pytest
 import codegen_harness as ch
 from random_render_scenes import random_render_scene
 from tutor.render.headless import Offscreen, save_png
-from tutor.scene import load_scene, presets
+from tutor.scene import load_scene, parse_scene, presets
 
 ARTIFACTS = Path(os.environ.get("TUTOR_TEST_ARTIFACTS", "/tmp/tutor-test-artifacts"))
 
@@ -109,6 +109,34 @@ def test_random_scene_matches_mesa(display, offscreen_cache, tmp_path, seed):
     stats = compare(ref, _ours(offscreen_cache, scene), f"random-{seed}")
     print(seed, stats)
     assert stats["ok"], (stats, scene)
+
+
+_LIGHT = "position = [1.0, 1.0, 1.0, 0.0]"
+_SPHERE = 'shape = "sphere"'
+#: Numbers at GL's float32 edges that the loader accepts (issue 13): the tutor must compute what GL computes.
+GL_EDGES = {
+    "w-1e-320": (_LIGHT, "position = [1.0, 1.0, 1.0, 1e-320]"),  # 0 in float32: directional, as in GL
+    "w-1e-30": (_LIGHT, "position = [1.0, 1.0, 1.0, 1e-30]"),  # positional, 1e30 away
+    "position-3e38": (_LIGHT, "position = [3e38, 3e38, 3e38, 1]"),
+    "diffuse-3.4e38": ("diffuse = [1.0, 1.0, 1.0, 1.0]", "diffuse = [3.4e38, 1, 1, 1]"),
+    "attenuation-1e-30": (_LIGHT, "position = [1, 1, 1, 1]\nconstant_attenuation = 0\nquadratic_attenuation = 1e-30"),
+    "all-attenuation-0-directional": (_LIGHT, _LIGHT + "\nconstant_attenuation = 0"),
+    "axis-1e19": (_SPHERE, _SPHERE + "\ntransform = [{ rotate = [40, 1e19, 1e19, 0] }, { scale = [1, 0.5, 1] }]"),
+    "scales-1e8-1e-8": (_SPHERE, _SPHERE + "\ntransform = [{ scale = [1e8, 1e8, 1e8] }, { rotate = [30, 1, 1, 0] }, "
+                                           "{ scale = [1e-8, 1e-8, 1e-8] }]"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(GL_EDGES))
+def test_float32_edges_match_mesa(display, offscreen_cache, tmp_path, case):
+    old, new = GL_EDGES[case]
+    text = (presets.scene_path("light")).read_text(encoding="utf-8")
+    assert old in text
+    scene = parse_scene(text.replace(old, new, 1))
+    ref = ch.compile_and_dump(scene, tmp_path, display=display)
+    stats = compare(ref, _ours(offscreen_cache, scene), f"edge-{case}")
+    print(case, stats)
+    assert stats["ok"], stats
 
 
 def test_comparison_catches_a_wrong_picture(display, offscreen_cache, tmp_path):
