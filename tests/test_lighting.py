@@ -35,16 +35,30 @@ from tutor.scene import (
     Camera,
     ColorMaterial,
     Light,
-    LightModel,
     LookAt,
-    Material,
     Object,
     Scene,
     State,
     Transform,
     object_materials,
 )
+from tutor.scene import LightModel as GLLightModel
+from tutor.scene import Material as GLMaterial
 from tutor.scene.model import COLOR_MATERIAL_MODES, FACES
+
+# The cases below are worked by hand with the lecture's decimals for GL's default
+# material (ambient 0.2, diffuse 0.8) and global ambient (0.2).  The model holds
+# those defaults as GL does, as float32s (0.2 is 0.2000000029802...; test_scene_io
+# checks them), so here they are spelled out as the decimals the hand values use.
+LECTURE_AMBIENT, LECTURE_DIFFUSE = (0.2, 0.2, 0.2, 1.0), (0.8, 0.8, 0.8, 1.0)
+
+
+def Material(**kw) -> GLMaterial:
+    return GLMaterial(**{"ambient": LECTURE_AMBIENT, "diffuse": LECTURE_DIFFUSE, **kw})
+
+
+def LightModel(**kw) -> GLLightModel:
+    return GLLightModel(**{"ambient": LECTURE_AMBIENT, **kw})
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
 BLACK = (0.0, 0.0, 0.0, 1.0)
@@ -75,7 +89,7 @@ def make_scene(
             Object(
                 shape="sphere",
                 transform=tuple(transform),
-                material=material,
+                material=material if material is not None else Material(),
                 back_material=back_material,
                 color=color,
             ),
