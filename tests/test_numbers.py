@@ -8,6 +8,8 @@ accepts but leaves undefined are warnings (test_undefined.py).
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 import numpy as np
 import pytest
 
@@ -94,12 +96,24 @@ def test_export_reads_as_written():
     assert "glOrtho(-1.1, 1.1," in code and "1.1000000238418579" not in code
 
 
-@pytest.mark.parametrize("x", [0.1, 1 / 3, 2.0**-149, 1e-40, 3.4028235e38, -7.2e-9, 123456.789, 0.0])
+def _digits(text: str) -> int:
+    return len(Decimal(text).normalize().as_tuple().digits)
+
+
+@pytest.mark.parametrize("x", [0.1, 1 / 3, 2.0**-149, 1e-40, 2.0**-126, 3.4028235e38, -7.2e-9, 123456.789, 0.0])
 def test_shortest_decimal_gives_the_same_float32(x):
     y = shortest_decimal(x)
     assert np.float32(y) == np.float32(x)
-    assert len(repr(y)) <= len(repr(float(np.float32(x))))
     assert to_float32(float(repr(y))) == to_float32(x)
+    assert _digits(repr(y)) <= _digits(str(np.float32(x)))  # as short as numpy's shortest (Dragon4)
+
+
+def test_shortest_decimal_is_as_short_as_numpys_on_random_float32s():
+    rng = np.random.default_rng(5)
+    xs = np.concatenate([rng.uniform(-10, 10, 3000), 10.0 ** rng.uniform(-45, 38, 3000)]).astype(np.float32)
+    for x in xs:
+        y = shortest_decimal(float(x))
+        assert np.float32(y) == x and _digits(repr(y)) <= _digits(str(x)), x
 
 
 def test_an_edit_in_the_window_is_float32_too():

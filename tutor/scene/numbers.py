@@ -34,6 +34,7 @@ from .model import MAX_SIZE, Camera, Scene, Transform
 
 FLOAT32_MAX = struct.unpack("<f", b"\xff\xff\x7f\x7f")[0]  # 3.4028234663852886e38
 FLOAT32_RANGE = "-3.4028235e38..3.4028235e38"
+FLOAT32_MIN_NORMAL = 2.0**-126
 #: Mesa's invert_matrix_3d_general: a 3 x 3 determinant below this is singular.
 MESA_MIN_DET = 1e-25
 #: Mesa's _math_matrix_rotate: an axis this short (not along x, y or z) is no rotation.
@@ -71,11 +72,14 @@ def shortest_decimal(x: float) -> float:
     target = to_float32(x)
     if target is None or target == 0.0 or not math.isfinite(x):
         return x if target is None else target
-    for digits in range(1, 10):
+    # 6 digits are fewer than a normal float32 holds, so at most one 6-digit decimal rounds
+    # to it; when one does, "%.6g" (trailing zeros dropped) finds it, and it may be shorter.
+    # A subnormal holds fewer digits: try them all.
+    for digits in (6, 7, 8) if abs(target) >= FLOAT32_MIN_NORMAL else range(1, 9):
         candidate = float(f"{target:.{digits}g}")
         if to_float32(candidate) == target:
             return candidate
-    return target  # not reached: 9 significant digits always round-trip a float32
+    return float(f"{target:.9g}")  # 9 significant digits always give a float32 back
 
 
 def _f32(x: float) -> float:
