@@ -6,6 +6,8 @@ The pictures in tests/golden/unchanged/ were made by make_at_3d3b778.py there,
 run on commit 3d3b778; CLI renders of the same presets matched them exactly.
 They were themselves checked against Mesa by the image tests of that commit
 (test_render_vs_mesa.py); this test only guards that nothing a user sees changed.
+The pictures changed on purpose since, each by at most 1/255 in a few pixels,
+are listed with the reason in tests/golden/unchanged/CHANGES.md.
 """
 
 from __future__ import annotations

@@ -21,7 +21,10 @@ This module imports nothing of the tutor (the model imports it).
 from __future__ import annotations
 
 import dataclasses
+import functools
+import math
 import re
+import struct
 import typing
 from dataclasses import dataclass
 from typing import Any
@@ -31,11 +34,45 @@ KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "ch
 VECTOR_SIZES = {"color": (3, 4), "vec3": (3,), "vec4": (4,), "vec6": (6,)}
 
 
+FLOAT32_MIN_NORMAL = 2.0**-126
+
+
+def to_float32(x: float) -> float | None:
+    """``x`` rounded to the nearest float32 (as a Python float), or None beyond float32's range."""
+    try:
+        return struct.unpack("<f", struct.pack("<f", x))[0]
+    except OverflowError:
+        return None
+
+
+@functools.lru_cache(maxsize=65536)
+def shortest_decimal(x: float) -> float:
+    """The float with the fewest significant digits that rounds to the same float32 as ``x``.
+
+    Its ``repr`` is what a file and the C export write: ``0.1`` for the float32
+    0.100000001490116...  Beyond float32's range, ``x`` itself.
+    """
+    target = to_float32(x)
+    if target is None or target == 0.0 or not math.isfinite(x):
+        return x if target is None else target
+    # 6 digits are fewer than a normal float32 holds, so at most one 6-digit decimal rounds
+    # to it; when one does, "%.6g" (trailing zeros dropped) finds it, and it may be shorter.
+    # A subnormal holds fewer digits: try them all.
+    for digits in (6, 7, 8) if abs(target) >= FLOAT32_MIN_NORMAL else range(1, 9):
+        candidate = float(f"{target:.{digits}g}")
+        if to_float32(candidate) == target:
+            return candidate
+    return float(f"{target:.9g}")  # 9 significant digits always give a float32 back
+
+
 def fmt_number(x: float) -> str:
-    """A number as a person writes it: 1 not 1.0, 0.25, 1e-05."""
+    """A number as a person writes it: 1 not 1.0, 0.25, 1e-05; a float32 as its shortest
+    decimal (GL's 0.2 is 0.20000000298... in float32, written 0.2)."""
     x = float(x)
     if x.is_integer() and abs(x) < 1e16:
         return str(int(x))
+    if math.isfinite(x) and to_float32(x) == x:
+        x = shortest_decimal(x)
     return repr(x)
 
 
@@ -76,13 +113,14 @@ class Range:
             return False
         return True
 
-    def problem(self, x: float) -> str | None:
-        """The message for a value outside the range (None when inside)."""
+    def problem(self, x: float, shown: str | None = None) -> str | None:
+        """The message for a value outside the range (None when inside); ``shown`` is how
+        the message writes the value (default: :func:`fmt_number`)."""
         if self.contains(x):
             return None
         text = self.describe()
         verb = "must be" if text[0] in "<>" else "is outside"
-        return f"{fmt_number(x)} {verb} {text}"
+        return f"{fmt_number(x) if shown is None else shown} {verb} {text}"
 
     def soft_bounds(self) -> tuple[float, float]:
         """The bounds a drag keeps to, (0, 0) for none (imgui's convention)."""

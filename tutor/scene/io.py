@@ -20,11 +20,12 @@ from typing import Any
 
 import tomli_w
 
-from . import fields, presets
+from . import fields, numbers, presets
 from .model import (
     FORMAT_VERSION,
     MAX_CLIP_PLANES,
     MAX_LIGHTS,
+    MAX_SIZE,
     MAX_TESSELLATION,
     MIN_TESSELLATION,
     ORTHO_NAMES,
@@ -46,7 +47,6 @@ from .model import (
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_OBJECTS = 10_000
 MAX_TRIANGLE_VERTICES = 3 * 2_000_000
-MAX_SIZE = 16384
 
 
 @dataclass(frozen=True)
@@ -82,6 +82,8 @@ def _fmt(value: Any) -> str:
             return "inf" if value > 0 else "-inf"
         if value.is_integer() and abs(value) < 1e16:
             return str(int(value))
+        if numbers.to_float32(value) == value:  # a value as GL holds it: its shortest float32 decimal
+            value = numbers.shortest_decimal(value)
         return repr(value)
     if isinstance(value, str):
         return repr(value) if len(value) < 60 else repr(value[:57] + "...")
@@ -133,12 +135,9 @@ class _Reader:
         self,
         value: Any,
         path: str,
-        lo: float | None = None,
-        hi: float | None = None,
-        extra: tuple[float, ...] = (),
-        range_text: str | None = None,
-        lo_open: bool = False,
+        rng: fields.Range | None = None,
     ) -> float | None:
+        """A finite number, as the float32 GL holds, inside ``rng`` (None, with a problem, if not)."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.problem(path, f"{_fmt(value)} is {_kind(value)}; expected a number")
             return None
@@ -150,20 +149,13 @@ class _Reader:
         if not math.isfinite(x):
             self.problem(path, f"{_fmt(x)} is not a finite number")
             return None
-        if x in extra:
-            return x
-        bad_lo = lo is not None and (x <= lo if lo_open else x < lo)
-        bad_hi = hi is not None and x > hi
-        if bad_lo or bad_hi:
-            if range_text is None:
-                if lo is not None and hi is not None:
-                    range_text = f"{_fmt(float(lo))}..{_fmt(float(hi))}"
-                elif lo is not None:
-                    range_text = f"{'> ' if lo_open else '>= '}{_fmt(float(lo))}"
-                else:
-                    range_text = f"<= {_fmt(float(hi))}"
-            verb = "must be" if range_text[0] in "<>" else "is outside"
-            self.problem(path, f"{_fmt(x)} {verb} {range_text}")
+        written, x = x, numbers.to_float32(x)
+        if x is None:
+            self.problem(path, f"{_fmt(written)} is outside float32's range {numbers.FLOAT32_RANGE} (GL stores it as a GLfloat)")
+            return None
+        if rng is not None and not rng.contains(x):
+            as32 = "" if numbers.shortest_decimal(x) == written else f" (as a float32, {_fmt(x)})"
+            self.problem(path, rng.problem(x, shown=f"{_fmt(written)}{as32}"))
             return None
         return x
 
@@ -278,12 +270,7 @@ def _read_value(r: _Reader, info: fields.FieldInfo, value: Any, path: str) -> An
     if kind in fields.VECTOR_SIZES:
         return r.color(value, path) if kind == "color" else r.vector(value, path, fields.VECTOR_SIZES[kind])
     if kind == "number":
-        x = r.number(value, path)
-        message = None if x is None or info.range is None else info.range.problem(x)
-        if message is not None:
-            r.problem(path, message)
-            return None
-        return x
+        return r.number(value, path, info.range)
     raise AssertionError(f"no reader for the kind {kind!r} ({path})")
 
 
@@ -643,7 +630,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
             )
     if r.problems:
         return None, r.problems
-    return Scene(**{k: v for k, v in kw.items() if v is not None}), []
+    scene = Scene(**{k: v for k, v in kw.items() if v is not None})
+    problems = [Problem(path, reason) for path, reason in numbers.check_numbers(scene)]
+    return (None, problems) if problems else (scene, [])
 
 
 def parse_scene(text: str | bytes, source: str = "<scene>") -> Scene:
@@ -798,8 +787,20 @@ def scene_to_dict(scene: Scene) -> dict[str, Any]:
     return doc
 
 
+def _shortest(node: Any) -> Any:
+    """``node`` with every float written as the shortest decimal of its float32 (0.1, not 0.10000000149011612)."""
+    if isinstance(node, float):
+        return numbers.shortest_decimal(node)
+    if isinstance(node, list):
+        return [_shortest(v) for v in node]
+    if isinstance(node, dict):
+        return {k: _shortest(v) for k, v in node.items()}
+    return node
+
+
 def dumps_scene(scene: Scene) -> str:
-    return tomli_w.dumps(scene_to_dict(scene))
+    """The scene as TOML; each float reads back as the same float32 (see :func:`_shortest`)."""
+    return tomli_w.dumps(_shortest(scene_to_dict(scene)))
 
 
 def atomic_write(path: str | os.PathLike, data: bytes) -> None:

@@ -28,6 +28,9 @@ MAX_CLIP_PLANES = 6
 
 WHITE: Color = (1.0, 1.0, 1.0, 1.0)
 BLACK: Color = (0.0, 0.0, 0.0, 1.0)
+# GL holds its defaults as float32, as it holds a value a file gives (tutor.scene.numbers):
+F32_0_2 = 0.20000000298023224  # the float32 nearest 0.2
+F32_0_8 = 0.800000011920929  # the float32 nearest 0.8
 
 
 _COLOR_SPEED = 0.005
@@ -149,7 +152,7 @@ class LightModel:
     """glLightModel parameters."""
 
     ambient: Color = gl_field(
-        (0.2, 0.2, 0.2, 1.0), kind="color", gl="GL_LIGHT_MODEL_AMBIENT", call="glLightModelfv",
+        (F32_0_2, F32_0_2, F32_0_2, 1.0), kind="color", gl="GL_LIGHT_MODEL_AMBIENT", call="glLightModelfv",
         label="global ambient", speed=_COLOR_SPEED,
         help="GL_LIGHT_MODEL_AMBIENT: the global ambient light, added to every lit vertex as material "
              "ambient x this color, whether or not any light is on.")
@@ -296,11 +299,11 @@ class Material:
     """glMaterial parameters for one face."""
 
     ambient: Color = gl_field(
-        (0.2, 0.2, 0.2, 1.0), kind="color", gl="GL_AMBIENT", call="glMaterialfv", label="ambient",
+        (F32_0_2, F32_0_2, F32_0_2, 1.0), kind="color", gl="GL_AMBIENT", call="glMaterialfv", label="ambient",
         speed=_COLOR_SPEED,
         help="GL_AMBIENT of the material: how much ambient light (global and per light) it reflects.")
     diffuse: Color = gl_field(
-        (0.8, 0.8, 0.8, 1.0), kind="color", gl="GL_DIFFUSE", call="glMaterialfv", label="diffuse",
+        (F32_0_8, F32_0_8, F32_0_8, 1.0), kind="color", gl="GL_DIFFUSE", call="glMaterialfv", label="diffuse",
         speed=_COLOR_SPEED,
         help="GL_DIFFUSE of the material: its color under direct light; the alpha of the lit color is "
              "the diffuse alpha.")
@@ -367,6 +370,8 @@ MIN_TESSELLATION: dict[tuple[str, str], int] = {
     ("torus", "rings"): 2,
 }
 MAX_TESSELLATION = 4096
+#: The largest window width or height (pixels) a scene or `render --size` may ask for.
+MAX_SIZE = 16384
 
 
 @dataclass(frozen=True)
