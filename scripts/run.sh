@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Set up (scripts/setup.sh) and start the tutor. Arguments go to `tutor`.
+# Set up (scripts/setup.sh) and start the tutor. Arguments go to `tutor`,
+# and relative paths in them mean the folder you called this from.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-exec .venv/bin/tutor "$@"
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$repo/scripts/setup.sh"
+exec "$repo/.venv/bin/tutor" "$@"

@@ -24,5 +24,13 @@ fi
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check '.[test]'
-echo "setup: done (.venv has the tutor; run .venv/bin/tutor)"
+# pip only when what it installs changed: the package's files (names, sizes,
+# times) and pyproject.toml, fingerprinted into .venv/.tutor-installed.
+stamp=.venv/.tutor-installed
+fingerprint="$(find pyproject.toml tutor presets -type f ! -name '*.pyc' -printf '%p %s %T@\n' | sort | sha1sum)"
+if [ "$(cat "$stamp" 2>/dev/null)" != "$fingerprint" ]; then
+    echo "setup: installing the tutor and its test extra into .venv (pip; 10 s to a few minutes)..."
+    .venv/bin/python -m pip install -q --disable-pip-version-check '.[test]'
+    printf '%s\n' "$fingerprint" > "$stamp"
+    echo "setup: done (.venv has the tutor; run .venv/bin/tutor)"
+fi
