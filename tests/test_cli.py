@@ -4,6 +4,7 @@ bad file, a one-line summary and exit 0 on good ones, and never a traceback, wha
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -205,6 +206,28 @@ def test_presets_lists_scenes_and_materials(capsys):
         assert f"  {name} " in out
     for name in ("emerald", "yellow_rubber", "pewter", "polished_gold", "nate_ruby"):
         assert name in out
+
+
+def test_presets_columns_line_up(capsys):
+    """Every title starts in one column, whatever the length of the names; so do the materials."""
+    from tutor.scene import load_scene
+
+    assert main(["presets"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    scenes = lines[1 : lines.index("materials:")]
+    names = presets.scene_names()
+    assert len(scenes) == len(names)
+    starts = set()
+    for line, name in zip(scenes, names):
+        title = load_scene(name).title
+        assert line.startswith(f"  {name} ") and line.endswith(title)
+        starts.add(len(line) - len(title))
+    assert len(starts) == 1 and starts.pop() >= 2 + max(map(len, names)) + 1
+    table = lines[lines.index("materials:") + 1 :]
+    assert sum((line.split() for line in table), []) == presets.material_names()
+    columns = [[m.start() for m in re.finditer(r"\S+", line)] for line in table]
+    for cols in columns:
+        assert cols == columns[0][: len(cols)]  # each name starts where the first row's does
 
 
 # -- as a subprocess (the real entry point, real stdout/stderr) ------------------------------------

@@ -42,19 +42,18 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
 
 def _cmd_presets(args: argparse.Namespace) -> int:
-    from .scene import SceneError, load_scene, presets
+    from .scene import presets
 
+    names = presets.scene_names()
+    width = max(map(len, names), default=0)
     print("scenes:")
-    for name in presets.scene_names():
-        try:
-            title = load_scene(name).title
-        except SceneError as e:
-            title = f"(broken preset: {e.problems[0]})"
-        print(f"  {name:16s} {title}")
+    for name in names:
+        print(f"  {name:{width}}  {presets.scene_title(name)}")
     print("materials:")
-    names = presets.material_names()
-    for i in range(0, len(names), 6):
-        print("  " + ", ".join(names[i : i + 6]))
+    materials = presets.material_names()
+    width = max(map(len, materials), default=0)
+    for i in range(0, len(materials), 4):
+        print("  " + "  ".join(f"{m:{width}}" for m in materials[i : i + 4]).rstrip())
     return 0
 
 

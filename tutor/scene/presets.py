@@ -27,6 +27,17 @@ def scene_names() -> list[str]:
     return sorted(p.stem for p in (presets_dir() / "scenes").glob("*.toml"))
 
 
+@functools.cache
+def scene_title(name: str) -> str:
+    """The preset's title (its file's ``title``), or "(broken preset: the first problem)"."""
+    from .io import SceneError, load_scene  # io imports this module
+
+    try:
+        return load_scene(name).title
+    except SceneError as e:
+        return f"(broken preset: {e.problems[0] if e.problems else e})"
+
+
 def scene_path(name: str) -> Path | None:
     p = presets_dir() / "scenes" / f"{name}.toml"
     return p if p.is_file() else None
