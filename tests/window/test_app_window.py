@@ -305,12 +305,30 @@ def test_no_display_exits_2():
     assert len(lines) == 1 and "no display" in lines[0] and "tutor render" in lines[0] and "xvfb-run" in lines[0]
 
 
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="needs xvfb-run")
+def test_no_display_command_works_as_typed(tmp_path):
+    """The command the no-display line gives runs the window when typed into a shell, from any folder."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["GL_TUTOR_CONFIG_DIR"] = str(tmp_path / "config")
+    r = subprocess.run([sys.executable, "-m", "tutor", "--frames", "2", "light"], env=env, capture_output=True,
+                       text=True, timeout=60, cwd=ROOT)
+    assert r.returncode == 2
+    command = r.stderr.strip().rsplit("`", 2)[1]
+    assert command.startswith("xvfb-run ") and command.endswith(" --frames 2 light")
+    env["PYTHONPATH"] = ROOT  # this checkout's tutor, as `python -m tutor` from the root finds it
+    r = subprocess.run(command, shell=True, env=env, capture_output=True, text=True, timeout=180, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "light: 2 frames" in r.stdout
+
+
 def test_frames_stats(xdisplay, tmp_path):
     env = dict(os.environ, GL_TUTOR_CONFIG_DIR=str(tmp_path))
     r = subprocess.run([sys.executable, "-m", "tutor", "--frames", "20", "--stats", "light"], env=env,
                        capture_output=True, text=True, timeout=180, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     assert "p50" in r.stdout and "p99" in r.stdout and "programs compiled during the drag: 0" in r.stdout
+    first = [line for line in r.stdout.splitlines() if "time to the first frame:" in line]
+    assert len(first) == 1 and 0.0 < float(first[0].split(":")[1].split()[0]) < 180.0
 
 
 def test_layout_and_autosave_persist(make_app, tmp_path):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import time
 
 import numpy as np
@@ -19,6 +20,18 @@ def drag_field(scene: Scene) -> str:
     if scene.lights:
         return "lights[0].position[0]"
     return "light_model.ambient[0]"
+
+
+def process_age() -> float | None:
+    """Seconds since this process started (Linux's /proc), None where that cannot be read."""
+    try:
+        with open("/proc/self/stat", "rb") as f:
+            start_ticks = int(f.read().rsplit(b")", 1)[1].split()[19])
+        with open("/proc/uptime", "rb") as f:
+            uptime = float(f.read().split()[0])
+    except (OSError, ValueError, IndexError):
+        return None
+    return uptime - start_ticks / os.sysconf("SC_CLK_TCK")
 
 
 def script_value(path: str, start: float, frame: int) -> float:
@@ -74,7 +87,12 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
         old = get_path(app.doc.scene, path)
         app.apply([Edit(path, old, script_value(path, start, k + 1))], key=path)
 
+    def first_swap() -> None:
+        if "first_frame" not in info:
+            info["first_frame"] = process_age()
+
     app.frame_hooks.append(hook)
+    rp.callbacks.after_swap = first_swap
     app.run()
     if not times:
         print("tutor: no frames were timed", flush=True)
@@ -88,6 +106,9 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
             f"p50 {p50:.2f} ms, p90 {p90:.2f} ms, p99 {p99:.2f} ms")
     print(line, flush=True)
     if stats:
+        first = info.get("first_frame")
+        print("  time to the first frame: " + (f"{first:.2f} s after the process started" if first is not None
+                                               else "(unknown: no /proc here)"), flush=True)
         print(f"  CPU time a drag frame, all threads: p50 {np.percentile(cpu, 50):.2f} ms "
               f"(2 cores: a frame takes at least half of it)", flush=True)
         if idle:

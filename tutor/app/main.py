@@ -508,11 +508,18 @@ class App:
         immapp.run(self.runner_params, self.add_ons())
 
 
-def no_display_message() -> str | None:
+def no_display_message(argv: list[str] | None = None) -> str | None:
+    """The one line saying there is no display, with a command that works as typed: this very
+    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments."""
     if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
         return None
+    import shlex
+
+    args = sys.argv[1:] if argv is None else argv
+    cmd = shlex.join(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m", "tutor", *args])
     return ("tutor: no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); render headless with "
-            "`tutor render SCENE -o out.png`, or run the window under a virtual display: `xvfb-run tutor`")
+            f"`{shlex.join([sys.executable, '-m', 'tutor', 'render', 'SCENE', '-o', 'out.png'])}`, or run the "
+            f"window on a virtual display: `{cmd}`")
 
 
 def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:
