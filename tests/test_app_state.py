@@ -337,3 +337,27 @@ def test_well_formed_paths_still_read():
     assert get_path(scene, "lights[0].diffuse[2]") == scene.lights[0].diffuse[2]
     assert get_path(scene, "materials.wood.diffuse") == scene.material_dict["wood"].diffuse
     assert get_path(scene, "objects[6].slices") == scene.objects[6].arg("slices")
+
+
+def test_an_added_light_lights_the_object_as_spot_and_the_code_shows_why():
+    """A light added in the editors starts white (as GL_LIGHT0), so turning it into a spot
+    pointed at the object visibly lights it; with GL's black defaults it would add nothing."""
+    import dataclasses
+
+    from tutor.app.state import new_light
+    from tutor.codegen import program_text
+    from tutor.scene import Light
+
+    base = load_scene("light")
+    base = dataclasses.replace(base, lights=(), light_model=dataclasses.replace(base.light_model, ambient=(0, 0, 0, 1)))
+    point, normal = np.array([[0.0, 0.0, 1.0]]), np.array([[0.0, 0.0, 1.0]])
+    spot = dict(position=(0.0, 0.0, 3.0, 1.0), spot_direction=(0.0, 0.0, -1.0), spot_cutoff=30.0)
+    for light, lit in ((new_light(1), True), (Light(id=1, enabled=True), False)):
+        scene = dataclasses.replace(base, lights=(dataclasses.replace(light, **spot),))
+        color = shade(scene, 0, point, normal).front[0][:3]
+        assert bool(color.max() > 0.3) == lit, (light, color)
+    added = new_light(1)
+    assert added.enabled and added.diffuse == added.specular == (1.0, 1.0, 1.0, 1.0)
+    assert added.ambient == Light(id=1).ambient and added.position == Light(id=1).position
+    code = program_text(dataclasses.replace(base, lights=(added,)))
+    assert "glLightfv(GL_LIGHT1, GL_DIFFUSE," in code and "glLightfv(GL_LIGHT1, GL_SPECULAR," in code

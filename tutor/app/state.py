@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ..scene import Scene, Transform, get_path, scene_from_dict, scene_to_dict, set_path
+from ..scene import Light, Scene, Transform, fields, get_path, scene_from_dict, scene_to_dict, set_path
 
 WHOLE_SCENE = ""  # an Edit whose path is "" replaces the whole scene
 
@@ -33,6 +33,13 @@ class Edit:
 
     def inverse(self) -> "Edit":
         return Edit(self.path, self.new, self.old)
+
+
+def new_light(lid: int) -> Light:
+    """GL_LIGHTlid as the editors' Add makes it: on, with the start its description gives (white
+    diffuse and specular, as GL_LIGHT0 has; GL's own default for GL_LIGHT1..7 is black, which
+    lights nothing but its ambient)."""
+    return Light(id=lid, enabled=True, **fields.starts(Light))
 
 
 class EditRefused(ValueError):

@@ -109,7 +109,9 @@ class FieldInfo:
     ``model.default_light_color``).  ``component_help``: help for one
     component (GL_POSITION's w).  ``modelview``: GL transforms the value by
     the modelview matrix current at the call (a light's position and spot
-    direction).
+    direction).  ``start``: the value the window gives the field of a newly added
+    one, where that is not the GL default (a new GL_LIGHT1..7's white diffuse and
+    specular, so that it lights something); None: the GL default.
     """
 
     kind: str
@@ -126,6 +128,7 @@ class FieldInfo:
     no_default: str = ""
     component_help: tuple[tuple[int, str, str], ...] = ()
     modelview: bool = False
+    start: Any = None
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -190,6 +193,11 @@ def info(cls: type, name: str) -> FieldInfo:
         if d.name == name:
             return d.info
     raise KeyError(f"{cls.__name__}.{name} has no description")
+
+
+def starts(cls: type) -> dict[str, Any]:
+    """The fields of a newly added ``cls`` that start away from their GL default, with their start."""
+    return {d.name: d.info.start for d in described(cls) if d.info.start is not None}
 
 
 def default_of(cls: type, name: str) -> Any:

@@ -211,12 +211,12 @@ class Light:
              "by the material's ambient.")
     diffuse: Color = gl_field(
         None, kind="color", gl="GL_DIFFUSE", call="glLightfv", label="diffuse", speed=_COLOR_SPEED,
-        per_light_default=True,
+        per_light_default=True, start=WHITE,
         help="GL_DIFFUSE of the light: scattered equally in all directions, scaled by max(N.L, 0); "
              "multiplied by the material's diffuse.")
     specular: Color = gl_field(
         None, kind="color", gl="GL_SPECULAR", call="glLightfv", label="specular", speed=_COLOR_SPEED,
-        per_light_default=True,
+        per_light_default=True, start=WHITE,
         help="GL_SPECULAR of the light: the highlight, scaled by max(N.H, 0)^shininess; multiplied by "
              "the material's specular.")
     spot_direction: Vec3 = gl_field(

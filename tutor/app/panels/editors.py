@@ -8,10 +8,11 @@ from imgui_bundle import imgui
 
 from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
                       object_materials, presets)
+from ...scene import fields
 from ...scene.fields import info
 from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
 from ...tessellation import CURVED
-from ..state import Edit, UiState, structure_key
+from ..state import Edit, UiState, new_light, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
@@ -30,10 +31,7 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             if not imgui.begin_tab_item(label)[0]:
                 continue
             if lid not in present:
-                imgui.text_colored(DIM, f"GL_LIGHT{lid} is not set up (GL defaults, disabled).")
-                if imgui.button(f"Add GL_LIGHT{lid}"):
-                    lights = tuple(sorted(scene.lights + (Light(id=lid, enabled=True, position=(0.0, 0.0, 1.0, 0.0)),), key=lambda L: L.id))
-                    edits.append(Edit("lights", scene.lights, lights))
+                _add_light(scene, lid, edits)
                 imgui.end_tab_item()
                 continue
             i = present[lid]
@@ -54,6 +52,27 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
                 edits.append(Edit("lights", scene.lights, scene.lights[:i] + scene.lights[i + 1 :]))
             imgui.end_tab_item()
         imgui.end_tab_bar()
+
+
+def _start_text(lid: int) -> str:
+    """What Add sets away from GL's defaults, in GL's words (empty when nothing)."""
+    new = new_light(lid)
+    changed = [d for d in fields.described(Light) if d.name in fields.starts(Light)
+               and getattr(new, d.name) != getattr(Light(id=lid), d.name)]
+    return ", ".join(f"{d.info.gl} ({', '.join(fields.fmt_number(v) for v in getattr(new, d.name))})" for d in changed)
+
+
+def _add_light(scene: Scene, lid: int, edits: list[Edit]) -> None:
+    imgui.text_colored(DIM, f"GL_LIGHT{lid} is not set up (GL defaults, disabled).")
+    if imgui.button(f"Add GL_LIGHT{lid}"):
+        lights = tuple(sorted(scene.lights + (new_light(lid),), key=lambda L: L.id))
+        edits.append(Edit("lights", scene.lights, lights))
+    start = _start_text(lid)
+    if start:
+        imgui.push_text_wrap_pos(0.0)
+        imgui.text_colored(DIM, f"Add turns it on with {start}: GL's defaults for GL_LIGHT{lid} are black, "
+                                "so it would add only its ambient. The code panel shows these calls.")
+        imgui.pop_text_wrap_pos()
 
 
 def _light_model(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
