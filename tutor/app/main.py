@@ -67,7 +67,6 @@ class App:
         self._idling = None  # fps idling as it was before a sweep turned it off
         self.frame_count = 0
         self.ui.recent = self._load_recent()
-        self.ui.save_path = path if path and os.path.sep in path or (path or "").endswith(".toml") else ""
         if offer_autosave:
             self._check_autosave()
         self.runner_params = self._runner_params(size, use_ini)
@@ -120,7 +119,6 @@ class App:
         self.ui.reset_view()
         self.ui.world_camera = world_camera(scene)
         self.ui.status = f"opened {path}"
-        self.ui.save_path = path if os.path.exists(path) else ""
         self._remember(path)
         if self.views is not None:
             self.views.forget_unused(scene)
@@ -134,11 +132,11 @@ class App:
         try:
             save_scene(self.doc.scene, path)
         except (OSError, SceneError) as e:
-            self.ui.status = f"cannot save {path}: {e}"
+            self.ui.status = f"cannot save {os.path.abspath(path)}: {e}"
             return False
         self.doc.path = path
         self.doc.saved_scene = self.doc.scene
-        self.ui.status = f"saved {path}"
+        self.ui.status = f"saved {os.path.abspath(path)}"
         self._remember(path)
         return True
 
@@ -147,9 +145,9 @@ class App:
 
         try:
             atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
-            self.ui.status = f"wrote {path}"
+            self.ui.status = f"wrote {os.path.abspath(path)}"
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = f"cannot write {os.path.abspath(path)}: {e.strerror or e}"
 
     def save_png(self, path: str) -> None:
         from ..render.headless import save_png
@@ -159,9 +157,9 @@ class App:
             return
         try:
             save_png(self.views.targets["screen"].read(), path)
-            self.ui.status = f"wrote {path}"
+            self.ui.status = f"wrote {os.path.abspath(path)}"
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = f"cannot write {os.path.abspath(path)}: {e.strerror or e}"
 
     # -- autosave --------------------------------------------------------------
     def _check_autosave(self) -> None:
@@ -345,6 +343,7 @@ class App:
         for hook in list(self.frame_hooks):
             hook(self)
         self._do_requests()
+        self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
             return

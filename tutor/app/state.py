@@ -360,10 +360,6 @@ class UiState:
     requests: list[tuple] = field(default_factory=list)  # (command, args...) for main to do
     status: str = ""
     widget_ids: dict[str, int] = field(default_factory=dict)  # field path -> imgui item id (tests)
-    open_path: str = ""
-    save_path: str = ""
-    export_path: str = ""
-    png_path: str = "screen.png"
     file_problems: list[str] = field(default_factory=list)
     recent: list[str] = field(default_factory=list)
     autosave_offer: Any = None  # a Scene offered back at start
@@ -378,6 +374,12 @@ class UiState:
     accuracy: AccuracyState = field(default_factory=AccuracyState)
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
+    doc_path: str | None = None  # the open scene's file or preset name (the file dialogs start beside it)
+    native_dialog: Any = None  # (dialogs.Kind, the system dialog under way), polled each frame
+    dialog_folder: str = ""  # the typed-path dialog's folder and file name
+    dialog_name: str = ""
+    help_page: str | None = None  # the Help window's page, None: closed
+    about: dict = field(default_factory=dict)  # "About": versions, the GL renderer, where files go
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

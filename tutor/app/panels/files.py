@@ -1,15 +1,18 @@
-"""Menus and modal dialogs: open, save, recent files, presets, export C, screenshot, autosave."""
+"""Menus and modal dialogs: open, save, recent files, presets (by title), export C, screenshot, autosave;
+the file dialogs themselves are tutor.app.dialogs."""
 
 from __future__ import annotations
 
 from imgui_bundle import imgui
 
 from ...scene import Scene, presets
+from .. import dialogs as file_dialogs
 from ..state import Edit, UiState
 from .widgets import ERROR
 
-OPEN, SAVE_AS, EXPORT, PNG, PROBLEMS, AUTOSAVE = (
-    "Open scene", "Save scene as", "Export C program", "Save screen view as PNG", "Cannot open", "Restore autosave?")
+OPEN, SAVE_AS, EXPORT, PNG = (k.title for k in (file_dialogs.OPEN, file_dialogs.SAVE_AS, file_dialogs.EXPORT,
+                                                 file_dialogs.PNG))
+PROBLEMS, AUTOSAVE = "Cannot open", "Restore autosave?"
 
 
 def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edit]:
@@ -18,7 +21,7 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
             ui.popup = OPEN
         if imgui.begin_menu("Open preset"):
             for name in presets.scene_names():
-                if imgui.menu_item(name, "", False)[0]:
+                if imgui.menu_item(f"{presets.scene_title(name)}##{name}", name, False)[0]:
                     ui.request("open", name)
             imgui.end_menu()
         if imgui.begin_menu("Recent", bool(ui.recent)):
@@ -48,32 +51,16 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
     return []
 
 
-def _path_dialog(name: str, ui: UiState, attr: str, button: str, command: str) -> None:
-    if imgui.begin_popup_modal(name, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("File (or, to open, a preset name):" if command == "open" else "File:")
-        imgui.set_next_item_width(imgui.get_font_size() * 28)
-        if imgui.is_window_appearing():
-            imgui.set_keyboard_focus_here()
-        enter, value = imgui.input_text(f"##{attr}", getattr(ui, attr), imgui.InputTextFlags_.enter_returns_true)
-        setattr(ui, attr, value)
-        if imgui.button(button) or enter:
-            if value.strip():
-                ui.request(command, value.strip())
-            imgui.close_current_popup()
-        imgui.same_line()
-        if imgui.button("Cancel") or imgui.is_key_pressed(imgui.Key.escape):
-            imgui.close_current_popup()
-        imgui.end_popup()
-
-
 def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     if ui.popup:
-        imgui.open_popup(ui.popup)
+        if ui.popup in file_dialogs.KINDS:
+            file_dialogs.start(file_dialogs.KINDS[ui.popup], ui)
+        else:
+            imgui.open_popup(ui.popup)
         ui.popup = ""
-    _path_dialog(OPEN, ui, "open_path", "Open", "open")
-    _path_dialog(SAVE_AS, ui, "save_path", "Save", "save")
-    _path_dialog(EXPORT, ui, "export_path", "Export", "export_c")
-    _path_dialog(PNG, ui, "png_path", "Save", "png")
+    file_dialogs.poll(ui)
+    for kind in file_dialogs.KINDS.values():
+        file_dialogs.typed(kind, ui)
     if imgui.begin_popup_modal(PROBLEMS, None, imgui.WindowFlags_.always_auto_resize)[0]:
         imgui.text("The scene was not opened; the open scene is unchanged.")
         for p in ui.file_problems[:40]:
