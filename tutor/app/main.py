@@ -358,11 +358,13 @@ class App:
     def _post_init(self) -> None:
         import moderngl
 
+        from .panels import help_pages
         from .views import Views
 
         self.ctx = moderngl.create_context()
         self.views = Views(self.ctx)
         self.ui.terms_available = self.views.terms
+        self.ui.about = help_pages.about(self.ctx.info, self.config)
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic() + AUTOSAVE_DELAY)  # flush a pending autosave
@@ -394,10 +396,11 @@ class App:
             self.ui.popup = "Open scene"
 
     def _show_gui(self) -> None:
-        from .panels import files
+        from .panels import files, help_pages
 
         self._shortcuts()
         self.apply(files.dialogs(self.doc.scene, self.ui))
+        self.apply(help_pages.show(self.doc.scene, self.ui))
         if not imgui.is_any_item_active():
             self.doc.history.seal()  # a drag ended: the next edit is a new undo step
             self.ui.active_field = None
@@ -410,9 +413,10 @@ class App:
         return gui
 
     def _menus(self) -> None:
-        from .panels import files
+        from .panels import files, help_pages
 
         files.menus(self.doc.scene, self.ui, self.doc.history.can_undo(), self.doc.history.can_redo())
+        help_pages.menu(self.ui)
 
     def _status(self) -> None:
         name = self.doc.path or "(untitled)"
