@@ -426,6 +426,7 @@ class App:
             imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
+        from . import layout
         from .panels import chart, code, editors, inspector, views as view_panels
 
         rp = hello_imgui.RunnerParams()
@@ -482,11 +483,12 @@ class App:
         def code_panel(scene, ui):
             return code.show(scene, ui, self.mono_font)
 
+        views_ratio, editors_ratio = layout.split_ratios(size[0], self.doc.scene)
         splits = [
-            hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, 0.34),
+            hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, views_ratio),
             hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
-            hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, 0.36),
-            hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
+            hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, editors_ratio),
+            hello_imgui.DockingSplit("MainDockSpace", "InspectorSpace", imgui.Dir.down, layout.INSPECTOR_RATIO),
         ]
         windows = [
             hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),

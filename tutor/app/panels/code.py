@@ -2,25 +2,39 @@
 
 from __future__ import annotations
 
+import textwrap
+
 from imgui_bundle import imgui
 
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
-from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
+from .widgets import COMMENT, ERROR, NumberSpec, code_number, hint, pop_code_style, push_code_style
 
-_CACHE: dict = {"scene": None, "lines": [], "specs": {}}
+_CACHE: dict = {"scene": None, "columns": None, "lines": [], "specs": {}}
 
 
-def _lines(scene: Scene):
-    """The spans split into lines: [(is_comment, [(text, field, spec), ...]), ...].
+def _wrap_comment(text: str, columns: int) -> list[str]:
+    """A comment line longer than ``columns`` as several, broken between words (the code's
+    other lines are never broken: the panel opens wide enough for them, see tutor.app.layout)."""
+    if len(text) <= columns:
+        return [text]
+    indent = text[: len(text) - len(text.lstrip())]
+    out = textwrap.wrap(text.strip(), max(columns - len(indent), 20), break_long_words=False,
+                        subsequent_indent="   ")
+    return [indent + line for line in out]
 
-    Cached per scene (scenes are immutable): a frame that shows the same scene
+
+def _lines(scene: Scene, columns: int):
+    """The spans split into lines: [(is_comment, [(text, field, spec), ...]), ...], comment
+    lines wrapped to ``columns`` characters.
+
+    Cached per scene (scenes are immutable) and width: a frame that shows the same scene
     does no codegen, no field lookups and no formatting.  A number's
     NumberSpec is made when its line is first drawn (see _spec): a drag makes
     a new scene every frame, and most of the lines are scrolled out of view.
     """
-    if _CACHE["scene"] is scene:
+    if _CACHE["scene"] is scene and _CACHE["columns"] == columns:
         return _CACHE["lines"]
     raw: list[list[tuple[str, str | None]]] = [[]]
     for span in snippet_spans(scene):
@@ -36,8 +50,13 @@ def _lines(scene: Scene):
     lines = []
     for line in raw:
         is_comment = bool(line) and line[0][1] is None and line[0][0].lstrip().startswith("/*")
-        lines.append((is_comment, line))
-    _CACHE["scene"], _CACHE["lines"], _CACHE["specs"] = scene, lines, {}
+        if is_comment and len(line) == 1:
+            lines += [(True, [(part, None)]) for part in _wrap_comment(line[0][0], columns)]
+        else:
+            lines.append((is_comment, line))
+    if _CACHE["scene"] is not scene:
+        _CACHE["specs"] = {}
+    _CACHE["scene"], _CACHE["columns"], _CACHE["lines"] = scene, columns, lines
     return lines
 
 
@@ -76,7 +95,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.text_colored(ERROR, ui.error)
         imgui.pop_text_wrap_pos()
     else:
-        imgui.text_colored(COMMENT, "Press on a number and drag to change it; ctrl-click or double-click to type; hover for help.")
+        hint("Press on a number and drag to change it; ctrl-click or double-click to type; hover for help.")
     # one-click toggles: where each light's GL_POSITION call goes
     for i, light in enumerate(scene.lights):
         if i:
@@ -91,9 +110,11 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     if mono_font is not None:
         imgui.push_font(mono_font, 0.0)
     imgui.begin_child("code", imgui.ImVec2(0, 0), 0, imgui.WindowFlags_.horizontal_scrollbar)
+    ui.widget_ids["window:code"] = imgui.internal.get_current_window().id_
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
     push_code_style()
-    lines = _lines(scene)
+    columns = int((imgui.get_content_region_avail().x - imgui.get_style().scrollbar_size) // imgui.calc_text_size("M").x)
+    lines = _lines(scene, max(columns, 20))
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
     clipper = imgui.ListClipper()

@@ -28,10 +28,12 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
     imgui.text_colored(DIM, "object-space point " + ", ".join(f"{v:.3f}" for v in p.position))
     imgui.text_colored(DIM, "normal " + ", ".join(f"{v:.3f}" for v in p.normal))
     ui.inspector_rows = []
-    flags = imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.row_bg | imgui.TableFlags_.sizing_fixed_fit
+    flags = (imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.borders_inner_v | imgui.TableFlags_.row_bg
+             | imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.resizable)
     if imgui.begin_table("terms", 6, flags):
-        for h in ("term", "", "R", "G", "B", "how"):
+        for h in ("term", "", "R", "G", "B"):
             imgui.table_setup_column(h)
+        imgui.table_setup_column("how", imgui.TableColumnFlags_.width_stretch)
         imgui.table_headers_row()
         for label, rgba, extra in ins["rows"]:
             imgui.table_next_row()

@@ -9,7 +9,7 @@ from imgui_bundle import imgui
 
 from ...scene import Scene
 from ..state import Edit, UiState, spin_by
-from .widgets import DIM
+from .widgets import hint
 
 TERM_LABELS = {
     "all": "everything",
@@ -61,7 +61,7 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
     if imgui.small_button("reset spin/zoom"):
         ui.spin, ui.zoom = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), 1.0
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
+    hint("drag: spin  wheel: zoom  click: why this color")
     pos, w, h = _image_area("screen", ui)
     io = imgui.get_io()
     travel = _travel("screen")
@@ -91,7 +91,7 @@ def world(scene: Scene, ui: UiState) -> list[Edit]:
         ui.world_camera = None
         ui.request("frame_world")
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan")
+    hint("drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan")
     pos, w, h = _image_area("world", ui)
     io = imgui.get_io()
     cam = ui.world_camera

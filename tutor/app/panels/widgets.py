@@ -16,6 +16,21 @@ ERROR = imgui.ImVec4(1.0, 0.35, 0.3, 1.0)
 DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
 
 
+def hint(text: str) -> None:
+    """A dim hint: the whole text where it fits on the rest of the line, else "(?)" with the
+    text as its tooltip (never a hint cut mid-word)."""
+    if imgui.calc_text_size(text).x <= imgui.get_content_region_avail().x:
+        imgui.text_colored(DIM, text)
+        return
+    imgui.text_colored(DIM, "(?)")
+    if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+        imgui.begin_tooltip()
+        imgui.push_text_wrap_pos(imgui.get_font_size() * 30)
+        imgui.text_unformatted(text)
+        imgui.pop_text_wrap_pos()
+        imgui.end_tooltip()
+
+
 def tooltip_for(scene: Scene, path: str) -> None:
     if not imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
         return
