@@ -48,10 +48,28 @@ def tooltip_for(scene: Scene, path: str) -> None:
     imgui.end_tooltip()
 
 
+_typing: dict[str, str] = {}  # field path -> its typed text, while a number is typed (ctrl-click)
+
+
 def _mark(ui: UiState, path: str) -> None:
     ui.widget_ids[path] = imgui.get_item_id()
     if imgui.is_item_active():
         ui.active_field = path
+    _refuse_empty(ui, path)
+
+
+def _refuse_empty(ui: UiState, path: str) -> None:
+    """A number typed empty is refused with the reason, like any bad value (imgui keeps the old
+    value silently); Esc is a cancel, not an entry."""
+    active = imgui.internal.get_active_id()
+    if imgui.is_item_active() and active and imgui.internal.temp_input_is_active(active):
+        state = imgui.internal.get_input_text_state(active)
+        if state is not None:
+            _typing[path] = state.get_text()
+    elif path in _typing and not imgui.is_item_active():
+        text = _typing.pop(path)
+        if not text.strip() and not imgui.is_key_pressed(imgui.Key.escape):
+            ui.error = f"refused: {path}: an empty entry is not a number (the value is unchanged)"
 
 
 def _fmt_for(text: str) -> str:
