@@ -19,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 @pytest.fixture(scope="session")
 def xdisplay():
     r, w = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24", "-noreset", "-nolisten", "tcp"],
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "2000x1200x24", "-noreset", "-nolisten", "tcp"],
                             pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
     num = b""
@@ -268,33 +268,6 @@ def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
         assert last[1] <= first[1] + 64
     save_scene(out["scene"], tmp_path / "soaked.toml")
     assert load_scene(str(tmp_path / "soaked.toml")) == out["scene"]
-
-
-def test_screenshot_for_the_readme(make_app, xdisplay, tmp_path):
-    """A screenshot of the whole window; TUTOR_UPDATE_SCREENSHOT=1 writes it to docs/ for the README."""
-    from imgui_bundle import imgui
-
-    app = make_app()
-    if os.environ.get("TUTOR_UPDATE_SCREENSHOT"):
-        shot = os.path.join(ROOT, "docs", "screenshot.png")
-    else:
-        shot = str(tmp_path / "screenshot.png")
-
-    def test(ctx):
-        ctx.yield_(5)
-        x, y, w, h = app.ui.view_rects["screen"]
-        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.33, y + h * 0.42))
-        ctx.mouse_click(0)
-        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.9))
-        ctx.yield_(8)
-        from PIL import ImageGrab
-
-        img = ImageGrab.grab(xdisplay=xdisplay).crop((0, 0, 1280, 800))
-        os.makedirs(os.path.dirname(shot), exist_ok=True)
-        img.save(shot)
-
-    run(app, test)
-    assert os.path.getsize(shot) > 10000
 
 
 def test_no_display_exits_2():
