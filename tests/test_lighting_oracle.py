@@ -101,6 +101,8 @@ def test_negative_control_catches_a_broken_term(oracle, monkeypatch):
     for scene, P, N, C in _random_cases(seed=7, count=40):
         sh, f, b, mf, mb = _compare(scene, P, N, C)
         worst = max(worst, np.abs(f - sh.front).max(axis=1)[~mf].max(initial=0.0))
+        if worst > 10 * TOLERANCE:
+            break  # caught: the states left cannot change the outcome (each costs Mesa a compile)
     assert worst > 10 * TOLERANCE, f"a 2% error in the specular/spot exponent went unnoticed ({worst:.2g})"
 
 
