@@ -281,3 +281,19 @@ def test_subprocess_no_arguments_and_bad_command():
     assert r.returncode == 1 and "Traceback" not in r.stderr
     r = run_sub("presets")
     assert r.returncode == 0 and "scenes:" in r.stdout and "materials:" in r.stdout
+
+
+def test_no_display_line_gives_this_python_under_xvfb_run_with_the_same_arguments(tmp_path):
+    """One line, exit 2, and a command that needs nothing on PATH but xvfb-run: this very Python
+    (quoted for the shell) running the tutor with the arguments given."""
+    import shlex
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["PYTHONPATH"] = str(ROOT)
+    r = subprocess.run([sys.executable, "-m", "tutor", "open", "my scene.toml"], cwd=tmp_path, env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no display" in lines[0]
+    command = shlex.split(lines[0].rsplit("`", 2)[1])
+    assert command[:2] == ["xvfb-run", "-a"] and command[4:] == [sys.executable, "-m", "tutor", "open", "my scene.toml"]

@@ -8,6 +8,8 @@ and each preset with its title and notes from the preset's file.
 
 from __future__ import annotations
 
+import os
+
 from imgui_bundle import imgui
 
 from ...scene import Light, LightModel, Material, Scene, State, fields, load_scene, presets
@@ -120,6 +122,7 @@ def _files(ui: UiState) -> None:
              "open scene's folder (the folder the tutor was started from for a preset or a new scene) and shows "
              "the full path. A relative path, on the command line or typed, means the folder the tutor was "
              "started from.")
+    imgui.text(f"The tutor was started from: {os.getcwd()}")
     config = ui.about.get("config", "")
     imgui.text("The tutor's own files:")
     for name, what in (("autosave.toml", "the scene with unsaved edits, offered back after a crash"),
