@@ -120,6 +120,51 @@ def test_export_dialog_without_a_system_dialog_types_a_path_with_a_default(make_
     assert not (elsewhere / "light.png").exists()  # cancelled
 
 
+def test_export_through_the_system_dialog(make_app, tmp_path, monkeypatch):
+    """With a dialog program on PATH (a stand-in zenity that logs its arguments and answers a
+    path) the export goes through portable-file-dialogs: asked with the default name in the
+    scene's folder, polled until it answers, then written where it answered."""
+    import time
+
+    from tutor.app import dialogs
+    from tutor.scene import load_scene, save_scene
+
+    bin_dir, folder = tmp_path / "bin", tmp_path / "scenes"
+    bin_dir.mkdir()
+    folder.mkdir()
+    answer = tmp_path / "chosen" / "picked.c"
+    answer.parent.mkdir()
+    log = tmp_path / "zenity.log"
+    zenity = bin_dir / "zenity"
+    zenity.write_text(f'#!/bin/sh\necho "$@" >> "{log}"\nsleep 0.2\necho "{answer}"\n')
+    zenity.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.delenv("TUTOR_NO_NATIVE_DIALOG", raising=False)
+    scene_file = folder / "mine.toml"
+    save_scene(load_scene("hw5"), scene_file)
+    app = make_app(str(scene_file))
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.ui.popup = dialogs.EXPORT.title
+        ctx.yield_(1)
+        out["pending"] = app.ui.native_dialog is not None
+        out["modal"] = ctx.item_exists(f"//{dialogs.EXPORT.title}/Export")
+        deadline = time.monotonic() + 20
+        while app.ui.native_dialog is not None and time.monotonic() < deadline:
+            ctx.yield_(1)
+        ctx.yield_(3)
+        out["status"] = app.ui.status
+
+    run(app, test)
+    assert dialogs.native_available()
+    assert out["pending"] and not out["modal"]
+    assert str(folder / "mine.c") in log.read_text()
+    assert answer.read_text().startswith("/*")
+    assert out["status"] == f"wrote {answer}"
+
+
 @pytest.mark.parametrize("field, typed", [("objects[0].material.shininess", 42.0),
                                           ("lights[0].spot_direction[0]", 0.5)])
 def test_a_typed_empty_entry_is_refused(make_app, field, typed):
