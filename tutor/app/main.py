@@ -503,7 +503,9 @@ class App:
             w.can_be_closed = False
         rp.docking_params.docking_splits = splits
         rp.docking_params.dockable_windows = windows
-        rp.docking_params.layout_name = "tutor"
+        # renamed when the default layout changes: hello_imgui keeps a saved layout per name in
+        # layout.ini, and one saved by an older tutor would be restored over the new default
+        rp.docking_params.layout_name = "tutor-2"
         return rp
 
     def add_ons(self) -> immapp.AddOnsParams:
