@@ -4,7 +4,7 @@ The command panel is given the width of the widest code line of the scene the
 window opens on (its comments wrap to the panel, see ``panels/code.py``), as
 far as the views and the editors keep their smallest useful widths; the views
 and the editors share what is left.  "Why this color" sits under the code, as
-wide as it.  Plain numbers, no imgui: ``main.py`` turns them into docking splits.
+wide as it.  :func:`docking_splits` turns the numbers into hello_imgui's splits.
 """
 
 from __future__ import annotations
@@ -12,6 +12,9 @@ from __future__ import annotations
 from ..codegen import snippet_text
 from ..scene import Scene
 
+# Renamed when the default layout changes: hello_imgui keeps a saved layout per name in
+# layout.ini, and one saved by an older tutor would be restored over the new default.
+NAME = "tutor-2"
 CODE_CHAR_PX = 8.0  # Inconsolata at 16 px: every character is half an em wide
 CODE_MARGIN_PX = 40.0  # the window's padding and the scroll bar
 MIN_VIEWS_PX = 300.0
@@ -41,3 +44,17 @@ def split_ratios(width: float, scene: Scene) -> tuple[float, float]:
     what the views leave."""
     views, code, editors = column_widths(width, code_columns(scene))
     return views / width, editors / (code + editors)
+
+
+def docking_splits(width: float, scene: Scene) -> list:
+    """hello_imgui's splits: the views left (the world view under the screen view), the
+    editors right, "Why this color" under the code."""
+    from imgui_bundle import hello_imgui, imgui
+
+    views, editors = split_ratios(width, scene)
+    return [
+        hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, views),
+        hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
+        hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, editors),
+        hello_imgui.DockingSplit("MainDockSpace", "InspectorSpace", imgui.Dir.down, INSPECTOR_RATIO),
+    ]

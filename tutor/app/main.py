@@ -483,13 +483,6 @@ class App:
         def code_panel(scene, ui):
             return code.show(scene, ui, self.mono_font)
 
-        views_ratio, editors_ratio = layout.split_ratios(size[0], self.doc.scene)
-        splits = [
-            hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, views_ratio),
-            hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
-            hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, editors_ratio),
-            hello_imgui.DockingSplit("MainDockSpace", "InspectorSpace", imgui.Dir.down, layout.INSPECTOR_RATIO),
-        ]
         windows = [
             hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
             hello_imgui.DockableWindow("World-space view", "WorldSpace", self._panel(view_panels.world)),
@@ -501,11 +494,9 @@ class App:
         ]
         for w in windows:
             w.can_be_closed = False
-        rp.docking_params.docking_splits = splits
+        rp.docking_params.docking_splits = layout.docking_splits(size[0], self.doc.scene)
         rp.docking_params.dockable_windows = windows
-        # renamed when the default layout changes: hello_imgui keeps a saved layout per name in
-        # layout.ini, and one saved by an older tutor would be restored over the new default
-        rp.docking_params.layout_name = "tutor-2"
+        rp.docking_params.layout_name = layout.NAME
         return rp
 
     def add_ons(self) -> immapp.AddOnsParams:
