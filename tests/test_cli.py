@@ -4,6 +4,7 @@ bad file, a one-line summary and exit 0 on good ones, and never a traceback, wha
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -207,6 +208,28 @@ def test_presets_lists_scenes_and_materials(capsys):
         assert name in out
 
 
+def test_presets_columns_line_up(capsys):
+    """Every title starts in one column, whatever the length of the names; so do the materials."""
+    from tutor.scene import load_scene
+
+    assert main(["presets"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    scenes = lines[1 : lines.index("materials:")]
+    names = presets.scene_names()
+    assert len(scenes) == len(names)
+    starts = set()
+    for line, name in zip(scenes, names):
+        title = load_scene(name).title
+        assert line.startswith(f"  {name} ") and line.endswith(title)
+        starts.add(len(line) - len(title))
+    assert len(starts) == 1 and starts.pop() >= 2 + max(map(len, names)) + 1
+    table = lines[lines.index("materials:") + 1 :]
+    assert sum((line.split() for line in table), []) == presets.material_names()
+    columns = [[m.start() for m in re.finditer(r"\S+", line)] for line in table]
+    for cols in columns:
+        assert cols == columns[0][: len(cols)]  # each name starts where the first row's does
+
+
 # -- as a subprocess (the real entry point, real stdout/stderr) ------------------------------------
 
 
@@ -258,3 +281,19 @@ def test_subprocess_no_arguments_and_bad_command():
     assert r.returncode == 1 and "Traceback" not in r.stderr
     r = run_sub("presets")
     assert r.returncode == 0 and "scenes:" in r.stdout and "materials:" in r.stdout
+
+
+def test_no_display_line_gives_this_python_under_xvfb_run_with_the_same_arguments(tmp_path):
+    """One line, exit 2, and a command that needs nothing on PATH but xvfb-run: this very Python
+    (quoted for the shell) running the tutor with the arguments given."""
+    import shlex
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["PYTHONPATH"] = str(ROOT)
+    r = subprocess.run([sys.executable, "-m", "tutor", "open", "my scene.toml"], cwd=tmp_path, env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no display" in lines[0]
+    command = shlex.split(lines[0].rsplit("`", 2)[1])
+    assert command[:2] == ["xvfb-run", "-a"] and command[4:] == [sys.executable, "-m", "tutor", "open", "my scene.toml"]

@@ -19,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 @pytest.fixture(scope="session")
 def xdisplay():
     r, w = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24", "-noreset", "-nolisten", "tcp"],
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "2000x1200x24", "-noreset", "-nolisten", "tcp"],
                             pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
     num = b""
@@ -270,33 +270,6 @@ def test_soak_2000_edits_no_gpu_growth(make_app, tmp_path):
     assert load_scene(str(tmp_path / "soaked.toml")) == out["scene"]
 
 
-def test_screenshot_for_the_readme(make_app, xdisplay, tmp_path):
-    """A screenshot of the whole window; TUTOR_UPDATE_SCREENSHOT=1 writes it to docs/ for the README."""
-    from imgui_bundle import imgui
-
-    app = make_app()
-    if os.environ.get("TUTOR_UPDATE_SCREENSHOT"):
-        shot = os.path.join(ROOT, "docs", "screenshot.png")
-    else:
-        shot = str(tmp_path / "screenshot.png")
-
-    def test(ctx):
-        ctx.yield_(5)
-        x, y, w, h = app.ui.view_rects["screen"]
-        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.33, y + h * 0.42))
-        ctx.mouse_click(0)
-        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.9))
-        ctx.yield_(8)
-        from PIL import ImageGrab
-
-        img = ImageGrab.grab(xdisplay=xdisplay).crop((0, 0, 1280, 800))
-        os.makedirs(os.path.dirname(shot), exist_ok=True)
-        img.save(shot)
-
-    run(app, test)
-    assert os.path.getsize(shot) > 10000
-
-
 def test_no_display_exits_2():
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     r = subprocess.run([sys.executable, "-m", "tutor"], env=env, capture_output=True, text=True, timeout=60, cwd=ROOT)
@@ -305,12 +278,30 @@ def test_no_display_exits_2():
     assert len(lines) == 1 and "no display" in lines[0] and "tutor render" in lines[0] and "xvfb-run" in lines[0]
 
 
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="needs xvfb-run")
+def test_no_display_command_works_as_typed(tmp_path):
+    """The command the no-display line gives runs the window when typed into a shell, from any folder."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["GL_TUTOR_CONFIG_DIR"] = str(tmp_path / "config")
+    r = subprocess.run([sys.executable, "-m", "tutor", "--frames", "2", "light"], env=env, capture_output=True,
+                       text=True, timeout=60, cwd=ROOT)
+    assert r.returncode == 2
+    command = r.stderr.strip().rsplit("`", 2)[1]
+    assert command.startswith("xvfb-run ") and command.endswith(" --frames 2 light")
+    env["PYTHONPATH"] = ROOT  # this checkout's tutor, as `python -m tutor` from the root finds it
+    r = subprocess.run(command, shell=True, env=env, capture_output=True, text=True, timeout=180, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "light: 2 frames" in r.stdout
+
+
 def test_frames_stats(xdisplay, tmp_path):
     env = dict(os.environ, GL_TUTOR_CONFIG_DIR=str(tmp_path))
     r = subprocess.run([sys.executable, "-m", "tutor", "--frames", "20", "--stats", "light"], env=env,
                        capture_output=True, text=True, timeout=180, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     assert "p50" in r.stdout and "p99" in r.stdout and "programs compiled during the drag: 0" in r.stdout
+    first = [line for line in r.stdout.splitlines() if "time to the first frame:" in line]
+    assert len(first) == 1 and 0.0 < float(first[0].split(":")[1].split()[0]) < 180.0
 
 
 def test_layout_and_autosave_persist(make_app, tmp_path):

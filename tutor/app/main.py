@@ -199,11 +199,11 @@ class App:
         try:
             save_scene(self.doc.scene, path)
         except (OSError, SceneError) as e:
-            self.ui.status = f"cannot save {path}: {e}"
+            self.ui.status = f"cannot save {os.path.abspath(path)}: {e}"
             return False
         self.doc.path = path
         self.doc.saved_scene = self.doc.scene
-        self.ui.status = f"saved {path}"
+        self.ui.status = f"saved {os.path.abspath(path)}"
         self._remember(path)
         return True
 
@@ -212,9 +212,9 @@ class App:
 
         try:
             atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
-            self.ui.status = f"wrote {path}"
+            self.ui.status = f"wrote {os.path.abspath(path)}"
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = f"cannot write {os.path.abspath(path)}: {e.strerror or e}"
 
     def save_png(self, path: str) -> None:
         from ..render.headless import save_png
@@ -224,9 +224,9 @@ class App:
             return
         try:
             save_png(self.views.targets["screen"].read(), path)
-            self.ui.status = f"wrote {path}"
+            self.ui.status = f"wrote {os.path.abspath(path)}"
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = f"cannot write {os.path.abspath(path)}: {e.strerror or e}"
 
     # -- autosave --------------------------------------------------------------
     def _autosave_off(self, reason: str) -> None:
@@ -434,6 +434,7 @@ class App:
         for hook in list(self.frame_hooks):
             hook(self)
         self._do_requests()
+        self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
             return
@@ -448,10 +449,12 @@ class App:
     def _post_init(self) -> None:
         import moderngl
 
+        from .panels import help_pages
         from .view_targets import Views
 
         self.ctx = moderngl.create_context()
         self.views = Views(self.ctx)
+        self.ui.about = help_pages.about(self.ctx.info, self.config)
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic(), flush=True)  # a pending autosave is written now
@@ -485,10 +488,11 @@ class App:
             self.ui.popup = "Open scene"
 
     def _show_gui(self) -> None:
-        from .panels import files
+        from .panels import files, help_pages
 
         self._shortcuts()
         self.apply(files.dialogs(self.doc.scene, self.ui))
+        self.apply(help_pages.show(self.doc.scene, self.ui))
         if not imgui.is_any_item_active():
             self.doc.history.seal()  # a drag ended: the next edit is a new undo step
             self.ui.active_field = None
@@ -501,9 +505,10 @@ class App:
         return gui
 
     def _menus(self) -> None:
-        from .panels import files
+        from .panels import files, help_pages
 
         files.menus(self.doc.scene, self.ui, self.doc.history.can_undo(), self.doc.history.can_redo())
+        help_pages.menu(self.ui)
 
     def _status(self) -> None:
         name = self.doc.path or "(untitled)"
@@ -516,6 +521,7 @@ class App:
             imgui.text_colored(imgui.ImVec4(1.0, 0.7, 0.2, 1.0), "   " + self.ui.autosave_warning)
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
+        from . import layout
         from .panels import chart, code, editors, inspector, views as view_panels
 
         rp = hello_imgui.RunnerParams()
@@ -572,12 +578,6 @@ class App:
         def code_panel(scene, ui):
             return code.show(scene, ui, self.mono_font)
 
-        splits = [
-            hello_imgui.DockingSplit("MainDockSpace", "LeftSpace", imgui.Dir.left, 0.34),
-            hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
-            hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, 0.36),
-            hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
-        ]
         windows = [
             hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
             hello_imgui.DockableWindow("World-space view", "WorldSpace", self._panel(view_panels.world)),
@@ -589,9 +589,9 @@ class App:
         ]
         for w in windows:
             w.can_be_closed = False
-        rp.docking_params.docking_splits = splits
+        rp.docking_params.docking_splits = layout.docking_splits(size[0], self.doc.scene)
         rp.docking_params.dockable_windows = windows
-        rp.docking_params.layout_name = "tutor"
+        rp.docking_params.layout_name = layout.NAME
         return rp
 
     def add_ons(self) -> immapp.AddOnsParams:
@@ -601,11 +601,18 @@ class App:
         immapp.run(self.runner_params, self.add_ons())
 
 
-def no_display_message() -> str | None:
+def no_display_message(argv: list[str] | None = None) -> str | None:
+    """The one line saying there is no display, with a command that works as typed: this very
+    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments."""
     if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
         return None
+    import shlex
+
+    args = sys.argv[1:] if argv is None else argv
+    cmd = shlex.join(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m", "tutor", *args])
     return ("tutor: no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); render headless with "
-            "`tutor render SCENE -o out.png`, or run the window under a virtual display: `xvfb-run tutor`")
+            f"`{shlex.join([sys.executable, '-m', 'tutor', 'render', 'SCENE', '-o', 'out.png'])}`, or run the "
+            f"window on a virtual display: `{cmd}`")
 
 
 def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:

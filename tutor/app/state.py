@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from pyrr import quaternion
 
-from ..scene import Scene, Transform, scene_from_dict, scene_to_dict, set_path
+from ..scene import Light, Scene, Transform, fields, scene_from_dict, scene_to_dict, set_path
 from ..scene.numbers import as_float32
 
 WHOLE_SCENE = ""  # an Edit whose path is "" replaces the whole scene
@@ -35,6 +35,13 @@ class Edit:
 
     def inverse(self) -> "Edit":
         return Edit(self.path, self.new, self.old)
+
+
+def new_light(lid: int) -> Light:
+    """GL_LIGHTlid as the editors' Add makes it: on, with the start its description gives (white
+    diffuse and specular, as GL_LIGHT0 has; GL's own default for GL_LIGHT1..7 is black, which
+    lights nothing but its ambient)."""
+    return Light(id=lid, enabled=True, **fields.starts(Light))
 
 
 class EditRefused(ValueError):
@@ -353,16 +360,13 @@ class UiState:
     requests: list[tuple] = field(default_factory=list)  # (command, args...) for main to do
     status: str = ""
     widget_ids: dict[str, int] = field(default_factory=dict)  # field path -> imgui item id (tests)
-    open_path: str = ""
-    save_path: str = ""
-    export_path: str = ""
-    png_path: str = "screen.png"
     file_problems: list[str] = field(default_factory=list)
     recent: list[str] = field(default_factory=list)
     autosave_offer: Any = None  # a Scene offered back at start
     autosave_warning: str = ""  # why autosave is off (shown in the status bar while it is)
     notices: list[str] = field(default_factory=list)  # messages shown one at a time in a modal
     pending_open: dict | None = None  # {"path", "scene", "save_to"}: an Open waiting on save / discard / cancel
+    save_path: str = ""  # the file the unsaved-changes question saves to, when the scene has none
     selected_object: int = 0
     selected_light: int = 0
     active_field: str | None = None  # the number being dragged (coalescing key)
@@ -374,6 +378,12 @@ class UiState:
     accuracy: AccuracyState = field(default_factory=AccuracyState)
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
+    doc_path: str | None = None  # the open scene's file or preset name (the file dialogs start beside it)
+    native_dialog: Any = None  # (dialogs.Kind, the system dialog under way), polled each frame
+    dialog_folder: str = ""  # the typed-path dialog's folder and file name
+    dialog_name: str = ""
+    help_page: str | None = None  # the Help window's page, None: closed
+    about: dict = field(default_factory=dict)  # "About": versions, the GL renderer, where files go
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

@@ -25,6 +25,21 @@ def _warnings(scene: Scene, path: str) -> list[str]:
     return warnings_at(_warned[1], path)
 
 
+def hint(text: str) -> None:
+    """A dim hint: the whole text where it fits on the rest of the line, else "(?)" with the
+    text as its tooltip (never a hint cut mid-word)."""
+    if imgui.calc_text_size(text).x <= imgui.get_content_region_avail().x:
+        imgui.text_colored(DIM, text)
+        return
+    imgui.text_colored(DIM, "(?)")
+    if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+        imgui.begin_tooltip()
+        imgui.push_text_wrap_pos(imgui.get_font_size() * 30)
+        imgui.text_unformatted(text)
+        imgui.pop_text_wrap_pos()
+        imgui.end_tooltip()
+
+
 def tooltip_for(scene: Scene, path: str) -> None:
     """The field's help on hover; a "(!)" beside it, with the reason, where GL leaves its result undefined."""
     warned = _warnings(scene, path)
@@ -51,10 +66,28 @@ def tooltip_for(scene: Scene, path: str) -> None:
     imgui.end_tooltip()
 
 
+_typing: dict[str, str] = {}  # field path -> its typed text, while a number is typed (ctrl-click)
+
+
 def _mark(ui: UiState, path: str) -> None:
     ui.widget_ids[path] = imgui.get_item_id()
     if imgui.is_item_active():
         ui.active_field = path
+    _refuse_empty(ui, path)
+
+
+def _refuse_empty(ui: UiState, path: str) -> None:
+    """A number typed empty is refused with the reason, like any bad value (imgui keeps the old
+    value silently); Esc is a cancel, not an entry."""
+    active = imgui.internal.get_active_id()
+    if imgui.is_item_active() and active and imgui.internal.temp_input_is_active(active):
+        state = imgui.internal.get_input_text_state(active)
+        if state is not None:
+            _typing[path] = state.get_text()
+    elif path in _typing and not imgui.is_item_active():
+        text = _typing.pop(path)
+        if not text.strip() and not imgui.is_key_pressed(imgui.Key.escape):
+            ui.error = f"refused: {path}: an empty entry is not a number (the value is unchanged)"
 
 
 def _fmt_for(text: str) -> str:
