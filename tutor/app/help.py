@@ -87,15 +87,17 @@ def component_name(path: str) -> str:
     return _COMPONENT[comp] if info.kind == "color" else _XYZW[comp] if info.kind in ("vec3", "vec4") else ""
 
 
-def drag_speed(path: str) -> float:
-    """How much one pixel of drag changes the value."""
+def drag_rule(path: str) -> fields.Drag:
+    """How a press-and-drag moves the number at ``path`` (its description's :meth:`~fields.FieldInfo.drag`)."""
     info, _, comp = describe(path)
     if info is None:
-        return 0.02
-    for index, _, _ in info.component_help:
-        if comp == index:  # GL_POSITION's w: steps, not a glide
-            return 0.01
-    return info.speed
+        return fields.Drag(0.02)
+    return info.drag(comp)
+
+
+def drag_speed(path: str) -> float:
+    """How much one pixel of drag changes the value."""
+    return drag_rule(path).speed
 
 
 def value_range(path: str) -> tuple[float, float]:

@@ -373,6 +373,7 @@ class UiState:
     accuracy: AccuracyState = field(default_factory=AccuracyState)
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
+    number_drag: Any = None  # a tutor.app.gesture.NumberDrag while a code number is pressed
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

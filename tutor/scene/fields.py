@@ -84,12 +84,66 @@ class Range:
         verb = "must be" if text[0] in "<>" else "is outside"
         return f"{fmt_number(x)} {verb} {text}"
 
+    def step_drag(self, value: float, delta: float) -> float:
+        """``value`` moved by ``delta`` in a drag, held to the range.
+
+        A closed bound stops the drag on it; an open bound stops it at the last
+        value inside (``value`` itself).  A single value above ``hi`` (``also``:
+        spot cutoff's 180) is one step past ``hi``: a drag up from ``hi`` lands on
+        it, a drag up from below ``hi`` stops on ``hi`` first, and any drag down
+        from it lands on ``hi``.
+        """
+        above = [a for a in self.also if self.hi is not None and a > self.hi]
+        if value in above:
+            return value if delta >= 0 else float(self.hi)
+        new = value + delta
+        if self.hi is not None and (new >= self.hi if self.hi_open else new > self.hi):
+            if above and value == self.hi:
+                return float(min(above))
+            return value if self.hi_open else float(self.hi)
+        if self.lo is not None and (new <= self.lo if self.lo_open else new < self.lo):
+            return value if self.lo_open else float(self.lo)
+        return new
+
     def soft_bounds(self) -> tuple[float, float]:
         """The bounds a drag keeps to, (0, 0) for none (imgui's convention)."""
         if self.lo is None or self.hi is None or self.also or self.lo_open or self.hi_open:
             return 0.0, 0.0
         return float(self.lo), float(self.hi)
 
+
+@dataclass(frozen=True)
+class Drag:
+    """How a press-and-drag moves one number: ``speed`` per pixel, held to ``range``
+    (see :meth:`Range.step_drag`), landing only on ``steps`` where given (GL_POSITION's
+    w: 0 or 1), on whole numbers for an ``integer``.
+
+    A drag keeps an unrounded value from frame to frame: :meth:`moved` adds one
+    frame's movement to it, :meth:`value` is what the field is set to.  Typing a
+    value bypasses the drag (the reader's validation decides).
+    """
+
+    speed: float
+    range: Range | None = None
+    steps: tuple[float, ...] = ()
+    integer: bool = False
+
+    def moved(self, raw: float, pixels: float) -> float:
+        """The unrounded value after a drag of ``pixels`` (positive: up or right)."""
+        delta = pixels * self.speed
+        if self.steps:
+            return min(max(raw + delta, min(self.steps)), max(self.steps))
+        return self.range.step_drag(raw, delta) if self.range is not None else raw + delta
+
+    def value(self, raw: float) -> float:
+        """The value the field takes for the unrounded ``raw``: the nearest step, or ``raw``."""
+        if self.steps:
+            return float(min(self.steps, key=lambda s: (abs(s - raw), s)))
+        return float(round(raw)) if self.integer else float(raw)
+
+
+# A drag across steps (GL_POSITION's w) moves this much per pixel: 12 pixels flip 0 to 1.
+STEP_SPEED = 1.0 / 24.0
 
 NON_NEGATIVE = Range(lo=0.0)
 POSITIVE = Range(lo=0.0, lo_open=True)
@@ -107,9 +161,10 @@ class FieldInfo:
     choice, each file value with its GL enum.  ``per_light_default``: the GL
     default differs between GL_LIGHT0 and the other lights (see
     ``model.default_light_color``).  ``component_help``: help for one
-    component (GL_POSITION's w).  ``modelview``: GL transforms the value by
-    the modelview matrix current at the call (a light's position and spot
-    direction).
+    component (GL_POSITION's w).  ``component_steps``: the values a drag of one
+    component lands on (GL_POSITION's w: 0 or 1; typing takes any value).
+    ``modelview``: GL transforms the value by the modelview matrix current at
+    the call (a light's position and spot direction).
     """
 
     kind: str
@@ -125,6 +180,7 @@ class FieldInfo:
     default_note: str = ""
     no_default: str = ""
     component_help: tuple[tuple[int, str, str], ...] = ()
+    component_steps: tuple[tuple[int, tuple[float, ...]], ...] = ()
     modelview: bool = False
 
     def __post_init__(self) -> None:
@@ -134,6 +190,13 @@ class FieldInfo:
     @property
     def choice_values(self) -> tuple[str, ...]:
         return tuple(v for v, _ in self.choices)
+
+    def drag(self, component: int | None = None) -> Drag:
+        """How a drag moves this field (or its ``component``): its speed, range and steps."""
+        for index, steps in self.component_steps:
+            if index == component:
+                return Drag(STEP_SPEED, steps=steps)
+        return Drag(self.speed, self.range, integer=self.kind == "int")
 
     def gl_choice(self, value: str) -> str:
         """The GL enum of a choice's value (``"back"`` -> ``GL_BACK``)."""

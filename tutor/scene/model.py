@@ -201,6 +201,7 @@ class Light:
         component_help=((3, "GL_POSITION w: 0 makes a directional light (x, y, z is the direction it comes "
                             "from, attenuation and spot do nothing); 1 makes a positional light at (x, y, z).",
                          "0 (directional)"),),
+        component_steps=((3, (0.0, 1.0)),),
         help="GL_POSITION: where the light is (w = 1) or where it shines from (w = 0). It is transformed "
              "by the modelview matrix current when glLightfv is called: after gluLookAt it is fixed in the "
              "world, before it moves with the eye.")

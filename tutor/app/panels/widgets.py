@@ -7,7 +7,8 @@ import functools
 from imgui_bundle import imgui
 
 from ...scene import Scene, fields, get_path
-from ..help import component_name, display_format, drag_speed, help_text, value_range
+from ..gesture import NumberDrag
+from ..help import component_name, display_format, drag_rule, drag_speed, help_text, value_range
 from ..state import Edit, UiState
 
 NUMBER = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
@@ -28,7 +29,7 @@ def tooltip_for(scene: Scene, path: str) -> None:
         imgui.text_unformatted(what)
     if default:
         imgui.text_colored(DIM, "GL default: " + default)
-    imgui.text_colored(DIM, "Drag to change; ctrl-click or double-click to type.")
+    imgui.text_colored(DIM, "Drag up or down (or sideways) to change, shift for fine steps; ctrl-click or double-click to type.")
     imgui.pop_text_wrap_pos()
     imgui.end_tooltip()
 
@@ -51,19 +52,18 @@ def _fmt_for(text: str) -> str:
 class NumberSpec:
     """What a code number's widget needs, worked out once per scene (not per frame)."""
 
-    __slots__ = ("path", "text", "value", "fmt", "speed", "lo", "hi", "label")
+    __slots__ = ("path", "text", "value", "fmt", "rule", "label")
 
     def __init__(self, scene: Scene, path: str, text: str) -> None:
         self.path, self.text = path, text
         self.value = float(get_path(scene, path))
-        self.fmt, self.speed, self.lo, self.hi, self.label = _number_style(path, text)
+        self.fmt, self.rule, self.label = _number_style(path, text)
 
 
 @functools.lru_cache(maxsize=4096)
-def _number_style(path: str, text: str) -> tuple[str, float, float, float, str]:
+def _number_style(path: str, text: str) -> tuple[str, fields.Drag, str]:
     """What a number's widget needs besides its value: the same from frame to frame of a drag."""
-    lo, hi = value_range(path)
-    return _fmt_for(text), drag_speed(path), lo, hi, "##" + path
+    return _fmt_for(text), drag_rule(path), "##" + path
 
 
 def push_code_style() -> None:
@@ -81,20 +81,36 @@ def pop_code_style() -> None:
 
 
 def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpec | None = None) -> Edit | None:
-    """A number in the C code: looks like text, press and drag to change it (between
-    push_code_style() and pop_code_style())."""
+    """A number in the C code: looks like text; press and drag it up, down, left or right
+    (:mod:`tutor.app.gesture`), or ctrl-click or double-click to type it (between
+    push_code_style() and pop_code_style()).
+
+    imgui's own drag is given speed 0 (it moves nothing, and only along x): the
+    gesture moves the value, held to the field's range; a typed value is
+    returned as typed, for the validation to accept or refuse with the reason.
+    """
     if spec is None:
         spec = NumberSpec(scene, path, text)
     value = spec.value
     imgui.set_next_item_width(imgui.calc_text_size(text).x + 2.0)
     imgui.push_style_color(imgui.Col_.text, NUMBER)
-    changed, new = imgui.drag_float(spec.label, value, spec.speed, spec.lo, spec.hi, spec.fmt,
-                                    imgui.SliderFlags_.no_round_to_format)
+    changed, new = imgui.drag_float(spec.label, value, 0.0, 0.0, 0.0, spec.fmt, imgui.SliderFlags_.no_round_to_format)
     imgui.pop_style_color()
     _mark(ui, path)
     tooltip_for(scene, path)
     if changed and new != value:
-        return Edit(path, value, float(new))
+        return Edit(path, value, float(new))  # typed
+    if imgui.is_item_activated():
+        ui.number_drag = NumberDrag(path, spec.rule, value)
+    grab = ui.number_drag
+    io = imgui.get_io()
+    if grab is None or grab.path != path or not imgui.is_item_active() or io.want_text_input:
+        return None
+    d = io.mouse_delta
+    if d.x or d.y:
+        moved = grab.move(d.x, d.y, fine=io.key_shift)
+        if moved != value:
+            return Edit(path, value, moved)
     return None
 
 
