@@ -12,7 +12,7 @@ from pathlib import Path
 from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
 
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import settings
+from . import commands, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
@@ -279,6 +279,8 @@ class App:
     def _do_requests(self) -> None:
         reqs, self.ui.requests = self.ui.requests, []
         for cmd, *args in reqs:
+            if commands.run(self, cmd, *args):
+                continue
             if cmd == "open":
                 self.open(args[0])
             elif cmd == "save":
@@ -488,7 +490,9 @@ class App:
         from .panels import files
 
         self._shortcuts()
+        commands.handle_keys(self)
         self.apply(files.dialogs(self.doc.scene, self.ui))
+        commands.dialogs(self)
         if not imgui.is_any_item_active():
             self.doc.history.seal()  # a drag ended: the next edit is a new undo step
             self.ui.active_field = None

@@ -87,7 +87,7 @@ class _Entry:
     after: Scene
     key: str | None  # coalescing key (the field being dragged), None: never merge
     open: bool = True
-    files: tuple | None = None  # an Open: ((path, saved scene) before, (path, saved scene) after)
+    files: tuple | None = None  # an Open: ((path, saved scene, opened scene) before, (the same) after)
 
 
 class History:
@@ -170,6 +170,7 @@ class Document:
         self.history = History()
         self.error: str = ""  # why the last edit was refused (shown in red)
         self.saved_scene: Scene = scene
+        self.opened: Scene = scene  # the scene as it was opened (what reset goes back to)
         self.changes = 0  # bumped on every change (autosave watches it)
 
     @property
@@ -202,7 +203,7 @@ class Document:
         if s is None:
             return False
         if files is not None:  # undoing an Open: back to the file that was open, saved or not
-            self.path, self.saved_scene = files[0]
+            self.path, self.saved_scene, self.opened = files[0]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
@@ -213,20 +214,28 @@ class Document:
         if s is None:
             return False
         if files is not None:
-            self.path, self.saved_scene = files[1]
+            self.path, self.saved_scene, self.opened = files[1]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
 
     def open(self, scene: Scene, path: str | None) -> None:
-        """A newly opened scene, as one undo step: undo brings back the scene, its path and its saved state."""
-        files = ((self.path, self.saved_scene), (path, scene))
+        """A newly opened scene, as one undo step: undo brings back the scene, its path, its saved state
+        and the scene that reset goes back to."""
+        files = ((self.path, self.saved_scene, self.opened), (path, scene, scene))
         self.history.push([Edit(WHOLE_SCENE, self.scene, scene)], self.scene, scene, files=files)
         self.scene = scene
         self.saved_scene = scene
+        self.opened = scene
         self.path = path
         self.error = ""
         self.changes += 1
+
+    def reset(self) -> bool:
+        """Back to the scene as it was opened, as one undoable step (False: nothing to reset)."""
+        if self.scene == self.opened:
+            return False
+        return self.apply([Edit(WHOLE_SCENE, self.scene, self.opened)])
 
 
 # --- the view state (never part of the scene) --------------------------------

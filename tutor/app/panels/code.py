@@ -85,8 +85,11 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         if imgui.small_button(f"GL_LIGHT{light.id}: {where}##frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
+            ui.selected_light = i
         imgui.set_item_tooltip("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
-                               "before, the light moves with the eye; after, it stays put in the world.")
+                               "before, the light moves with the eye; after, it stays put in the world. "
+                               "Key S swaps the selected light (the last one clicked here or chosen in the "
+                               "world view's menu).")
     imgui.separator()
     if mono_font is not None:
         imgui.push_font(mono_font, 0.0)

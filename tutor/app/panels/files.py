@@ -6,6 +6,7 @@ from __future__ import annotations
 from imgui_bundle import imgui
 
 from ...scene import Scene, presets
+from ..commands import key_label
 from ..state import Edit, UiState
 from .widgets import ERROR
 
@@ -40,12 +41,25 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
         imgui.separator()
         if imgui.menu_item("Reset lighting to GL defaults", "", False)[0]:
             ui.request("reset_defaults")
+        if imgui.menu_item("Reset to the scene as opened", key_label("reset_opened"), False)[0]:
+            ui.request("reset_opened")
+        imgui.separator()
+        if imgui.menu_item("Quit", key_label("quit"), False)[0]:
+            ui.request("quit")
         imgui.end_menu()
     if imgui.begin_menu("Edit"):
         if imgui.menu_item("Undo", "Ctrl+Z", False, can_undo)[0]:
             ui.request("undo")
         if imgui.menu_item("Redo", "Ctrl+Shift+Z", False, can_redo)[0]:
             ui.request("redo")
+        imgui.separator()
+        if imgui.menu_item("Swap the selected light before/after gluLookAt", key_label("swap_frame"), False,
+                           bool(scene.lights))[0]:
+            ui.request("swap_frame")
+        imgui.end_menu()
+    if imgui.begin_menu("Help"):
+        if imgui.menu_item("Keys and gestures", key_label("help"), False)[0]:
+            ui.request("help")
         imgui.end_menu()
     return []
 

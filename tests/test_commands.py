@@ -1,0 +1,64 @@
+"""The keys' commands without a window: r resets to the scene as opened (undoable), s moves
+the selected light's glLightfv(GL_POSITION) line across gluLookAt."""
+
+from __future__ import annotations
+
+from tutor.app.commands import KEYS, key_label, selected_light, swap_frame_edit
+from tutor.app.state import Document, Edit, UiState
+from tutor.codegen import snippet_text
+from tutor.scene import get_path, load_scene
+
+SHINY = "objects[0].material.shininess"
+
+
+def test_reset_goes_back_to_the_scene_as_opened_and_undo_brings_the_edits_back():
+    opened = load_scene("lightmaterial")
+    doc = Document(opened, "lightmaterial")
+    doc.apply([Edit(SHINY, get_path(opened, SHINY), 77.0)])
+    doc.history.seal()
+    doc.apply([Edit("lights[0].frame", "world", "eye")])
+    edited = doc.scene
+    assert doc.reset()
+    assert doc.scene == opened
+    assert not doc.reset()  # nothing left to reset
+    assert doc.undo() and doc.scene == edited
+
+
+def test_reset_after_an_open_goes_to_the_newly_opened_scene_and_undoing_the_open_restores_the_old_one():
+    first, second = load_scene("lightmaterial"), load_scene("hw5")
+    doc = Document(first, "lightmaterial")
+    doc.open(second, "hw5")
+    doc.apply([Edit("clear_color", second.clear_color, (0.5, 0.5, 0.5, 1.0))])
+    assert doc.reset() and doc.scene == second
+    assert doc.undo() and doc.undo()  # the reset, the edit
+    assert doc.undo() and doc.scene == first  # the open
+    doc.apply([Edit(SHINY, get_path(first, SHINY), 5.0)])
+    assert doc.reset() and doc.scene == first
+
+
+def test_swap_moves_the_gl_position_line_across_glulookat():
+    scene = load_scene("lightposition")
+    edit = swap_frame_edit(scene, 0)
+    doc = Document(scene)
+    assert doc.apply([edit])
+
+    def lines(s):
+        text = snippet_text(s).splitlines()
+        pos = next(i for i, line in enumerate(text) if "GL_POSITION" in line and "glLightfv" in line)
+        look = next(i for i, line in enumerate(text) if line.startswith("gluLookAt("))
+        return pos, look
+
+    p0, l0 = lines(scene)
+    p1, l1 = lines(doc.scene)
+    assert (p0 > l0) != (p1 > l1)
+    assert doc.apply([swap_frame_edit(doc.scene, 0)]) and doc.scene == scene
+
+
+def test_the_selected_light_falls_back_to_the_first():
+    scene = load_scene("hw5")
+    ui = UiState(selected_light=len(scene.lights) + 3)
+    assert selected_light(scene, ui) == 0 and ui.selected_light == 0
+
+
+def test_every_key_has_a_label():
+    assert {key_label(c) for c in KEYS} == {"R", "S", "Esc", "F1"}

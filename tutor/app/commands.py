@@ -1,0 +1,158 @@
+"""Nate's keys and the commands behind them (and behind the menus that show the same keys).
+
+- ``r``: reset to the scene as it was opened (one undoable step);
+- ``s``: swap the selected light's frame, which moves its ``glLightfv(GL_POSITION)``
+  line before or after ``gluLookAt``;
+- Esc: quit, asking first when there are unsaved edits;
+- F1: help (the keys and the gestures).
+
+:data:`KEYS` is the one table of which key does what; the menus show its
+labels beside their items.  A key acts only while nothing takes typing, no
+item is being dragged and no popup is open (Esc then closes the popup, as
+imgui does).  Panels ask for a command with ``ui.request(name, ...)``;
+:func:`run` does it.
+"""
+
+from __future__ import annotations
+
+import os
+
+from imgui_bundle import hello_imgui, imgui
+
+from ..scene import Scene
+from .state import Edit, UiState
+
+# command -> (the key's label in menus, the imgui key)
+KEYS = {
+    "reset_opened": ("R", imgui.Key.r),
+    "swap_frame": ("S", imgui.Key.s),
+    "quit": ("Esc", imgui.Key.escape),
+    "help": ("F1", imgui.Key.f1),
+}
+HELP, QUIT = "Keys and gestures", "Quit with unsaved changes?"
+
+HELP_LINES = (
+    ("Command panel", "press on a number and drag up or down (Nate's way) or left or right: the axis the mouse "
+                      "moves along first wins; up and right raise it. Shift drags finely. The drag stops at the "
+                      "field's GL range; GL_SPOT_CUTOFF steps from 90 to 180 and back; GL_POSITION's w steps "
+                      "between 0 and 1. Ctrl-click or double-click a number to type any value (GL's rules "
+                      "refuse a bad one, saying why)."),
+    ("Screen view", "drag: spin the model; wheel: zoom; click: why this color; right-click: models and shading."),
+    ("World view", "drag: orbit (a light's glyph: move the light); wheel: distance; right-click: materials, "
+                   "lights and which glyphs show."),
+    ("R", "reset to the scene as it was opened (Ctrl+Z undoes it)."),
+    ("S", "swap the selected light's frame: its glLightfv(GL_POSITION) line moves before gluLookAt (the "
+          "light moves with the eye) or after it (the light stays in the world)."),
+    ("Esc", "quit (asks first when there are unsaved changes)."),
+    ("F1", "this help."),
+    ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo; Ctrl+S save; Ctrl+O open."),
+)
+
+
+def key_label(command: str) -> str:
+    """The key of ``command`` as the menus show it."""
+    return KEYS[command][0]
+
+
+def selected_light(scene: Scene, ui: UiState) -> int | None:
+    """The index in ``scene.lights`` of the selected light (the first if the selection is gone), None with none."""
+    if not scene.lights:
+        return None
+    if not 0 <= ui.selected_light < len(scene.lights):
+        ui.selected_light = 0
+    return ui.selected_light
+
+
+def swap_frame_edit(scene: Scene, index: int) -> Edit:
+    """Move light ``index``'s GL_POSITION call to the other side of gluLookAt."""
+    light = scene.lights[index]
+    return Edit(f"lights[{index}].frame", light.frame, "eye" if light.frame == "world" else "world")
+
+
+def handle_keys(app) -> None:
+    """Nate's keys, for this frame."""
+    io = imgui.get_io()
+    if io.want_text_input or io.key_ctrl or io.key_alt or imgui.is_any_item_active():
+        return
+    if imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id):
+        return
+    for command, (_, key) in KEYS.items():
+        if imgui.is_key_pressed(key, False):
+            run(app, command)
+
+
+def run(app, command: str, *args) -> bool:
+    """Do ``command`` (a key's, or a menu's request); False if it is none of these."""
+    doc, ui = app.doc, app.ui
+    if command == "reset_opened":
+        ui.status = ("reset to the scene as it was opened (Ctrl+Z undoes it)" if doc.reset()
+                     else "the scene is as it was opened")
+        ui.error = doc.error
+    elif command == "swap_frame":
+        index = args[0] if args else selected_light(doc.scene, ui)
+        if index is None or index >= len(doc.scene.lights):
+            ui.status = "no light to swap"
+            return True
+        ui.selected_light = index
+        app.apply([swap_frame_edit(doc.scene, index)])
+        light = doc.scene.lights[index]
+        where = "after gluLookAt (fixed in the world)" if light.frame == "world" else "before gluLookAt (moves with the eye)"
+        ui.status = f"GL_LIGHT{light.id}: glLightfv(GL_POSITION) is now {where}"
+    elif command == "quit":
+        if doc.dirty:
+            ui.popup = QUIT
+        else:
+            exit_now()
+    elif command == "quit_answer":
+        answer_quit(app, *args)
+    elif command == "help":
+        ui.popup = HELP
+    else:
+        return False
+    return True
+
+
+def exit_now() -> None:
+    hello_imgui.get_runner_params().app_shall_exit = True
+
+
+def answer_quit(app, choice: str, path: str = "") -> None:
+    """The answer to :data:`QUIT`: "save" (then quit once saved), "discard" (quit) or "cancel"."""
+    if choice == "discard" or (choice == "save" and app.save(path or None, ask=False)):
+        exit_now()
+    elif choice == "save":
+        app.ui.popup = QUIT  # not saved (the status says why): ask again
+
+
+def dialogs(app) -> None:
+    """The help and the question before quitting over unsaved edits."""
+    ui = app.ui
+    if imgui.begin_popup_modal(HELP, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.push_text_wrap_pos(imgui.get_font_size() * 36)
+        for what, text in HELP_LINES:
+            imgui.text_colored(imgui.ImVec4(0.45, 0.95, 0.55, 1.0), what)
+            imgui.indent()
+            imgui.text_wrapped(text)
+            imgui.unindent()
+        imgui.pop_text_wrap_pos()
+        if imgui.button("Close##help") or imgui.is_key_pressed(imgui.Key.escape, False):
+            imgui.close_current_popup()
+        imgui.end_popup()
+    if imgui.begin_popup_modal(QUIT, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        has_file = bool(app.doc.path) and os.path.isfile(app.doc.path)
+        imgui.text("The scene has unsaved changes. Save them before quitting?")
+        if not has_file:
+            imgui.text("Save to file:")
+            imgui.set_next_item_width(imgui.get_font_size() * 28)
+            ui.save_path = imgui.input_text("##quit_path", ui.save_path)[1]
+        if imgui.button("Save and quit##quit"):
+            run(app, "quit_answer", "save", app.doc.path if has_file else ui.save_path.strip())
+            imgui.close_current_popup()
+        imgui.same_line()
+        if imgui.button("Quit without saving##quit"):
+            run(app, "quit_answer", "discard")
+            imgui.close_current_popup()
+        imgui.same_line()
+        if imgui.button("Cancel##quit") or imgui.is_key_pressed(imgui.Key.escape, False):
+            imgui.close_current_popup()
+        imgui.end_popup()
