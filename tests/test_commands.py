@@ -62,3 +62,36 @@ def test_the_selected_light_falls_back_to_the_first():
 
 def test_every_key_has_a_label():
     assert {key_label(c) for c in KEYS} == {"R", "S", "Esc", "F1"}
+
+
+def test_every_model_entry_replaces_the_selected_object_and_keeps_its_material():
+    from tutor.app.models import model_edit, model_entries
+    from tutor.app.state import apply_edits
+    from tutor.scene.model import SHAPE_ARGS
+
+    scene = load_scene("hw5")
+    entries = model_entries()
+    assert {e.shape for e in entries} >= set(SHAPE_ARGS) - {"triangles"}
+    for entry in entries:
+        new = apply_edits(scene, [model_edit(scene, 1, entry)])  # validated as the loader reads it
+        obj = new.objects[1]
+        assert obj.shape == entry.shape
+        assert obj.material == scene.objects[1].material and obj.transform == scene.objects[1].transform
+        assert obj.front_face == ("cw" if entry.shape == "teapot" else "ccw")
+        assert new.objects[0] == scene.objects[0]
+    empty = load_scene("hw5").__class__()
+    added = apply_edits(empty, [model_edit(empty, 0, entries[1])])
+    assert [o.shape for o in added.objects] == [entries[1].shape]
+
+
+def test_the_code_menu_lists_the_code_sections():
+    from tutor.app.panels.code import _lines
+    from tutor.app.panels.menus import sections
+
+    lines = _lines(load_scene("lightmaterial"))
+    titles = [t for _, t in sections(lines)]
+    assert "light model" in titles
+    assert any(t.startswith("GL_LIGHT0") for t in titles)
+    assert any(t.startswith("objects[0]") for t in titles)
+    for k, _ in sections(lines):
+        assert lines[k][0]

@@ -7,6 +7,7 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
+from .menus import code_menu
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
 
 _CACHE: dict = {"scene": None, "lines": [], "specs": {}}
@@ -97,6 +98,9 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
     push_code_style()
     lines = _lines(scene)
+    goto = code_menu(ui, lines)
+    if goto is not None:
+        imgui.set_scroll_y(goto * imgui.get_text_line_height_with_spacing())
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
     clipper = imgui.ListClipper()

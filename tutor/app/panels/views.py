@@ -9,6 +9,7 @@ from imgui_bundle import imgui
 
 from ...scene import Scene
 from ..state import NO_SPIN, Edit, UiState, spin_by
+from .menus import screen_menu, world_menu
 from .widgets import DIM
 
 TERM_LABELS = {
@@ -61,15 +62,16 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
     if imgui.small_button("reset spin/zoom"):
         ui.spin, ui.zoom = NO_SPIN, 1.0
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
+    imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color  right-click: models")
     pos, w, h = _image_area("screen", ui)
+    edits = screen_menu(scene, ui)
     io = imgui.get_io()
     travel = _travel("screen")
     if imgui.is_item_active() and imgui.is_mouse_dragging(0, 2.0):
         d = io.mouse_delta
         if d.x or d.y:
             ui.spin = spin_by(ui.spin, d.x, d.y)
-    if imgui.is_item_deactivated() and travel < 3.0:
+    if imgui.is_item_deactivated() and imgui.is_mouse_released(0) and travel < 3.0:
         m = io.mouse_pos
         ui.request("pick", ((m.x - pos.x) / w, (m.y - pos.y) / h), (w, h))
     if imgui.is_item_hovered() and io.mouse_wheel:
@@ -81,7 +83,7 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
         col = imgui.get_color_u32(imgui.ImVec4(1.0, 1.0, 0.2, 1.0))
         dl.add_line(imgui.ImVec2(x - 6, y), imgui.ImVec2(x + 6, y), col, 1.5)
         dl.add_line(imgui.ImVec2(x, y - 6), imgui.ImVec2(x, y + 6), col, 1.5)
-    return []
+    return edits
 
 
 def world(scene: Scene, ui: UiState) -> list[Edit]:
@@ -91,11 +93,11 @@ def world(scene: Scene, ui: UiState) -> list[Edit]:
         ui.world_camera = None
         ui.request("frame_world")
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan")
+    imgui.text_colored(DIM, "drag: orbit (a light's glyph: move it)  wheel: distance  right-click: menu   N yellow, L orange, H cyan")
     pos, w, h = _image_area("world", ui)
+    edits: list[Edit] = world_menu(scene, ui)
     io = imgui.get_io()
     cam = ui.world_camera
-    edits: list[Edit] = []
     m = io.mouse_pos
     xy = (m.x - pos.x, m.y - pos.y)
     if imgui.is_item_activated():

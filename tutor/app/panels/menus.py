@@ -1,0 +1,109 @@
+"""The right-click menus of Nate's sub-windows: the screen view (models, shading), the world view
+(materials, lights, which glyphs show) and the command panel (reset, sections, quit)."""
+
+from __future__ import annotations
+
+from imgui_bundle import imgui
+
+from ...scene import Scene, presets
+from ...scene.fields import info
+from ...scene.model import State
+from ..commands import key_label, selected_light
+from ..models import model_edit, model_entries
+from ..state import Edit, UiState
+
+SCREEN, WORLD, CODE = "screen menu", "world menu", "code menu"
+
+
+def _object_index(scene: Scene, ui: UiState) -> int:
+    if scene.objects and not 0 <= ui.selected_object < len(scene.objects):
+        ui.selected_object = 0
+    return ui.selected_object
+
+
+def screen_menu(scene: Scene, ui: UiState) -> list[Edit]:
+    """Models (for the selected object) and shading; call right after the view's item."""
+    edits: list[Edit] = []
+    if not imgui.begin_popup_context_item(SCREEN):
+        return edits
+    i = _object_index(scene, ui)
+    current = scene.objects[i].shape if scene.objects else None
+    imgui.text_disabled(f"objects[{i}]" if scene.objects else "no object yet")
+    if imgui.begin_menu("Models"):
+        for entry in model_entries():
+            if imgui.menu_item(entry.label, "", entry.shape == current)[0]:
+                edits.append(model_edit(scene, i, entry))
+        imgui.end_menu()
+    if imgui.begin_menu("Shading"):
+        for value in info(State, "shading").choice_values:
+            if imgui.menu_item(value, "", scene.state.shading == value)[0]:
+                edits.append(Edit("state.shading", scene.state.shading, value))
+        imgui.end_menu()
+    imgui.end_popup()
+    return edits
+
+
+def _lights_menu(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
+    selected = selected_light(scene, ui)
+    for i, light in enumerate(scene.lights):
+        mark = " (selected)" if i == selected else ""
+        if not imgui.begin_menu(f"GL_LIGHT{light.id}{mark}##light{i}"):
+            continue
+        if imgui.menu_item("on (glEnable)", "", light.enabled)[0]:
+            edits.append(Edit(f"lights[{i}].enabled", light.enabled, not light.enabled))
+        if imgui.menu_item("select (for S)", "", i == selected)[0]:
+            ui.selected_light = i
+        where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
+        if imgui.menu_item(f"swap: now {where}", key_label("swap_frame") if i == selected else "", False)[0]:
+            ui.request("swap_frame", i)
+        imgui.end_menu()
+    if not scene.lights:
+        imgui.text_disabled("no lights (add one in the editors)")
+
+
+def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
+    """Materials (for the selected object), lights and the glyphs; call right after the view's item."""
+    edits: list[Edit] = []
+    if not imgui.begin_popup_context_item(WORLD):
+        return edits
+    i = _object_index(scene, ui)
+    if imgui.begin_menu("Materials", bool(scene.objects)):
+        ref = scene.objects[i].material
+        for name in presets.material_names():
+            if imgui.menu_item(name, "", ref in (name, presets.material(name)))[0]:
+                edits.append(Edit(f"objects[{i}].material", ref, presets.material(name)))
+        imgui.end_menu()
+    if imgui.begin_menu("Lights"):
+        _lights_menu(scene, ui, edits)
+        imgui.end_menu()
+    imgui.end_popup()
+    return edits
+
+
+def sections(lines) -> list[tuple[int, str]]:
+    """(line index, title) of each section of the code: a comment that opens a block."""
+    out = []
+    for k, (is_comment, items) in enumerate(lines):
+        if is_comment and (k == 0 or not lines[k - 1][1]):
+            text = items[0][0].strip().removeprefix("/*").removesuffix("*/").strip()
+            out.append((k, text if len(text) <= 60 else text[:57] + "..."))
+    return out
+
+
+def code_menu(ui: UiState, lines) -> int | None:
+    """Reset, the code's sections and quit, over the code listing; the line to scroll to, or None."""
+    goto = None
+    if not imgui.begin_popup_context_window(CODE):
+        return goto
+    if imgui.menu_item("Reset to the scene as opened", key_label("reset_opened"), False)[0]:
+        ui.request("reset_opened")
+    if imgui.begin_menu("Sections"):
+        for k, title in sections(lines):
+            if imgui.menu_item(f"{title}##section{k}", "", False)[0]:
+                goto = k
+        imgui.end_menu()
+    imgui.separator()
+    if imgui.menu_item("Quit", key_label("quit"), False)[0]:
+        ui.request("quit")
+    imgui.end_popup()
+    return goto
