@@ -2,7 +2,7 @@
 
 Pixel coordinates are the world view's own: x right, y down, (0, 0) its top
 left corner, ``size`` = (width, height) as the view's texture.  The glyphs
-are where :func:`tutor.render.glyphs.glyph_lines` draws them for the world
+are where :func:`tutor.render.glyphs.glyph_geometry` draws them for the world
 camera ``cam`` (a :class:`tutor.render.WorldCamera`):
 
 * a positional light: a star at its world position; dragging moves it in
@@ -51,7 +51,7 @@ class Grab:
 
 
 def glyph_scale(cam) -> float:
-    return cam.distance / 2.6  # what the renderer passes to glyph_lines
+    return cam.distance / 2.6  # the world scale of the light glyphs in glyph_geometry
 
 
 def _mvp(cam, size) -> np.ndarray:

@@ -442,7 +442,8 @@ class App:
         scene = self.display_scene()
         ins = self._inspect(scene)
         arrows = ins["arrows"] if ins else None
-        self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows)
+        self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows,
+                                             self.ui.world_glyphs)
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()

@@ -383,6 +383,7 @@ class UiState:
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
     number_drag: Any = None  # a tutor.app.gesture.NumberDrag while a code number is pressed
+    world_glyphs: frozenset | None = None  # the world view's glyphs shown (tutor.render.glyphs.GLYPHS); None: all
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..lighting import transforms
 from ..render import Renderer, WorldCamera, world_camera
+from ..render.glyphs import ALL_GLYPHS
 from ..render.uniforms import mat4_bytes
 from ..shaders.variants import TERMS, line_sources
 
@@ -67,11 +68,13 @@ class Views:
         return t
 
     def update(self, scene, sizes: dict[str, tuple[int, int]], wcam: WorldCamera | None,
-               term: str = "all", arrows: np.ndarray | None = None) -> dict[str, int]:
-        """Re-draw the views whose inputs changed; their texture names by view."""
+               term: str = "all", arrows: np.ndarray | None = None, show: frozenset = ALL_GLYPHS) -> dict[str, int]:
+        """Re-draw the views whose inputs changed; their texture names by view (``show``: the
+        world view's glyphs)."""
         out = {}
         drew = False
         term = term if term in TERMS else "all"
+        show = ALL_GLYPHS if show is None else show
         for name in ("screen", "world"):
             size = sizes.get(name)
             if size is None or size[0] < 2 or size[1] < 2:
@@ -79,10 +82,10 @@ class Views:
             target = self._target(name, size)
             cam = (wcam or world_camera(scene)) if name == "world" else None
             arrow_key = None if arrows is None or name != "world" else arrows.tobytes()
-            key = (scene, target.size, cam, term, arrow_key)
+            key = (scene, target.size, cam, term, arrow_key, show if name == "world" else None)
             old = self._keys.get(name)
             if old is None or old[0] is not scene or old[1:] != key[1:]:
-                self._draw(name, scene, target, cam, term, arrows if name == "world" else None)
+                self._draw(name, scene, target, cam, term, arrows if name == "world" else None, show)
                 self._keys[name] = key
                 self.renders[name] += 1
                 drew = True
@@ -92,10 +95,11 @@ class Views:
             self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         return out
 
-    def _draw(self, name, scene, target, cam, term, arrows) -> None:
+    def _draw(self, name, scene, target, cam, term, arrows, show=ALL_GLYPHS) -> None:
         kwargs = {}
         if name == "world":
             kwargs["world_camera"] = cam
+            kwargs["show"] = show
         if term != "all":
             kwargs["term"] = term
         try:

@@ -1,20 +1,37 @@
-"""The world view's camera and glyphs, the glyphs as line segments in world coordinates (numpy and pyrr, no GL).
+"""The world view's camera and glyphs: Nate's teaching picture, as world-space geometry (numpy and pyrr, no GL).
 
-A directional light is a ray coming in from afar, a positional light a
-star-shaped marker, a spot light its cone at the cutoff angle, each in its
-light's diffuse color; the eye is a small camera with its view frustum; the
-axes are red x, green y, blue z.  :func:`world_camera` frames all of it
-with a :class:`WorldCamera`, an orbit about the scene.
+The glyphs (:data:`GLYPHS`, each one can be turned off):
+
+- ``lights``: a directional light is a ray coming in from afar, a positional
+  light a star-shaped marker, a spot light its cone at the cutoff angle, each
+  in its light's diffuse color;
+- ``light_lines``: a line from each light to the origin, in its diffuse color;
+- ``spot_direction``: an arrow along each positional light's GL_SPOT_DIRECTION
+  (dimmed while the cutoff is 180, no spot);
+- ``eye_vector``: the line from the look-at center to the eye, labelled ``e``;
+- ``eye_axes``: the eye frame's x, y and z axes at the eye, labelled;
+- ``frustum``: the view frustum's edges; ``near_plane``: the near plane,
+  translucent; ``far_plane``: the far plane, solid (seen from the eye's side
+  only, so it never hides the scene from behind);
+- ``world_axes``: the world's red x, green y and blue z at the origin.
+
+Markers, arrowheads, axes and labels are sized in screen pixels (see
+:class:`PixelScale`), so they read the same at any distance and view size.
+:func:`world_camera` frames all of it with a :class:`WorldCamera`, an orbit
+about the scene; by default a side view, as Nate's, or the scene's
+``[world_view]``.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 from pyrr import quaternion
 
+from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
 from ..lighting.equation import light_eye
 from ..scene import Scene
@@ -31,8 +48,8 @@ class WorldCamera:
 
     center: tuple[float, float, float]
     distance: float
-    yaw: float = 35.0  # degrees about +y
-    pitch: float = 25.0  # degrees above the horizon
+    yaw: float = 90.0  # degrees about +y: 90 looks from +x, a side view of the eye looking down -z
+    pitch: float = 0.0  # degrees above the horizon
     fovy: float = 45.0
 
     def orientation(self) -> np.ndarray:
@@ -84,11 +101,15 @@ def scene_points(scene: Scene) -> np.ndarray:
 
 
 def world_camera(scene: Scene) -> WorldCamera:
-    """The default orbit: about the mean of :func:`scene_points`, far enough (2.6 radii) to see them all."""
-    pts = scene_points(scene)
-    center = pts.mean(axis=0)
+    """The scene's world view (``scene.world_view``): its yaw and pitch, about its center or the mean of
+    :func:`scene_points` and the objects' bounding boxes, at its distance or far enough (2.6 radii) to
+    see them all."""
+    wv = scene.world_view
+    pts = np.vstack([scene_points(scene), *(_object_box(o) for o in scene.objects)])
+    center = np.asarray(wv.center, dtype=np.float64) if wv.center is not None else pts.mean(axis=0)
     radius = max(float(np.linalg.norm(pts - center, axis=1).max()), 1.0)
-    return WorldCamera(tuple(center), radius * 2.6)
+    distance = wv.distance if wv.distance is not None else radius * 2.6
+    return WorldCamera(tuple(float(v) for v in center), float(distance), float(wv.yaw), float(wv.pitch))
 
 
 def _visible(color) -> tuple[float, float, float, float]:
@@ -105,115 +126,250 @@ def _circle_basis(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return u, np.cross(d, u)
 
 
-class _Lines:
+# name -> what the world view's menu calls it
+GLYPHS: dict[str, str] = {
+    "lights": "lights (marker, incoming ray, spot cone)",
+    "light_lines": "line from each light to the origin",
+    "spot_direction": "spot direction",
+    "eye_vector": "eye vector e",
+    "eye_axes": "eye-frame axes x, y, z",
+    "frustum": "view frustum",
+    "near_plane": "near plane (translucent)",
+    "far_plane": "far plane (solid)",
+    "world_axes": "world axes",
+}
+ALL_GLYPHS = frozenset(GLYPHS)
+
+# Sizes in screen pixels.
+STAR_PX, ARROW_PX, AXIS_PX, WORLD_AXIS_PX, SPOT_PX, LABEL_PX = 9.0, 9.0, 42.0, 56.0, 64.0, 11.0
+EYE_COLOR = (1.0, 1.0, 1.0, 1.0)
+FRUSTUM_COLOR = (0.45, 0.85, 0.45, 1.0)
+NEAR_COLOR = (0.35, 0.45, 1.0, 0.35)
+FAR_COLOR = (0.32, 0.32, 0.34, 1.0)
+AXIS_COLORS = ((1.0, 0.25, 0.25, 1.0), (0.3, 1.0, 0.3, 1.0), (0.35, 0.55, 1.0, 1.0))
+
+# Stroke letters in a unit box (x right, y up): polylines.
+_LETTERS = {
+    "x": (((0.0, 0.0), (1.0, 1.0)), ((0.0, 1.0), (1.0, 0.0))),
+    "y": (((0.0, 1.0), (0.5, 0.45)), ((1.0, 1.0), (0.15, -0.4))),
+    "z": (((0.0, 1.0), (1.0, 1.0), (0.0, 0.0), (1.0, 0.0)),),
+    "e": (((0.0, 0.5), (1.0, 0.5), (1.0, 0.75), (0.75, 1.0), (0.25, 1.0), (0.0, 0.75), (0.0, 0.25),
+           (0.25, 0.0), (1.0, 0.0)),),
+}
+
+
+class PixelScale:
+    """World lengths of screen pixels in the world view: ``at(p)`` is one pixel's length at the depth of
+    ``p``; ``right``/``up`` are the world camera's screen axes in the world."""
+
+    def __init__(self, cam: WorldCamera, size: tuple[int, int]) -> None:
+        self.view = cam.view()
+        self.right, self.up = self.view[0, :3].copy(), self.view[1, :3].copy()
+        self.per_depth = 2.0 * math.tan(math.radians(cam.fovy) / 2.0) / max(int(size[1]), 1)
+        self.near = max(cam.distance * 0.01, 1e-3)
+
+    def at(self, p) -> float:
+        depth = -float(self.view[2, :3] @ np.asarray(p, dtype=np.float64) + self.view[2, 3])
+        return max(depth, self.near) * self.per_depth
+
+
+class _Geometry:
+    """Line segments, opaque triangles and translucent triangles, each as points and colors."""
+
     def __init__(self) -> None:
-        self.pts: list = []
-        self.cols: list = []
+        self.lines: tuple[list, list] = ([], [])
+        self.solid: tuple[list, list] = ([], [])
+        self.clear: tuple[list, list] = ([], [])
 
     def add(self, a, b, color) -> None:
-        self.pts += [a, b]
-        self.cols += [color, color]
+        self.lines[0].extend((a, b))
+        self.lines[1].extend((color, color))
 
-    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
-        if not self.pts:
-            return np.zeros((0, 3), np.float32), np.zeros((0, 4), np.float32)
-        return np.asarray(self.pts, np.float32), np.asarray(self.cols, np.float32)
+    def quad(self, corners, color) -> None:
+        """Two triangles a-b-c, a-c-d (counter-clockwise as given), solid or translucent by alpha."""
+        pts, cols = self.solid if color[3] >= 1.0 else self.clear
+        a, b, c, d = corners
+        pts.extend((a, b, c, a, c, d))
+        cols.extend([color] * 6)
+
+    def arrow(self, a, b, color, px: PixelScale) -> None:
+        """A line a -> b with a head ARROW_PX long at b."""
+        a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+        self.add(a, b, color)
+        d = b - a
+        n = np.linalg.norm(d)
+        if n == 0.0:
+            return
+        d /= n
+        u, v = _circle_basis(d)
+        k = ARROW_PX * px.at(b)
+        for w in (u, -u, v, -v):
+            self.add(b, b - k * d + 0.45 * k * w, color)
+
+    def label(self, text: str, at, color, px: PixelScale, offset=(4.0, 4.0)) -> None:
+        """``text`` in stroke letters LABEL_PX high, facing the world camera, ``offset`` pixels
+        right and up of the world point ``at``."""
+        at = np.asarray(at, np.float64)
+        k = px.at(at)
+        h = LABEL_PX * k
+        origin = at + offset[0] * k * px.right + offset[1] * k * px.up
+        for i, ch in enumerate(text):
+            base = origin + i * 0.9 * h * px.right
+            for line in _LETTERS[ch]:
+                pts = [base + 0.6 * h * x * px.right + 0.7 * h * y * px.up for x, y in line]
+                for p, q in zip(pts[:-1], pts[1:]):
+                    self.add(p, q, color)
+
+    def arrays(self) -> tuple[np.ndarray, ...]:
+        out = []
+        for pts, cols in (self.lines, self.solid, self.clear):
+            out.append(np.asarray(pts, np.float32).reshape(-1, 3))
+            out.append(np.asarray(cols, np.float32).reshape(-1, 4))
+        return tuple(out)
 
 
-def glyph_key(scene: Scene, size: float) -> tuple:
-    """Everything :func:`glyph_lines` reads: equal keys, equal lines (a drag of a
+def glyph_key(scene: Scene, cam: WorldCamera, size: tuple[int, int], show: frozenset = ALL_GLYPHS) -> tuple:
+    """Everything :func:`glyph_geometry` reads: equal keys, equal geometry (a drag of a
     material number leaves the glyphs as they were)."""
-    return (scene.lights, scene.camera, scene.size, tuple(o.transform for o in scene.objects), size)
+    return (scene.lights, scene.camera, scene.size, tuple(o.transform for o in scene.objects), cam, tuple(size),
+            show)
 
 
-def glyph_lines(scene: Scene, size: float) -> tuple[np.ndarray, np.ndarray]:
-    """(positions (2K, 3), colors (2K, 4)) float32: K line segments in world space.
-
-    ``size`` scales the glyphs (the world camera's distance / 2.6 is a good one).
-    """
-    out = _Lines()
-    s = size
-    # axes
-    for axis, color in ((0, (1, 0.2, 0.2, 1)), (1, (0.2, 1, 0.2, 1)), (2, (0.3, 0.5, 1, 1))):
-        e = np.zeros(3)
-        e[axis] = 0.35 * s
-        out.add(np.zeros(3), e, color)
-    view = transforms.view_matrix(scene.camera)
-    inv_view = np.linalg.inv(view)
+def glyph_geometry(scene: Scene, cam: WorldCamera, size: tuple[int, int],
+                   show: frozenset = ALL_GLYPHS) -> tuple[np.ndarray, ...]:
+    """The glyphs of ``show`` for the world camera ``cam`` and a view of ``size`` pixels:
+    (line points (2K, 3), line colors (2K, 4), solid triangle points (3M, 3), their colors,
+    translucent triangle points (3N, 3), their colors), float32, world coordinates."""
+    out = _Geometry()
+    px = PixelScale(cam, size)
+    if "world_axes" in show:
+        for axis, color in enumerate(AXIS_COLORS):
+            e = np.zeros(3)
+            e[axis] = WORLD_AXIS_PX * px.at(np.zeros(3))
+            out.add(np.zeros(3), e, color)
+    inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
     for L in scene.lights:
-        color = _visible(L.diffuse) if L.enabled else (0.3, 0.3, 0.3, 1.0)
-        p_eye, s_eye = light_eye(scene, L)
-        p_w = inv_view @ p_eye
-        s_w = inv_view[:3, :3] @ s_eye
-        if p_w[3] == 0.0:
-            d = p_w[:3] / (np.linalg.norm(p_w[:3]) or 1.0)  # towards the light
-            tip = d * 0.5 * s
-            tail = d * 1.4 * s
-            out.add(tail, tip, color)
-            u, v = _circle_basis(d)
-            for w in (u, -u, v, -v):
-                out.add(tip, tip + 0.08 * s * (d + 0.6 * w), color)
-        else:
-            p = p_w[:3] / p_w[3]
-            r = 0.06 * s
-            for axis in np.eye(3):
-                out.add(p - r * axis, p + r * axis, color)
-            for diag in ((1, 1, 1), (1, -1, 1), (-1, 1, 1), (1, 1, -1)):
-                dv = np.asarray(diag, float) / math.sqrt(3.0)
-                out.add(p - 0.7 * r * dv, p + 0.7 * r * dv, color)
-            if L.spot and np.linalg.norm(s_w) > 0:
-                d = s_w / np.linalg.norm(s_w)
-                u, v = _circle_basis(d)
-                length = 0.8 * s
-                ang = math.radians(min(L.spot_cutoff, 89.0))
-                radius = length * math.tan(ang) if L.spot_cutoff < 90 else length * 4.0
-                radius = min(radius, 4.0 * length)
-                base = p + d * length
-                ring = [base + radius * (math.cos(t) * u + math.sin(t) * v) for t in np.linspace(0, 2 * math.pi, 25)]
-                for a, b in zip(ring[:-1], ring[1:]):
-                    out.add(a, b, color)
-                for a in ring[:-1:3]:
-                    out.add(p, a, color)
-    _eye_glyph(out, scene, inv_view, s)
+        _light_glyphs(out, scene, L, inv_view, cam.distance / 2.6, px, show)
+    _eye_glyphs(out, scene, inv_view, px, show)
     return out.arrays()
 
 
-def _eye_glyph(out: _Lines, scene: Scene, inv_view: np.ndarray, s: float) -> None:
-    """The eye as a small camera, and its view frustum out to the scene."""
-    eye_color = (1.0, 1.0, 1.0, 1.0)
-    frustum_color = (0.55, 0.55, 0.6, 1.0)
+def _light_glyphs(out: _Geometry, scene: Scene, L, inv_view: np.ndarray, s: float, px: PixelScale, show) -> None:
+    """One light: its marker or incoming ray and spot cone (world scale ``s``, where
+    tutor.app.glyph_drag finds them), its line to the origin and its spot direction."""
+    color = _visible(L.diffuse) if L.enabled else (0.3, 0.3, 0.3, 1.0)
+    p_eye, s_eye = light_eye(scene, L)
+    p_w = inv_view @ p_eye
+    s_w = inv_view[:3, :3] @ s_eye
+    if p_w[3] == 0.0:
+        d = p_w[:3] / (np.linalg.norm(p_w[:3]) or 1.0)  # towards the light
+        if "light_lines" in show:
+            out.add(np.zeros(3), d * 1.4 * s, color)
+        if "lights" in show:
+            out.arrow(d * 1.4 * s, d * 0.5 * s, color, px)
+        return
+    p = p_w[:3] / p_w[3]
+    if "light_lines" in show:
+        out.add(p, np.zeros(3), color)
+    if "lights" in show:
+        r = STAR_PX * px.at(p)
+        for axis in np.eye(3):
+            out.add(p - r * axis, p + r * axis, color)
+        for diag in ((1, 1, 1), (1, -1, 1), (-1, 1, 1), (1, 1, -1)):
+            dv = np.asarray(diag, float) / math.sqrt(3.0)
+            out.add(p - 0.7 * r * dv, p + 0.7 * r * dv, color)
+    n = np.linalg.norm(s_w)
+    if n == 0.0:
+        return
+    d = s_w / n
+    if "spot_direction" in show:
+        c = color if L.spot else tuple(0.5 * x for x in color[:3]) + (1.0,)
+        out.arrow(p, p + d * SPOT_PX * px.at(p), c, px)
+    if "lights" in show and L.spot:
+        _spot_cone(out, p, d, L.spot_cutoff, 0.8 * s, color)
+
+
+def _spot_cone(out: _Geometry, p, d, cutoff: float, length: float, color) -> None:
+    u, v = _circle_basis(d)
+    ang = math.radians(min(cutoff, 89.0))
+    radius = min(length * math.tan(ang) if cutoff < 90 else length * 4.0, 4.0 * length)
+    base = p + d * length
+    ring = [base + radius * (math.cos(t) * u + math.sin(t) * v) for t in np.linspace(0, 2 * math.pi, 25)]
+    for a, b in zip(ring[:-1], ring[1:]):
+        out.add(a, b, color)
+    for a in ring[:-1:3]:
+        out.add(p, a, color)
+
+
+@functools.lru_cache(maxsize=64)
+def _object_box(obj) -> np.ndarray:
+    """The 8 corners of the object's bounding box in the world (none for a shape that builds no mesh)."""
+    try:
+        if obj.shape == "triangles":
+            pos = np.asarray(obj.vertices, dtype=np.float64).reshape(-1, 3)
+        else:
+            pos = mesh_for(obj.shape, **obj.arg_dict).positions
+    except (GeometryError, ValueError, TypeError):
+        return np.zeros((0, 3))
+    if not len(pos):
+        return np.zeros((0, 3))
+    lo, hi = pos.min(axis=0), pos.max(axis=0)
+    box = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    world = box @ transforms.transform_matrix(obj.transform).T
+    return world[:, :3] / world[:, 3:]
+
+
+def frustum_corners(scene: Scene, inv_view: np.ndarray) -> dict[tuple[float, float, float], np.ndarray]:
+    """The view frustum's corners in the world by NDC corner (x, y, z = -1 near, 1 far); where the far
+    plane is deeper than a little past the scene (1.1 times the deepest point of the scene and its
+    objects' boxes in front of the eye), the far corners are pulled in along the frustum's edges to
+    that depth."""
     w, h = scene.size
-    proj = transforms.projection(scene.camera, w, h)
-    inv = inv_view @ np.linalg.inv(proj)
-    eye = inv_view[:3, 3]
-    # depth of the far rectangle: the far plane, or a little past the scene if that is nearer
-    pts = scene_points(scene)
-    reach = float(np.linalg.norm(pts - eye, axis=1).max()) * 1.1
+    inv = inv_view @ np.linalg.inv(transforms.projection(scene.camera, w, h))
+    back = np.linalg.inv(inv_view)[2]  # eye-space z of a world point: back[:3] @ p + back[3]
+
+    def depth(p) -> float:
+        return -float(back[:3] @ p + back[3])
+
+    pts = np.vstack([scene_points(scene), *(_object_box(o) for o in scene.objects)])
+    reach = max(depth(p) for p in pts) * 1.1
     corners = {}
-    for zn in (-1.0, 1.0):
-        for xn in (-1.0, 1.0):
-            for yn in (-1.0, 1.0):
+    for xn in (-1.0, 1.0):
+        for yn in (-1.0, 1.0):
+            for zn in (-1.0, 1.0):
                 c = inv @ np.array([xn, yn, zn, 1.0])
                 corners[(xn, yn, zn)] = c[:3] / c[3]
-    for xn in (-1.0, 1.0):
-        for yn in (-1.0, 1.0):
             a, b = corners[(xn, yn, -1.0)], corners[(xn, yn, 1.0)]
-            seg = b - a
-            if np.linalg.norm(seg) > reach:
-                corners[(xn, yn, 1.0)] = a + seg / np.linalg.norm(seg) * reach
-    for zn in (-1.0, 1.0):
-        ring = [corners[(-1.0, -1.0, zn)], corners[(1.0, -1.0, zn)], corners[(1.0, 1.0, zn)], corners[(-1.0, 1.0, zn)]]
+            da, db = depth(a), depth(b)
+            if db > reach and db > da:
+                corners[(xn, yn, 1.0)] = a + max((reach - da) / (db - da), 0.0) * (b - a)
+    return corners
+
+
+def _eye_glyphs(out: _Geometry, scene: Scene, inv_view: np.ndarray, px: PixelScale, show) -> None:
+    """The frustum with its near and far planes, the eye vector e and the eye frame's axes."""
+    corners = frustum_corners(scene, inv_view)
+    rings = {zn: [corners[(-1.0, -1.0, zn)], corners[(1.0, -1.0, zn)], corners[(1.0, 1.0, zn)],
+                  corners[(-1.0, 1.0, zn)]] for zn in (-1.0, 1.0)}
+    if "far_plane" in show:
+        out.quad(rings[1.0], FAR_COLOR)  # counter-clockwise seen from the eye
+    if "near_plane" in show:
+        out.quad(rings[-1.0], NEAR_COLOR)
+    if "frustum" in show:
+        for ring in rings.values():
+            for k in range(4):
+                out.add(ring[k], ring[(k + 1) % 4], FRUSTUM_COLOR)
         for k in range(4):
-            out.add(ring[k], ring[(k + 1) % 4], frustum_color)
-    for xn in (-1.0, 1.0):
-        for yn in (-1.0, 1.0):
-            out.add(corners[(xn, yn, -1.0)], corners[(xn, yn, 1.0)], frustum_color)
-    # the camera body: a small box behind the eye, and a lens pyramid in front
-    r = inv_view[:3, :3]
-    k = 0.06 * s
-    body = [eye + r @ np.array([x * k, y * k * 0.75, z]) for x, y, z in
-            ((-1, -1, k * 1.5), (1, -1, k * 1.5), (1, 1, k * 1.5), (-1, 1, k * 1.5))]
-    for i in range(4):
-        out.add(body[i], body[(i + 1) % 4], eye_color)
-        out.add(body[i], eye, eye_color)
-    out.add(eye, eye + r @ np.array([0.0, 1.6 * k, 0.0]), eye_color)  # which way is up
+            out.add(rings[-1.0][k], rings[1.0][k], FRUSTUM_COLOR)
+    eye = inv_view[:3, 3]
+    if "eye_vector" in show:
+        la = scene.camera.look_at
+        center = np.asarray(la.center if la is not None else (0.0, 0.0, -1.0), dtype=np.float64)
+        out.arrow(center, eye, EYE_COLOR, px)
+        out.label("e", center + 0.85 * (eye - center), EYE_COLOR, px)
+    if "eye_axes" in show:
+        k = AXIS_PX * px.at(eye)
+        for axis, (name, color) in enumerate(zip("xyz", AXIS_COLORS)):
+            tip = eye + inv_view[:3, axis] * k
+            out.arrow(eye, tip, color, px)
+            out.label(name, tip, color, px, offset=(2.0, 2.0))

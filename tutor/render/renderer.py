@@ -222,12 +222,14 @@ class Renderer:
         clear: bool = True,
         term: str = "all",
         term_light: int = 0,
+        show: frozenset = glyphs.ALL_GLYPHS,
     ) -> None:
         """Draw ``scene`` into ``fbo`` (its whole viewport).
 
         ``term`` (see tutor.shaders.variants.TERMS) shows one term of the
         equation alone; ``term_light`` is the enabled light (slot, in id order)
-        whose attenuation or spot factor is shown.
+        whose attenuation or spot factor is shown.  ``show``: the world view's
+        glyphs drawn (see :data:`tutor.render.glyphs.GLYPHS`).
         """
         ctx = self.ctx
         w, h = fbo.size
@@ -275,7 +277,7 @@ class Renderer:
         ctx.disable(moderngl.CULL_FACE)
         ctx.front_face = "ccw"
         if view == "world":
-            self._draw_glyphs(scene, cam, w, h)
+            self._draw_glyphs(scene, cam, fbo, show)
         err = ctx.error
         if err != "GL_NO_ERROR":
             raise RenderError(f"OpenGL reported {err} while drawing {scene.title or 'the scene'!r}")
@@ -306,16 +308,21 @@ class Renderer:
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 
-    def _draw_glyphs(self, scene: Scene, cam: glyphs.WorldCamera, w: int, h: int) -> None:
+    def _draw_glyphs(self, scene: Scene, cam: glyphs.WorldCamera, fbo: moderngl.Framebuffer, show: frozenset) -> None:
+        """The world view's glyphs: lines and the solid far plane with the depth test, then the
+        translucent near plane blended over them (without writing depth)."""
         ctx = self.ctx
+        w, h = fbo.size
         if self._line_prog is None:
             vs, fs = variants.line_sources()
             self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
-        size = cam.distance / 2.6
-        key = glyphs.glyph_key(scene, size)
+        key = glyphs.glyph_key(scene, cam, (w, h), show)
         if self._lines is None or self._lines[0] != key:
-            pos, col = glyphs.glyph_lines(scene, size)
-            data = np.hstack([pos, col]).astype("f4") if len(pos) else np.zeros((2, 7), "f4")
+            parts = glyphs.glyph_geometry(scene, cam, (w, h), show)
+            counts = tuple(len(parts[k]) for k in (0, 2, 4))
+            data = np.vstack([np.hstack([parts[k], parts[k + 1]]) for k in (0, 2, 4)]).astype("f4")
+            if not len(data):
+                data = np.zeros((2, 7), "f4")
             if self._lines is not None and self._lines[1].size >= data.nbytes:
                 vbo, vao = self._lines[1], self._lines[2]  # dragging a light: same buffer, new lines
                 vbo.write(data.tobytes())
@@ -326,10 +333,23 @@ class Renderer:
                 vbo = ctx.buffer(reserve=max(data.nbytes * 2, 4096))
                 vbo.write(data.tobytes())
                 vao = ctx.vertex_array(self._line_prog, [(vbo, "3f 4f", "in_position", "in_color")])
-            self._lines = (key, vbo, vao, len(pos))
+            self._lines = (key, vbo, vao, counts)
         self._line_prog["u_mvp"].write(mat4_bytes(cam.projection(w, h) @ cam.view()))
-        if self._lines[3]:
-            self._lines[2].render(moderngl.LINES, vertices=self._lines[3])
+        vao, (lines, solid, clear) = self._lines[2], self._lines[3]
+        if lines:
+            vao.render(moderngl.LINES, vertices=lines)
+        if solid:  # the far plane, seen from the eye's side only
+            ctx.enable(moderngl.CULL_FACE)
+            ctx.cull_face = "back"
+            vao.render(moderngl.TRIANGLES, vertices=solid, first=lines)
+            ctx.disable(moderngl.CULL_FACE)
+        if clear:
+            ctx.enable(moderngl.BLEND)
+            ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA
+            fbo.depth_mask = False
+            vao.render(moderngl.TRIANGLES, vertices=clear, first=lines + solid)
+            fbo.depth_mask = True
+            ctx.disable(moderngl.BLEND)
 
     def release(self) -> None:
         self._list_scene, self._list_params, self._list = None, None, []

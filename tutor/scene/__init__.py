@@ -18,6 +18,7 @@ from .model import (
     Scene,
     State,
     Transform,
+    WorldView,
 )
 
 
@@ -44,5 +45,5 @@ __all__ = [
     "Camera", "ColorMaterial", "Light", "LightModel", "LookAt", "Material", "Object", "Perspective",
     "Problem", "Scene", "SceneError", "State", "Transform", "atomic_write", "dumps_scene", "get_path", "load_scene",
     "object_materials", "parse_scene", "presets", "resolve_material", "save_scene", "scene_from_dict",
-    "scene_to_dict", "set_path",
+    "scene_to_dict", "set_path", "WorldView",
 ]

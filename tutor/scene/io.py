@@ -41,6 +41,7 @@ from .model import (
     Scene,
     State,
     Transform,
+    WorldView,
 )
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
@@ -256,6 +257,7 @@ TOP_KEYS = (
     "lights",
     "materials",
     "objects",
+    "world_view",
 )
 # Old files said the shading as two fields; they still load (docs/scene-format.md).
 LEGACY_SHADING_KEYS = ("shade_model", "per_pixel")
@@ -631,6 +633,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
         if isinstance(t["materials"], dict):
             # Names the file defines but whose tables were bad still count as defined.
             scene_materials.update({name: Material() for name in t["materials"] if name not in scene_materials})
+    if "world_view" in t:
+        wv = r.table(t["world_view"], "world_view", fields.names(WorldView))
+        kw["world_view"] = WorldView(**_read_fields(r, WorldView, wv, "world_view")) if wv is not None else None
     if "objects" in t:
         objs = t["objects"]
         if not isinstance(objs, list):
@@ -795,6 +800,8 @@ def scene_to_dict(scene: Scene) -> dict[str, Any]:
         doc["materials"] = {name: _write_fields(m) for name, m in scene.materials}
     if scene.objects:
         doc["objects"] = [_write_object(o) for o in scene.objects]
+    if scene.world_view != WorldView():  # the tutor's view, not GL state: written only when set
+        doc["world_view"] = _write_fields(scene.world_view)
     return doc
 
 

@@ -398,6 +398,28 @@ class Object:
 
 
 @dataclass(frozen=True)
+class WorldView:
+    """Where the world view's camera looks from: the tutor's, not GL's (no GL call sets it, the
+    exported C ignores it).  The default is a side view, as Nate's."""
+
+    yaw: float = gl_field(
+        90.0, kind="number", gl="world view yaw", label="yaw", speed=0.5, range=Range(lo=-360.0, hi=360.0),
+        default_note="from +x: a side view",
+        help="The world view camera's turn about +y, in degrees from +z: 0 looks from +z (over the "
+             "eye's shoulder), 90 from +x (a side view, as Nate's).")
+    pitch: float = gl_field(
+        0.0, kind="number", gl="world view pitch", label="pitch", speed=0.5, range=Range(lo=-89.0, hi=89.0),
+        help="The world view camera's height above the horizon, in degrees.")
+    distance: float | None = gl_field(
+        None, kind="number", gl="world view distance", label="distance", range=POSITIVE,
+        no_default="(far enough to see the scene)",
+        help="How far the world view camera is from its center.")
+    center: Vec3 | None = gl_field(
+        None, kind="vec3", gl="world view center", label="center", no_default="(the middle of the scene)",
+        help="The point the world view camera orbits and looks at, in world coordinates.")
+
+
+@dataclass(frozen=True)
 class Scene:
     """A whole scene: what one GLUT program's init() and display() set up."""
 
@@ -414,6 +436,7 @@ class Scene:
     lights: tuple[Light, ...] = ()
     materials: tuple[tuple[str, Material], ...] = ()
     objects: tuple[Object, ...] = ()
+    world_view: WorldView = field(default_factory=WorldView)
 
     def light(self, light_id: int) -> Light | None:
         for light in self.lights:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from ...render.glyphs import ALL_GLYPHS, GLYPHS
 from ...scene import Scene, presets
 from ...scene.fields import info
 from ...scene.model import State
@@ -75,6 +76,12 @@ def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
         imgui.end_menu()
     if imgui.begin_menu("Lights"):
         _lights_menu(scene, ui, edits)
+        imgui.end_menu()
+    if imgui.begin_menu("Show"):
+        shown = ALL_GLYPHS if ui.world_glyphs is None else ui.world_glyphs
+        for name, label in GLYPHS.items():
+            if imgui.menu_item(label, "", name in shown)[0]:
+                ui.world_glyphs = shown ^ {name}
         imgui.end_menu()
     imgui.end_popup()
     return edits

@@ -1,0 +1,178 @@
+"""The world view as a teaching picture: Nate's glyphs, each where it belongs, sized in screen
+pixels, each one toggleable; the side view by default and the scene's own [world_view]."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from tutor.app.glyph_drag import light_world, project
+from tutor.lighting import transforms
+from tutor.render import world_camera
+from tutor.render.glyphs import (ALL_GLYPHS, AXIS_PX, FAR_COLOR, GLYPHS, LABEL_PX, STAR_PX, PixelScale,
+                                 WorldCamera, frustum_corners, glyph_geometry)
+from tutor.scene import WorldView, dumps_scene, load_scene, parse_scene
+
+SIZE = (400, 300)
+
+
+def _segments(scene, cam, size=SIZE, show=ALL_GLYPHS):
+    pts, cols, *_ = glyph_geometry(scene, cam, size, show)
+    return pts.reshape(-1, 2, 3).astype(np.float64), cols[::2].astype(np.float64)
+
+
+def _has_segment(segs, a, b, tol=1e-4) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    fwd = (np.abs(segs[:, 0] - a).max(axis=1) < tol) & (np.abs(segs[:, 1] - b).max(axis=1) < tol)
+    back = (np.abs(segs[:, 0] - b).max(axis=1) < tol) & (np.abs(segs[:, 1] - a).max(axis=1) < tol)
+    return bool((fwd | back).any())
+
+
+def _pixel_length(cam, size, a, b) -> float:
+    pa, pb = project(cam, size, a), project(cam, size, b)
+    return math.dist(pa, pb)
+
+
+def test_the_default_world_view_is_a_side_view_like_nates():
+    scene = load_scene("lightposition")
+    cam = world_camera(scene)
+    assert (cam.yaw, cam.pitch) == (WorldView().yaw, WorldView().pitch) == (90.0, 0.0)
+    # seen from +x: the eye (z = 2) is left of the origin, +y is up
+    eye = project(cam, SIZE, (0.0, 0.0, 2.0))
+    origin = project(cam, SIZE, (0.0, 0.0, 0.0))
+    up = project(cam, SIZE, (0.0, 1.0, 0.0))
+    assert eye[0] < origin[0] - 20 and abs(eye[1] - origin[1]) < 1e-6 and up[1] < origin[1]
+
+
+def test_the_scene_file_sets_the_world_camera_and_it_round_trips():
+    text = dumps_scene(load_scene("lightposition"))
+    assert "world_view" not in text  # the default is not written
+    scene = parse_scene(text + "\n[world_view]\nyaw = 30\npitch = 20\ndistance = 7\ncenter = [0, 0.5, 0]\n")
+    cam = world_camera(scene)
+    assert (cam.yaw, cam.pitch, cam.distance, cam.center) == (30.0, 20.0, 7.0, (0.0, 0.5, 0.0))
+    assert parse_scene(dumps_scene(scene)) == scene
+    with pytest.raises(Exception, match=r"world_view.pitch: 95 is outside -89..89"):
+        parse_scene("[world_view]\npitch = 95\n")
+    with pytest.raises(Exception, match=r"world_view.roll: unknown key"):
+        parse_scene("[world_view]\nroll = 5\n")
+
+
+def test_each_light_has_a_line_to_the_origin_in_its_diffuse_color():
+    scene = load_scene("hw5")
+    cam = world_camera(scene)
+    segs, cols = _segments(scene, cam, show=frozenset({"light_lines"}))
+    for i, L in enumerate(scene.lights):
+        p, directional = light_world(scene, i)
+        if directional:
+            continue
+        k = [j for j in range(len(segs)) if _has_segment(segs[j:j + 1], p, (0, 0, 0))]
+        assert k, f"no line from GL_LIGHT{L.id} to the origin"
+        want = np.clip(np.asarray(L.diffuse[:3]), 0, 1)
+        if want.max() >= 0.25:
+            assert np.allclose(cols[k[0], :3], want, atol=1e-6)
+
+
+def test_glyphs_are_sized_in_screen_pixels_at_any_distance_and_view_size():
+    scene = load_scene("lightposition")
+    base = world_camera(scene)
+    lengths = []
+    for distance, size in ((base.distance, SIZE), (base.distance * 4, SIZE), (base.distance, (900, 700))):
+        cam = dataclasses.replace(base, distance=distance)
+        inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
+        eye, ex = inv_view[:3, 3], inv_view[:3, 1]  # the eye frame's y: across the side view
+        segs, _ = _segments(scene, cam, size, frozenset({"eye_axes"}))
+        k = AXIS_PX * PixelScale(cam, size).at(eye)
+        assert _has_segment(segs, eye, eye + k * ex)
+        lengths.append(_pixel_length(cam, size, eye, eye + k * ex))
+    assert lengths == pytest.approx([AXIS_PX] * 3, rel=0.05)
+
+
+def test_a_positional_lights_star_is_star_px_on_screen():
+    scene = load_scene("hw5")
+    cam = world_camera(scene)
+    i = next(i for i in range(len(scene.lights)) if not light_world(scene, i)[1])
+    p, _ = light_world(scene, i)
+    segs, _ = _segments(scene, cam, show=frozenset({"lights"}))
+    r = STAR_PX * PixelScale(cam, SIZE).at(p)
+    assert _has_segment(segs, p - r * np.array([0, 1, 0]), p + r * np.array([0, 1, 0]))
+    assert _pixel_length(cam, SIZE, p, p + r * np.array([0, 1, 0])) == pytest.approx(STAR_PX, rel=0.05)
+
+
+def test_labels_are_drawn_beside_what_they_name():
+    scene = load_scene("lightposition")
+    cam = world_camera(scene)
+    labelled, _ = _segments(scene, cam, show=frozenset({"eye_vector"}))
+    assert len(labelled) == 5 + 8  # the arrow (a line and a 4-stroke head) and the letter e (8 strokes)
+    inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
+    eye = inv_view[:3, 3]
+    anchor = project(cam, SIZE, 0.85 * eye)
+    letter = [project(cam, SIZE, q) for q in labelled[5:].reshape(-1, 3)]
+    # the letter e sits just up and right of the eye vector, LABEL_PX high
+    ys = [q[1] for q in letter]
+    xs = [q[0] for q in letter]
+    assert max(ys) - min(ys) == pytest.approx(0.7 * LABEL_PX, rel=0.05)
+    assert min(xs) >= anchor[0] and max(ys) <= anchor[1]
+
+
+def test_every_glyph_can_be_turned_off():
+    scene = load_scene("spotlight")
+    cam = world_camera(scene)
+    everything = glyph_geometry(scene, cam, SIZE)
+    for name in GLYPHS:
+        without = glyph_geometry(scene, cam, SIZE, ALL_GLYPHS - {name})
+        assert sum(len(a) for a in without) < sum(len(a) for a in everything), name
+    assert all(len(a) == 0 for a in glyph_geometry(scene, cam, SIZE, frozenset()))
+
+
+def test_the_world_view_picture_shows_each_glyph_where_it_should_be():
+    from tutor.render.headless import Offscreen
+
+    scene = load_scene("lightposition")
+    framed = world_camera(scene)
+    cam = dataclasses.replace(framed, distance=framed.distance * 2.5)  # back far enough to see the far plane
+    off = Offscreen(*SIZE)
+    try:
+        img = off.render(scene, view="world", world_camera=cam).astype(int)
+        inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
+        corners = frustum_corners(scene, inv_view)
+        far_mid = np.mean([corners[(x, y, 1.0)] for x in (-1.0, 1.0) for y in (-1.0, 1.0)], axis=0)
+        fx, fy = project(cam, SIZE, far_mid + 0.3 * (corners[(1.0, 1.0, 1.0)] - far_mid))
+        assert np.abs(img[int(fy), int(fx)] - np.round(np.asarray(FAR_COLOR[:3]) * 255)).max() <= 1  # the far plane
+        eye = inv_view[:3, 3]
+        k = AXIS_PX * PixelScale(cam, SIZE).at(eye)
+        hits = 0
+        for axis, channel in ((1, 1), (2, 2)):  # the eye frame's y (green) and z (blue) axes
+            tip = eye + inv_view[:3, axis] * k * 0.5
+            x, y = project(cam, SIZE, tip)
+            patch = img[int(y) - 1:int(y) + 2, int(x) - 1:int(x) + 2]
+            hits += int((patch[..., channel] > 200).any())
+        assert hits == 2
+        off_img = off.render(scene, view="world", world_camera=cam).astype(int)
+        assert np.array_equal(off_img, img)
+    finally:
+        off.release()
+
+
+def test_the_far_plane_is_seen_only_from_the_eyes_side():
+    from tutor.render.headless import Offscreen
+
+    scene = load_scene("lightposition")
+    front = world_camera(scene)
+    behind = dataclasses.replace(front, yaw=front.yaw + 160.0)  # looking from beyond the far plane
+    off = Offscreen(*SIZE)
+    try:
+        far = np.round(np.asarray(FAR_COLOR[:3]) * 255)
+        for cam, want in ((front, True), (behind, False)):
+            img = off.render(scene, view="world", world_camera=cam).astype(int)
+            found = bool((np.abs(img - far).max(axis=2) <= 1).sum() > 500)
+            assert found == want
+    finally:
+        off.release()
+
+
+def test_world_camera_is_a_dataclass_with_the_side_view_default():
+    cam = WorldCamera((0.0, 0.0, 0.0), 1.0)
+    assert (cam.yaw, cam.pitch) == (90.0, 0.0)
