@@ -6,6 +6,9 @@ The pictures in tests/golden/unchanged/ were made by make_at_3d3b778.py there,
 run on commit 3d3b778; CLI renders of the same presets matched them exactly.
 They were themselves checked against Mesa by the image tests of that commit
 (test_render_vs_mesa.py); this test only guards that nothing a user sees changed.
+
+The world-view pictures were remade on purpose for issue 12 (Nate's world view)
+by make_world_views.py there; tests/test_world_glyphs.py checks what they show.
 """
 
 from __future__ import annotations

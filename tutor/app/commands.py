@@ -153,6 +153,8 @@ def dialogs(app) -> None:
             run(app, "quit_answer", "discard")
             imgui.close_current_popup()
         imgui.same_line()
-        if imgui.button("Cancel##quit") or imgui.is_key_pressed(imgui.Key.escape, False):
+        # the Esc that asked must not also answer: Esc cancels from the next frame on
+        escape = imgui.is_key_pressed(imgui.Key.escape, False) and not imgui.is_window_appearing()
+        if imgui.button("Cancel##quit") or escape:
             imgui.close_current_popup()
         imgui.end_popup()

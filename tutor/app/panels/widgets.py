@@ -97,14 +97,16 @@ def code_number(scene: Scene, ui: UiState, path: str, text: str, spec: NumberSpe
     changed, new = imgui.drag_float(spec.label, value, 0.0, 0.0, 0.0, spec.fmt, imgui.SliderFlags_.no_round_to_format)
     imgui.pop_style_color()
     _mark(ui, path)
+    ui.widget_ids["code:" + path] = imgui.get_item_id()  # the editors' widget of the field has its own
+    activated, active = imgui.is_item_activated(), imgui.is_item_active()  # before the tooltip's window
     tooltip_for(scene, path)
     if changed and new != value:
         return Edit(path, value, float(new))  # typed
-    if imgui.is_item_activated():
+    if activated:
         ui.number_drag = NumberDrag(path, spec.rule, value)
     grab = ui.number_drag
     io = imgui.get_io()
-    if grab is None or grab.path != path or not imgui.is_item_active() or io.want_text_input:
+    if grab is None or grab.path != path or not active or io.want_text_input:
         return None
     d = io.mouse_delta
     if d.x or d.y:
