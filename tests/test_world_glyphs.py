@@ -139,8 +139,13 @@ def test_the_world_view_picture_shows_each_glyph_where_it_should_be():
         inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
         corners = frustum_corners(scene, inv_view)
         far_mid = np.mean([corners[(x, y, 1.0)] for x in (-1.0, 1.0) for y in (-1.0, 1.0)], axis=0)
-        fx, fy = project(cam, SIZE, far_mid + 0.3 * (corners[(1.0, 1.0, 1.0)] - far_mid))
-        assert np.abs(img[int(fy), int(fx)] - np.round(np.asarray(FAR_COLOR[:3]) * 255)).max() <= 1  # the far plane
+        far = np.round(np.asarray(FAR_COLOR[:3]) * 255)
+        on_far = 0
+        for corner in ((-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)):
+            for t in (0.2, 0.4, 0.6):  # points of the far plane, between its middle and its corners
+                fx, fy = project(cam, SIZE, far_mid + t * (corners[(*corner, 1.0)] - far_mid))
+                on_far += int(np.abs(img[int(fy), int(fx)] - far).max() <= 1)
+        assert on_far >= 10  # (a line drawn over the plane may cover a point or two)
         eye = inv_view[:3, 3]
         k = AXIS_PX * PixelScale(cam, SIZE).at(eye)
         hits = 0

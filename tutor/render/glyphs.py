@@ -119,11 +119,16 @@ def _visible(color) -> tuple[float, float, float, float]:
     return (float(c[0]), float(c[1]), float(c[2]), 1.0)
 
 
+def _cross(a, b) -> np.ndarray:
+    """a x b of two 3-vectors (np.cross costs ten times more for one pair)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def _circle_basis(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     a = np.array([1.0, 0.0, 0.0]) if abs(d[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(d, a)
+    u = _cross(d, a)
     u /= np.linalg.norm(u)
-    return u, np.cross(d, u)
+    return u, _cross(d, u)
 
 
 # name -> what the world view's menu calls it
@@ -332,7 +337,7 @@ def frustum_corners(scene: Scene, inv_view: np.ndarray) -> dict[tuple[float, flo
         return -float(back[:3] @ p + back[3])
 
     pts = np.vstack([scene_points(scene), *(_object_box(o) for o in scene.objects)])
-    reach = max(depth(p) for p in pts) * 1.1
+    reach = float((-(pts @ back[:3] + back[3])).max()) * 1.1  # the deepest point in front of the eye
     corners = {}
     for xn in (-1.0, 1.0):
         for yn in (-1.0, 1.0):
