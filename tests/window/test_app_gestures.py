@@ -166,3 +166,27 @@ def test_esc_asks_before_quitting_over_unsaved_edits_and_f1_shows_the_help(make_
     run(app, test)
     assert out["help"] and out["asked"]
     assert out["exit"] is False
+
+
+def test_typed_values_bypass_the_drag_rules_and_are_refused_with_the_reason(make_app):
+    from imgui_bundle import imgui
+
+    from tutor.scene import get_path
+
+    app = make_app("lightposition")
+    out = {}
+    w = "lights[0].position[3]"
+
+    def test(ctx):
+        ctx.yield_(5)
+        ctx.item_input_value(imgui.test_engine.TestRef(_reveal_code(app, ctx, CUTOFF)), "120")
+        ctx.yield_(3)
+        out["cutoff"], out["error"] = get_path(app.doc.scene, CUTOFF), app.ui.error
+        ctx.item_input_value(imgui.test_engine.TestRef(_reveal_code(app, ctx, w)), "0.5")
+        ctx.yield_(3)
+        out["w"] = get_path(app.doc.scene, w)
+
+    run(app, test)
+    assert out["cutoff"] == 180.0
+    assert "spot_cutoff" in out["error"] and "0..90 (or 180)" in out["error"]
+    assert out["w"] == 0.5  # a drag steps w between 0 and 1; typing takes any value
