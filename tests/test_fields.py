@@ -21,10 +21,10 @@ from tutor.codegen import program_text
 from tutor.scene import fields, parse_scene
 from tutor.scene.io import dumps_scene
 from tutor.scene.model import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State,
-                               default_light_color)
+                               WorldView, default_light_color)
 
 TESTS = Path(__file__).resolve().parent
-DESCRIBED = (Scene, State, ColorMaterial, LightModel, Light, Material, Object, LookAt, Perspective)
+DESCRIBED = (Scene, State, ColorMaterial, LightModel, Light, Material, Object, LookAt, Perspective, WorldView)
 
 # Mesa's state in a fresh context, read with glGet*: every described field that has a GL enum.
 _QUERY = r"""
@@ -160,7 +160,7 @@ def test_help_for_every_described_field():
 
     paths = {Light: "lights[0]", Material: "objects[0].material", LightModel: "light_model", State: "state",
              ColorMaterial: "state.color_material", LookAt: "camera.look_at", Perspective: "camera.perspective",
-             Object: "objects[0]", Scene: ""}
+             Object: "objects[0]", Scene: "", WorldView: "world_view"}
     for cls, base in paths.items():
         for d in fields.described(cls):
             path = f"{base}.{d.name}" if base else d.name
@@ -210,5 +210,5 @@ def test_descriptions_are_complete():
             if d.info.kind == "choice":
                 assert d.default is None or d.default in d.info.choice_values, (cls.__name__, d.name)
     # the plain fields of the lighting state are all described
-    for cls in (Light, Material, LightModel, LookAt, Perspective, ColorMaterial):
+    for cls in (Light, Material, LightModel, LookAt, Perspective, ColorMaterial, WorldView):
         assert fields.names(cls) == tuple(f.name for f in dataclasses.fields(cls)), cls.__name__
