@@ -95,3 +95,17 @@ def test_the_code_menu_lists_the_code_sections():
     assert any(t.startswith("objects[0]") for t in titles)
     for k, _ in sections(lines):
         assert lines[k][0]
+
+
+def test_the_world_view_kept_in_the_scene_gives_back_the_same_camera_and_saves():
+    from tutor.app.panels.menus import world_view_of
+    from tutor.app.state import apply_edits
+    from tutor.render import world_camera
+    from tutor.scene import dumps_scene, parse_scene
+
+    scene = load_scene("lightposition")
+    cam = world_camera(scene).orbited(-700.0, 30.0)  # orbited past a whole turn
+    new = apply_edits(scene, [Edit("world_view", scene.world_view, world_view_of(cam))])  # validated
+    back = world_camera(parse_scene(dumps_scene(new)))
+    assert back.pitch == cam.pitch and back.distance == cam.distance and back.center == cam.center
+    assert -180.0 <= back.yaw < 180.0 and (back.yaw - cam.yaw) % 360.0 == 0.0

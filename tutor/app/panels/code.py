@@ -83,7 +83,8 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         if i:
             imgui.same_line()
         where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
-        if imgui.small_button(f"GL_LIGHT{light.id}: {where}##frame{i}"):
+        key = " [S]" if i == ui.selected_light else ""
+        if imgui.small_button(f"GL_LIGHT{light.id}: {where}{key}###frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
             ui.selected_light = i

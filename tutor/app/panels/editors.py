@@ -15,6 +15,7 @@ from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
+_LIGHT_TAB: dict[str, int] = {}  # the light whose tab was shown last frame (key S swaps the selected light)
 
 
 def _add(edits: list[Edit], e: Edit | None) -> None:
@@ -37,6 +38,8 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
                 imgui.end_tab_item()
                 continue
             i = present[lid]
+            if _LIGHT_TAB.get("shown") != i:  # the student opened this light's tab: it is the selected light
+                _LIGHT_TAB["shown"] = ui.selected_light = i
             L = scene.lights[i]
             p = f"lights[{i}]"
             _add(edits, field_widget(scene, ui, f"{p}.enabled", info(Light, "enabled")))

@@ -6,7 +6,7 @@ from __future__ import annotations
 from imgui_bundle import imgui
 
 from ...render.glyphs import ALL_GLYPHS, GLYPHS
-from ...scene import Scene, presets
+from ...scene import Scene, WorldView, presets
 from ...scene.fields import info
 from ...scene.model import State
 from ..commands import key_label, selected_light
@@ -77,6 +77,9 @@ def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
     if imgui.begin_menu("Lights"):
         _lights_menu(scene, ui, edits)
         imgui.end_menu()
+    cam = ui.world_camera
+    if imgui.menu_item("Keep this view in the scene ([world_view])", "", False, cam is not None)[0]:
+        edits.append(Edit("world_view", scene.world_view, world_view_of(cam)))
     if imgui.begin_menu("Show"):
         shown = ALL_GLYPHS if ui.world_glyphs is None else ui.world_glyphs
         for name, label in GLYPHS.items():
@@ -85,6 +88,13 @@ def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
         imgui.end_menu()
     imgui.end_popup()
     return edits
+
+
+def world_view_of(cam) -> WorldView:
+    """The scene's [world_view] for the world camera as it is now (its yaw within -180..180)."""
+    yaw = (cam.yaw + 180.0) % 360.0 - 180.0
+    return WorldView(yaw=float(yaw), pitch=float(cam.pitch), distance=float(cam.distance),
+                     center=tuple(float(v) for v in cam.center))
 
 
 def sections(lines) -> list[tuple[int, str]]:
