@@ -181,3 +181,26 @@ def test_the_far_plane_is_seen_only_from_the_eyes_side():
 def test_world_camera_is_a_dataclass_with_the_side_view_default():
     cam = WorldCamera((0.0, 0.0, 0.0), 1.0)
     assert (cam.yaw, cam.pitch) == (90.0, 0.0)
+
+
+@pytest.mark.parametrize("name", ["lightposition", "hw5", "spotlight", "teapots", "two-side", "light"])
+def test_the_glyphs_drawn_from_their_inputs_alone_are_the_scenes_glyphs(name):
+    from tutor.render.glyphs import glyph_inputs, glyph_scene
+
+    scene = load_scene(name)
+    cam = world_camera(scene)
+    whole = glyph_geometry(scene, cam, SIZE)
+    reduced = glyph_geometry(glyph_scene(glyph_inputs(scene)), cam, SIZE)
+    assert all(np.array_equal(a, b) for a, b in zip(whole, reduced))
+
+
+def test_an_objects_size_is_a_glyph_input_as_it_moves_the_far_plane():
+    from tutor.app.state import Edit, apply_edits
+    from tutor.render.glyphs import glyph_inputs
+
+    scene = load_scene("lightposition")
+    big = apply_edits(scene, [Edit("objects[0].args", scene.objects[0].args, (("radius", 3.0), ("slices", 20), ("stacks", 16)))])
+    assert glyph_inputs(big) != glyph_inputs(scene)
+    inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
+    depth = lambda s: -(np.linalg.inv(inv_view) @ np.append(frustum_corners(s, inv_view)[(1.0, 1.0, 1.0)], 1.0))[2]  # noqa: E731
+    assert depth(big) > depth(scene) + 1.5

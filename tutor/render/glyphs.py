@@ -34,7 +34,7 @@ from pyrr import quaternion
 from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
 from ..lighting.equation import light_eye
-from ..scene import Scene
+from ..scene import Object, Scene
 
 
 @dataclass(frozen=True)
@@ -233,11 +233,20 @@ class _Geometry:
         return tuple(out)
 
 
-def glyph_key(scene: Scene, cam: WorldCamera, size: tuple[int, int], show: frozenset = ALL_GLYPHS) -> tuple:
-    """Everything :func:`glyph_geometry` reads: equal keys, equal geometry (a drag of a
-    material number leaves the glyphs as they were)."""
-    return (scene.lights, scene.camera, scene.size, tuple(o.transform for o in scene.objects), cam, tuple(size),
-            show)
+def glyph_inputs(scene: Scene) -> tuple:
+    """The part of ``scene`` the glyphs show: (window size, camera, lights, each object's shape,
+    arguments, transforms and vertices: its box sets how deep the far plane is drawn).  The
+    renderer caches the glyphs by it and draws them from :func:`glyph_scene` of it, so the key is
+    all that :func:`glyph_geometry` is given (a drag of a material number leaves the glyphs as they were)."""
+    return (scene.size, scene.camera, scene.lights,
+            tuple((o.shape, o.args, o.transform, o.vertices) for o in scene.objects))
+
+
+def glyph_scene(inputs: tuple) -> Scene:
+    """:func:`glyph_inputs` as a scene of its own, everything else at its default."""
+    size, camera, lights, objects = inputs
+    return Scene(size=size, camera=camera, lights=lights,
+                 objects=tuple(Object(shape=s, args=a, transform=t, vertices=v) for s, a, t, v in objects))
 
 
 def glyph_geometry(scene: Scene, cam: WorldCamera, size: tuple[int, int],

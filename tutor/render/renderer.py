@@ -145,7 +145,7 @@ class Renderer:
         self._list_scene: Scene | None = None
         self._list_params: tuple | None = None
         self._list: list[_Item] = []
-        self._lines: tuple | None = None  # (glyph_key, vbo, vao, count)
+        self._lines: tuple | None = None  # ((glyph_inputs, camera, size, shown), vbo, vao, counts)
 
     # -- caches -----------------------------------------------------------------
     def program(self, key: variants.ProgramKey) -> moderngl.Program:
@@ -316,9 +316,9 @@ class Renderer:
         if self._line_prog is None:
             vs, fs = variants.line_sources()
             self._line_prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
-        key = glyphs.glyph_key(scene, cam, (w, h), show)
+        key = (glyphs.glyph_inputs(scene), cam, (w, h), show)
         if self._lines is None or self._lines[0] != key:
-            parts = glyphs.glyph_geometry(scene, cam, (w, h), show)
+            parts = glyphs.glyph_geometry(glyphs.glyph_scene(key[0]), cam, (w, h), show)  # drawn from the key alone
             counts = tuple(len(parts[k]) for k in (0, 2, 4))
             data = np.vstack([np.hstack([parts[k], parts[k + 1]]) for k in (0, 2, 4)]).astype("f4")
             if not len(data):
