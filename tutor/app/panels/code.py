@@ -77,7 +77,8 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.text_colored(ERROR, ui.error)
         imgui.pop_text_wrap_pos()
     else:
-        imgui.text_colored(COMMENT, "Press on a number and drag to change it; ctrl-click or double-click to type; hover for help.")
+        imgui.text_colored(COMMENT, "Press on a number and drag it up or down (or sideways; shift: finely); "
+                                   "ctrl-click or double-click to type; hover for help; right-click: menu.")
     # one-click toggles: where each light's GL_POSITION call goes
     for i, light in enumerate(scene.lights):
         if i:
