@@ -52,20 +52,20 @@ def test_a_drag_refolds_only_the_objects_whose_inputs_changed(off, monkeypatch):
 
 @pytest.mark.parametrize("name", presets.scene_names())
 def test_the_glyphs_are_drawn_from_their_key_alone(name):
-    """glyph_lines of the reduced scene the renderer hands it equals glyph_lines of
+    """glyph_geometry of the reduced scene the renderer hands it equals glyph_geometry of
     the whole scene: nothing it reads is missing from the key."""
     scene = load_scene(name)
-    size = glyphs.world_camera(scene).distance / 2.6
-    whole = glyphs.glyph_lines(scene, size)
-    reduced = glyphs.glyph_lines(glyphs.glyph_scene(glyphs.glyph_inputs(scene)), size)
+    cam = glyphs.world_camera(scene)
+    whole = glyphs.glyph_geometry(scene, cam, (400, 300))
+    reduced = glyphs.glyph_geometry(glyphs.glyph_scene(glyphs.glyph_inputs(scene)), cam, (400, 300))
     for a, b in zip(whole, reduced):
         assert np.array_equal(a, b)
 
 
 def test_the_world_view_redraws_glyphs_only_when_their_inputs_change(off, monkeypatch):
     drawn = []
-    real = glyphs.glyph_lines
-    monkeypatch.setattr(glyphs, "glyph_lines", lambda scene, size: drawn.append(size) or real(scene, size))
+    real = glyphs.glyph_geometry
+    monkeypatch.setattr(glyphs, "glyph_geometry", lambda scene, *a, **k: drawn.append(a) or real(scene, *a, **k))
     scene = load_scene("lightposition")
     cam = glyphs.world_camera(scene)
     off.render(scene, view="world", world_camera=cam)

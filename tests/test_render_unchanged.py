@@ -7,7 +7,9 @@ run on commit 3d3b778; CLI renders of the same presets matched them exactly.
 They were themselves checked against Mesa by the image tests of that commit
 (test_render_vs_mesa.py); this test only guards that nothing a user sees changed.
 The pictures changed on purpose since, each by at most 1/255 in a few pixels,
-are listed with the reason in tests/golden/unchanged/CHANGES.md.
+are listed with the reason in tests/golden/unchanged/CHANGES.md; the world-view
+pictures were remade on purpose for issue 12 (Nate's world view) by
+make_world_views.py there, and tests/test_world_glyphs.py checks what they show.
 """
 
 from __future__ import annotations

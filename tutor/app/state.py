@@ -95,7 +95,7 @@ class _Entry:
     after: Scene
     key: str | None  # coalescing key (the field being dragged), None: never merge
     open: bool = True
-    files: tuple | None = None  # an Open: ((path, saved scene) before, (path, saved scene) after)
+    files: tuple | None = None  # an Open: ((path, saved scene, opened scene) before, (the same) after)
 
 
 class History:
@@ -178,6 +178,7 @@ class Document:
         self.history = History()
         self.error: str = ""  # why the last edit was refused (shown in red)
         self.saved_scene: Scene = scene
+        self.opened: Scene = scene  # the scene as it was opened (what reset goes back to)
         self.changes = 0  # bumped on every change (autosave watches it)
 
     @property
@@ -210,7 +211,7 @@ class Document:
         if s is None:
             return False
         if files is not None:  # undoing an Open: back to the file that was open, saved or not
-            self.path, self.saved_scene = files[0]
+            self.path, self.saved_scene, self.opened = files[0]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
@@ -221,20 +222,28 @@ class Document:
         if s is None:
             return False
         if files is not None:
-            self.path, self.saved_scene = files[1]
+            self.path, self.saved_scene, self.opened = files[1]
         self.scene, self.error = s, ""
         self.changes += 1
         return True
 
     def open(self, scene: Scene, path: str | None) -> None:
-        """A newly opened scene, as one undo step: undo brings back the scene, its path and its saved state."""
-        files = ((self.path, self.saved_scene), (path, scene))
+        """A newly opened scene, as one undo step: undo brings back the scene, its path, its saved state
+        and the scene that reset goes back to."""
+        files = ((self.path, self.saved_scene, self.opened), (path, scene, scene))
         self.history.push([Edit(WHOLE_SCENE, self.scene, scene)], self.scene, scene, files=files)
         self.scene = scene
         self.saved_scene = scene
+        self.opened = scene
         self.path = path
         self.error = ""
         self.changes += 1
+
+    def reset(self) -> bool:
+        """Back to the scene as it was opened, as one undoable step (False: nothing to reset)."""
+        if self.scene == self.opened:
+            return False
+        return self.apply([Edit(WHOLE_SCENE, self.scene, self.opened)])
 
 
 # --- the view state (never part of the scene) --------------------------------
@@ -384,6 +393,8 @@ class UiState:
     dialog_name: str = ""
     help_page: str | None = None  # the Help window's page, None: closed
     about: dict = field(default_factory=dict)  # "About": versions, the GL renderer, where files go
+    number_drag: Any = None  # a tutor.app.gesture.NumberDrag while a code number is pressed
+    world_glyphs: frozenset | None = None  # the world view's glyphs shown (tutor.render.glyphs.GLYPHS); None: all
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

@@ -9,6 +9,7 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
+from .menus import code_menu
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, hint, pop_code_style, push_code_style
 
 _CACHE: dict = {"scene": None, "columns": None, "lines": [], "specs": {}}
@@ -95,17 +96,22 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.text_colored(ERROR, ui.error)
         imgui.pop_text_wrap_pos()
     else:
-        hint("Press on a number and drag to change it; ctrl-click or double-click to type; hover for help.")
+        hint("Press on a number and drag it up or down (or sideways; shift: finely); "
+             "ctrl-click or double-click to type; hover for help; right-click: menu.")
     # one-click toggles: where each light's GL_POSITION call goes
     for i, light in enumerate(scene.lights):
         if i:
             imgui.same_line()
         where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
-        if imgui.small_button(f"GL_LIGHT{light.id}: {where}##frame{i}"):
+        key = " [S]" if i == ui.selected_light else ""
+        if imgui.small_button(f"GL_LIGHT{light.id}: {where}{key}###frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
+            ui.selected_light = i
         imgui.set_item_tooltip("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
-                               "before, the light moves with the eye; after, it stays put in the world.")
+                               "before, the light moves with the eye; after, it stays put in the world. "
+                               "Key S swaps the selected light (the last one clicked here or chosen in the "
+                               "world view's menu).")
     imgui.separator()
     if mono_font is not None:
         imgui.push_font(mono_font, 0.0)
@@ -115,6 +121,9 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     push_code_style()
     columns = int((imgui.get_content_region_avail().x - imgui.get_style().scrollbar_size) // imgui.calc_text_size("M").x)
     lines = _lines(scene, max(columns, 20))
+    goto = code_menu(ui, lines)
+    if goto is not None:
+        imgui.set_scroll_y(goto * imgui.get_text_line_height_with_spacing())
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
     clipper = imgui.ListClipper()

@@ -21,13 +21,22 @@ FILES = "Where files are saved"
 ABOUT = "About"
 
 GESTURES = (
-    ("Command panel", "press on a number and drag it left or right; ctrl-click or double-click it to type a "
-                      "value (Enter keeps it, Esc drops it); hover it for what it means, its range and its GL "
-                      "default. A value GL would refuse is refused, with the reason in red."),
+    ("Command panel", "press on a number and drag up or down (Nate's way) or left or right: the axis the mouse "
+                      "moves along first wins; up and right raise it. Shift drags finely. The drag stops at the "
+                      "field's GL range; GL_SPOT_CUTOFF steps from 90 to 180 and back; GL_POSITION's w steps "
+                      "between 0 and 1. Ctrl-click or double-click a number to type any value (Enter keeps it, "
+                      "Esc drops it); hover it for what it means, its range and its GL default. A value GL would "
+                      "refuse is refused, with the reason in red. Right-click: reset, sections, quit."),
     ("Screen-space view", "drag: spin the objects (the lights stay); wheel: zoom; click a point: "
-                          "\"Why this color\" shows the lighting equation there, with N, L and H in the world view."),
+                          "\"Why this color\" shows the lighting equation there, with N, L and H in the world view; "
+                          "right-click: models and shading."),
     ("World-space view", "drag: orbit the scene; drag a light's glyph: move the light (or turn a directional "
-                         "light); wheel: distance. N is yellow, L orange, H cyan."),
+                         "light); wheel: distance. N is yellow, L orange, H cyan. Right-click: materials, lights "
+                         "and which glyphs show."),
+    ("R", "reset to the scene as it was opened (Ctrl+Z undoes it)."),
+    ("S", "swap the selected light's frame: its glLightfv(GL_POSITION) line moves before gluLookAt (the "
+          "light moves with the eye) or after it (the light stays in the world)."),
+    ("Esc", "quit (asks first when there are unsaved changes)."),
     ("Editors", "every light, the light model, the materials, color material, shading and the camera; "
                 "the same fields as the code, with the same help on hover."),
     ("Ctrl+Z / Ctrl+Shift+Z (Ctrl+Y)", "undo / redo every edit (a whole drag is one step)."),
