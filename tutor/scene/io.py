@@ -75,8 +75,8 @@ class SceneError(ValueError):
         super().__init__("\n".join(f"{source}: {p}" for p in problems))
 
 
-def _fmt(value: Any) -> str:
-    """A value as the user wrote it (TOML-ish), for messages."""
+def _fmt(value: Any, depth: int = 0) -> str:
+    """A value as the user wrote it (TOML-ish), for messages; lists nested deeper than 3 as ``[...]``."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -92,7 +92,9 @@ def _fmt(value: Any) -> str:
     if isinstance(value, str):
         return repr(value) if len(value) < 60 else repr(value[:57] + "...")
     if isinstance(value, (list, tuple)):
-        inner = ", ".join(_fmt(v) for v in value[:8])
+        if depth >= 3:
+            return "[...]" if value else "[]"
+        inner = ", ".join(_fmt(v, depth + 1) for v in value[:8])
         return f"[{inner}{', ...' if len(value) > 8 else ''}]"
     if isinstance(value, dict):
         return "a table"
