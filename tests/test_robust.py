@@ -3,15 +3,20 @@ triangle budgets, output paths, and the minor CLI items. Each test fails on the 
 
 from __future__ import annotations
 
+import fcntl
 import os
+import stat
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
 
 from tutor.cli import main
-from tutor.scene import SceneError, parse_scene
+from tutor.codegen import program_text
+from tutor.scene import SceneError, atomic_write, load_scene, parse_scene
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -63,3 +68,147 @@ def test_every_command_says_one_line_for_a_deeply_nested_file(tmp_path, capsys, 
     assert rc == 1 and len(lines) == 1 and lines[0].startswith(f"{p}: camera.ortho: ")
 
 
+# -- output paths ---------------------------------------------------------------------------------
+
+def test_a_fifo_is_never_replaced(tmp_path):
+    fifo = tmp_path / "out.png"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError, match="FIFO"):
+        atomic_write(fifo, b"data")
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+def test_a_folder_is_never_replaced(tmp_path, capsys):
+    (tmp_path / "d").mkdir()
+    rc, out, err = run(capsys, "export-c", "light", "-o", str(tmp_path / "d"))
+    assert rc == 1 and err.splitlines() == [f"tutor export-c: cannot write {tmp_path / 'd'}: is a folder; only a regular file is ever replaced"]
+
+
+def test_a_symlink_is_written_through_to_its_target(tmp_path):
+    target = tmp_path / "real.c"
+    target.write_bytes(b"old")
+    target.chmod(0o640)
+    link = tmp_path / "link.c"
+    link.symlink_to("real.c")
+    atomic_write(link, b"new")
+    assert link.is_symlink() and target.read_bytes() == b"new"
+    assert stat.S_IMODE(target.stat().st_mode) == 0o640
+
+
+def test_a_symlink_to_a_fifo_is_refused(tmp_path):
+    os.mkfifo(tmp_path / "fifo")
+    (tmp_path / "link").symlink_to("fifo")
+    with pytest.raises(OSError, match="FIFO"):
+        atomic_write(tmp_path / "link", b"data")
+    assert stat.S_ISFIFO(os.lstat(tmp_path / "fifo").st_mode)
+
+
+def test_an_empty_output_name_is_one_clear_line(capsys):
+    rc, out, err = run(capsys, "export-c", "light", "-o", "")
+    assert rc == 1 and err.splitlines() == ["tutor export-c: cannot write '': an empty file name"]
+
+
+def test_dash_writes_to_stdout():
+    r = run_sub("render", "light", "--size", "8x8", "-o", "-")
+    assert r.returncode == 0 and r.stdout.startswith(b"\x89PNG\r\n\x1a\n")
+    assert r.stderr.decode().splitlines() == ["tutor render: 8 x 8, screen view of " + load_scene("light").title]
+    r = run_sub("export-c", "light", "-o", "-")
+    assert r.returncode == 0 and r.stdout.decode() == program_text(load_scene("light"))
+
+
+def test_stale_temp_files_are_removed_at_the_next_save_and_live_ones_kept(tmp_path):
+    target = tmp_path / "scene.toml"
+    stale = tmp_path / ".scene.toml.ab_12cd9.tmp"
+    live = tmp_path / ".scene.toml.zz99yy88.tmp"
+    other = tmp_path / ".other.toml.ab_12cd9.tmp"
+    for p in (stale, live, other):
+        p.write_bytes(b"half a save")
+    with open(live, "rb") as held:
+        fcntl.flock(held.fileno(), fcntl.LOCK_EX)  # a save in progress holds its temp file
+        atomic_write(target, b"x")
+        assert not stale.exists() and live.exists() and other.exists()
+    assert target.read_bytes() == b"x"
+
+
+# -- minor CLI items ------------------------------------------------------------------------------
+
+def test_a_file_name_with_a_newline_prints_one_line(tmp_path, capsys):
+    p = tmp_path / "two\nlines.toml"
+    p.write_text("format = 1\nbogus = 1\n", encoding="utf-8")
+    for name in (str(p), str(tmp_path / "missing\n.toml")):
+        rc, out, err = run(capsys, "check", name)
+        assert rc == 1 and len(out.splitlines()) == 1 and out.startswith(repr(name) + ": ")
+
+
+def test_a_negative_size_names_the_rule(capsys):
+    rc, out, err = run(capsys, "render", "light", "--size", "-5x5", "-o", "x.png")
+    assert rc == 1 and len(err.splitlines()) == 1 and "width and height must be within 1..16384" in err
+
+
+@pytest.mark.parametrize("argv", [["render", "light"], ["check"], ["frobnicate"], ["render", "light", "-o", "x", "--view", "up"]])
+def test_argparse_errors_are_one_line(capsys, argv):
+    rc, out, err = run(capsys, *argv)
+    assert rc == 1 and len(err.splitlines()) == 1 and "error: " in err and "usage: tutor" in err
+
+
+def test_a_fifo_with_no_writer_does_not_block(tmp_path):
+    fifo = tmp_path / "scene.toml"
+    os.mkfifo(fifo)
+    r = run_sub("check", str(fifo), timeout=30)
+    assert r.returncode == 1 and r.stdout.decode().splitlines() == [f"{fifo}: cannot be read: a FIFO (named pipe) with nothing to read (no writer)"]
+
+
+def test_a_fifo_with_a_writer_is_read(tmp_path):
+    fifo = tmp_path / "scene.toml"
+    os.mkfifo(fifo)
+
+    def write() -> None:
+        with open(fifo, "w") as f:
+            time.sleep(0.3)
+            f.write('format = 1\ntitle = "piped"\n')
+
+    t = threading.Thread(target=write)
+    t.start()
+    time.sleep(0.1)  # the writer is waiting in open() until the tutor opens the FIFO
+    try:
+        assert load_scene(fifo).title == "piped"
+    finally:
+        t.join(10)
+
+
+# -- a kill -9 during a save ---------------------------------------------------------------------
+
+_WRITER = """
+import sys
+from tutor.scene import atomic_write
+payloads = [bytes([65 + k]) * (32 << 20) for k in range(2)]
+print("ready", flush=True)
+k = 0
+while True:
+    atomic_write(sys.argv[1], payloads[k % 2])
+    k += 1
+"""
+
+
+def test_a_kill_during_save_leaves_a_whole_file_and_the_next_save_removes_the_temp(tmp_path):
+    target = tmp_path / "scene.toml"
+    atomic_write(target, b"C" * 100)
+    whole = {b"C" * 100, b"A" * (32 << 20), b"B" * (32 << 20)}
+    left_behind = 0
+    for _ in range(4):
+        proc = subprocess.Popen([sys.executable, "-c", _WRITER, str(target)], cwd=ROOT, stdout=subprocess.PIPE,
+                                env={**os.environ, "PYTHONPATH": str(ROOT)})
+        try:
+            assert proc.stdout.readline() == b"ready\n"
+            deadline = time.monotonic() + 30
+            while not list(tmp_path.glob(".scene.toml.*.tmp")) and time.monotonic() < deadline:
+                time.sleep(0.0005)
+        finally:
+            proc.kill()  # SIGKILL: no cleanup runs
+            proc.wait()
+            proc.stdout.close()
+        assert target.read_bytes() in whole
+        left_behind += bool(list(tmp_path.glob(".scene.toml.*.tmp")))
+    assert left_behind  # some kill landed inside a save (else this test showed nothing)
+    atomic_write(target, b"D")
+    assert target.read_bytes() == b"D" and sorted(p.name for p in tmp_path.iterdir()) == ["scene.toml"]

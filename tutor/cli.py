@@ -11,10 +11,51 @@ import sys
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2 by default
-        self.print_usage(sys.stderr)
-        print(f"{self.prog}: error: {message}", file=sys.stderr)
+    def error(self, message: str) -> None:  # argparse exits 2, after a usage block
+        usage = " ".join(self.format_usage().split())  # one line, however long
+        print(f"{self.prog}: error: {' '.join(message.split())} ({usage})", file=sys.stderr)
         raise SystemExit(1)
+
+
+#: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
+_VALUE_OPTIONS = ("--size", "--frames")
+
+
+def _join_option_values(argv: list[str]) -> list[str]:
+    """``--size -5x5`` as ``--size=-5x5``, so that argparse reads the value and _parse_size judges it."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _VALUE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") and argv[i + 1] != "-":
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
+def _shown(path: str) -> str:
+    from .scene.files import shown_name
+
+    return shown_name(path)
+
+
+def _write_output(command: str, path: str, data: bytes) -> bool:
+    """``data`` to the file ``path`` (atomically) or, for ``-``, to stdout; False after one line on stderr."""
+    from .scene import atomic_write
+
+    if path == "-":
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return True
+    try:
+        atomic_write(path, data)
+    except OSError as e:
+        print(f"tutor {command}: cannot write {_shown(path)}: {e.strerror or e}", file=sys.stderr)
+        return False
+    return True
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
@@ -28,16 +69,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
         except SceneError as e:
             bad += 1
             for p in e.problems:
-                print(f"{name}: {p}")
+                print(f"{_shown(name)}: {p}")
             continue
         lights = sum(1 for L in scene.lights if L.enabled)
-        summaries.append(f"{name}: ok ({len(scene.objects)} objects, {lights} lights on)")
+        summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
     if bad:
         return 1
     if len(summaries) == 1:
         print(summaries[0])
     else:
-        print(f"{len(summaries)} scenes ok: " + ", ".join(args.files))
+        print(f"{len(summaries)} scenes ok: " + ", ".join(_shown(f) for f in args.files))
     return 0
 
 
@@ -76,7 +117,7 @@ def _load(name: str):
         return load_scene(name)
     except SceneError as e:
         for p in e.problems:
-            print(f"{name}: {p}", file=sys.stderr)
+            print(f"{_shown(name)}: {p}", file=sys.stderr)
         return None
 
 
@@ -87,19 +128,20 @@ def _cmd_render(args: argparse.Namespace) -> int:
     if scene is None:
         return 1
     try:
-        from .render.headless import render_scene, save_png
+        from .render.headless import png_bytes, render_scene
 
         image = render_scene(scene, size=args.size, view=args.view)
     except RenderError as e:
         print(f"tutor render: {e}", file=sys.stderr)
         return 1
-    try:
-        save_png(image, args.output)
-    except OSError as e:
-        print(f"tutor render: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
+    if not _write_output("render", args.output, png_bytes(image)):
         return 1
     h, w = image.shape[:2]
-    print(f"{args.output}: {w} x {h}, {args.view} view of {scene.title or args.scene}")
+    about = f"{w} x {h}, {args.view} view of {scene.title or _shown(args.scene)}"
+    if args.output == "-":
+        print(f"tutor render: {about}", file=sys.stderr)
+    else:
+        print(f"{_shown(args.output)}: {about}")
     return 0
 
 
@@ -126,24 +168,13 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 def _cmd_export_c(args: argparse.Namespace) -> int:
     from .codegen import program_text, snippet_text
-    from .scene import atomic_write
 
     scene = _load(args.scene)
     if scene is None:
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")
-    if args.output is None:
-        sys.stdout.flush()
-        sys.stdout.buffer.write(data)
-        sys.stdout.buffer.flush()
-        return 0
-    try:
-        atomic_write(args.output, data)
-    except OSError as e:
-        print(f"tutor export-c: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
-        return 1
-    return 0
+    return 0 if _write_output("export-c", "-" if args.output is None else args.output, data) else 1
 
 
 def _cmd_open(args: argparse.Namespace) -> int:
@@ -177,7 +208,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("render", help="render a scene (file or preset name) to PNG, headless")
     c.add_argument("scene", metavar="SCENE")
-    c.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    c.add_argument("-o", "--output", required=True, metavar="OUT.png", help="the PNG file, or - for stdout")
     c.add_argument("--size", type=_parse_size, default=None, metavar="WxH", help="default: the scene's size")
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
@@ -189,7 +220,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("export-c", help="write the scene as a C program (or, with --snippet, the command panel's code)")
     c.add_argument("scene", metavar="SCENE", help="a scene file or a preset name")
-    c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout")
+    c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout (- is stdout)")
     c.add_argument("--snippet", action="store_true", help="only the state-setting code the command panel shows")
     c.set_defaults(func=_cmd_export_c)
 
@@ -214,7 +245,7 @@ def _window_argv(argv: list[str]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(_window_argv(list(sys.argv[1:] if argv is None else argv)))
+    args = parser.parse_args(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))
     if args.command is None:
         parser.print_help()
         return 0

@@ -90,14 +90,19 @@ def render_scene(scene: Scene, size: tuple[int, int] | None = None, view: str = 
         off.release()
 
 
-def save_png(image: np.ndarray, path: str | Path) -> None:
-    """Write an (H, W, 3) uint8 image as PNG, atomically."""
+def png_bytes(image: np.ndarray) -> bytes:
+    """An (H, W, 3) uint8 image as the bytes of a PNG file."""
     import io
 
     from PIL import Image
 
-    from ..scene import atomic_write
-
     buf = io.BytesIO()
     Image.fromarray(image, "RGB").save(buf, format="PNG")
-    atomic_write(path, buf.getvalue())
+    return buf.getvalue()
+
+
+def save_png(image: np.ndarray, path: str | Path) -> None:
+    """Write an (H, W, 3) uint8 image as PNG, atomically."""
+    from ..scene import atomic_write
+
+    atomic_write(path, png_bytes(image))

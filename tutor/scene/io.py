@@ -12,7 +12,6 @@ import json
 import math
 import os
 import re
-import tempfile
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +20,7 @@ from typing import Any
 import tomli_w
 
 from . import presets
+from .files import atomic_write, read_limited, shown_name
 from .model import (
     COLOR_CONTROLS,
     COLOR_MATERIAL_MODES,
@@ -72,7 +72,7 @@ class SceneError(ValueError):
     def __init__(self, source: str, problems: list[Problem]):
         self.source = source
         self.problems = problems
-        super().__init__("\n".join(f"{source}: {p}" for p in problems))
+        super().__init__("\n".join(f"{shown_name(source)}: {p}" for p in problems))
 
 
 def _fmt(value: Any, depth: int = 0) -> str:
@@ -700,8 +700,7 @@ def load_scene(path_or_preset: str | os.PathLike) -> Scene:
         size = path.stat().st_size
         if size > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is {size} bytes; the limit is {MAX_FILE_BYTES}")])
-        with open(path, "rb") as f:  # bounded: a device or a pipe has no size to check first
-            data = f.read(MAX_FILE_BYTES + 1)
+        data = read_limited(path, MAX_FILE_BYTES)  # bounded, and never blocks on a FIFO or a device
         if len(data) > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is more than {MAX_FILE_BYTES} bytes; the limit is {MAX_FILE_BYTES}")])
     except OSError as e:
@@ -816,47 +815,6 @@ def scene_to_dict(scene: Scene) -> dict[str, Any]:
 
 def dumps_scene(scene: Scene) -> str:
     return tomli_w.dumps(scene_to_dict(scene))
-
-
-def atomic_write(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temp file beside it, fsync, rename.
-
-    Either the old file or the complete new one is on disk, never half of one;
-    the file keeps the old file's permissions (or a new file's usual ones).
-    Every file the tutor writes goes through here (scenes, PNGs, C, settings).
-    """
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
-    try:
-        mode = path.stat().st_mode & 0o7777
-    except OSError:
-        umask = os.umask(0o022)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if hasattr(os, "fchmod"):  # POSIX
-                os.fchmod(f.fileno(), mode)
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    try:  # make the rename itself durable
-        dfd = os.open(directory, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except OSError:
-        pass
 
 
 def save_scene(scene: Scene, path: str | os.PathLike) -> None:
