@@ -14,9 +14,11 @@ from pathlib import Path
 
 import pytest
 
+from tutor import geometry
 from tutor.cli import main
 from tutor.codegen import program_text
-from tutor.scene import SceneError, atomic_write, load_scene, parse_scene
+from tutor.scene import SceneError, atomic_write, budget, load_scene, parse_scene
+from tutor.scene import io as scene_io
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -66,6 +68,70 @@ def test_every_command_says_one_line_for_a_deeply_nested_file(tmp_path, capsys, 
     rc, out, err = run(capsys, command[0], str(p), *command[1:])
     lines = (out + err).splitlines()
     assert rc == 1 and len(lines) == 1 and lines[0].startswith(f"{p}: camera.ortho: ")
+
+
+# -- budgets --------------------------------------------------------------------------------------
+
+def _spheres(n: int, slices: int, stacks: int) -> str:
+    one = f'[[objects]]\nshape = "sphere"\nslices = {slices}\nstacks = {stacks}\n'
+    return "format = 1\n" + one * n
+
+
+def test_scene_wide_budget_names_the_total_and_the_largest_objects():
+    # three spheres each under one object's limit (2 x 1000 x 999 triangles), 6 M together
+    with pytest.raises(SceneError) as e:
+        parse_scene(_spheres(3, 1000, 999) + '[[objects]]\nshape = "cube"\n')
+    (p,) = e.value.problems
+    assert p.path == "objects"
+    assert "5,994,012 triangles" in p.message and f"{budget.MAX_SCENE_TRIANGLES:,}" in p.message
+    assert "objects[0] 1,998,000" in p.message and "objects[3]" not in p.message
+
+
+def test_scene_at_the_budget_loads():
+    scene = parse_scene(_spheres(2, 1000, 1000))
+    assert sum(budget.object_triangles(o) for o in scene.objects) == budget.MAX_SCENE_TRIANGLES
+
+
+def test_the_most_objects_of_the_largest_spheres_is_refused_at_once():
+    start = time.perf_counter()
+    with pytest.raises(SceneError) as e:
+        parse_scene(_spheres(scene_io.MAX_OBJECTS, 4096, 4096))
+    assert time.perf_counter() - start < 5  # counted, not built
+    assert any(p.path == "objects" and "triangles in all" in p.message for p in e.value.problems)
+    assert any(p.path == "objects[0]" and "33,554,432 triangles" in p.message for p in e.value.problems)
+
+
+def test_triangle_lists_have_a_scene_wide_vertex_limit():
+    half = scene_io.MAX_TRIANGLE_VERTICES // 2 + 3
+    half -= half % 3
+    tri = '[[objects]]\nshape = "triangles"\nvertices = [' + ",".join(["[0,0]"] * half) + "]\n"
+    with pytest.raises(SceneError) as e:
+        parse_scene("format = 1\n" + tri + tri)
+    assert [p.path for p in e.value.problems] == ["objects"]
+    assert f"{2 * half:,} vertices" in e.value.problems[0].message
+
+
+@pytest.mark.parametrize("shape,args", [
+    ("sphere", {"slices": 7, "stacks": 5}), ("sphere", {"slices": 1, "stacks": 2}),
+    ("cone", {"slices": 7, "stacks": 5}), ("cylinder", {"slices": 7, "stacks": 5}), ("cylinder", {"slices": 1, "stacks": 1}),
+    ("torus", {"sides": 7, "rings": 5}), *((s, {}) for s in budget.FIXED_TRIANGLES),
+])
+def test_counted_triangles_are_the_ones_geometry_builds(shape, args):
+    full = {**geometry.DEFAULTS[shape], **args}
+    assert budget.triangles_of(shape, full) == len(geometry.mesh_for(shape, **full).indices)
+
+
+def test_one_objects_limit_is_the_geometry_limit():
+    assert budget.MAX_OBJECT_TRIANGLES == geometry.MAX_TRIANGLES
+
+
+def test_the_benchmarks_largest_soup_is_allowed_and_at_the_limits():
+    from tutor.bench import limits
+
+    text = limits._soup()
+    scene = parse_scene(text)
+    assert len(text.encode()) > 0.99 * scene_io.MAX_FILE_BYTES
+    assert len(scene.objects[0].vertices) == scene_io.MAX_TRIANGLE_VERTICES
 
 
 # -- output paths ---------------------------------------------------------------------------------

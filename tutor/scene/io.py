@@ -19,7 +19,7 @@ from typing import Any
 
 import tomli_w
 
-from . import presets
+from . import budget, presets
 from .files import atomic_write, read_limited, shown_name
 from .model import (
     COLOR_CONTROLS,
@@ -49,9 +49,11 @@ from .model import (
     Transform,
 )
 
-MAX_FILE_BYTES = 16 * 1024 * 1024
-MAX_OBJECTS = 10_000
-MAX_TRIANGLE_VERTICES = 3 * 2_000_000
+# Bounded so that the largest file allowed is read, rendered and exported in
+# seconds (`tutor bench limits` measures it): tomllib reads about a MiB a second.
+MAX_FILE_BYTES = 4 * 1024 * 1024
+MAX_OBJECTS = 1_000
+MAX_TRIANGLE_VERTICES = 30_000  # all [[objects]] triangle lists together
 MAX_SIZE = 16384
 
 
@@ -561,7 +563,7 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
         r.problem(f"{path}.vertices", f"{len(verts)} vertices; a triangle list needs a positive multiple of 3")
         return
     if len(verts) > MAX_TRIANGLE_VERTICES:
-        r.problem(f"{path}.vertices", f"{len(verts)} vertices is more than {MAX_TRIANGLE_VERTICES}")
+        r.problem(f"{path}.vertices", f"{len(verts):,} vertices is more than the limit of {MAX_TRIANGLE_VERTICES:,}")
         return
     out = []
     for i, v in enumerate(verts):
@@ -585,6 +587,29 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
                 return
             vals.append(vec)
         kw[key] = tuple(vals)
+
+
+def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) -> tuple[Object, ...]:
+    """The [[objects]], each within one object's triangle limit and all within the scene's."""
+    out = []
+    counts = []
+    listed = 0  # vertices of all triangle lists
+    for i, item in enumerate(objs):
+        o = _read_object(r, item, f"objects[{i}]", scene_materials)
+        if o is None:
+            continue
+        n = budget.object_triangles(o)
+        if n > budget.MAX_OBJECT_TRIANGLES:
+            r.problem(f"objects[{i}]", f"{n:,} triangles is more than one object's limit of {budget.MAX_OBJECT_TRIANGLES:,}")
+        out.append(o)
+        counts.append((i, n))
+        listed += len(o.vertices or ())
+    if listed > MAX_TRIANGLE_VERTICES:
+        r.problem("objects", f"the triangle lists hold {listed:,} vertices in all, more than the limit of {MAX_TRIANGLE_VERTICES:,}")
+    reason = budget.over_budget(counts)
+    if reason is not None:
+        r.problem("objects", reason)
+    return tuple(out)
 
 
 def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | None, list[Problem]]:
@@ -639,9 +664,7 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
         elif len(objs) > MAX_OBJECTS:
             r.problem("objects", f"{len(objs)} objects is more than {MAX_OBJECTS}")
         else:
-            kw["objects"] = tuple(
-                o for i, item in enumerate(objs) if (o := _read_object(r, item, f"objects[{i}]", scene_materials))
-            )
+            kw["objects"] = _read_objects(r, objs, scene_materials)
     if r.problems:
         return None, r.problems
     return Scene(**{k: v for k, v in kw.items() if v is not None}), []
