@@ -16,8 +16,8 @@ import pytest
 
 from tutor import geometry
 from tutor.cli import main
-from tutor.codegen import program_text
-from tutor.scene import SceneError, atomic_write, budget, load_scene, parse_scene
+from tutor.codegen import cfmt, program_text
+from tutor.scene import Light, Material, Object, Scene, SceneError, atomic_write, budget, load_scene, parse_scene
 from tutor.scene import io as scene_io
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -240,6 +240,30 @@ def test_a_fifo_with_a_writer_is_read(tmp_path):
         assert load_scene(fifo).title == "piped"
     finally:
         t.join(10)
+
+
+def test_math_h_only_for_the_infinity_macro():
+    assert cfmt.needs_math_h("GLfloat p[] = { -INFINITY, 1.0f };")
+    for text in ("GLfloat INFINITY_ambient[] = { 1.0f };", "/* INFINITY */", 'glutCreateWindow("INFINITY");', "X_INFINITY"):
+        assert not cfmt.needs_math_h(text), text
+
+
+def test_a_material_named_infinity_builds_cleanly_with_and_without_math_h(tmp_path):
+    gcc = subprocess.run(["which", "gcc"], capture_output=True).returncode == 0
+    mats = (("INFINITY", Material()), ("sqrt", Material()), ("main", Material()))
+    objs = tuple(Object("sphere", material=name) for name, _ in mats)
+    plain = Scene(title="INFINITY", materials=mats, objects=objs)
+    infinite = Scene(materials=mats, objects=objs, lights=(Light(id=0, position=(1e39, 0.0, 0.0, 1.0)),))
+    for scene, want in ((plain, False), (infinite, True)):
+        text = program_text(scene)
+        assert ("#include <math.h>" in text) == want
+        if gcc:
+            src = tmp_path / "scene.c"
+            src.write_text(text)
+            r = subprocess.run(["gcc", "-Wall", "-Wextra", "-std=c99", "-fsyntax-only", str(src)], capture_output=True, text=True)
+            if "GL/glut.h" in r.stderr and "No such file" in r.stderr:
+                pytest.skip("no GL headers")
+            assert r.returncode == 0 and r.stderr == ""
 
 
 # -- a kill -9 during a save ---------------------------------------------------------------------

@@ -64,8 +64,14 @@ def c_int(n: int) -> str:
     return str(int(n))
 
 
+# comments and string literals, skipped left to right so that a quote in a comment is no string
+_NOT_CODE = re.compile(r'/\*.*?\*/|"(?:[^"\\\n]|\\.)*"', re.S)
+_INFINITY_TOKEN = re.compile(r"(?<![A-Za-z0-9_])INFINITY(?![A-Za-z0-9_])")
+
+
 def needs_math_h(text: str) -> bool:
-    return "INFINITY" in text
+    """Whether the C code uses the INFINITY macro (not a name, a comment or a string holding it)."""
+    return _INFINITY_TOKEN.search(_NOT_CODE.sub(" ", text)) is not None
 
 
 # -- text -----------------------------------------------------------------------
