@@ -217,6 +217,13 @@ def test_argparse_errors_are_one_line(capsys, argv):
     assert rc == 1 and len(err.splitlines()) == 1 and "error: " in err and "usage: tutor" in err
 
 
+@pytest.mark.parametrize("bench", ["speed", "lighting", "geometry", "accuracy", "limits"])
+def test_benchmark_argument_errors_are_one_line(capsys, bench):
+    rc, out, err = run(capsys, "bench", bench, "--bogus")
+    assert rc == 1 and len(err.splitlines()) == 1
+    assert err.startswith(f"tutor bench {bench}: error: unrecognized arguments: --bogus (usage: tutor bench {bench} [-h]")
+
+
 def test_a_fifo_with_no_writer_does_not_block(tmp_path):
     fifo = tmp_path / "scene.toml"
     os.mkfifo(fifo)

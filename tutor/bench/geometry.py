@@ -55,12 +55,16 @@ def rows() -> list[tuple[str, str, int, int, float]]:
     return out
 
 
-def main() -> None:
-    """Print the build-time table."""
+def main(argv: list[str] | None = None) -> int:
+    """Print the build-time table (``argv``: no arguments are taken)."""
+    from ..cli import _Parser
+
+    _Parser(prog="tutor bench geometry", description=__doc__.splitlines()[0]).parse_args(argv)
     table = rows()
     print(f"{'shape':22s} {'arguments':58s} {'vertices':>8s} {'triangles':>9s} {'ms':>8s}")
     for shape, label, n_vert, n_tri, ms in table:
         print(f"{shape:22s} {label:58s} {n_vert:8d} {n_tri:9d} {ms:8.3f}")
+    return 0
 
 
 if __name__ == "__main__":

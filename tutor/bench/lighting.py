@@ -11,7 +11,6 @@ costs.  Medians of R runs; this machine is noisy.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import time
 
@@ -47,7 +46,9 @@ def heavy_scene() -> Scene:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="tutor bench lighting", description=__doc__.splitlines()[0])
+    from ..cli import _Parser
+
+    ap = _Parser(prog="tutor bench lighting", description=__doc__.splitlines()[0])
     ap.add_argument("--vertices", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args(argv)

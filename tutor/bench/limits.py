@@ -17,7 +17,6 @@ exported programs without a warning under ``-Wall -Wextra``:
 
 from __future__ import annotations
 
-import argparse
 import os
 import shutil
 import subprocess
@@ -102,7 +101,9 @@ def _gcc(c_file: Path) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="tutor bench limits", description=__doc__.split("\n\n")[0])
+    from ..cli import _Parser
+
+    ap = _Parser(prog="tutor bench limits", description=__doc__.split("\n\n")[0])
     ap.add_argument("--keep", metavar="DIR", help="write the files here and keep them")
     args = ap.parse_args(argv)
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="tutor-limits-"))

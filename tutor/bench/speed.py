@@ -27,7 +27,6 @@ keep them in the heap (see shared pitfalls), unless --no-tunables.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import os
 import statistics
@@ -214,9 +213,9 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _parse_size
+    from ..cli import _Parser, _parse_size
 
-    ap = argparse.ArgumentParser(prog="tutor bench speed", description=__doc__.splitlines()[0])
+    ap = _Parser(prog="tutor bench speed", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files; stress64, stress256")
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--size", type=_parse_size, default=(800, 600))
