@@ -217,6 +217,22 @@ def test_argparse_errors_are_one_line(capsys, argv):
     assert rc == 1 and len(err.splitlines()) == 1 and "error: " in err and "usage: tutor" in err
 
 
+def test_a_title_with_a_newline_prints_one_summary_line(tmp_path, capsys):
+    p = tmp_path / "t.toml"
+    p.write_text('format = 1\ntitle = "two\\nlines"\n', encoding="utf-8")
+    rc, out, err = run(capsys, "render", str(p), "--size", "4x4", "-o", str(tmp_path / "t.png"))
+    assert rc == 0 and out.splitlines() == [f"{tmp_path / 't.png'}: 4 x 4, screen view of 'two\\nlines'"]
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
+@pytest.mark.parametrize("argv", [["check", "light"], ["export-c", "hw5"]])
+def test_a_full_stdout_is_one_line(argv):
+    with open("/dev/full", "wb") as full:
+        r = subprocess.run([sys.executable, "-m", "tutor", *argv], cwd=ROOT, stdout=full, stderr=subprocess.PIPE,
+                           timeout=60, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert r.returncode == 1 and r.stderr.decode().splitlines() == ["tutor: cannot write the output: No space left on device"]
+
+
 @pytest.mark.parametrize("bench", ["speed", "lighting", "geometry", "accuracy", "limits"])
 def test_benchmark_argument_errors_are_one_line(capsys, bench):
     rc, out, err = run(capsys, "bench", bench, "--bogus")

@@ -137,7 +137,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
     if not _write_output("render", args.output, png_bytes(image)):
         return 1
     h, w = image.shape[:2]
-    about = f"{w} x {h}, {args.view} view of {scene.title or _shown(args.scene)}"
+    about = f"{w} x {h}, {args.view} view of {_shown(scene.title or args.scene)}"
     if args.output == "-":
         print(f"tutor render: {about}", file=sys.stderr)
     else:
@@ -258,8 +258,25 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tutor: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
+    except BrokenPipeError:  # `tutor export-c x | head`: the reader has what it wanted
+        _drop_stdout()
         return 0
+    except OSError as e:  # stdout itself failed: a full disk (/dev/full), a closed descriptor
+        _drop_stdout()
+        print(f"tutor: cannot write the output: {e.strerror or e}", file=sys.stderr)
+        return 1
+
+
+def _drop_stdout() -> None:
+    """Point stdout at the null device, so that the flush at exit cannot fail again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":
