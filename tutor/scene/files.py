@@ -120,7 +120,7 @@ def _remove_stale_temps(directory: Path, name: str) -> None:
             if fcntl is None:
                 os.unlink(entry.path)  # refused while another save has it open
                 continue
-            fd = os.open(entry.path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0))
+            fd = os.open(entry.path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)  # held by a live save: BlockingIOError
                 os.unlink(entry.path)
