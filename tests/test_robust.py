@@ -111,6 +111,32 @@ def test_triangle_lists_have_a_scene_wide_vertex_limit():
     assert f"{2 * half:,} vertices" in e.value.problems[0].message
 
 
+def test_transform_steps_have_a_scene_wide_limit():
+    per = scene_io.MAX_TRANSFORM_STEPS // 2 + 1
+    obj = '[[objects]]\nshape = "cube"\ntransform = [' + ", ".join(["{ scale = [1, 1, 1] }"] * per) + "]\n"
+    with pytest.raises(SceneError) as e:
+        parse_scene("format = 1\n" + obj + obj)
+    assert [str(p) for p in e.value.problems] == [
+        f"objects: the objects have {2 * per:,} transform steps in all, more than the limit of {scene_io.MAX_TRANSFORM_STEPS:,}"]
+    assert len(parse_scene("format = 1\n" + obj).objects[0].transform) == per
+
+
+def test_materials_have_a_limit_and_the_objects_names_still_resolve():
+    n = scene_io.MAX_MATERIALS + 1
+    mats = "".join(f"[materials.m{i}]\nshininess = 1\n" for i in range(n))
+    with pytest.raises(SceneError) as e:
+        parse_scene("format = 1\n" + mats + '[[objects]]\nshape = "cube"\nmaterial = "m7"\n')
+    assert [str(p) for p in e.value.problems] == [f"materials: {n:,} materials is more than the limit of {scene_io.MAX_MATERIALS:,}"]
+
+
+def test_the_benchmarks_materials_file_is_allowed_and_at_the_limits():
+    from tutor.bench import limits
+
+    scene = parse_scene(limits._materials())
+    assert len(scene.materials) == scene_io.MAX_MATERIALS and len(scene.objects) == scene_io.MAX_OBJECTS
+    assert sum(len(o.transform) for o in scene.objects) == scene_io.MAX_TRANSFORM_STEPS
+
+
 @pytest.mark.parametrize("shape,args", [
     ("sphere", {"slices": 7, "stacks": 5}), ("sphere", {"slices": 1, "stacks": 2}),
     ("cone", {"slices": 7, "stacks": 5}), ("cylinder", {"slices": 7, "stacks": 5}), ("cylinder", {"slices": 1, "stacks": 1}),

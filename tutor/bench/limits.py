@@ -11,6 +11,7 @@ exported programs without a warning under ``-Wall -Wextra``:
   to the file-size limit;
 - ``budget``: spheres at the scene-wide triangle budget;
 - ``objects``: the most objects a file may hold (cubes);
+- ``materials``: the most materials, each used, and the most transform steps;
 - ``parse``: a file at the size limit of the slowest TOML to read (a list of
   zeros), which ``check`` refuses.
 """
@@ -68,12 +69,24 @@ def _objects() -> str:
     return "format = 1\n[[lights]]\nid = 0\nposition = [1, 1, 1, 0]\n" + cube * io.MAX_OBJECTS
 
 
+def _materials() -> str:
+    """The most materials, each of them used by one of the most objects, with the most transform steps."""
+    steps = io.MAX_TRANSFORM_STEPS // io.MAX_OBJECTS
+    transform = ", ".join(f"{{ rotate = [{k}, 0.6, 0.8, 0] }}" for k in range(steps))
+    mats = "".join(f"[materials.m{i}]\ndiffuse = [{i / io.MAX_MATERIALS}, 0.5, 0.5, 1]\n" for i in range(io.MAX_MATERIALS))
+    objs = "".join(
+        f'[[objects]]\nshape = "cube"\nsize = 0.01\nmaterial = "m{i % io.MAX_MATERIALS}"\ntransform = [{transform}]\n'
+        for i in range(io.MAX_OBJECTS)
+    )
+    return "format = 1\n[[lights]]\nid = 0\nposition = [1, 1, 1, 0]\n" + mats + objs
+
+
 def _parse() -> str:
     head = "x = ["
     return head + "0," * ((io.MAX_FILE_BYTES - len(head) - 2) // 2) + "0]"
 
 
-FILES = {"soup": _soup, "budget": _budget, "objects": _objects, "parse": _parse}
+FILES = {"soup": _soup, "budget": _budget, "objects": _objects, "materials": _materials, "parse": _parse}
 
 
 def _run(argv: list[str]) -> tuple[int, float, float | None, float | None]:
@@ -108,8 +121,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="tutor-limits-"))
     folder.mkdir(parents=True, exist_ok=True)
-    print(f"limits: file {io.MAX_FILE_BYTES:,} bytes, {io.MAX_OBJECTS:,} objects, "
-          f"{io.MAX_TRIANGLE_VERTICES:,} listed vertices, {budget.MAX_SCENE_TRIANGLES:,} triangles a scene")
+    print(f"limits: file {io.MAX_FILE_BYTES:,} bytes, {io.MAX_OBJECTS:,} objects, {io.MAX_MATERIALS:,} materials, "
+          f"{io.MAX_TRANSFORM_STEPS:,} transform steps, {io.MAX_TRIANGLE_VERTICES:,} listed vertices, "
+          f"{budget.MAX_SCENE_TRIANGLES:,} triangles a scene")
     print(f"{'file':8s} {'bytes':>10s} {'command':9s} {'exit':>4s} {'seconds':>8s} {'CPU s':>6s} {'peak MiB':>9s}")
     try:
         for name, make in FILES.items():
@@ -124,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
                 cpu_s = "n/a" if cpu is None else f"{cpu:.2f}"
                 peak_s = "n/a" if peak is None else f"{peak:.0f}"
                 print(f"{name:8s} {path.stat().st_size:10,d} {command:9s} {rc:4d} {secs:8.2f} {cpu_s:>6s} {peak_s:>9s}", flush=True)
-        for name in ("soup", "budget", "objects"):
+        for name in ("soup", "budget", "objects", "materials"):
             print(f"gcc -Wall -Wextra {name}.c: {_gcc(folder / f'{name}.c')}")
     finally:
         if not args.keep:

@@ -54,6 +54,8 @@ from .model import (
 MAX_FILE_BYTES = 4 * 1024 * 1024
 MAX_OBJECTS = 1_000
 MAX_TRIANGLE_VERTICES = 30_000  # all [[objects]] triangle lists together
+MAX_TRANSFORM_STEPS = 10_000  # all objects' transform steps together
+MAX_MATERIALS = 1_000
 MAX_SIZE = 16384
 
 
@@ -594,6 +596,7 @@ def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) 
     out = []
     counts = []
     listed = 0  # vertices of all triangle lists
+    steps = 0  # transform steps of all objects
     for i, item in enumerate(objs):
         o = _read_object(r, item, f"objects[{i}]", scene_materials)
         if o is None:
@@ -604,6 +607,9 @@ def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) 
         out.append(o)
         counts.append((i, n))
         listed += len(o.vertices or ())
+        steps += len(o.transform)
+    if steps > MAX_TRANSFORM_STEPS:
+        r.problem("objects", f"the objects have {steps:,} transform steps in all, more than the limit of {MAX_TRANSFORM_STEPS:,}")
     if listed > MAX_TRIANGLE_VERTICES:
         r.problem("objects", f"the triangle lists hold {listed:,} vertices in all, more than the limit of {MAX_TRIANGLE_VERTICES:,}")
     reason = budget.over_budget(counts)
@@ -651,7 +657,10 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
     if "lights" in t:
         kw["lights"] = _read_lights(r, t["lights"])
     scene_materials: dict[str, Material] = {}
-    if "materials" in t:
+    if isinstance(t.get("materials"), dict) and len(t["materials"]) > MAX_MATERIALS:
+        r.problem("materials", f"{len(t['materials']):,} materials is more than the limit of {MAX_MATERIALS:,}")
+        scene_materials = {name: Material() for name in t["materials"]}  # the objects' names still resolve
+    elif "materials" in t:
         kw["materials"] = _read_materials(r, t["materials"])
         scene_materials = dict(kw["materials"])
         if isinstance(t["materials"], dict):
