@@ -232,6 +232,15 @@ def test_a_file_name_with_a_newline_prints_one_line(tmp_path, capsys):
         assert rc == 1 and len(out.splitlines()) == 1 and out.startswith(repr(name) + ": ")
 
 
+def test_the_picture_size_has_a_pixel_limit(tmp_path, capsys):
+    with pytest.raises(SceneError) as e:
+        parse_scene("format = 1\nsize = [16384, 16384]\n")
+    assert [str(p) for p in e.value.problems] == ["size: 16384 x 16384 is 268,435,456 pixels, more than the limit of 16,777,216 (4096 x 4096)"]
+    assert parse_scene("format = 1\nsize = [16384, 1024]\n").size == (16384, 1024)
+    rc, out, err = run(capsys, "render", "light", "--size", "8192x8192", "-o", str(tmp_path / "x.png"))
+    assert rc == 1 and len(err.splitlines()) == 1 and "67,108,864 pixels, more than the limit of 16,777,216" in err
+
+
 def test_a_negative_size_names_the_rule(capsys):
     rc, out, err = run(capsys, "render", "light", "--size", "-5x5", "-o", "x.png")
     assert rc == 1 and len(err.splitlines()) == 1 and "width and height must be within 1..16384" in err

@@ -104,8 +104,12 @@ def _parse_size(text: str) -> tuple[int, int]:
         w, h = (int(x) for x in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT (e.g. 800x600)") from None
-    if not (1 <= w <= 16384 and 1 <= h <= 16384):
-        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..16384")
+    from .scene.io import MAX_PIXELS, MAX_SIZE
+
+    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
+        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..{MAX_SIZE}")
+    if w * h > MAX_PIXELS:
+        raise argparse.ArgumentTypeError(f"{text!r} is {w * h:,} pixels, more than the limit of {MAX_PIXELS:,} (4096 x 4096)")
     return w, h
 
 

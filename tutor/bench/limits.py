@@ -9,7 +9,7 @@ exported programs without a warning under ``-Wall -Wextra``:
 - ``soup``: triangle lists at the vertex limit, with normals and colors,
   no two numbers alike, triangles as large as the view, padded with comments
   to the file-size limit;
-- ``budget``: spheres at the scene-wide triangle budget;
+- ``budget``: spheres at the scene-wide triangle budget, in the largest picture (4096 x 4096);
 - ``objects``: the most objects a file may hold (cubes);
 - ``materials``: the most materials, each used, and the most transform steps;
 - ``parse``: a file at the size limit of the slowest TOML to read (a list of
@@ -61,7 +61,7 @@ def _budget() -> str:
         f'[[objects]]\nshape = "sphere"\nslices = {per}\nstacks = {per}\ntransform = [{{ translate = [{k}, 0, 0] }}]\n'
         for k in range(count)
     )
-    return "format = 1\n[[lights]]\nid = 0\nposition = [1, 1, 1, 0]\n" + spheres
+    return "format = 1\nsize = [4096, 4096]\n[[lights]]\nid = 0\nposition = [1, 1, 1, 0]\n" + spheres
 
 
 def _objects() -> str:

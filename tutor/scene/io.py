@@ -57,6 +57,7 @@ MAX_TRIANGLE_VERTICES = 30_000  # all [[objects]] triangle lists together
 MAX_TRANSFORM_STEPS = 10_000  # all objects' transform steps together
 MAX_MATERIALS = 1_000
 MAX_SIZE = 16384
+MAX_PIXELS = 4096 * 4096  # width x height: a 16384 x 16384 render took 4 GB and 20 s
 
 
 @dataclass(frozen=True)
@@ -644,7 +645,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
         else:
             w = r.integer(s[0], "size[0]", 1, MAX_SIZE)
             h = r.integer(s[1], "size[1]", 1, MAX_SIZE)
-            if w is not None and h is not None:
+            if w is not None and h is not None and w * h > MAX_PIXELS:
+                r.problem("size", f"{w} x {h} is {w * h:,} pixels, more than the limit of {MAX_PIXELS:,} (4096 x 4096)")
+            elif w is not None and h is not None:
                 kw["size"] = (w, h)
     if "clear_color" in t:
         kw["clear_color"] = r.color(t["clear_color"], "clear_color")
