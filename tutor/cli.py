@@ -9,12 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2, after a usage block
-        usage = " ".join(self.format_usage().split())  # one line, however long
-        print(f"{self.prog}: error: {' '.join(message.split())} ({usage})", file=sys.stderr)
-        raise SystemExit(1)
+from .cliargs import Parser, parse_size
 
 
 #: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
@@ -22,7 +17,7 @@ _VALUE_OPTIONS = ("--size", "--frames")
 
 
 def _join_option_values(argv: list[str]) -> list[str]:
-    """``--size -5x5`` as ``--size=-5x5``, so that argparse reads the value and _parse_size judges it."""
+    """``--size -5x5`` as ``--size=-5x5``, so that argparse reads the value and parse_size judges it."""
     out: list[str] = []
     i = 0
     while i < len(argv):
@@ -97,20 +92,6 @@ def _cmd_presets(args: argparse.Namespace) -> int:
     for i in range(0, len(names), 6):
         print("  " + ", ".join(names[i : i + 6]))
     return 0
-
-
-def _parse_size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT (e.g. 800x600)") from None
-    from .scene.io import MAX_PIXELS, MAX_SIZE
-
-    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
-        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..{MAX_SIZE}")
-    if w * h > MAX_PIXELS:
-        raise argparse.ArgumentTypeError(f"{text!r} is {w * h:,} pixels, more than the limit of {MAX_PIXELS:,} (4096 x 4096)")
-    return w, h
 
 
 def _load(name: str):
@@ -204,8 +185,8 @@ def _add_window_options(c: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="tutor", description="The OpenGL lighting tutor.")
-    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    p = Parser(prog="tutor", description="The OpenGL lighting tutor.")
+    sub = p.add_subparsers(dest="command", parser_class=Parser)
 
     c = sub.add_parser("check", help="validate scene files (or preset names); one line per problem")
     c.add_argument("files", nargs="+", metavar="FILE")
@@ -217,7 +198,7 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("render", help="render a scene (file or preset name) to PNG, headless")
     c.add_argument("scene", metavar="SCENE")
     c.add_argument("-o", "--output", required=True, metavar="OUT.png", help="the PNG file, or - for stdout")
-    c.add_argument("--size", type=_parse_size, default=None, metavar="WxH", help="default: the scene's size")
+    c.add_argument("--size", type=parse_size, default=None, metavar="WxH", help="default: the scene's size")
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 

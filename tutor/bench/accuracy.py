@@ -423,14 +423,14 @@ def _levels(text: str) -> tuple[int, ...]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _Parser, _parse_size
+    from ..cliargs import Parser, parse_size
     from .speed import TUNABLES
 
-    ap = _Parser(prog="tutor bench accuracy", description=__doc__.splitlines()[0])
+    ap = Parser(prog="tutor bench accuracy", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files (default: shiny-sphere)")
     ap.add_argument("--levels", type=_levels, default=DEFAULT_LEVELS, help="tessellation levels (slices), e.g. 4,8,16")
     ap.add_argument("--frames", type=int, default=30, help="frames per setting (median; default 30)")
-    ap.add_argument("--size", type=_parse_size, default=(800, 600), metavar="WxH")
+    ap.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH")
     ap.add_argument("--csv", type=Path, default=Path("accuracy.csv"), metavar="OUT.csv")
     ap.add_argument("--png", type=Path, default=Path("accuracy.png"), metavar="OUT.png")
     ap.add_argument("--no-auto", action="store_true", help="skip auto")

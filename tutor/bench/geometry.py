@@ -57,9 +57,9 @@ def rows() -> list[tuple[str, str, int, int, float]]:
 
 def main(argv: list[str] | None = None) -> int:
     """Print the build-time table (``argv``: no arguments are taken)."""
-    from ..cli import _Parser
+    from ..cliargs import Parser
 
-    _Parser(prog="tutor bench geometry", description=__doc__.splitlines()[0]).parse_args(argv)
+    Parser(prog="tutor bench geometry", description=__doc__.splitlines()[0]).parse_args(argv)
     table = rows()
     print(f"{'shape':22s} {'arguments':58s} {'vertices':>8s} {'triangles':>9s} {'ms':>8s}")
     for shape, label, n_vert, n_tri, ms in table:

@@ -46,9 +46,9 @@ def heavy_scene() -> Scene:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _Parser
+    from ..cliargs import Parser
 
-    ap = _Parser(prog="tutor bench lighting", description=__doc__.splitlines()[0])
+    ap = Parser(prog="tutor bench lighting", description=__doc__.splitlines()[0])
     ap.add_argument("--vertices", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args(argv)

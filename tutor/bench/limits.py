@@ -114,9 +114,9 @@ def _gcc(c_file: Path) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _Parser
+    from ..cliargs import Parser
 
-    ap = _Parser(prog="tutor bench limits", description=__doc__.split("\n\n")[0])
+    ap = Parser(prog="tutor bench limits", description=__doc__.split("\n\n")[0])
     ap.add_argument("--keep", metavar="DIR", help="write the files here and keep them")
     args = ap.parse_args(argv)
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="tutor-limits-"))

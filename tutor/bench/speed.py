@@ -213,12 +213,12 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli import _Parser, _parse_size
+    from ..cliargs import Parser, parse_size
 
-    ap = _Parser(prog="tutor bench speed", description=__doc__.splitlines()[0])
+    ap = Parser(prog="tutor bench speed", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files; stress64, stress256")
     ap.add_argument("--frames", type=int, default=200)
-    ap.add_argument("--size", type=_parse_size, default=(800, 600))
+    ap.add_argument("--size", type=parse_size, default=(800, 600))
     ap.add_argument("--no-tunables", action="store_true", help="do not re-run with GLIBC_TUNABLES set")
     args = ap.parse_args(argv)
     if not args.no_tunables and not os.environ.get("GLIBC_TUNABLES"):
