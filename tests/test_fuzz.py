@@ -12,13 +12,16 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import fields
 
 import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 from tutor.codegen import program_text, snippet_text
-from tutor.scene import SceneError, dumps_scene, load_scene, parse_scene, scene_to_dict
+from tutor.scene import (Camera, Light, LightModel, LookAt, Material, Object, Perspective, Scene, SceneError, State,
+                         dumps_scene, load_scene, parse_scene, scene_to_dict)
+from tutor.scene.model import SHAPE_ARGS
 from tutor.scene import io as scene_io
 
 
@@ -52,9 +55,12 @@ def toml_text(doc: dict) -> str:
     return "".join(f"{json.dumps(k)} = {toml_value(v)}\n" for k, v in doc.items())
 
 
-KEYS = sorted(set(scene_io.TOP_KEYS + scene_io.LIGHT_KEYS + scene_io.MATERIAL_KEYS + scene_io.STATE_KEYS
-                  + scene_io.OBJECT_COMMON_KEYS + ("slices", "stacks", "radius", "sides", "rings", "vertices",
-                                                   "normals", "colors", "rotate", "scale", "translate", "x")))
+# every name a scene file may use (the model's fields, GLUT's arguments), and one it may not
+KEYS = sorted(
+    {f.name for cls in (Scene, Camera, LookAt, Perspective, State, LightModel, Light, Material, Object) for f in fields(cls)}
+    | {name for args in SHAPE_ARGS.values() for name, _ in args}
+    | set(scene_io.TOP_KEYS) | {"ambient_and_diffuse", "face", "mode", "rotate", "scale", "translate", "x"}
+)
 NUMBERS = [0, -0.0, 1e-320, 5e-324, 1e-45, 1e-38, 3.4028234e38, 3.5e38, 1e39, 1e308, -1e308, math.inf, -math.inf,
            math.nan, 10**30, 2**63, -(2**63), -1, 1, 2, 4096, 4097, 10**6, 90.0001, 180, 128.5, 0.5]
 
