@@ -241,6 +241,17 @@ def test_the_picture_size_has_a_pixel_limit(tmp_path, capsys):
     assert rc == 1 and len(err.splitlines()) == 1 and "67,108,864 pixels, more than the limit of 16,777,216" in err
 
 
+def test_a_flood_of_problems_is_cut_at_a_hundred_lines(tmp_path, capsys):
+    p = tmp_path / "keys.toml"
+    p.write_text("".join(f"k{i} = 0\n" for i in range(5000)), encoding="utf-8")
+    rc, out, err = run(capsys, "check", str(p))
+    lines = out.splitlines()
+    assert rc == 1 and len(lines) == 101 and lines[0].startswith(f"{p}: k0: unknown key")
+    assert lines[-1] == f"{p}: ... and 4,900 more problems"
+    rc, out, err = run(capsys, "export-c", str(p))
+    assert rc == 1 and err.splitlines()[-1] == f"{p}: ... and 4,900 more problems"
+
+
 def test_a_negative_size_names_the_rule(capsys):
     rc, out, err = run(capsys, "render", "light", "--size", "-5x5", "-o", "x.png")
     assert rc == 1 and len(err.splitlines()) == 1 and "width and height must be within 1..16384" in err

@@ -30,6 +30,19 @@ def _join_option_values(argv: list[str]) -> list[str]:
     return out
 
 
+#: Problems printed for one file; a file can hold hundreds of thousands (every key unknown).
+MAX_PROBLEM_LINES = 100
+
+
+def _problem_lines(name: str, e) -> list[str]:
+    """``FILE: problem`` lines for a SceneError: the first MAX_PROBLEM_LINES, then how many more."""
+    lines = [f"{_shown(name)}: {p}" for p in e.problems[:MAX_PROBLEM_LINES]]
+    more = len(e.problems) - MAX_PROBLEM_LINES
+    if more > 0:
+        lines.append(f"{_shown(name)}: ... and {more:,} more problems")
+    return lines
+
+
 def _shown(path: str) -> str:
     from .scene.files import shown_name
 
@@ -63,8 +76,8 @@ def _cmd_check(args: argparse.Namespace) -> int:
             scene = load_scene(name)
         except SceneError as e:
             bad += 1
-            for p in e.problems:
-                print(f"{_shown(name)}: {p}")
+            for line in _problem_lines(name, e):
+                print(line)
             continue
         lights = sum(1 for L in scene.lights if L.enabled)
         summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
@@ -101,8 +114,8 @@ def _load(name: str):
     try:
         return load_scene(name)
     except SceneError as e:
-        for p in e.problems:
-            print(f"{_shown(name)}: {p}", file=sys.stderr)
+        for line in _problem_lines(name, e):
+            print(line, file=sys.stderr)
         return None
 
 
