@@ -107,7 +107,7 @@ def _gcc(c_file: Path) -> str:
     gcc = shutil.which("gcc")
     if gcc is None:
         return "gcc not found"
-    r = subprocess.run([gcc, "-Wall", "-Wextra", "-std=c99", "-fsyntax-only", str(c_file)], capture_output=True, text=True)
+    r = subprocess.run([gcc, "-Wall", "-Wextra", "-std=c99", "-c", "-o", os.devnull, str(c_file)], capture_output=True, text=True)
     if r.returncode != 0:
         return "FAILS: " + " ".join(r.stderr.split())[:200]
     return "clean" if not r.stderr.strip() else "warnings: " + " ".join(r.stderr.split())[:200]
