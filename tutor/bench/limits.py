@@ -1,7 +1,7 @@
 """The largest files the tutor accepts, and what they cost (not a test: prints a table).
 
 ``tutor bench limits [--keep DIR]`` writes the worst files the limits of
-``tutor.scene`` allow, runs ``tutor check``, ``render`` and ``export-c`` on
+``tutor.scene`` allow, runs ``tutor check``, ``render`` (both views) and ``export-c`` on
 each in a child process, and prints each run's seconds and peak memory
 (resident set, from ``os.wait4``; POSIX only), then whether gcc builds the
 exported programs without a warning under ``-Wall -Wextra``:
@@ -124,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"limits: file {io.MAX_FILE_BYTES:,} bytes, {io.MAX_OBJECTS:,} objects, {io.MAX_MATERIALS:,} materials, "
           f"{io.MAX_TRANSFORM_STEPS:,} transform steps, {io.MAX_TRIANGLE_VERTICES:,} listed vertices, "
           f"{budget.MAX_SCENE_TRIANGLES:,} triangles a scene")
-    print(f"{'file':8s} {'bytes':>10s} {'command':9s} {'exit':>4s} {'seconds':>8s} {'CPU s':>6s} {'peak MiB':>9s}")
+    print(f"{'file':9s} {'bytes':>10s} {'command':12s} {'exit':>4s} {'seconds':>8s} {'CPU s':>6s} {'peak MiB':>9s}")
     try:
         for name, make in FILES.items():
             path = folder / f"{name}.toml"
@@ -132,12 +132,14 @@ def main(argv: list[str] | None = None) -> int:
             commands = [("check", [str(path)])]
             if name != "parse":
                 commands += [("render", [str(path), "-o", str(folder / f"{name}.png")]),
+                             ("render", [str(path), "--view", "world", "-o", str(folder / f"{name}-world.png")]),
                              ("export-c", [str(path), "-o", str(folder / f"{name}.c")])]
             for command, rest in commands:
                 rc, secs, cpu, peak = _run([command, *rest])
+                command += " world" if "world" in rest else ""
                 cpu_s = "n/a" if cpu is None else f"{cpu:.2f}"
                 peak_s = "n/a" if peak is None else f"{peak:.0f}"
-                print(f"{name:8s} {path.stat().st_size:10,d} {command:9s} {rc:4d} {secs:8.2f} {cpu_s:>6s} {peak_s:>9s}", flush=True)
+                print(f"{name:9s} {path.stat().st_size:10,d} {command:12s} {rc:4d} {secs:8.2f} {cpu_s:>6s} {peak_s:>9s}", flush=True)
         for name in ("soup", "budget", "objects", "materials"):
             print(f"gcc -Wall -Wextra {name}.c: {_gcc(folder / f'{name}.c')}")
     finally:
