@@ -49,8 +49,8 @@ def read_limited(path: str | os.PathLike, limit: int) -> bytes:
     """The file's bytes, at most ``limit + 1`` of them (so a caller sees "too large").
 
     A regular file is read as usual.  A FIFO or a character device is read
-    without blocking: with no writer, or when no byte comes for
-    :data:`READ_WAIT_S` seconds, it raises OSError (EAGAIN) with a reason.
+    without blocking: with no writer (or nothing at all to read), or when no
+    byte comes for :data:`READ_WAIT_S` seconds, it raises OSError saying which.
     """
     if not hasattr(os, "O_NONBLOCK"):  # Windows has no FIFOs that open() would block on
         with open(path, "rb") as f:
@@ -130,6 +130,27 @@ def _remove_stale_temps(directory: Path, name: str) -> None:
             continue
 
 
+def _locked_temp(directory: Path, name: str):
+    """A new ``.NAME.XXXX.tmp`` beside the file, open for writing and (POSIX) flock-ed until closed.
+
+    Another save's cleanup may remove the temp between its creation and the
+    lock; then it is made again (a few times).
+    """
+    for _ in range(8):
+        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
+        f = os.fdopen(fd, "wb")
+        if fcntl is None:
+            return f, tmp
+        fcntl.flock(f.fileno(), fcntl.LOCK_EX)  # held until the rename: see _remove_stale_temps
+        try:
+            if os.stat(tmp).st_ino == os.fstat(f.fileno()).st_ino:
+                return f, tmp
+        except FileNotFoundError:
+            pass
+        f.close()
+    raise OSError(errno.EAGAIN, "another save keeps removing the temp files beside it")
+
+
 def _new_file_mode() -> int:
     umask = os.umask(0o022)
     os.umask(umask)
@@ -156,12 +177,9 @@ def atomic_write(path: str | os.PathLike, data: bytes) -> None:
     except OSError:
         mode = _new_file_mode()
     _remove_stale_temps(directory, path.name)
-    # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    f = os.fdopen(fd, "wb")
+    f, tmp = _locked_temp(directory, path.name)
     try:
-        if fcntl is not None:
-            fcntl.flock(f.fileno(), fcntl.LOCK_EX)  # held until the rename: see _remove_stale_temps
+        if fcntl is not None:  # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
             os.fchmod(f.fileno(), mode)
         f.write(data)
         f.flush()
