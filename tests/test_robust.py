@@ -222,6 +222,25 @@ def test_stale_temp_files_are_removed_at_the_next_save_and_live_ones_kept(tmp_pa
     assert target.read_bytes() == b"x"
 
 
+def test_a_temp_removed_before_its_lock_is_made_again(tmp_path, monkeypatch):
+    from tutor.scene import files
+
+    real = files.tempfile.mkstemp
+    calls = []
+
+    def mkstemp_then_cleaned(**kw):
+        fd, name = real(**kw)
+        calls.append(name)
+        if len(calls) == 1:
+            os.unlink(name)  # another save's cleanup got there before the lock
+        return fd, name
+
+    monkeypatch.setattr(files.tempfile, "mkstemp", mkstemp_then_cleaned)
+    atomic_write(tmp_path / "a.toml", b"whole")
+    assert len(calls) == 2 and (tmp_path / "a.toml").read_bytes() == b"whole"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.toml"]
+
+
 # -- minor CLI items ------------------------------------------------------------------------------
 
 def test_a_file_name_with_a_newline_prints_one_line(tmp_path, capsys):
