@@ -12,6 +12,60 @@ import sys
 from .cliargs import Parser, parse_size
 
 
+#: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
+_VALUE_OPTIONS = ("--size", "--frames")
+
+
+def _join_option_values(argv: list[str]) -> list[str]:
+    """``--size -5x5`` as ``--size=-5x5``, so that argparse reads the value and parse_size judges it."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _VALUE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") and argv[i + 1] != "-":
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
+#: Problems printed for one file; a file can hold hundreds of thousands (every key unknown).
+MAX_PROBLEM_LINES = 100
+
+
+def _problem_lines(name: str, e) -> list[str]:
+    """``FILE: problem`` lines for a SceneError: the first MAX_PROBLEM_LINES, then how many more."""
+    lines = [f"{_shown(name)}: {p}" for p in e.problems[:MAX_PROBLEM_LINES]]
+    more = len(e.problems) - MAX_PROBLEM_LINES
+    if more > 0:
+        lines.append(f"{_shown(name)}: ... and {more:,} more problems")
+    return lines
+
+
+def _shown(path: str) -> str:
+    from .scene.files import shown_name
+
+    return shown_name(path)
+
+
+def _write_output(command: str, path: str, data: bytes) -> bool:
+    """``data`` to the file ``path`` (atomically) or, for ``-``, to stdout; False after one line on stderr."""
+    from .scene import atomic_write
+
+    if path == "-":
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return True
+    try:
+        atomic_write(path, data)
+    except OSError as e:
+        print(f"tutor {command}: cannot write {_shown(path)}: {e.strerror or e}", file=sys.stderr)
+        return False
+    return True
+
+
 def _cmd_check(args: argparse.Namespace) -> int:
     from .scene import SceneError, load_scene, warnings
 
@@ -22,19 +76,19 @@ def _cmd_check(args: argparse.Namespace) -> int:
             scene = load_scene(name)
         except SceneError as e:
             bad += 1
-            for p in e.problems:
-                print(f"{name}: {p}")
+            for line in _problem_lines(name, e):
+                print(line)
             continue
         for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
             print(f"{name}: warning: {w}")
         lights = sum(1 for L in scene.lights if L.enabled)
-        summaries.append(f"{name}: ok ({len(scene.objects)} objects, {lights} lights on)")
+        summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
     if bad:
         return 1
     if len(summaries) == 1:
         print(summaries[0])
     else:
-        print(f"{len(summaries)} scenes ok: " + ", ".join(args.files))
+        print(f"{len(summaries)} scenes ok: " + ", ".join(_shown(f) for f in args.files))
     return 0
 
 
@@ -61,8 +115,8 @@ def _load(name: str):
     try:
         return load_scene(name)
     except SceneError as e:
-        for p in e.problems:
-            print(f"{name}: {p}", file=sys.stderr)
+        for line in _problem_lines(name, e):
+            print(line, file=sys.stderr)
         return None
 
 
@@ -73,19 +127,20 @@ def _cmd_render(args: argparse.Namespace) -> int:
     if scene is None:
         return 1
     try:
-        from .render.headless import render_scene, save_png
+        from .render.headless import png_bytes, render_scene
 
         image = render_scene(scene, size=args.size, view=args.view)
     except RenderError as e:
         print(f"tutor render: {e}", file=sys.stderr)
         return 1
-    try:
-        save_png(image, args.output)
-    except OSError as e:
-        print(f"tutor render: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
+    if not _write_output("render", args.output, png_bytes(image)):
         return 1
     h, w = image.shape[:2]
-    print(f"{args.output}: {w} x {h}, {args.view} view of {scene.title or args.scene}")
+    about = f"{w} x {h}, {args.view} view of {_shown(scene.title or args.scene)}"
+    if args.output == "-":
+        print(f"tutor render: {about}", file=sys.stderr)
+    else:
+        print(f"{_shown(args.output)}: {about}")
     return 0
 
 
@@ -106,30 +161,23 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import accuracy
 
         return accuracy.main(args.rest)
+    if args.what == "limits":
+        from .bench import limits
+
+        return limits.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
 
 def _cmd_export_c(args: argparse.Namespace) -> int:
     from .codegen import program_text, snippet_text
-    from .scene import atomic_write
 
     scene = _load(args.scene)
     if scene is None:
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")
-    if args.output is None:
-        sys.stdout.flush()
-        sys.stdout.buffer.write(data)
-        sys.stdout.buffer.flush()
-        return 0
-    try:
-        atomic_write(args.output, data)
-    except OSError as e:
-        print(f"tutor export-c: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
-        return 1
-    return 0
+    return 0 if _write_output("export-c", "-" if args.output is None else args.output, data) else 1
 
 
 def _cmd_open(args: argparse.Namespace) -> int:
@@ -163,19 +211,19 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("render", help="render a scene (file or preset name) to PNG, headless")
     c.add_argument("scene", metavar="SCENE")
-    c.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    c.add_argument("-o", "--output", required=True, metavar="OUT.png", help="the PNG file, or - for stdout")
     c.add_argument("--size", type=parse_size, default=None, metavar="WxH", help="default: the scene's size")
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry)")
-    c.add_argument("what", choices=["speed", "lighting", "geometry", "accuracy"])
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry, accuracy, limits)")
+    c.add_argument("what", choices=["speed", "lighting", "geometry", "accuracy", "limits"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 
     c = sub.add_parser("export-c", help="write the scene as a C program (or, with --snippet, the command panel's code)")
     c.add_argument("scene", metavar="SCENE", help="a scene file or a preset name")
-    c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout")
+    c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout (- is stdout)")
     c.add_argument("--snippet", action="store_true", help="only the state-setting code the command panel shows")
     c.set_defaults(func=_cmd_export_c)
 
@@ -200,7 +248,7 @@ def _window_argv(argv: list[str]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(_window_argv(list(sys.argv[1:] if argv is None else argv)))
+    args = parser.parse_args(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))
     if args.command is None:
         parser.print_help()
         return 0
@@ -209,8 +257,25 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tutor: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
+    except BrokenPipeError:  # `tutor export-c x | head`: the reader has what it wanted
+        _drop_stdout()
         return 0
+    except OSError as e:  # stdout itself failed: a full disk (/dev/full), a closed descriptor
+        _drop_stdout()
+        print(f"tutor: cannot write the output: {e.strerror or e}", file=sys.stderr)
+        return 1
+
+
+def _drop_stdout() -> None:
+    """Point stdout at the null device, so that the flush at exit cannot fail again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":

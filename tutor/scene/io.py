@@ -12,7 +12,6 @@ import json
 import math
 import os
 import re
-import tempfile
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +19,8 @@ from typing import Any
 
 import tomli_w
 
-from . import fields, numbers, presets
+from . import budget, fields, numbers, presets
+from .files import atomic_write, read_limited, shown_name
 from .model import (
     FORMAT_VERSION,
     MAX_CLIP_PLANES,
@@ -45,9 +45,14 @@ from .model import (
     WorldView,
 )
 
-MAX_FILE_BYTES = 16 * 1024 * 1024
-MAX_OBJECTS = 10_000
-MAX_TRIANGLE_VERTICES = 3 * 2_000_000
+# Bounded so that the largest file allowed is read, rendered and exported in
+# seconds (`tutor bench limits` measures it): tomllib reads about a MiB a second.
+MAX_FILE_BYTES = 4 * 1024 * 1024
+MAX_OBJECTS = 1_000
+MAX_TRIANGLE_VERTICES = 30_000  # all [[objects]] triangle lists together
+MAX_TRANSFORM_STEPS = 10_000  # all objects' transform steps together
+MAX_MATERIALS = 1_000
+MAX_PIXELS = 4096 * 4096  # width x height: a 16384 x 16384 render took 4 GB and 20 s
 
 
 @dataclass(frozen=True)
@@ -67,11 +72,11 @@ class SceneError(ValueError):
     def __init__(self, source: str, problems: list[Problem]):
         self.source = source
         self.problems = problems
-        super().__init__("\n".join(f"{source}: {p}" for p in problems))
+        super().__init__("\n".join(f"{shown_name(source)}: {p}" for p in problems))
 
 
-def _fmt(value: Any) -> str:
-    """A value as the user wrote it (TOML-ish), for messages."""
+def _fmt(value: Any, depth: int = 0) -> str:
+    """A value as the user wrote it (TOML-ish), for messages; lists nested deeper than 3 as ``[...]``."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -89,7 +94,9 @@ def _fmt(value: Any) -> str:
     if isinstance(value, str):
         return repr(value) if len(value) < 60 else repr(value[:57] + "...")
     if isinstance(value, (list, tuple)):
-        inner = ", ".join(_fmt(v) for v in value[:8])
+        if depth >= 3:
+            return "[...]" if value else "[]"
+        inner = ", ".join(_fmt(v, depth + 1) for v in value[:8])
         return f"[{inner}{', ...' if len(value) > 8 else ''}]"
     if isinstance(value, dict):
         return "a table"
@@ -550,7 +557,7 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
         r.problem(f"{path}.vertices", f"{len(verts)} vertices; a triangle list needs a positive multiple of 3")
         return
     if len(verts) > MAX_TRIANGLE_VERTICES:
-        r.problem(f"{path}.vertices", f"{len(verts)} vertices is more than {MAX_TRIANGLE_VERTICES}")
+        r.problem(f"{path}.vertices", f"{len(verts):,} vertices is more than the limit of {MAX_TRIANGLE_VERTICES:,}")
         return
     out = []
     for i, v in enumerate(verts):
@@ -574,6 +581,33 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
                 return
             vals.append(vec)
         kw[key] = tuple(vals)
+
+
+def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) -> tuple[Object, ...]:
+    """The [[objects]], each within one object's triangle limit and all within the scene's."""
+    out = []
+    counts = []
+    listed = 0  # vertices of all triangle lists
+    steps = 0  # transform steps of all objects
+    for i, item in enumerate(objs):
+        o = _read_object(r, item, f"objects[{i}]", scene_materials)
+        if o is None:
+            continue
+        n = budget.object_triangles(o)
+        if n > budget.MAX_OBJECT_TRIANGLES:
+            r.problem(f"objects[{i}]", f"{n:,} triangles is more than one object's limit of {budget.MAX_OBJECT_TRIANGLES:,}")
+        out.append(o)
+        counts.append((i, n))
+        listed += len(o.vertices or ())
+        steps += len(o.transform)
+    if steps > MAX_TRANSFORM_STEPS:
+        r.problem("objects", f"the objects have {steps:,} transform steps in all, more than the limit of {MAX_TRANSFORM_STEPS:,}")
+    if listed > MAX_TRIANGLE_VERTICES:
+        r.problem("objects", f"the triangle lists hold {listed:,} vertices in all, more than the limit of {MAX_TRIANGLE_VERTICES:,}")
+    reason = budget.over_budget(counts)
+    if reason is not None:
+        r.problem("objects", reason)
+    return tuple(out)
 
 
 def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | None, list[Problem]]:
@@ -602,7 +636,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
         else:
             w = r.integer(s[0], "size[0]", 1, MAX_SIZE)
             h = r.integer(s[1], "size[1]", 1, MAX_SIZE)
-            if w is not None and h is not None:
+            if w is not None and h is not None and w * h > MAX_PIXELS:
+                r.problem("size", f"{w} x {h} is {w * h:,} pixels, more than the limit of {MAX_PIXELS:,} (4096 x 4096)")
+            elif w is not None and h is not None:
                 kw["size"] = (w, h)
     kw.update(_read_fields(r, Scene, t, ""))
     if "camera" in t:
@@ -614,7 +650,10 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
     if "lights" in t:
         kw["lights"] = _read_lights(r, t["lights"])
     scene_materials: dict[str, Material] = {}
-    if "materials" in t:
+    if isinstance(t.get("materials"), dict) and len(t["materials"]) > MAX_MATERIALS:
+        r.problem("materials", f"{len(t['materials']):,} materials is more than the limit of {MAX_MATERIALS:,}")
+        scene_materials = {name: Material() for name in t["materials"]}  # the objects' names still resolve
+    elif "materials" in t:
         kw["materials"] = _read_materials(r, t["materials"])
         scene_materials = dict(kw["materials"])
         if isinstance(t["materials"], dict):
@@ -630,9 +669,7 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
         elif len(objs) > MAX_OBJECTS:
             r.problem("objects", f"{len(objs)} objects is more than {MAX_OBJECTS}")
         else:
-            kw["objects"] = tuple(
-                o for i, item in enumerate(objs) if (o := _read_object(r, item, f"objects[{i}]", scene_materials))
-            )
+            kw["objects"] = _read_objects(r, objs, scene_materials)
     if r.problems:
         return None, r.problems
     scene = Scene(**{k: v for k, v in kw.items() if v is not None})
@@ -693,8 +730,7 @@ def load_scene(path_or_preset: str | os.PathLike) -> Scene:
         size = path.stat().st_size
         if size > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is {size} bytes; the limit is {MAX_FILE_BYTES}")])
-        with open(path, "rb") as f:  # bounded: a device or a pipe has no size to check first
-            data = f.read(MAX_FILE_BYTES + 1)
+        data = read_limited(path, MAX_FILE_BYTES)  # bounded, and never blocks on a FIFO or a device
         if len(data) > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is more than {MAX_FILE_BYTES} bytes; the limit is {MAX_FILE_BYTES}")])
     except OSError as e:
@@ -808,49 +844,6 @@ def _shortest(node: Any) -> Any:
 def dumps_scene(scene: Scene) -> str:
     """The scene as TOML; each float reads back as the same float32 (see :func:`_shortest`)."""
     return tomli_w.dumps(_shortest(scene_to_dict(scene)))
-
-
-def atomic_write(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temp file beside it, fsync, rename.
-
-    Either the old file or the complete new one is on disk, never half of one;
-    the file keeps the old file's permissions (or a new file's usual ones).
-    Every file the tutor writes goes through here (scenes, PNGs, C, settings).
-    """
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    # mkstemp makes the file 0600: give it the old file's mode, or a new file's usual one
-    try:
-        mode = path.stat().st_mode & 0o7777
-    except OSError:
-        umask = os.umask(0o022)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if hasattr(os, "fchmod"):  # POSIX
-                os.fchmod(f.fileno(), mode)
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    if os.name != "posix":  # a directory cannot be opened or fsynced on Windows
-        return
-    try:  # make the rename itself durable
-        dfd = os.open(directory, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except OSError:
-        pass
 
 
 def save_scene(scene: Scene, path: str | os.PathLike) -> None:
