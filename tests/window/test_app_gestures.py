@@ -19,11 +19,18 @@ def _reveal_code(app, ctx, field):
     key = "code:" + field
     win = imgui.internal.find_window_by_name("Command manipulation")
     ctx.mouse_move_to_pos(imgui.ImVec2(win.pos.x + win.size.x * 0.5, win.pos.y + win.size.y * 0.6))
-    for _ in range(40):
+    ctx.mouse_wheel_y(50.0)  # from the top of the code down
+    top, bottom = win.pos.y + 2 * imgui.get_frame_height(), win.pos.y + win.size.y - 2 * imgui.get_frame_height()
+    for _ in range(60):
+        app.ui.widget_ids.pop(key, None)  # only an id drawn in the frames just run counts
+        ctx.yield_(3)
         if key in app.ui.widget_ids:
-            return app.ui.widget_ids[key]
+            rect = ctx.item_info(imgui.test_engine.TestRef(app.ui.widget_ids[key])).rect_full
+            if top <= rect.min.y and rect.max.y <= bottom:  # drawn well inside the panel, not at its edge
+                return app.ui.widget_ids[key]
+            ctx.mouse_wheel_y(-1.0 if rect.max.y > bottom else 1.0)
+            continue
         ctx.mouse_wheel_y(-2.0)
-        ctx.yield_(2)
     raise AssertionError(f"{field} never came into view in the command panel")
 
 
