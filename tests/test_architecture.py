@@ -104,6 +104,8 @@ RULES = {
     "geometry imports only scene": _only("geometry", {"scene"}),
     # the C export prints the face normals tutor.geometry.triangles computes for the renderer
     "codegen imports only scene and geometry": _only("codegen", {"scene", "geometry"}),
+    # the C import reads a program into a scene; triangle lists' face normals come from tutor.geometry
+    "cimport imports only scene and geometry": _only("cimport", {"scene", "geometry"}),
     "render imports only shaders, geometry, lighting and scene": _only("render", {"shaders", "geometry", "lighting", "scene"}),
     "nothing below app imports imgui": lambda u: part(u.importer) != "app" and u.target.split(".")[0] in IMGUI,
     "lighting imports no GL": lambda u: part(u.importer) == "lighting" and u.target.split(".")[0] in GL,

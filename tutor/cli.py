@@ -131,6 +131,31 @@ def _cmd_export_c(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_import_c(args: argparse.Namespace) -> int:
+    from .cimport import CImportError, import_c
+    from .scene import atomic_write, dumps_scene
+
+    try:
+        result = import_c(args.program)
+    except CImportError as e:
+        print(e, file=sys.stderr)
+        return 1
+    for warning in result.warnings:
+        print(warning, file=sys.stderr)
+    data = dumps_scene(result.scene).encode("utf-8")
+    if args.output is None:
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return 0
+    try:
+        atomic_write(args.output, data)
+    except OSError as e:
+        print(f"tutor import-c: cannot write {args.output}: {e.strerror or e}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def _cmd_open(args: argparse.Namespace) -> int:
     from .app import run
 
@@ -177,6 +202,11 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("-o", "--output", metavar="FILE", help="write here instead of to stdout")
     c.add_argument("--snippet", action="store_true", help="only the state-setting code the command panel shows")
     c.set_defaults(func=_cmd_export_c)
+
+    c = sub.add_parser("import-c", help="read a GLUT C program into a scene (never compiles or runs it)")
+    c.add_argument("program", metavar="PROGRAM.c")
+    c.add_argument("-o", "--output", metavar="scene.toml", help="write here instead of to stdout")
+    c.set_defaults(func=_cmd_import_c)
 
     c = sub.add_parser("open", help="open the tutor's window on a scene file or preset (default: lightmaterial)")
     c.add_argument("scene", metavar="SCENE", nargs="?", default="lightmaterial")

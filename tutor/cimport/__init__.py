@@ -1,0 +1,147 @@
+"""``tutor import-c``: read a GLUT C program into a scene, without compiling or running it.
+
+:func:`import_c` preprocesses the program (:mod:`.preprocess`: only its own
+folder and the importer's GL/GLU/GLUT declarations), parses it with
+pycparser, and evaluates what it does to GL's state as it starts
+(:mod:`.interp`, :mod:`.gl`): ``main()`` up to ``glutMainLoop``, then the
+reshape callback with the window's size, then the display callback once.
+:mod:`.build` turns the state it leaves into a scene.  A program it cannot
+follow raises :class:`CImportError` (``PROGRAM.c:LINE: what``); state the tutor
+does not model is a warning, and the import goes on.
+
+Imports only the scene and geometry packages.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from pycparser import c_ast, c_parser
+
+from ..scene.model import Scene
+from . import libc
+from .build import build
+from .errors import CImportError
+from .gl import GL, MainLoop, library
+from .interp import Evaluator
+from .preprocess import preprocess
+from .values import CArray, FuncRef, Ptr
+
+__all__ = ["CImportError", "Imported", "import_c"]
+
+#: Python frames the evaluator may nest (C calls, nested expressions); its own limits stop C first.
+_RECURSION = 20_000
+
+
+@dataclass(frozen=True)
+class Imported:
+    scene: Scene
+    warnings: tuple[str, ...]
+
+
+def import_c(path: str | Path, shown: str | None = None) -> Imported:
+    """The scene a GLUT program draws at start-up, and the warnings for what the tutor does not model.
+
+    ``shown`` names the program in messages (default: ``path`` as given)."""
+    path = Path(path)
+    shown = str(path) if shown is None else shown
+    try:
+        raw = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as e:
+        raise CImportError(shown, 0, f"cannot read it: {e.strerror or e}") from None
+    text = preprocess(path, shown)
+    ast = _parse(text, shown)
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, _RECURSION))
+    try:
+        return _evaluate(ast, shown, raw)
+    except RecursionError:
+        raise CImportError(shown, 0, "nested too deeply to follow") from None
+    except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError) as e:
+        # a program that reaches a case the importer does not handle: still one line, never a traceback
+        raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
+    finally:
+        sys.setrecursionlimit(old)
+
+
+def _parse(text: str, shown: str) -> c_ast.FileAST:
+    try:
+        return c_parser.CParser().parse(text, filename=shown)
+    except c_parser.ParseError as e:
+        parts = str(e).split(":", 3)
+        if len(parts) == 4 and parts[1].isdigit():
+            raise CImportError(shown, int(parts[1]), f"syntax error: {parts[3].strip()}") from None
+        raise CImportError(shown, 0, f"syntax error: {e}") from None
+    except RecursionError:
+        raise CImportError(shown, 0, "nested too deeply to parse") from None
+
+
+def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
+    warnings: list[str] = []
+
+    def warn(line: int, what: str) -> None:
+        text = f"{shown}:{line}: warning: {what}" if line else f"{shown}: warning: {what}"
+        if text not in warnings:
+            warnings.append(text)
+
+    names: dict[int, str] = {}
+    gl = GL(warn, lambda p: names.get(id(p.arr)) if isinstance(p, Ptr) and p.idx == 0 else None)
+    functions = {**libc.library()}
+    gl_functions = library(gl)
+    ev = Evaluator(ast, shown, _Both(functions, gl_functions, gl))
+    ev.array_names = names
+    ev.load()
+    if "main" not in ev.functions:
+        raise CImportError(shown, 0, "no main(): not a GLUT program")
+    argv = CArray("ptr", [shown.rsplit("/", 1)[-1], None])
+    try:
+        ev.call("main", [1, Ptr(argv, 0)])
+    except MainLoop:
+        pass
+    except libc.Exit:
+        raise CImportError(shown, ev.line, "the program exits before glutMainLoop: its window never draws") from None
+    _callbacks(ev, gl, shown)
+    if gl.begin is not None:
+        warn(gl.begin[2], "glBegin without glEnd; not drawn")
+    return Imported(build(gl, shown, raw, warn), tuple(warnings))
+
+
+def _callbacks(ev: Evaluator, gl: GL, shown: str) -> None:
+    """GLUT's first frame: the reshape callback with the window's size, then the display callback."""
+    display = gl.window["display"]
+    if not isinstance(display, FuncRef):
+        raise CImportError(shown, ev.line, "no glutDisplayFunc before glutMainLoop: nothing is drawn")
+    w, h = gl.window["size"] or (300, 300)
+    gl.viewport = (0, 0, w, h)
+    try:
+        if isinstance(gl.window["reshape"], FuncRef):
+            ev.call(gl.window["reshape"].name, [w, h])
+        ev.call(display.name, [])
+    except libc.Exit:
+        pass  # exit() in the display callback: the frame so far is the scene
+    except MainLoop:
+        raise CImportError(shown, ev.line, "glutMainLoop called from a callback") from None
+
+
+class _Both(dict):
+    """C library and GL functions, as one table for the evaluator (GL calls see the current line)."""
+
+    def __init__(self, functions: dict, gl_functions, gl: GL):
+        super().__init__(functions)
+        self.gl_functions, self.gl = gl_functions, gl
+
+    def get(self, name: str, default=None):
+        fn = super().get(name)
+        if fn is not None:
+            return fn
+        gl_fn = self.gl_functions.get(name)
+        if gl_fn is None:
+            return default
+
+        def call(args, line):
+            self.gl.line = line
+            return gl_fn(args, line)
+
+        return call

@@ -1,0 +1,6 @@
+#ifndef TUTOR_MATH_H
+#define TUTOR_MATH_H
+#define M_PI 3.14159265358979323846
+#define M_PI_2 1.57079632679489661923
+#define INFINITY (1e300 * 1e300)
+#endif

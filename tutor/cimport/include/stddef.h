@@ -1,0 +1,5 @@
+#ifndef TUTOR_STDDEF_H
+#define TUTOR_STDDEF_H
+typedef unsigned long size_t;
+#define NULL ((void *) 0)
+#endif

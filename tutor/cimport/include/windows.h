@@ -1,0 +1,1 @@
+/* nothing of Windows matters to the importer */

@@ -1,0 +1,591 @@
+"""A small evaluator of C, over pycparser's syntax tree, with a step budget.
+
+It follows what a GLUT program does at start-up: its own functions and their
+arguments, local and global variables and arrays, arithmetic and casts,
+``if``/``else``, ``switch``, loops, ``#define``d constants (the preprocessor's
+work).  Calls it does not define itself go to ``library`` (a dict of name ->
+function(args, line)), where the GL state machine and a few C library functions
+live.  Every statement and expression costs one step; past :data:`MAX_STEPS`,
+or past :data:`MAX_DEPTH` nested calls, or an array over :data:`MAX_ELEMENTS`,
+it stops with :class:`~.errors.CImportError` naming the line.
+"""
+
+from __future__ import annotations
+
+import ast as pyast
+import re
+
+from pycparser import c_ast
+
+from .errors import CImportError
+from .values import SIZEOF, CArray, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
+
+MAX_STEPS = 2_000_000
+MAX_DEPTH = 100
+MAX_ELEMENTS = 1_000_000
+
+
+class _Break(Exception):
+    pass
+
+
+class _Continue(Exception):
+    pass
+
+
+class _Return(Exception):
+    def __init__(self, value):
+        self.value = value
+
+
+class Stop(Exception):
+    """Evaluation ends here on purpose (glutMainLoop, exit); ``why`` says which."""
+
+    def __init__(self, why: str, line: int):
+        self.why, self.line = why, line
+
+
+_FLOAT_NAMES = {"float": "float", "double": "double"}
+
+
+class Evaluator:
+    def __init__(self, ast: c_ast.FileAST, program: str, library: dict):
+        self.program, self.library = program, library
+        self.steps, self.depth, self.elements = 0, 0, 0
+        self.typedefs: dict[str, c_ast.Node] = {}
+        self.functions: dict[str, c_ast.FuncDef] = {}
+        self.globals: dict[str, CArray] = {}
+        self.scopes: list[dict[str, CArray]] = []
+        self.statics: dict[int, CArray] = {}
+        self.line = 0
+        self._statements: dict[type, object] = {}
+        self._expressions: dict[type, object] = {}
+        self._ast = ast
+        self.array_names: dict[int, str] = {}  # id(array) -> the variable it was declared as
+
+    # -- errors and the budget -------------------------------------------------------
+    def fail(self, what: str, node: c_ast.Node | None = None) -> CImportError:
+        line = node.coord.line if node is not None and node.coord is not None else self.line
+        return CImportError(self.program, line, what)
+
+    def step(self, node: c_ast.Node) -> None:
+        if node.coord is not None:
+            self.line = node.coord.line
+        self.steps += 1
+        if self.steps > MAX_STEPS:
+            raise self.fail(f"stopped after {MAX_STEPS:,} evaluation steps: a loop that does not end at "
+                            "start-up (or one bounded by something known only at run time)")
+
+    # -- the program --------------------------------------------------------------------
+    def load(self) -> None:
+        """Typedefs, functions and global variables, in file order."""
+        for ext in self._ast.ext:
+            if isinstance(ext, c_ast.Typedef):
+                self.typedefs[ext.name] = ext.type
+            elif isinstance(ext, c_ast.FuncDef):
+                self.functions[ext.decl.name] = ext
+            elif isinstance(ext, c_ast.Decl):
+                self.declare(ext, self.globals)
+            elif isinstance(ext, c_ast.Pragma):
+                continue
+            else:
+                raise self.fail(f"{type(ext).__name__} at file scope is not followed", ext)
+
+    def call(self, name: str, args: list, node: c_ast.Node | None = None):
+        fn = self.functions.get(name)
+        if fn is None:
+            impl = self.library.get(name)
+            if impl is None:
+                raise self.fail(f"calls {name}(), which the program does not define and the importer does not "
+                                "know", node)
+            try:
+                return impl(args, self.line)
+            except EvalError as e:
+                raise self.fail(f"{name}: {e}", node) from None
+        if self.depth >= MAX_DEPTH:
+            raise self.fail(f"recursion deeper than {MAX_DEPTH} calls (in {name})", node)
+        params = self._params(fn)
+        if len(params) != len(args) and not (fn.decl.type.args is None and not args):
+            raise self.fail(f"{name}() takes {len(params)} arguments, called with {len(args)}", node)
+        scope: dict[str, CArray] = {}
+        for (pname, kind), value in zip(params, args):
+            scope[pname] = CArray(kind, [self._store(value, kind)], scalar=True)
+        saved, self.scopes = self.scopes, [scope]
+        self.depth += 1
+        try:
+            self.run(fn.body)
+            result = None
+        except _Return as r:
+            result = r.value
+        finally:
+            self.depth -= 1
+            self.scopes = saved
+        kind = self.kind_of(fn.decl.type.type)
+        return None if kind == "void" or result is None else self._store(result, kind)
+
+    def _params(self, fn: c_ast.FuncDef) -> list[tuple[str, str]]:
+        plist = fn.decl.type.args
+        out = []
+        for p in (plist.params if plist is not None else []):
+            if isinstance(p, c_ast.EllipsisParam):
+                raise self.fail("variadic functions are not followed", p)
+            kind = self.kind_of(p.type)
+            if kind == "void" and p.name is None:
+                continue
+            out.append((p.name or "_", "ptr" if kind in ("array", "func") else kind))
+        return out
+
+    def _store(self, value, kind: str):
+        if isinstance(value, CArray):
+            value = Ptr(value, 0)
+        try:
+            return convert(value, kind)
+        except EvalError as e:
+            raise self.fail(str(e)) from None
+
+    # -- types ----------------------------------------------------------------------------
+    def kind_of(self, t: c_ast.Node) -> str:
+        """"int", "float", "double", "ptr", "array", "func" or "void" for a declared type."""
+        if isinstance(t, c_ast.PtrDecl):
+            return "ptr"
+        if isinstance(t, c_ast.ArrayDecl):
+            return "array"
+        if isinstance(t, c_ast.FuncDecl):
+            return "func"
+        if isinstance(t, c_ast.TypeDecl):
+            return self.kind_of(t.type)
+        if isinstance(t, c_ast.Typename):
+            return self.kind_of(t.type)
+        if isinstance(t, c_ast.IdentifierType):
+            names = t.names
+            if len(names) == 1 and names[0] in self.typedefs:
+                return self.kind_of(self.typedefs[names[0]])
+            if "void" in names:
+                return "void"
+            for n in names:
+                if n in _FLOAT_NAMES:
+                    return _FLOAT_NAMES[n]
+            return "int"
+        if isinstance(t, (c_ast.Struct, c_ast.Union)):
+            raise self.fail("structures and unions are not followed", t)
+        if isinstance(t, c_ast.Enum):
+            return "int"
+        raise self.fail(f"the type {type(t).__name__} is not followed", t)
+
+    def _array_shape(self, t: c_ast.Node, init) -> tuple[list[int], str]:
+        dims: list[int] = []
+        while isinstance(t, c_ast.ArrayDecl):
+            if t.dim is None:
+                n = len(init.exprs) if isinstance(init, c_ast.InitList) else (
+                    len(init.value) if isinstance(init, c_ast.Constant) and init.type == "string" else 0)
+                dims.append(-1 if dims else n)  # an inner unknown size is not C
+            else:
+                n = self.eval(t.dim)
+                if not isinstance(n, int) or n < 0:
+                    raise self.fail(f"array size {describe(n)} is not a known positive integer", t)
+                dims.append(n)
+            t = t.type
+        kind = self.kind_of(t)
+        if kind in ("array", "func", "void"):
+            kind = "ptr"
+        return dims, kind
+
+    def _new_array(self, dims: list[int], kind: str, node) -> CArray:
+        total = 1
+        for d in dims:
+            total *= d
+        self.elements += total
+        if total > MAX_ELEMENTS or self.elements > MAX_ELEMENTS:
+            raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows", node)
+
+        def build(k: int) -> CArray:
+            if k == len(dims) - 1:
+                zero = 0 if kind in ("int",) else (None if kind == "ptr" else convert(0, kind))
+                return CArray(kind, [zero] * dims[k])
+            return CArray("array", [build(k + 1) for _ in range(dims[k])])
+
+        return build(0)
+
+    # -- declarations ---------------------------------------------------------------------
+    def declare(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
+        t = decl.type
+        if decl.name is None or isinstance(t, c_ast.FuncDecl):
+            return  # a struct tag or a prototype
+        if "static" in (decl.storage or []) and scope is not self.globals:
+            held = self.statics.get(id(decl))
+            if held is None:
+                own: dict[str, CArray] = {}
+                self.declare_storage(decl, own)
+                held = self.statics[id(decl)] = own[decl.name]
+            scope[decl.name] = held
+            return
+        self.declare_storage(decl, scope)
+
+    def declare_storage(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
+        t = decl.type
+        if isinstance(t, c_ast.ArrayDecl):
+            dims, kind = self._array_shape(t, decl.init)
+            arr = self._new_array(dims, kind, decl)
+            self.array_names[id(arr)] = decl.name
+            if decl.init is not None:
+                self._init_array(arr, decl.init)
+            scope[decl.name] = arr
+            return
+        kind = self.kind_of(t)
+        value = self.eval(decl.init) if decl.init is not None else (None if kind == "ptr" else 0)
+        if isinstance(decl.init, c_ast.InitList):
+            raise self.fail(f"a brace initializer for the scalar {decl.name}", decl)
+        scope[decl.name] = CArray(kind, [self._store(value, kind)], scalar=True)
+
+    def _init_array(self, arr: CArray, init) -> None:
+        if isinstance(init, c_ast.Constant) and init.type == "string":
+            text = _unescape(init.value)
+            for k, ch in enumerate(text[: len(arr.items)]):
+                arr.items[k] = ord(ch)
+            return
+        if not isinstance(init, c_ast.InitList):
+            raise self.fail("an array needs a brace initializer", init)
+        flat = _leaves(arr)
+        if all(not isinstance(e, c_ast.InitList) for e in init.exprs) and arr.kind == "array":
+            if len(init.exprs) > len(flat):
+                raise self.fail("too many initializers", init)
+            for (row, k), e in zip(flat, init.exprs):
+                row.items[k] = self._store(self.eval(e), row.kind)
+            return
+        if len(init.exprs) > len(arr.items):
+            raise self.fail("too many initializers", init)
+        for k, e in enumerate(init.exprs):
+            if arr.kind == "array":
+                self._init_array(arr.items[k], e)
+            else:
+                arr.items[k] = self._store(self.eval(e), arr.kind)
+
+    # -- statements ------------------------------------------------------------------------
+    def run(self, node: c_ast.Node) -> None:
+        self.step(node)
+        method = self._statements.get(type(node))
+        if method is None:
+            method = getattr(self, "s_" + type(node).__name__, None) or self.s_expression
+            self._statements[type(node)] = method
+        method(node)
+
+    def s_expression(self, node) -> None:
+        self.eval(node)
+
+    def s_Compound(self, node: c_ast.Compound) -> None:
+        self.scopes.append({})
+        try:
+            for item in node.block_items or []:
+                self.run(item)
+        finally:
+            self.scopes.pop()
+
+    def s_Decl(self, node: c_ast.Decl) -> None:
+        self.declare(node, self.scopes[-1])
+
+    def s_DeclList(self, node: c_ast.DeclList) -> None:
+        for d in node.decls:
+            self.declare(d, self.scopes[-1])
+
+    def s_Typedef(self, node: c_ast.Typedef) -> None:
+        self.typedefs[node.name] = node.type
+
+    def s_EmptyStatement(self, node) -> None:
+        return
+
+    def s_If(self, node: c_ast.If) -> None:
+        if truth(self.eval(node.cond)):
+            self.run(node.iftrue)
+        elif node.iffalse is not None:
+            self.run(node.iffalse)
+
+    def _loop_body(self, body) -> bool:
+        """Run one pass of a loop's body; False when it breaks."""
+        try:
+            if body is not None:
+                self.run(body)
+        except _Break:
+            return False
+        except _Continue:
+            pass
+        return True
+
+    def s_For(self, node: c_ast.For) -> None:
+        self.scopes.append({})
+        try:
+            if node.init is not None:
+                self.run(node.init)
+            while node.cond is None or truth(self.eval(node.cond)):
+                self.step(node)
+                if not self._loop_body(node.stmt):
+                    break
+                if node.next is not None:
+                    self.eval(node.next)
+        finally:
+            self.scopes.pop()
+
+    def s_While(self, node: c_ast.While) -> None:
+        while truth(self.eval(node.cond)):
+            self.step(node)
+            if not self._loop_body(node.stmt):
+                break
+
+    def s_DoWhile(self, node: c_ast.DoWhile) -> None:
+        while True:
+            self.step(node)
+            if not self._loop_body(node.stmt) or not truth(self.eval(node.cond)):
+                break
+
+    def s_Switch(self, node: c_ast.Switch) -> None:
+        value = self.eval(node.cond)
+        items = node.stmt.block_items or [] if isinstance(node.stmt, c_ast.Compound) else [node.stmt]
+        start = None
+        for k, item in enumerate(items):
+            if isinstance(item, c_ast.Case) and start is None and self.eval(item.expr) == value:
+                start = k
+        if start is None:
+            start = next((k for k, item in enumerate(items) if isinstance(item, c_ast.Default)), None)
+        if start is None:
+            return
+        try:
+            for item in items[start:]:
+                for stmt in (item.stmts or []) if isinstance(item, (c_ast.Case, c_ast.Default)) else [item]:
+                    self.run(stmt)
+        except _Break:
+            pass
+
+    def s_Break(self, node) -> None:
+        raise _Break()
+
+    def s_Continue(self, node) -> None:
+        raise _Continue()
+
+    def s_Return(self, node: c_ast.Return) -> None:
+        raise _Return(None if node.expr is None else self.eval(node.expr))
+
+    def s_Goto(self, node) -> None:
+        raise self.fail("goto is not followed", node)
+
+    def s_Label(self, node) -> None:
+        raise self.fail("labels (goto) are not followed", node)
+
+    # -- expressions -------------------------------------------------------------------------
+    def eval(self, node: c_ast.Node):
+        self.step(node)
+        method = self._expressions.get(type(node))
+        if method is None:
+            method = getattr(self, "e_" + type(node).__name__, None)
+            if method is None:
+                raise self.fail(f"{type(node).__name__} is not followed", node)
+            self._expressions[type(node)] = method
+        return method(node)
+
+    def lookup(self, name: str, node) -> CArray:
+        for scope in reversed(self.scopes):
+            if name in scope:
+                return scope[name]
+        if name in self.globals:
+            return self.globals[name]
+        raise KeyError(name)
+
+    def e_ID(self, node: c_ast.ID):
+        try:
+            cell = self.lookup(node.name, node)
+        except KeyError:
+            if node.name in self.functions or node.name in self.library:
+                return FuncRef(node.name)
+            raise self.fail(f"{node.name} is not declared", node) from None
+        return cell.items[0] if cell.scalar else Ptr(cell, 0)
+
+    def e_Constant(self, node: c_ast.Constant):
+        return constant(node.type, node.value, lambda what: self.fail(what, node))
+
+    def e_Cast(self, node: c_ast.Cast):
+        value = self.eval(node.expr)
+        kind = self.kind_of(node.to_type)
+        if kind == "void":
+            return None
+        if kind in ("func", "array"):
+            kind = "ptr"
+        return self._store(value, kind)
+
+    def e_TernaryOp(self, node: c_ast.TernaryOp):
+        return self.eval(node.iftrue) if truth(self.eval(node.cond)) else self.eval(node.iffalse)
+
+    def e_ExprList(self, node: c_ast.ExprList):
+        value = None
+        for e in node.exprs:
+            value = self.eval(e)
+        return value
+
+    def e_BinaryOp(self, node: c_ast.BinaryOp):
+        if node.op == "&&":
+            return int(truth(self.eval(node.left)) and truth(self.eval(node.right)))
+        if node.op == "||":
+            return int(truth(self.eval(node.left)) or truth(self.eval(node.right)))
+        try:
+            return binary(node.op, self.eval(node.left), self.eval(node.right))
+        except EvalError as e:
+            raise self.fail(str(e), node) from None
+
+    def lvalue(self, node) -> tuple[CArray, int]:
+        if isinstance(node, c_ast.ID):
+            try:
+                cell = self.lookup(node.name, node)
+            except KeyError:
+                raise self.fail(f"{node.name} is not declared", node) from None
+            return cell, 0
+        if isinstance(node, c_ast.ArrayRef):
+            p = self._pointer(self.eval(node.name), node)
+            k = self.eval(node.subscript)
+            if not isinstance(k, int):
+                raise self.fail(f"an array index must be an integer, not {describe(k)}", node)
+            return self._check(p.arr, p.idx + k, node)
+        if isinstance(node, c_ast.UnaryOp) and node.op == "*":
+            p = self._pointer(self.eval(node.expr), node)
+            return self._check(p.arr, p.idx, node)
+        raise self.fail("this cannot be assigned to", node)
+
+    def _pointer(self, value, node) -> Ptr:
+        if isinstance(value, CArray):
+            return Ptr(value, 0)
+        if not isinstance(value, Ptr):
+            raise self.fail(f"{describe(value)} is used as a pointer", node)
+        return value
+
+    def _check(self, arr: CArray, k: int, node) -> tuple[CArray, int]:
+        if not 0 <= k < len(arr.items):
+            raise self.fail(f"index {k} is outside the array (of {len(arr.items)})", node)
+        return arr, k
+
+    def e_ArrayRef(self, node: c_ast.ArrayRef):
+        arr, k = self.lvalue(node)
+        value = arr.items[k]
+        return Ptr(value, 0) if isinstance(value, CArray) else value
+
+    def e_Assignment(self, node: c_ast.Assignment):
+        arr, k = self.lvalue(node.lvalue)
+        value = self.eval(node.rvalue)
+        if node.op != "=":
+            try:
+                value = binary(node.op[:-1], arr.items[k], value)
+            except EvalError as e:
+                raise self.fail(str(e), node) from None
+        arr.items[k] = self._store(value, arr.kind)
+        return arr.items[k]
+
+    def e_UnaryOp(self, node: c_ast.UnaryOp):
+        op = node.op
+        if op == "sizeof":
+            return self._sizeof(node.expr)
+        if op == "&":
+            arr, k = self.lvalue(node.expr)
+            return Ptr(arr, k)
+        if op in ("++", "--", "p++", "p--"):
+            arr, k = self.lvalue(node.expr)
+            old = arr.items[k]
+            arr.items[k] = self._store(binary("+" if "+" in op else "-", old, 1), arr.kind)
+            return old if op.startswith("p") else arr.items[k]
+        value = self.eval(node.expr)
+        if op == "*":
+            p = self._pointer(value, node)
+            arr, k = self._check(p.arr, p.idx, node)
+            v = arr.items[k]
+            return Ptr(v, 0) if isinstance(v, CArray) else v
+        if op == "!":
+            return int(not truth(value))
+        if op == "-" and isinstance(value, (int, float)):
+            return type(value)(-value) if isinstance(value, float) else -value
+        if op == "+" and isinstance(value, (int, float)):
+            return value
+        if op == "~" and isinstance(value, int):
+            return ~value
+        raise self.fail(f"operator {op} is not followed", node)
+
+    def _sizeof(self, expr) -> int:
+        if isinstance(expr, c_ast.Typename):
+            kind = self.kind_of(expr.type)
+            return SIZEOF.get(kind, 8)
+        if isinstance(expr, c_ast.ID):
+            try:
+                cell = self.lookup(expr.name, expr)
+            except KeyError:
+                raise self.fail(f"{expr.name} is not declared", expr) from None
+            return SIZEOF.get(cell.kind, 8) if cell.scalar else _bytes(cell)
+        value = self.eval(expr)
+        if isinstance(value, Ptr) and isinstance(expr, c_ast.ArrayRef):
+            return _bytes(value.arr)
+        if isinstance(value, F32):
+            return 4
+        return 8 if isinstance(value, (float, Ptr)) or value is None else 4
+
+    def e_FuncCall(self, node: c_ast.FuncCall):
+        if not isinstance(node.name, c_ast.ID):
+            fn = self.eval(node.name)
+            if not isinstance(fn, FuncRef):
+                raise self.fail("a call through something that is not a function", node)
+            name = fn.name
+        else:
+            name = node.name.name
+            try:
+                held = self.lookup(name, node)
+                fn = held.items[0]
+                if isinstance(fn, FuncRef):
+                    name = fn.name
+            except KeyError:
+                pass
+        args = [self.eval(a) for a in (node.args.exprs if node.args is not None else [])]
+        return self.call(name, args, node)
+
+    def e_InitList(self, node):
+        raise self.fail("a brace initializer outside a declaration", node)
+
+    def e_StructRef(self, node):
+        raise self.fail("structures are not followed", node)
+
+    def e_CompoundLiteral(self, node):
+        raise self.fail("compound literals are not followed", node)
+
+
+def _leaves(arr: CArray) -> list[tuple[CArray, int]]:
+    if arr.kind != "array":
+        return [(arr, k) for k in range(len(arr.items))]
+    return [leaf for row in arr.items for leaf in _leaves(row)]
+
+
+def _bytes(arr: CArray) -> int:
+    if arr.kind == "array":
+        return sum(_bytes(row) for row in arr.items)
+    return len(arr.items) * SIZEOF.get(arr.kind, 8)
+
+
+_INT = re.compile(r"(0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)([uUlL]*)")
+
+
+def constant(ctype: str, text: str, fail):
+    if ctype == "string":
+        return _unescape(text)
+    if ctype == "char":
+        s = _unescape(text)
+        if len(s) != 1:
+            raise fail(f"the character constant {text} is not followed")
+        return ord(s)
+    if ctype in ("int", "unsigned int", "long int", "unsigned long int", "long long int", "unsigned long long int"):
+        m = _INT.fullmatch(text)
+        if m is None:
+            raise fail(f"the constant {text} is not followed")
+        return int(m.group(1), 0) if not re.fullmatch(r"0[0-7]+", m.group(1)) else int(m.group(1), 8)
+    t = text.rstrip("fFlL")
+    try:
+        value = float.fromhex(t) if t.lower().startswith("0x") else float(t)
+    except ValueError:
+        raise fail(f"the constant {text} is not followed") from None
+    return f32(value) if text[-1] in "fF" else value
+
+
+def _unescape(literal: str) -> str:
+    body = literal[1:-1] if literal[:1] in "\"'" else literal
+    try:
+        return pyast.literal_eval('"' + body.replace('"', '\\"').replace('\\\\"', '\\"') + '"')
+    except (ValueError, SyntaxError):
+        return body
