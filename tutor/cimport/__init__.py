@@ -52,13 +52,11 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     except OSError as e:
         raise CImportError(shown, 0, f"cannot read it: {e.strerror or e}") from None
     text = preprocess(path, shown)
-    ast = _parse(text, shown)
+    ast = _parse(text, shown, raw)
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:
         return _evaluate(ast, shown, raw)
-    except RecursionError:
-        raise CImportError(shown, 0, "nested too deeply to follow") from None
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
@@ -66,16 +64,31 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
         sys.setrecursionlimit(old)
 
 
-def _parse(text: str, shown: str) -> c_ast.FileAST:
+def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
+    parser = c_parser.CParser()
     try:
-        return c_parser.CParser().parse(text, filename=shown)
+        return parser.parse(text, filename=shown)
     except c_parser.ParseError as e:
         parts = str(e).split(":", 3)
         if len(parts) == 4 and parts[1].isdigit():
-            raise CImportError(shown, int(parts[1]), f"syntax error: {parts[3].strip()}") from None
-        raise CImportError(shown, 0, f"syntax error: {e}") from None
+            line, what = int(parts[1]), parts[3].strip()
+        else:
+            line, what = _parse_position(parser, raw), str(e).rsplit(": ", 1)[-1]
+        what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
+            f"syntax error: {what[0].lower() + what[1:]}"
+        raise CImportError(shown, line, what) from None
     except RecursionError:
         raise CImportError(shown, 0, "nested too deeply to parse") from None
+
+
+def _parse_position(parser: c_parser.CParser, raw: str) -> int:
+    """The line of the token pycparser stopped at (its message has none for some errors); the
+    last line at the end of the input."""
+    try:
+        token = parser._peek()  # pycparser's own parser state
+    except Exception:  # noqa: BLE001 - a private detail of pycparser; the message is still given without it
+        token = None
+    return token.lineno if token is not None else max(1, raw.count("\n"))
 
 
 def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
@@ -96,13 +109,17 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
     if "main" not in ev.functions:
         raise CImportError(shown, 0, "no main(): not a GLUT program")
     argv = CArray("ptr", [shown.rsplit("/", 1)[-1], None])
+    main_args = [1, Ptr(argv, 0), None][: len(ev.parameters("main"))]
     try:
-        ev.call("main", [1, Ptr(argv, 0)])
-    except MainLoop:
-        pass
+        try:
+            ev.call("main", main_args)
+        except MainLoop:
+            pass
+        _callbacks(ev, gl, shown)
     except libc.Exit:
         raise CImportError(shown, ev.line, "the program exits before glutMainLoop: its window never draws") from None
-    _callbacks(ev, gl, shown)
+    except RecursionError:
+        raise CImportError(shown, ev.line, "nested too deeply to follow") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
     return Imported(build(gl, shown, raw, warn), tuple(warnings))

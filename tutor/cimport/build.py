@@ -317,13 +317,15 @@ def _rounded(m: Material) -> Material:
 
 def _triangle_fields(d: Draw, face_marked: bool) -> dict:
     """vertices, normals and colors of a triangle list: normals None where the tutor's export wrote
-    the face normals of a list that had none, colors None where every vertex has the object's color."""
+    the face normals of a list that had none; one color for all its vertices is the object's color."""
     vertices = tuple(_nums(v) for v in d.vertices)
     normals = tuple(_nums(n) for n in d.normals)
     colors = tuple(_nums(c) for c in d.colors)
     face = geometry.triangles(vertices).normals
     face32 = tuple(tuple(num(f32(x)) for x in row) for row in np.asarray(face))
     out = {"vertices": vertices, "normals": None if face_marked and normals == face32 else normals}
-    color = _nums(d.color)
-    out["colors"] = None if all(c == color for c in colors) else colors
+    if len(set(colors)) == 1:  # one color for every vertex: the object's color
+        out["color"], out["colors"] = colors[0], None
+    else:
+        out["colors"] = colors
     return out

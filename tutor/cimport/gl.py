@@ -21,7 +21,7 @@ from ..scene.fields import described, info
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
-from .values import CArray, EvalError, F32, Ptr, f32
+from .values import CArray, EvalError, Ptr, f32
 
 
 def _read_enums() -> dict[str, int]:

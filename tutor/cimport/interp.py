@@ -38,13 +38,6 @@ class _Return(Exception):
         self.value = value
 
 
-class Stop(Exception):
-    """Evaluation ends here on purpose (glutMainLoop, exit); ``why`` says which."""
-
-    def __init__(self, why: str, line: int):
-        self.why, self.line = why, line
-
-
 _FLOAT_NAMES = {"float": "float", "double": "double"}
 
 
@@ -122,6 +115,10 @@ class Evaluator:
             self.scopes = saved
         kind = self.kind_of(fn.decl.type.type)
         return None if kind == "void" or result is None else self._store(result, kind)
+
+    def parameters(self, name: str) -> list[tuple[str, str]]:
+        """(name, kind) of each parameter of the program's function ``name``."""
+        return self._params(self.functions[name])
 
     def _params(self, fn: c_ast.FuncDef) -> list[tuple[str, str]]:
         plist = fn.decl.type.args

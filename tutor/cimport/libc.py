@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from .values import EvalError, F32, Ptr, f32
+from .values import EvalError, f32
 
 
 def _math1(fn, single: bool):

@@ -14,8 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: The C types the evaluator tells apart.
-SCALAR_KINDS = ("int", "float", "double", "ptr")
 SIZEOF = {"int": 4, "char": 1, "float": 4, "double": 8, "ptr": 8}
 
 
