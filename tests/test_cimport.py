@@ -400,3 +400,35 @@ def test_camera_kinds(tmp_path):
     frustum = _import(tmp_path, "    glMatrixMode(GL_PROJECTION);\n    glFrustum(-1, 1, -1, 1, 1, 10);\n"
                                 "    glMatrixMode(GL_MODELVIEW);", name="b").scene.camera
     assert frustum.perspective.fovy == pytest.approx(90.0) and frustum.perspective.near == 1.0
+
+
+# -- File -> Open takes a .c ------------------------------------------------------------------------
+
+
+def _app(tmp_path):
+    from tutor.app.main import App
+
+    return App(load_scene("lightmaterial"), "lightmaterial", config=tmp_path / "config", use_ini=False)
+
+
+def test_window_opens_a_c_program_and_never_saves_over_it(tmp_path):
+    program = tmp_path / "fog.c"
+    program.write_text(_PROGRAM.format(globals="", body="    glEnable(GL_FOG);\n    glEnable(GL_LIGHTING);"),
+                       encoding="utf-8")
+    app = _app(tmp_path)
+    assert app.open(str(program))
+    assert app.doc.scene == import_c(program).scene
+    assert any("GL_FOG" in n and f"{program}:5:" in n for n in app.ui.notices)
+    assert app.doc.path is None and app.ui.save_path == str(tmp_path / "fog.toml")
+    assert not app.save(None, ask=True) and app.ui.popup == "Save scene as"
+    assert program.read_text(encoding="utf-8").startswith("#include <GL/glut.h>")
+
+
+def test_window_shows_why_a_c_program_cannot_be_opened(tmp_path):
+    program = tmp_path / "loop.c"
+    program.write_text("int main(void) {\n  while (1) ;\n}\n", encoding="utf-8")
+    app = _app(tmp_path)
+    before = app.doc.scene
+    assert not app.open(str(program))
+    assert app.doc.scene is before and app.ui.popup == "Cannot open"
+    assert len(app.ui.file_problems) == 1 and app.ui.file_problems[0].startswith(f"{program}:2: ")

@@ -38,6 +38,8 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
         st = None
     if st is not None and not stat.S_ISREG(st.st_mode):
         return None, [f"{_one_line(path)}: not a regular file"]
+    if st is not None and is_c_program(path):
+        return _import_c(path)
     try:
         return load_scene(path), []
     except SceneError as e:
@@ -46,6 +48,23 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
         return None, [_one_line(f"{path}: {e.strerror or e}")]
     except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
         return None, [_one_line(f"{path}: cannot be read ({type(e).__name__}: {e})")]
+
+
+def is_c_program(path: str) -> bool:
+    return path.lower().endswith(".c")
+
+
+def _import_c(path: str) -> tuple[Scene | None, list[str]]:
+    """A C program read as `tutor import-c` reads it: the scene and its warnings, or the one line why not."""
+    from ..cimport import CImportError, import_c
+
+    try:
+        result = import_c(path)
+    except CImportError as e:
+        return None, [_one_line(e)]
+    except Exception as e:  # whatever a hostile program provokes: the window says so and stays open
+        return None, [_one_line(f"{path}: cannot be read ({type(e).__name__}: {e})")]
+    return result.scene, [_one_line(w) for w in result.warnings]
 
 
 def gl_defaults(scene: Scene) -> Scene:
@@ -138,6 +157,7 @@ class App:
             self.ui.file_problems = problems
             self.ui.popup = "Cannot open"
             return False
+        self.ui.notices += problems  # an imported C program's warnings
         if self.doc.dirty:
             has_file = bool(self.doc.path) and os.path.isfile(self.doc.path)
             self.ui.pending_open = {"path": path, "scene": scene, "save_to": self.doc.path if has_file else ""}
@@ -158,11 +178,12 @@ class App:
         return self._open_scene(pending["scene"], pending["path"])
 
     def _open_scene(self, scene: Scene, path: str) -> bool:
-        self.doc.open(scene, path)
+        # an imported C program is never the file Save writes: Save asks, offering PROGRAM.toml
+        self.doc.open(scene, None if is_c_program(path) else path)
         self._autosaved_changes = self.doc.changes
         self._new_scene_view()
         self.ui.status = f"opened {path}"
-        self.ui.save_path = path if os.path.exists(path) else ""
+        self.ui.save_path = path[:-2] + ".toml" if is_c_program(path) else (path if os.path.exists(path) else "")
         self._remember(path)
         return True
 
