@@ -325,7 +325,7 @@ HOSTILE = {
     "rand": ("#include <stdlib.h>\nint main(void) {\n return rand(); }", 3, "known only at run time"),
     "absolute-include": ('#include "/etc/passwd"\nint main(void) { return 0; }', 1, "refused"),
     "parent-include": ('#include "../secret.h"\nint main(void) { return 0; }', 1, "refused"),
-    "system-include": ("#include <unistd.h>\nint main(void) { return 0; }", 1, "refused"),
+    "system-include": ("#include <sys/socket.h>\nint main(void) { return 0; }", 1, "refused"),
     "macro-include": ('#define F "/etc/passwd"\n#include F\nint main(void) { return 0; }', 2, "refused"),
     "hidden-include": ('/* a */ # /* b */ include \\\n"/etc/passwd"\nint main(void) { return 0; }', 1, "refused"),
     "digraph-include": ('%:include "/etc/passwd"\nint main(void) { return 0; }', 1, "refused"),
@@ -432,3 +432,60 @@ def test_window_shows_why_a_c_program_cannot_be_opened(tmp_path):
     assert not app.open(str(program))
     assert app.doc.scene is before and app.ui.popup == "Cannot open"
     assert len(app.ui.file_problems) == 1 and app.ui.file_problems[0].startswith(f"{program}:2: ")
+
+
+def test_structures_enums_quadrics_and_apple_headers(tmp_path):
+    """What students' own programs use beyond the red book: a material struct (copied by value,
+    reached through a pointer, designated initializers), enum constants, a GLU quadric, the
+    macOS header names."""
+    program = tmp_path / "hw.c"
+    program.write_text(r'''
+#ifdef __APPLE__
+#include <GLUT/glut.h>
+#else
+#include <GL/glut.h>
+#endif
+#include <time.h>
+typedef struct { GLfloat ambient[4], diffuse[4]; GLfloat shininess; } Mat;
+enum shape { BALL, BOX = 3, POT };
+Mat gold = { {0.25, 0.2, 0.07, 1}, {0.75, 0.6, 0.23, 1}, 51.2 };
+Mat mats[2] = { { .shininess = 77, .diffuse = {0, 0.5, 0, 1} } };
+GLUquadricObj *quad;
+static void apply(const Mat *m)
+{
+    glMaterialfv(GL_FRONT, GL_AMBIENT, m->ambient);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, m->diffuse);
+    glMaterialf(GL_FRONT, GL_SHININESS, m->shininess);
+}
+static void draw(enum shape s)
+{
+    if (s == BALL) gluSphere(quad, 0.5, 12, 8);
+    else if (s == BOX) glutSolidCube(1);
+    else glutSolidTeapot(0.5);
+}
+void display(void)
+{
+    Mat mine = gold;
+    mine.shininess = 5;
+    apply(&mine); draw(BALL);
+    apply(&gold); draw(BOX);
+    apply(&mats[0]); draw(POT);
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    quad = gluNewQuadric();
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+''', encoding="utf-8")
+    result = import_c(program, shown="hw.c")
+    objects = result.scene.objects
+    assert [o.shape for o in objects] == ["sphere", "cube", "teapot"]
+    assert objects[0].args == (("radius", 0.5), ("slices", 12), ("stacks", 8))
+    assert [o.material.shininess for o in objects] == [5.0, 51.2, 77.0]
+    assert objects[1].material.diffuse == (0.75, 0.6, 0.23, 1.0)
+    assert objects[2].material.diffuse == (0.0, 0.5, 0.0, 1.0) and objects[2].material.ambient == (0.0, 0.0, 0.0, 0.0)
+    assert result.warnings == ("hw.c:21: warning: gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own "
+                               "triangle order)",)

@@ -87,6 +87,9 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     face_marked = any(mark in source_text for mark in FACE_NORMAL_MARKS)
     objects = tuple(_object(d, view, world, materials, face_marked, warn) for d in draws)
     _warn_changes(draws, warn)
+    if world["viewport"] is not None and tuple(world["viewport"]) != (0, 0, *size):
+        warn(0, f"glViewport{tuple(world['viewport'])} is not the whole {size[0]} x {size[1]} window; the scene "
+                "draws into the whole window")
     shading = world["state"].get("shading", State().shading)
     if shading == "smooth" and PER_PIXEL_MARK in source_text:
         shading = "per-pixel"

@@ -26,7 +26,7 @@ from .values import CArray, EvalError, Ptr, f32
 
 def _read_enums() -> dict[str, int]:
     out: dict[str, int] = {}
-    for header in ("GL/gl.h", "GL/glut.h"):
+    for header in ("GL/gl.h", "GL/glu.h", "GL/glut.h"):
         for m in re.finditer(r"^#define (\w+) (0x[0-9A-Fa-f]+|\d+)$", (INCLUDE_DIR / header).read_text(), re.M):
             out[m.group(1)] = int(m.group(2), 0)
     return out
@@ -53,7 +53,8 @@ _HARMLESS_CAPS = {"GL_DITHER", "GL_MULTISAMPLE"}
 _UNMODELLED_CALLS = re.compile(r"gl(Fog|Tex|BindTexture|GenTextures|DeleteTextures|BlendFunc|AlphaFunc|Map[12]|MapGrid|"
                                r"EvalMesh|EvalCoord|Accum|Stencil|PolygonStipple|LineStipple|ColorMask|DepthMask|"
                                r"RasterPos|Bitmap|DrawPixels|PolygonOffset|CopyPixels)\w*$|glutBitmap\w*|glutStroke\w*")
-_IGNORED = {"glClear", "glFlush", "glFinish", "glutSwapBuffers", "glutPostRedisplay", "glHint", "glClearDepth",
+_IGNORED = {"gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture",
+            "gluDeleteQuadric", "glClear", "glFlush", "glFinish", "glutSwapBuffers", "glutPostRedisplay", "glHint", "glClearDepth",
             "glPixelStorei", "glReadBuffer", "glDrawBuffer", "glLineWidth", "glPointSize", "glutInit",
             "glutInitWindowPosition", "glutSetWindowTitle", "glutSetIconTitle", "glutSetWindow", "glutReshapeWindow",
             "glutPositionWindow", "glutSetCursor", "glutIgnoreKeyRepeat", "glClearIndex", "glClearAccum",
@@ -577,6 +578,16 @@ class GL:
 
     def c_glutGetWindow(self, line):
         return 1
+
+    # -- GLU quadrics ------------------------------------------------------------------------
+    def c_gluNewQuadric(self, line):
+        return 1  # a handle: the importer keeps no quadric state
+
+    def c_gluSphere(self, quadric, radius, slices, stacks, line):
+        self.warn(line, "gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own triangle order)")
+        values = (("radius", float(self.number(radius, "gluSphere"))), ("slices", int(self.number(slices, "gluSphere"))),
+                  ("stacks", int(self.number(stacks, "gluSphere"))))
+        self.do(self.draw, line, "sphere", values)
 
     def c_glutMainLoop(self, line):
         raise MainLoop()

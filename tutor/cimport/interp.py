@@ -18,7 +18,7 @@ import re
 from pycparser import c_ast
 
 from .errors import CImportError
-from .values import SIZEOF, CArray, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
+from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
 MAX_STEPS = 2_000_000
 MAX_DEPTH = 100
@@ -55,6 +55,8 @@ class Evaluator:
         self._expressions: dict[type, object] = {}
         self._ast = ast
         self.array_names: dict[int, str] = {}  # id(array) -> the variable it was declared as
+        self.structs: dict[str, list] = {}  # struct tag -> its field declarations
+        self._element_type: c_ast.Node | None = None
 
     # -- errors and the budget -------------------------------------------------------
     def fail(self, what: str, node: c_ast.Node | None = None) -> CImportError:
@@ -73,6 +75,8 @@ class Evaluator:
     def load(self) -> None:
         """Typedefs, functions and global variables, in file order."""
         for ext in self._ast.ext:
+            if isinstance(ext, (c_ast.Typedef, c_ast.Decl)):
+                self.enumerators(ext, self.globals)
             if isinstance(ext, c_ast.Typedef):
                 self.typedefs[ext.name] = ext.type
             elif isinstance(ext, c_ast.FuncDef):
@@ -120,6 +124,22 @@ class Evaluator:
         """(name, kind) of each parameter of the program's function ``name``."""
         return self._params(self.functions[name])
 
+    def enumerators(self, node: c_ast.Node, scope: dict[str, CArray]) -> None:
+        """An enum's constants declared in ``node``, as int constants in ``scope``."""
+        t = getattr(node, "type", None)
+        while t is not None and not isinstance(t, c_ast.Enum):
+            t = getattr(t, "type", None)
+        if t is None or t.values is None:
+            return
+        value = 0
+        for e in t.values.enumerators:
+            if e.value is not None:
+                value = self.eval(e.value)
+                if not isinstance(value, int):
+                    raise self.fail(f"the enum constant {e.name} is not an integer", e)
+            scope[e.name] = CArray("int", [value], scalar=True)
+            value += 1
+
     def _params(self, fn: c_ast.FuncDef) -> list[tuple[str, str]]:
         plist = fn.decl.type.args
         out = []
@@ -163,11 +183,85 @@ class Evaluator:
                 if n in _FLOAT_NAMES:
                     return _FLOAT_NAMES[n]
             return "int"
-        if isinstance(t, (c_ast.Struct, c_ast.Union)):
-            raise self.fail("structures and unions are not followed", t)
+        if isinstance(t, c_ast.Struct):
+            self.struct_fields(t)
+            return "struct"
+        if isinstance(t, c_ast.Union):
+            raise self.fail("unions are not followed", t)
         if isinstance(t, c_ast.Enum):
             return "int"
         raise self.fail(f"the type {type(t).__name__} is not followed", t)
+
+    # -- structures -------------------------------------------------------------------------
+    def struct_fields(self, t: c_ast.Node) -> list:
+        """The field declarations of a structure type (a tag declared before is looked up)."""
+        while not isinstance(t, c_ast.Struct):
+            if isinstance(t, c_ast.IdentifierType) and len(t.names) == 1 and t.names[0] in self.typedefs:
+                t = self.typedefs[t.names[0]]
+            elif isinstance(t, (c_ast.TypeDecl, c_ast.Typename)):
+                t = t.type
+            else:
+                raise self.fail("a structure type was expected", t)
+        if t.decls is not None:
+            if t.name:
+                self.structs[t.name] = t.decls
+            return t.decls
+        if t.name not in self.structs:
+            raise self.fail(f"struct {t.name} is used before it is defined", t)
+        return self.structs[t.name]
+
+    def new_struct(self, t: c_ast.Node) -> CStruct:
+        fields: dict[str, CArray] = {}
+        for d in self.struct_fields(t):
+            plain = c_ast.Decl(d.name, [], [], [], [], d.type, None, None, coord=d.coord)
+            self.declare_storage(plain, fields)
+        return CStruct(fields)
+
+    def _init_struct(self, st: CStruct, init) -> None:
+        if not isinstance(init, c_ast.InitList):
+            value = self.eval(init)
+            if not isinstance(value, CStruct):
+                raise self.fail("a structure needs a brace initializer", init)
+            st.fields.update(value.copy().fields)
+            return
+        names = list(st.fields)
+        k = 0
+        for e in init.exprs:
+            if isinstance(e, c_ast.NamedInitializer):
+                k = names.index(e.name[0].name) if isinstance(e.name[0], c_ast.ID) and e.name[0].name in names else -1
+                if k < 0:
+                    raise self.fail("a designated initializer the importer does not follow", e)
+                e = e.expr
+            if k >= len(names):
+                raise self.fail("too many initializers", init)
+            self._init_cell(st.fields[names[k]], e)
+            k += 1
+
+    def _init_cell(self, cell: CArray, e) -> None:
+        if cell.scalar and cell.kind == "struct":
+            self._init_struct(cell.items[0], e)
+        elif cell.scalar:
+            cell.items[0] = self._store(self.eval(e), cell.kind)
+        else:
+            self._init_array(cell, e)
+
+    def e_StructRef(self, node: c_ast.StructRef):
+        cell, k = self.lvalue(node)
+        value = cell.items[k]
+        return value if cell.scalar else Ptr(cell, 0)
+
+    def _struct_field(self, node: c_ast.StructRef) -> CArray:
+        base = self.eval(node.name)
+        if node.type == "->":
+            p = self._pointer(base, node)
+            arr, k = self._check(p.arr, p.idx, node)
+            base = arr.items[k]
+        if not isinstance(base, CStruct):
+            raise self.fail(f"{node.type}{node.field.name} of {describe(base)}", node)
+        field = base.fields.get(node.field.name)
+        if field is None:
+            raise self.fail(f"the structure has no field {node.field.name}", node)
+        return field
 
     def _array_shape(self, t: c_ast.Node, init) -> tuple[list[int], str]:
         dims: list[int] = []
@@ -185,6 +279,7 @@ class Evaluator:
         kind = self.kind_of(t)
         if kind in ("array", "func", "void"):
             kind = "ptr"
+        self._element_type = t
         return dims, kind
 
     def _new_array(self, dims: list[int], kind: str, node) -> CArray:
@@ -195,8 +290,12 @@ class Evaluator:
         if total > MAX_ELEMENTS or self.elements > MAX_ELEMENTS:
             raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows", node)
 
+        element = self._element_type
+
         def build(k: int) -> CArray:
             if k == len(dims) - 1:
+                if kind == "struct":
+                    return CArray(kind, [self.new_struct(element) for _ in range(dims[k])])
                 zero = 0 if kind in ("int",) else (None if kind == "ptr" else convert(0, kind))
                 return CArray(kind, [zero] * dims[k])
             return CArray("array", [build(k + 1) for _ in range(dims[k])])
@@ -206,6 +305,8 @@ class Evaluator:
     # -- declarations ---------------------------------------------------------------------
     def declare(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
         t = decl.type
+        if decl.name is None and isinstance(t, c_ast.Struct):
+            self.struct_fields(t)  # a struct tag's definition
         if decl.name is None or isinstance(t, c_ast.FuncDecl):
             return  # a struct tag or a prototype
         if "static" in (decl.storage or []) and scope is not self.globals:
@@ -229,6 +330,11 @@ class Evaluator:
             scope[decl.name] = arr
             return
         kind = self.kind_of(t)
+        if kind == "struct":
+            cell = scope[decl.name] = CArray(kind, [self.new_struct(t)], scalar=True)
+            if decl.init is not None:
+                self._init_struct(cell.items[0], decl.init)
+            return
         value = self.eval(decl.init) if decl.init is not None else (None if kind == "ptr" else 0)
         if isinstance(decl.init, c_ast.InitList):
             raise self.fail(f"a brace initializer for the scalar {decl.name}", decl)
@@ -254,6 +360,8 @@ class Evaluator:
         for k, e in enumerate(init.exprs):
             if arr.kind == "array":
                 self._init_array(arr.items[k], e)
+            elif arr.kind == "struct":
+                self._init_struct(arr.items[k], e)
             else:
                 arr.items[k] = self._store(self.eval(e), arr.kind)
 
@@ -278,6 +386,7 @@ class Evaluator:
             self.scopes.pop()
 
     def s_Decl(self, node: c_ast.Decl) -> None:
+        self.enumerators(node, self.scopes[-1])
         self.declare(node, self.scopes[-1])
 
     def s_DeclList(self, node: c_ast.DeclList) -> None:
@@ -285,6 +394,7 @@ class Evaluator:
             self.declare(d, self.scopes[-1])
 
     def s_Typedef(self, node: c_ast.Typedef) -> None:
+        self.enumerators(node, self.scopes[-1])
         self.typedefs[node.name] = node.type
 
     def s_EmptyStatement(self, node) -> None:
@@ -441,6 +551,8 @@ class Evaluator:
         if isinstance(node, c_ast.UnaryOp) and node.op == "*":
             p = self._pointer(self.eval(node.expr), node)
             return self._check(p.arr, p.idx, node)
+        if isinstance(node, c_ast.StructRef):
+            return self._struct_field(node), 0
         raise self.fail("this cannot be assigned to", node)
 
     def _pointer(self, value, node) -> Ptr:
@@ -536,9 +648,6 @@ class Evaluator:
 
     def e_InitList(self, node):
         raise self.fail("a brace initializer outside a declaration", node)
-
-    def e_StructRef(self, node):
-        raise self.fail("structures are not followed", node)
 
     def e_CompoundLiteral(self, node):
         raise self.fail("compound literals are not followed", node)

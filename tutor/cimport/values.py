@@ -38,6 +38,23 @@ class CArray:
         self.kind, self.items, self.scalar = kind, items, scalar
 
 
+class CStruct:
+    """A structure's storage: each field a :class:`CArray` (a scalar field is an array of one)."""
+
+    __slots__ = ("fields",)
+
+    def __init__(self, fields: dict[str, CArray]):
+        self.fields = fields
+
+    def copy(self) -> "CStruct":
+        return CStruct({name: copy_array(arr) for name, arr in self.fields.items()})
+
+
+def copy_array(arr: CArray) -> CArray:
+    items = [copy_array(x) if isinstance(x, CArray) else (x.copy() if isinstance(x, CStruct) else x) for x in arr.items]
+    return CArray(arr.kind, items, arr.scalar)
+
+
 @dataclass(frozen=True)
 class Ptr:
     arr: CArray
@@ -54,7 +71,11 @@ class EvalError(Exception):
 
 
 def convert(value, kind: str):
-    """``value`` stored into a ``kind`` (C's implicit conversion on assignment)."""
+    """``value`` stored into a ``kind`` (C's implicit conversion on assignment; a structure is copied)."""
+    if kind == "struct":
+        if not isinstance(value, CStruct):
+            raise EvalError(f"a structure was expected, not {describe(value)}")
+        return value.copy()
     if kind == "float":
         return f32(_number(value))
     if kind == "double":
@@ -83,6 +104,8 @@ def describe(value) -> str:
         return "a string"
     if isinstance(value, FuncRef):
         return f"the function {value.name}"
+    if isinstance(value, CStruct):
+        return "a structure"
     return repr(value)
 
 

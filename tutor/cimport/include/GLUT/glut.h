@@ -1,0 +1,2 @@
+/* macOS spells it <GLUT/glut.h>. */
+#include <GL/glut.h>

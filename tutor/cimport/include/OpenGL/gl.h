@@ -1,0 +1,2 @@
+/* macOS spells it <OpenGL/gl.h>. */
+#include <GL/gl.h>

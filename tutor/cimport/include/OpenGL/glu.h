@@ -1,0 +1,2 @@
+/* macOS spells it <OpenGL/glu.h>. */
+#include <GL/glu.h>

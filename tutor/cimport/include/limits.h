@@ -1,0 +1,4 @@
+#define INT_MAX 2147483647
+#define INT_MIN (-INT_MAX - 1)
+#define UINT_MAX 4294967295U
+#define CHAR_BIT 8

@@ -1,0 +1,2 @@
+/* sleep, usleep ...: nothing a start-up frame needs */
+#include <stddef.h>
