@@ -329,6 +329,9 @@ HOSTILE = {
     "macro-include": ('#define F "/etc/passwd"\n#include F\nint main(void) { return 0; }', 2, "refused"),
     "hidden-include": ('/* a */ # /* b */ include \\\n"/etc/passwd"\nint main(void) { return 0; }', 1, "refused"),
     "digraph-include": ('%:include "/etc/passwd"\nint main(void) { return 0; }', 1, "refused"),
+    "huge-tessellation": ("#include <GL/glut.h>\nvoid d(void) {\n  glutSolidSphere(1.0, 1e9, 5); }\n"
+                          "int main(void) { glutDisplayFunc(d); glutMainLoop(); return 0; }", 3,
+                          "objects[0].slices: 1000000000 is outside 1..4096"),
     "undeclared": ("int main(void) {\n  return y; }", 2, "y is not declared"),
     "unknown-function": ("int main(void) {\n  system(\"rm -rf /\"); return 0; }", 2, "does not define"),
     "out-of-bounds": ("int a[3];\nint main(void) {\n  a[7] = 1; return 0; }", 3, "outside the array"),
@@ -489,3 +492,27 @@ int main(int argc, char **argv)
     assert objects[2].material.diffuse == (0.0, 0.5, 0.0, 1.0) and objects[2].material.ambient == (0.0, 0.0, 0.0, 0.0)
     assert result.warnings == ("hw.c:21: warning: gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own "
                                "triangle order)",)
+
+
+def test_a_matrix_multiplied_in_is_decomposed_into_transforms(tmp_path):
+    from tutor.cimport.matrices import of_op
+
+    rng = np.random.default_rng(5)
+    m = np.eye(4)
+    m[:3, :3] = rng.normal(0, 1, (3, 3))
+    m[:3, 3] = rng.normal(0, 2, 3)
+    column_major = ", ".join(repr(float(x)) for x in m.T.reshape(-1))
+    scene = _import(tmp_path, f"    GLdouble m[16] = {{ {column_major} }};\n    glMultMatrixd(m);").scene
+    product = np.eye(4)
+    for t in scene.objects[0].transform:
+        product = product @ of_op((t.kind, t.values))
+    assert np.allclose(product, m, atol=1e-9)
+
+
+def test_gluLookAt_on_the_projection_matrix_warns_and_becomes_the_camera(tmp_path):
+    body = ("    glMatrixMode(GL_PROJECTION);\n    glLoadIdentity();\n    gluPerspective(45, 1, 1, 20);\n"
+            "    gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0);\n    glMatrixMode(GL_MODELVIEW);\n    glEnable(GL_LIGHT0);")
+    result = _import(tmp_path, body)
+    assert result.scene.camera.look_at.eye == (0.0, 0.0, 5.0) and result.scene.camera.perspective.fovy == 45.0
+    assert result.scene.light(0).frame == "eye"
+    assert any("GL_PROJECTION" in w for w in result.warnings)

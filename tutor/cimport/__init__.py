@@ -14,12 +14,14 @@ Imports only the scene and geometry packages.
 
 from __future__ import annotations
 
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 from pycparser import c_ast, c_parser
 
+from ..scene.io import scene_from_dict, scene_to_dict
 from ..scene.model import Scene
 from . import libc
 from .build import build
@@ -122,7 +124,21 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
         raise CImportError(shown, ev.line, "nested too deeply to follow") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
-    return Imported(build(gl, shown, raw, warn), tuple(warnings))
+    scene = build(gl, shown, raw, warn)
+    _check(scene, gl, shown)
+    return Imported(scene, tuple(warnings))
+
+
+def _check(scene: Scene, gl: GL, shown: str) -> None:
+    """The scene as the scene reader checks a file: a value no scene may hold (a sphere of 10^9
+    slices, a window of a million pixels a side) stops the import, naming the line that drew it."""
+    _, problems = scene_from_dict(scene_to_dict(scene))
+    if not problems:
+        return
+    first = problems[0]
+    m = re.match(r"objects\[(\d+)\]", first.path)
+    line = gl.draws[int(m.group(1))].line if m and int(m.group(1)) < len(gl.draws) else 0
+    raise CImportError(shown, line, f"the scene cannot hold this: {first}")
 
 
 def _callbacks(ev: Evaluator, gl: GL, shown: str) -> None:

@@ -11,6 +11,7 @@ place for is multiplied out into the scene's world frame.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 
@@ -93,15 +94,19 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     shading = world["state"].get("shading", State().shading)
     if shading == "smooth" and PER_PIXEL_MARK in source_text:
         shading = "per-pixel"
+    camera = _camera(world["projection"], view, size, warn)
+    lights = tuple(_light(k, ls, view) for k, ls in sorted(world["lights"].items(), key=lambda kv: _order(gl, kv[0])))
+    if view.op is None and camera.look_at is not None:  # the projection's gluLookAt: GL lit without it
+        lights = tuple(dataclasses.replace(light, frame="eye") for light in lights)
     return Scene(
         title=gl.window["title"] or "",
         notes=f"Imported from {program.replace(chr(92), '/').rsplit('/', 1)[-1]} by tutor import-c.",
         size=size,
         clear_color=_nums(world["clear_color"]) if world["clear_color"] else Scene().clear_color,
-        camera=_camera(world["projection"], view, size, warn),
+        camera=camera,
         state=_state(world, view, gl.window["mode"], shading, warn),
         light_model=LightModel(**{k: _nums(v) if isinstance(v, tuple) else v for k, v in world["light_model"].items()}),
-        lights=tuple(_light(k, ls, view) for k, ls in sorted(world["lights"].items(), key=lambda kv: _order(gl, kv[0]))),
+        lights=lights,
         materials=tuple(materials.items()),
         objects=objects,
     )
@@ -141,6 +146,9 @@ def _camera(projection: Frame, view: View, size, warn) -> Camera:
     if "look_at" in kinds:
         warn(0, "gluLookAt on the GL_PROJECTION matrix: GL lights in eye space without it, so the lighting "
                 "is not what the camera suggests; the scene moves it to the modelview matrix")
+        if look_at is None:
+            v = next(op for op in ops if op[0] == "look_at")[1]
+            look_at = LookAt(eye=_nums(v[0:3]), center=_nums(v[3:6]), up=_nums(v[6:9]))
         ops = [op for op in ops if op[0] != "look_at"]
     if not ops:
         return Camera(look_at=look_at, ortho=_unwiden(_IDENTITY_BOX, size))

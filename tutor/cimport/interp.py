@@ -7,7 +7,8 @@ work).  Calls it does not define itself go to ``library`` (a dict of name ->
 function(args, line)), where the GL state machine and a few C library functions
 live.  Every statement and expression costs one step; past :data:`MAX_STEPS`,
 or past :data:`MAX_DEPTH` nested calls, or an array over :data:`MAX_ELEMENTS`,
-it stops with :class:`~.errors.CImportError` naming the line.
+or all arrays allocated past :data:`MAX_ALLOCATED`, it stops with
+:class:`~.errors.CImportError` naming the line.
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binar
 MAX_STEPS = 2_000_000
 MAX_DEPTH = 100
 MAX_ELEMENTS = 1_000_000
+#: Array elements all declarations together may allocate (a big local array in a loop).
+MAX_ALLOCATED = 20_000_000
 
 
 class _Break(Exception):
@@ -287,8 +290,10 @@ class Evaluator:
         for d in dims:
             total *= d
         self.elements += total
-        if total > MAX_ELEMENTS or self.elements > MAX_ELEMENTS:
+        if total > MAX_ELEMENTS:
             raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows", node)
+        if self.elements > MAX_ALLOCATED:
+            raise self.fail(f"the program allocates over {MAX_ALLOCATED:,} array elements at start-up", node)
 
         element = self._element_type
 
