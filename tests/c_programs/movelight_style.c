@@ -1,6 +1,7 @@
 /* A torus lit by a light that a rotation moves, set between gluLookAt and the
- * object, in the style of the red book's movelight.c (written for the tutor's
- * tests).  The mouse would turn the light; at start-up it sits at spin = 40. */
+ * object, with a small unlit cube where the light is, in the style of the red
+ * book's movelight.c (written for the tutor's tests).  The mouse would turn the
+ * light; at start-up it sits at spin = 40. */
 #include <GL/glut.h>
 #include <stdlib.h>
 
@@ -26,6 +27,12 @@ void display(void)
     glPushMatrix();
     glRotated((GLdouble) spin, 1.0, 0.0, 0.0);
     glLightfv(GL_LIGHT0, GL_POSITION, position);
+
+    glTranslated(0.0, 0.0, 1.5);
+    glDisable(GL_LIGHTING);
+    glColor3f(1.0, 0.8, 0.2);
+    glutSolidCube(0.2);
+    glEnable(GL_LIGHTING);
     glPopMatrix();
 
     glutSolidTorus(0.275, 0.85, 16, 30);

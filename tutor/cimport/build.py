@@ -81,13 +81,16 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     draws = gl.draws
     if not draws:
         warn(0, "the display callback draws nothing the tutor models (no glutSolid*, no glBegin/glEnd triangles)")
-    world = draws[0].world if draws else gl.world_snapshot()
+    # the scene's one GL state is the first lit object's (a light's marker drawn unlit comes first in
+    # movelight.c), else the first object's
+    chosen = next((d for d in draws if _lit(d.world)), draws[0]) if draws else None
+    world = chosen.world if chosen else gl.world_snapshot()
     first = draws[0].frame if draws else Frame()
     view = View(first.ops[0] if first.ops and first.ops[0][0] == "look_at" else None)
     materials: dict[str, Material] = {}
     face_marked = any(mark in source_text for mark in FACE_NORMAL_MARKS)
     objects = tuple(_object(d, view, world, materials, face_marked, warn) for d in draws)
-    _warn_changes(draws, warn)
+    _warn_changes(draws, world, warn)
     if world["viewport"] is not None and tuple(world["viewport"]) != (0, 0, *size):
         warn(0, f"glViewport{tuple(world['viewport'])} is not the whole {size[0]} x {size[1]} window; the scene "
                 "draws into the whole window")
@@ -116,16 +119,26 @@ def _order(gl: GL, light_id: int) -> int:
     return list(gl.lights).index(light_id) if light_id in gl.lights else light_id
 
 
-def _warn_changes(draws: list[Draw], warn) -> None:
-    first = draws[0].world if draws else None
-    for d in draws[1:]:
+def _lit(world: dict) -> bool:
+    return bool(world["state"].get("lighting", False))
+
+
+def _warn_changes(draws: list[Draw], chosen: dict, warn) -> None:
+    """One warning at the first object drawn under other GL state than the scene keeps (GL_LIGHTING
+    off aside: such an object gets an emitting material)."""
+    for d in draws:
         w = d.world
-        changed = [k for k in ("light_model", "state", "cull_mode", "cm", "clear_color") if w[k] != first[k]]
-        if w["enabled"] != first["enabled"] or _lights_key(w) != _lights_key(first):
+        changed = [k for k in ("light_model", "cull_mode", "cm", "clear_color") if w[k] != chosen[k]]
+        if {k: v for k, v in w["state"].items() if k != "lighting"} != \
+                {k: v for k, v in chosen["state"].items() if k != "lighting"}:
+            changed.append("state")
+        if w["enabled"] != chosen["enabled"] or _lights_key(w) != _lights_key(chosen):
             changed.append("lights or enables")
+        if _lit(w) and not _lit(chosen):
+            changed.append("GL_LIGHTING")
         if changed:
-            warn(d.line, f"the GL state ({', '.join(changed)}) differs from the first object's; the scene keeps "
-                         "the first object's for every object")
+            warn(d.line, f"the GL state ({', '.join(changed)}) differs from the scene's (the first lit object's); "
+                         "the scene keeps one state for every object")
             return
 
 
@@ -251,13 +264,27 @@ def _object(d: Draw, view: View, world: dict, materials: dict, face_marked: bool
     two_side = world["light_model"].get("two_side", False)
     front = _material_ref(d, "front", materials)
     back = None
-    if _back_separate(d, two_side):
+    if _lit(world) and not _lit(d.world):
+        front = _unlit_material(d, world, warn)
+    elif _back_separate(d, two_side):
         back = _material_ref(d, "back", materials)
     kw = dict(shape=d.shape, args=d.args, transform=transform, material=front, back_material=back,
               color=_nums(d.color), front_face=d.front_face)
     if d.shape == "triangles":
         kw.update(_triangle_fields(d, face_marked))
     return Object(**kw)
+
+
+def _unlit_material(d: Draw, world: dict, warn) -> Material:
+    """What GL draws with GL_LIGHTING off, in a lit scene: a material that only emits the glColor
+    (lit alpha is the diffuse alpha)."""
+    color = _nums(d.color)
+    exact = "GL_COLOR_MATERIAL" not in world["enabled"] and not (d.shape == "triangles" and len(set(d.colors)) > 1)
+    warn(d.line, "drawn with GL_LIGHTING off in a lit scene: the scene gives it a material that only emits its "
+                 "glColor" + (", what GL draws unlit" if exact else " (not exact: color material or per-vertex "
+                                                                    "colors)"))
+    black = (0.0, 0.0, 0.0, 1.0)
+    return Material(ambient=black, diffuse=(0.0, 0.0, 0.0, color[3]), specular=black, emission=color, shininess=0.0)
 
 
 def _transforms(ops, rel, d: Draw, warn) -> tuple[Transform, ...]:
