@@ -219,6 +219,13 @@ def test_unmodelled_state_warns_naming_the_line_and_goes_on(tmp_path):
     assert result.scene.state.lighting and result.scene.objects[0].shape == "sphere"
 
 
+def test_gl_defaults_set_again_do_not_warn_and_others_do(tmp_path):
+    quiet = _import(tmp_path, "    glDepthFunc(GL_LESS);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);", name="q")
+    assert quiet.warnings == ()
+    loud = _import(tmp_path, "    glDepthFunc(GL_GREATER);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);", name="l")
+    assert [w.split(": warning: ")[1].split("(")[0] for w in loud.warnings] == ["glDepthFunc", "glPolygonMode"]
+
+
 def test_program_structure_is_followed(tmp_path):
     """Functions with arguments, arrays, loops with known bounds, if/else, #define, casts."""
     body = """

@@ -397,6 +397,15 @@ class GL:
         if not names & _HARMLESS_CAPS and on:
             self.warn(line, f"glEnable({enum_name(cap)}) is not modelled by the tutor; ignored")
 
+    def c_glDepthFunc(self, func, line):
+        if "GL_LESS" not in NAMES.get(func, set()):
+            self.warn(line, f"glDepthFunc({enum_name(func)}): the tutor's depth test is GL's default, GL_LESS")
+
+    def c_glPolygonMode(self, face, mode, line):
+        if "GL_FILL" not in NAMES.get(mode, set()):
+            self.warn(line, f"glPolygonMode({enum_name(face)}, {enum_name(mode)}): the tutor draws filled "
+                            "polygons only")
+
     def c_glShadeModel(self, mode, line):
         value = _choice(State, "shading", mode)
         if value is None:
