@@ -523,3 +523,16 @@ def test_gluLookAt_on_the_projection_matrix_warns_and_becomes_the_camera(tmp_pat
     assert result.scene.camera.look_at.eye == (0.0, 0.0, 5.0) and result.scene.camera.perspective.fovy == 45.0
     assert result.scene.light(0).frame == "eye"
     assert any("GL_PROJECTION" in w for w in result.warnings)
+
+
+def test_a_path_that_is_no_regular_file_is_refused_at_once(tmp_path):
+    import os
+
+    cases = [(tmp_path, "not a regular file"), (tmp_path / "no.c", "no such file")]
+    if hasattr(os, "mkfifo"):
+        os.mkfifo(tmp_path / "fifo.c")
+        cases.append((tmp_path / "fifo.c", "not a regular file"))
+    for path, what in cases:
+        with pytest.raises(CImportError) as caught:
+            import_c(path, shown="p.c")
+        assert str(caught.value) == f"p.c: {what}"

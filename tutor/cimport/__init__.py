@@ -33,6 +33,8 @@ from .values import CArray, FuncRef, Ptr
 
 __all__ = ["CImportError", "Imported", "import_c"]
 
+#: The largest program file read (an exported scene with 100,000 triangles is about 10 MB).
+MAX_PROGRAM_BYTES = 20_000_000
 #: Python frames the evaluator may nest (C calls, nested expressions); its own limits stop C first.
 _RECURSION = 20_000
 
@@ -50,6 +52,10 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     path = Path(path)
     shown = str(path) if shown is None else shown
     try:
+        if not path.is_file():  # a FIFO would block the reader for ever
+            raise CImportError(shown, 0, "not a regular file" if path.exists() else "no such file")
+        if path.stat().st_size > MAX_PROGRAM_BYTES:
+            raise CImportError(shown, 0, f"over {MAX_PROGRAM_BYTES // 1_000_000} MB: not a program to read")
         raw = path.read_text(encoding="utf-8", errors="replace")
     except OSError as e:
         raise CImportError(shown, 0, f"cannot read it: {e.strerror or e}") from None

@@ -108,7 +108,7 @@ def check_includes(source: Path, shown: str, folder: Path, seen: set[Path] | Non
 
 
 def _local_file(folder: Path, name: str) -> Path | None:
-    if name.startswith("/") or "\\" in name or ".." in Path(name).parts:
+    if name.startswith("/") or "\\" in name or ".." in Path(name).parts or ":" in name:
         return None
     path = folder / name
     try:
