@@ -21,7 +21,7 @@ from pycparser import c_ast
 from .errors import CImportError
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
-MAX_STEPS = 2_000_000
+MAX_STEPS = 4_000_000  # an exported triangle list costs about 25 steps a vertex
 MAX_DEPTH = 100
 MAX_ELEMENTS = 1_000_000
 #: Array elements all declarations together may allocate (a big local array in a loop).

@@ -10,6 +10,7 @@ function's name.
 from __future__ import annotations
 
 import math
+import struct
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,9 +24,16 @@ class F32(float):
     __slots__ = ()
 
 
+_FLOAT = struct.Struct("f")
+
+
 def f32(x: float) -> F32:
-    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-        return F32(float(np.float32(x)))
+    """``x`` rounded to float32 (round to nearest even; beyond the range, infinity), as C's ``(float) x``."""
+    try:
+        return F32(_FLOAT.unpack(_FLOAT.pack(x))[0])
+    except OverflowError:  # struct refuses what does not fit; numpy rounds it as C does
+        with np.errstate(over="ignore"):
+            return F32(float(np.float32(x)))
 
 
 class CArray:
