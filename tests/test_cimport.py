@@ -536,3 +536,26 @@ def test_a_path_that_is_no_regular_file_is_refused_at_once(tmp_path):
         with pytest.raises(CImportError) as caught:
             import_c(path, shown="p.c")
         assert str(caught.value) == f"p.c: {what}"
+
+
+def test_push_and_pop_attrib_restore_what_their_bits_save(tmp_path):
+    body = """
+    GLfloat red[] = { 1, 0, 0, 1 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glColor3f(0, 0, 1);
+    glPushAttrib(GL_LIGHTING_BIT | GL_CURRENT_BIT);
+    glDisable(GL_LIGHTING);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glColor3f(1, 1, 0);
+    glutSolidCube(0.1);
+    glPopAttrib();
+    glPushAttrib(GL_POLYGON_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glFrontFace(GL_CW);
+    glPopAttrib();"""
+    objects = _import(tmp_path, body).scene.objects
+    marker, sphere = objects
+    assert marker.material.emission == (1.0, 1.0, 0.0, 1.0)  # drawn unlit: it only emits its color
+    assert sphere.material is None and sphere.color == (0.0, 0.0, 1.0, 1.0) and sphere.front_face == "ccw"
+    assert _import(tmp_path, body, name="q").scene.state.depth_test  # not a GL_POLYGON_BIT state

@@ -146,6 +146,7 @@ class GL:
         self.front_face = "ccw"
         self.clear_color = None
         self.viewport = None
+        self.attrib_stack: list = []
         self.lists: dict[int, list] = {}
         self.compiling: tuple[int, bool] | None = None
         self.next_list = 1
@@ -261,6 +262,62 @@ class GL:
 
     def c_glViewport(self, x, y, w, h, line):
         self.do(lambda: setattr(self, "viewport", (x, y, w, h)))
+
+    # -- attribute stack ---------------------------------------------------------------------
+    #: What each glPushAttrib bit saves, as GL attributes of this state machine.
+    _ATTRIB_GROUPS = {
+        "GL_CURRENT_BIT": ("color", "normal"),
+        "GL_LIGHTING_BIT": ("lights", "light_model", "material", "sources", "cm", "state:shading", "state:lighting",
+                            "enabled:GL_COLOR_MATERIAL"),
+        "GL_ENABLE_BIT": ("state:*", "enabled:*", "lights:enabled"),
+        "GL_POLYGON_BIT": ("cull_mode", "front_face", "enabled:GL_CULL_FACE"),
+        "GL_TRANSFORM_BIT": ("mode", "clip", "state:normalize", "state:rescale_normal"),
+    }
+
+    def c_glPushAttrib(self, mask, line):
+        self.do(self._push_attrib, int(self.number(mask, "glPushAttrib")))
+
+    def _push_attrib(self, mask):
+        saved = {k: copy.deepcopy(getattr(self, k)) for k in ("color", "normal", "lights", "light_model", "material",
+                                                               "sources", "cm", "state", "enabled", "cull_mode",
+                                                               "front_face", "mode", "clip")}
+        self.attrib_stack.append((mask, saved))
+
+    def c_glPopAttrib(self, line):
+        self.do(self._pop_attrib, line)
+
+    def _pop_attrib(self, line):
+        if not self.attrib_stack:
+            self.warn(line, "glPopAttrib with nothing pushed (GL_STACK_UNDERFLOW); ignored")
+            return
+        mask, saved = self.attrib_stack.pop()
+        for bit, parts in self._ATTRIB_GROUPS.items():
+            if mask & ENUMS[bit]:
+                for part in parts:
+                    self._restore(part, saved)
+
+    def _restore(self, part: str, saved: dict) -> None:
+        name, _, key = part.partition(":")
+        if not key:
+            setattr(self, name, copy.deepcopy(saved[name]))
+        elif name == "state":
+            keys = set(saved["state"]) | set(self.state) if key == "*" else {key}
+            for k in keys:
+                if k in saved["state"]:
+                    self.state[k] = saved["state"][k]
+                else:
+                    self.state.pop(k, None)
+        elif name == "enabled":
+            keys = saved["enabled"] | self.enabled if key == "*" else {key}
+            for k in keys:
+                (self.enabled.add if k in saved["enabled"] else self.enabled.discard)(k)
+        else:  # the lights' glEnable(GL_LIGHTi)
+            for k, light in self.lights.items():
+                was = saved["lights"].get(k)
+                if was is not None and "enabled" in was.fields:
+                    light.fields["enabled"] = was.fields["enabled"]
+                else:
+                    light.fields.pop("enabled", None)
 
     # -- lights -----------------------------------------------------------------------------
     def light(self, light_enum, line) -> LightState | None:
