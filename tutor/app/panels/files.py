@@ -52,7 +52,7 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
 
 def _path_dialog(name: str, ui: UiState, attr: str, button: str, command: str) -> None:
     if imgui.begin_popup_modal(name, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("File (to open: a scene, a GLUT program .c, or a preset name):" if command == "open" else "File:")
+        imgui.text("File (or, to open, a preset name):" if command == "open" else "File:")
         imgui.set_next_item_width(imgui.get_font_size() * 28)
         if imgui.is_window_appearing():
             imgui.set_keyboard_focus_here()
