@@ -34,7 +34,8 @@ import codegen_harness as harness
 from random_scenes import random_scene
 from tutor.cimport import CImportError, import_c
 from tutor.codegen import program_text
-from tutor.scene import Camera, Light, LightModel, Material, Scene, load_scene, parse_scene, presets
+from tutor.scene import (Camera, Light, LightModel, Material, Scene, load_scene, parse_scene, presets, scene_from_dict,
+                         scene_to_dict)
 from tutor.scene.fields import described
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,12 +62,24 @@ def _as_float32(value):
     return value
 
 
+#: Scene fields that are no GL state, only the tutor's (a program has none of them).
+_NOT_GL = ("title", "notes", "world_view")
+
+
+def as_loaded(scene: Scene) -> Scene:
+    """``scene`` as a file holding it loads (the importer's scenes are)."""
+    again, problems = scene_from_dict(scene_to_dict(scene))
+    assert again is not None, problems
+    return again
+
+
 def as_program_says(scene: Scene, imported: Scene) -> Scene:
-    """``scene`` as its exported program states it (see the module's docstring)."""
+    """``scene`` as its exported program states it (see the module's docstring), as a file holding it loads."""
     s = _as_float32(scene)
     if s.camera.look_at is None:
         s = dataclasses.replace(s, lights=tuple(dataclasses.replace(light, frame="world") for light in s.lights))
-    return dataclasses.replace(s, title=imported.title, notes=imported.notes)
+    s = dataclasses.replace(s, **{f: getattr(imported, f) for f in _NOT_GL if hasattr(s, f)})
+    return as_loaded(s)
 
 
 def round_trip(scene: Scene, tmp_path: Path, name: str = "scene") -> Scene:
@@ -106,7 +119,7 @@ def test_round_trip_keeps_preset_and_scene_material_names(tmp_path):
     got = round_trip(load_scene("hw5"), tmp_path, "hw5")
     refs = {o.material for o in got.objects}
     assert {"wood", "gold", "ruby"} <= refs
-    assert dict(got.materials)["wood"] == _as_float32(load_scene("hw5").material_dict["wood"])
+    assert dict(got.materials)["wood"] == load_scene("hw5").material_dict["wood"]
 
 
 def test_title_comes_from_glutCreateWindow(tmp_path):
@@ -494,8 +507,8 @@ int main(int argc, char **argv)
     objects = result.scene.objects
     assert [o.shape for o in objects] == ["sphere", "cube", "teapot"]
     assert objects[0].args == (("radius", 0.5), ("slices", 12), ("stacks", 8))
-    assert [o.material.shininess for o in objects] == [5.0, 51.2, 77.0]
-    assert objects[1].material.diffuse == (0.75, 0.6, 0.23, 1.0)
+    assert [o.material.shininess for o in objects] == pytest.approx([5.0, 51.2, 77.0], rel=1e-7)
+    assert objects[1].material.diffuse == pytest.approx((0.75, 0.6, 0.23, 1.0), rel=1e-7)
     assert objects[2].material.diffuse == (0.0, 0.5, 0.0, 1.0) and objects[2].material.ambient == (0.0, 0.0, 0.0, 0.0)
     assert result.warnings == ("hw.c:21: warning: gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own "
                                "triangle order)",)

@@ -130,17 +130,16 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
         raise CImportError(shown, ev.line, "nested too deeply to follow") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
-    scene = build(gl, shown, raw, warn)
-    _check(scene, gl, shown)
-    return Imported(scene, tuple(warnings))
+    return Imported(_checked(build(gl, shown, raw, warn), gl, shown), tuple(warnings))
 
 
-def _check(scene: Scene, gl: GL, shown: str) -> None:
-    """The scene as the scene reader checks a file: a value no scene may hold (a sphere of 10^9
-    slices, a window of a million pixels a side) stops the import, naming the line that drew it."""
-    _, problems = scene_from_dict(scene_to_dict(scene))
-    if not problems:
-        return
+def _checked(scene: Scene, gl: GL, shown: str) -> Scene:
+    """The scene as a file holding it loads: checked as the scene reader checks a file (a value no
+    scene may hold, a sphere of 10^9 slices, stops the import, naming the line that drew it), its
+    numbers as the reader keeps them."""
+    again, problems = scene_from_dict(scene_to_dict(scene))
+    if again is not None and not problems:
+        return again
     first = problems[0]
     m = re.match(r"objects\[(\d+)\]", first.path)
     line = gl.draws[int(m.group(1))].line if m and int(m.group(1)) < len(gl.draws) else 0

@@ -337,8 +337,9 @@ def _material_ref(d: Draw, face: str, materials: dict):
             n is not None and n.endswith("_" + field) for field, (n, _) in sources.items()):
         prefixes = {n[: -len(field) - 1] for field, (n, _) in sources.items()}
         prefix = prefixes.pop() if len(prefixes) == 1 else None
-    if not sources or (prefix == "default_mat" and mat == Material()):
-        return None if mat == Material() else mat
+    default = _rounded(mat) == _rounded(Material())
+    if not sources or (prefix == "default_mat" and default):
+        return None if default else mat
     if prefix is None or _INLINE.fullmatch(prefix) or not names:
         return mat
     if prefix in presets.material_names() and mat == _rounded(presets.material(prefix)):
@@ -349,6 +350,8 @@ def _material_ref(d: Draw, face: str, materials: dict):
 
 
 def _rounded(m: Material) -> Material:
+    """``m`` as GLfloat numbers, each the shortest decimal of its float32 (for comparing a program's
+    material with a preset's or GL's default, however those hold their numbers)."""
     return Material(**{d.name: (tuple(num(f32(x)) for x in getattr(m, d.name)) if d.info.kind == "color"
                                 else num(f32(getattr(m, d.name)))) for d in described(Material)})
 
