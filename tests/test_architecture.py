@@ -104,6 +104,8 @@ RULES = {
     "geometry imports only scene": _only("geometry", {"scene"}),
     # the C export prints the face normals tutor.geometry.triangles computes for the renderer
     "codegen imports only scene and geometry": _only("codegen", {"scene", "geometry"}),
+    # the C import reads a program into a scene; triangle lists' face normals come from tutor.geometry
+    "cimport imports only scene and geometry": _only("cimport", {"scene", "geometry"}),
     "render imports only shaders, geometry, lighting and scene": _only("render", {"shaders", "geometry", "lighting", "scene"}),
     "nothing below app imports imgui": lambda u: part(u.importer) != "app" and u.target.split(".")[0] in IMGUI,
     "lighting imports no GL": lambda u: part(u.importer) == "lighting" and u.target.split(".")[0] in GL,
@@ -166,6 +168,7 @@ BROKEN = {  # file -> (its text, the rule it breaks)
     "tutor/lighting/transforms.py": ("import moderngl\n", "lighting imports no GL"),
     "tutor/geometry/glut.py": ("from ..lighting import shade\n", "geometry imports only scene"),
     "tutor/codegen/emit.py": ("from ..render import glyphs\n", "codegen imports only scene and geometry"),
+    "tutor/cimport/build.py": ("from ..codegen import program_text\n", "cimport imports only scene and geometry"),
     "tutor/render/glyphs.py": ("from ..app import state\n", "render imports only shaders, geometry, lighting and scene"),
     "tutor/accuracy/sweep.py": ("from imgui_bundle import imgui\n", "nothing below app imports imgui"),
     "tutor/bench/speed.py": ("from ..cli import main\n", "nothing imports cli"),
@@ -190,6 +193,7 @@ def test_what_the_rules_allow(tmp_path):
         "tutor/cli.py": "from .bench import speed\nfrom .cliargs import Parser\n",
         "tutor/app/panels/chart.py": "from imgui_bundle import imgui\nfrom ...scene import Scene\n",
         "tutor/codegen/emit.py": "from .. import geometry\nfrom . import cfmt\n",
+        "tutor/cimport/build.py": "from .. import geometry\nfrom ..scene import presets\nfrom .gl import GL\n",
         "tutor/geometry/__init__.py": "from . import teapot_bezier as _teapot\n",
         "tutor/render/renderer.py": "import moderngl\nfrom ..shaders import variants\n",
         "tutor/scene/io.py": "from . import presets\nfrom .model import Material\n",
