@@ -35,7 +35,8 @@ class Kind:
     filters: tuple[str, ...]
 
 
-OPEN = Kind("Open scene", "Open", "open", "", ("Scene files (.toml)", "*.toml", "All files", "*"))
+OPEN = Kind("Open scene", "Open", "open", "", ("Scene files (.toml)", "*.toml", "GLUT programs (.c)", "*.c",
+                                              "All files", "*"))
 SAVE_AS = Kind("Save scene as", "Save", "save", ".toml", ("Scene files (.toml)", "*.toml"))
 EXPORT = Kind("Export C program", "Export", "export_c", ".c", ("C programs (.c)", "*.c"))
 PNG = Kind("Save screen view as PNG", "Save", "png", ".png", ("PNG images (.png)", "*.png"))
@@ -112,7 +113,8 @@ def _folder_entries(folder: str, ext: str) -> list[str]:
     except OSError:
         return []
     dirs = [e.name + "/" for e in entries if e.is_dir() and not e.name.startswith(".")]
-    files = [e.name for e in entries if e.is_file() and e.name.endswith(ext or ".toml")]
+    shown = (ext,) if ext else (".toml", ".c")  # Open reads scenes and GLUT programs (tutor import-c)
+    files = [e.name for e in entries if e.is_file() and e.name.endswith(shown)]
     return dirs + files
 
 
