@@ -3,6 +3,8 @@ the selected light's glLightfv(GL_POSITION) line across gluLookAt."""
 
 from __future__ import annotations
 
+from tutor.scene import fields
+
 from tutor.app.commands import KEYS, key_label, selected_light, swap_frame_edit
 from tutor.app.state import Document, Edit, UiState
 from tutor.codegen import snippet_text
@@ -61,7 +63,7 @@ def test_the_selected_light_falls_back_to_the_first():
 
 
 def test_every_key_has_a_label():
-    assert {key_label(c) for c in KEYS} == {"R", "S", "Esc", "F1"}
+    assert {key_label(c) for c in KEYS} == {"R", "S", "Esc"}  # F1 is the Help window's (panels/help_pages.py)
 
 
 def test_every_model_entry_replaces_the_selected_object_and_keeps_its_material():
@@ -88,7 +90,7 @@ def test_the_code_menu_lists_the_code_sections():
     from tutor.app.panels.code import _lines
     from tutor.app.panels.menus import sections
 
-    lines = _lines(load_scene("lightmaterial"))
+    lines = _lines(load_scene("lightmaterial"), 80)
     titles = [t for _, t in sections(lines)]
     assert "light model" in titles
     assert any(t.startswith("GL_LIGHT0") for t in titles)
@@ -107,5 +109,7 @@ def test_the_world_view_kept_in_the_scene_gives_back_the_same_camera_and_saves()
     cam = world_camera(scene).orbited(-700.0, 30.0)  # orbited past a whole turn
     new = apply_edits(scene, [Edit("world_view", scene.world_view, world_view_of(cam))])  # validated
     back = world_camera(parse_scene(dumps_scene(new)))
-    assert back.pitch == cam.pitch and back.distance == cam.distance and back.center == cam.center
+    f32 = fields.to_float32  # a file holds every float field as the float32 GL would (issue 13)
+    assert back.pitch == f32(cam.pitch) and back.distance == f32(cam.distance)
+    assert back.center == tuple(f32(c) for c in cam.center)
     assert -180.0 <= back.yaw < 180.0 and (back.yaw - cam.yaw) % 360.0 == 0.0
