@@ -87,7 +87,8 @@ def part(module: str, package: str = "tutor") -> str | None:
 
 
 def _private(name: str | None) -> bool:
-    return bool(name) and name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+    """A leading underscore, except dunders and gettext's ``_`` (tutor.i18n's public translate function)."""
+    return bool(name) and name != "_" and name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
 
 
 def _only(importer_part: str, allowed: set[str]):

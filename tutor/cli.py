@@ -140,13 +140,16 @@ def _cmd_open(args: argparse.Namespace) -> int:
     if args.frames is not None and args.frames < 1:
         print("tutor: --frames must be at least 1", file=sys.stderr)
         return 1
-    return run(args.scene, frames=args.frames, stats=args.stats)
+    return run(args.scene, frames=args.frames, stats=args.stats, lang=args.lang)
 
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
     c.add_argument("--frames", type=int, default=None, metavar="N",
                    help="replay a scripted drag for N frames at 1280x800 and print frame times, then exit")
     c.add_argument("--stats", action="store_true", help="with --frames: also print compiles and re-renders")
+    c.add_argument("--lang", choices=["zh_CN", "en"], default=None,
+                   help="the window's language (default: the one chosen in View > Language, else the system "
+                        "locale's); this command line's own messages stay English")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -185,11 +188,11 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-_WINDOW_OPTIONS = ("--frames", "--stats")
+_WINDOW_OPTIONS = ("--frames", "--stats", "--lang")
 
 
 def _window_argv(argv: list[str]) -> list[str]:
-    """Bare `tutor` and `tutor --frames N --stats [SCENE]` mean `tutor open ...`."""
+    """Bare `tutor`, `tutor --lang zh_CN` and `tutor --frames N --stats [SCENE]` mean `tutor open ...`."""
     if not argv:
         return ["open"]
     if argv[0].split("=", 1)[0] in _WINDOW_OPTIONS:

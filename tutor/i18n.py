@@ -28,8 +28,9 @@ _state: dict = {"lang": ENGLISH, "translation": gettext.NullTranslations()}
 
 
 def _(message: str) -> str:
-    """``message`` in the current language (itself when it has no translation)."""
-    return _state["translation"].gettext(message)
+    """``message`` in the current language (itself when it has no translation; "" stays "", not the
+    catalog's header)."""
+    return _state["translation"].gettext(message) if message else message
 
 
 def N_(message: str) -> str:
@@ -53,3 +54,46 @@ def set_language(lang: str) -> bool:
         return False
     _state.update(lang=lang, translation=t)
     return True
+
+
+# The languages the window offers (code, the name it shows in its own language).
+LANGUAGES = (("en", "English"), ("zh_CN", "中文（简体）"))
+
+
+def normalize(lang: str) -> str:
+    """A locale name (``zh_CN.UTF-8``, ``zh-cn``, ``zh``, ``en_US``) as a catalog code: ``zh_CN`` or ``en``."""
+    code = lang.split(".", 1)[0].split("@", 1)[0].replace("-", "_")
+    if code.lower().startswith("zh"):
+        return "zh_CN"
+    return ENGLISH
+
+
+def system_language(environ: dict | None = None) -> str:
+    """The language the system locale asks for, as gettext reads it: ``LANGUAGE``, ``LC_ALL``,
+    ``LC_MESSAGES``, then ``LANG`` (the first one set); ``en`` when none is."""
+    import os
+
+    env = os.environ if environ is None else environ
+    for var in ("LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"):
+        value = env.get(var, "")
+        if value:
+            return normalize(value.split(":", 1)[0])
+    return ENGLISH
+
+
+def extract_toml(fileobj, keywords, comment_tags, options):
+    """Babel extraction method for scene files (``babel.cfg``): a scene's ``title`` and ``notes``.
+
+    Yields Babel's ``(line, funcname, message, comments)`` for each; the window
+    shows them through ``_()``.
+    """
+    import tomllib
+
+    data = fileobj.read()
+    scene = tomllib.loads(data.decode("utf-8"))
+    lines = data.decode("utf-8").splitlines()
+    for key in ("title", "notes"):
+        text = scene.get(key)
+        if isinstance(text, str) and text:
+            line = next((n for n, s in enumerate(lines, 1) if s.startswith(f"{key} =")), 1)
+            yield line, "_", text, [f"scene {key}"]

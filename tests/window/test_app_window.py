@@ -89,7 +89,7 @@ def _reveal(app, ctx, field):
 
     if field in app.ui.widget_ids:
         return
-    win = imgui.internal.find_window_by_name("Command manipulation")
+    win = imgui.internal.find_window_by_name("###Command manipulation")
     assert win is not None
     ctx.mouse_move_to_pos(imgui.ImVec2(win.pos.x + win.size.x * 0.5, win.pos.y + win.size.y * 0.6))
     for _ in range(40):
@@ -335,7 +335,7 @@ def test_layout_and_autosave_persist(make_app, tmp_path):
     def test2(ctx):
         ctx.yield_(3)
         out["modal"] = ctx.item_exists("//Restore autosave?/Restore")
-        ctx.item_click("//Restore autosave?/Restore")
+        ctx.item_click("//###Restore autosave?/Restore")
         ctx.yield_(3)
         out["value"] = get_path(app2.doc.scene, SHINY)
 
@@ -383,7 +383,7 @@ def _measure(app, ctx, frames=400):
     """Click Measure in the chart window; wait for the sweep; the frames it took and how many ran measuring."""
     _focus("Speed vs accuracy")
     ctx.yield_(3)
-    ctx.item_click("//Speed vs accuracy/Measure")
+    ctx.item_click("//###Speed vs accuracy/###Measure")
     start, busy = app.frame_count, 0
     for _ in range(frames):
         ctx.yield_(1)
@@ -573,12 +573,12 @@ def test_open_over_unsaved_edits_asks_and_open_is_undoable(make_app):
         app.ui.request("open", "hw5")
         ctx.yield_(3)
         out["asked"] = ctx.item_exists("//Unsaved changes/Cancel##unsaved")
-        ctx.item_click("//Unsaved changes/Cancel##unsaved")
+        ctx.item_click("//###Unsaved changes/Cancel##unsaved")
         ctx.yield_(3)
         out["after_cancel"] = app.doc.scene
         app.ui.request("open", "hw5")
         ctx.yield_(3)
-        ctx.item_click("//Unsaved changes/Discard##unsaved")
+        ctx.item_click("//###Unsaved changes/Discard##unsaved")
         ctx.yield_(3)
         out["after_discard"] = app.doc.scene
         ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
@@ -614,7 +614,7 @@ def test_ctrl_o_on_hostile_files_shows_the_error_and_keeps_the_scene(make_app, t
             ctx.yield_(3)
             shown = ctx.item_exists("//Cannot open/OK##problems")
             out["rows"].append((path.name, shown, app.doc.scene is before, list(app.ui.file_problems)))
-            ctx.item_click("//Cannot open/OK##problems")
+            ctx.item_click("//###Cannot open/OK##problems")
             ctx.yield_(2)
         out["frames"] = app.frame_count
 
@@ -633,7 +633,7 @@ def test_config_dir_that_is_a_file_warns_that_autosave_is_off(make_app, tmp_path
     def test(ctx):
         ctx.yield_(3)
         out["notice"] = ctx.item_exists("//Notice/OK##notice")
-        ctx.item_click("//Notice/OK##notice")
+        ctx.item_click("//###Notice/OK##notice")
         ctx.yield_(3)
         out["notices_left"] = list(app.ui.notices)
         out["warning"] = app.ui.autosave_warning

@@ -7,7 +7,9 @@ import time
 
 import numpy as np
 
+from .. import i18n
 from ..scene import Material, Scene, get_path
+from . import fonts
 from .state import Edit
 
 
@@ -29,10 +31,11 @@ def script_value(path: str, start: float, frame: int) -> float:
     return float(start + 2.0 * math.sin(frame * 0.05))
 
 
-def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800), quiet: bool = False) -> int:
+def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800), quiet: bool = False,
+              lang: str | None = None) -> int:
     from .main import App
 
-    app = App(scene, name, size=size, use_ini=False, offer_autosave=False)
+    app = App(scene, name, size=size, use_ini=False, offer_autosave=False, lang=lang)
     app.autosave_path = app.config / "bench-autosave.toml"  # never touch the user's autosave
     rp = app.runner_params
     rp.fps_idling.enable_idling = False
@@ -69,6 +72,7 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
             info["compiles_after"] = app.views.renderer.compiles
             info["renders_after"] = dict(app.views.renders)
             info["gpu"] = app.views.gpu_objects()
+            info["atlas"] = fonts.atlas_size()
             app.runner_params.app_shall_exit = True
             return
         old = get_path(app.doc.scene, path)
@@ -96,4 +100,6 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
               f"(compiles {info.get('compiles_before', 0)} before, {info.get('compiles_after', 0)} after); "
               f"views re-rendered: screen {rendered.get('screen', 0)}, world {rendered.get('world', 0)}; "
               f"GPU objects {info.get('gpu')}", flush=True)
+        if app.font_report is not None:
+            print("  " + app.font_report.line(info.get("atlas")) + f" (window language {i18n.language()})", flush=True)
     return 0

@@ -2,7 +2,8 @@
 
 Plain text, no imgui.  Every fact comes from the field's one description
 (``tutor.scene.fields``, declared in ``tutor.scene.model``); this module only
-finds the description of a field path and words it.
+finds the description of a field path and words it, in the window's language
+(``tutor.i18n``: the descriptions' texts are marked for the catalog there).
 """
 
 from __future__ import annotations
@@ -10,19 +11,20 @@ from __future__ import annotations
 import functools
 import re
 
+from ..i18n import N_, _
 from ..scene import fields
 from ..scene.model import SHAPE_ARG_INFO, Scene, Transform, default_light_color
 
-_COMPONENT = ("red", "green", "blue", "alpha")
+_COMPONENT = (N_("red"), N_("green"), N_("blue"), N_("alpha"))
 _XYZW = ("x", "y", "z", "w")
 # Paths that no described field holds: a triangle list's numbers and the transform steps.
 _OTHER_HELP = {
-    "vertices": ("glVertex3f: one corner of a triangle, in object coordinates.", "(the program's)"),
-    "normals": ("glNormal3f: the normal given with the vertex (used as is; GL_NORMALIZE rescales it).",
-                "(the program's)"),
-    "colors": ("glColor4f: the color given with the vertex.", "(the program's)"),
-    "values": ("glTranslatef(x, y, z), glRotatef(angle, x, y, z) or glScalef(x, y, z): applied to the "
-               "modelview matrix before the object is drawn.", "(the program's)"),
+    "vertices": (N_("glVertex3f: one corner of a triangle, in object coordinates."), N_("(the program's)")),
+    "normals": (N_("glNormal3f: the normal given with the vertex (used as is; GL_NORMALIZE rescales it)."),
+                N_("(the program's)")),
+    "colors": (N_("glColor4f: the color given with the vertex."), N_("(the program's)")),
+    "values": (N_("glTranslatef(x, y, z), glRotatef(angle, x, y, z) or glScalef(x, y, z): applied to the "
+                  "modelview matrix before the object is drawn."), N_("(the program's)")),
 }
 
 
@@ -57,11 +59,12 @@ def _light_id(path: str) -> int | None:
 def default_text(info: fields.FieldInfo, default, comp: int | None = None) -> str:
     """The GL default as the help shows it."""
     if info.no_default:
-        return info.no_default
+        return _(info.no_default)
     if info.per_light_default:
-        return f"{_value_text(default_light_color(0))} for GL_LIGHT0, {_value_text(default_light_color(1))} for the others"
+        return _("{white} for GL_LIGHT0, {black} for the others").format(
+            white=_value_text(default_light_color(0)), black=_value_text(default_light_color(1)))
     text = _value_text(default)
-    return f"{text} ({info.default_note})" if info.default_note else text
+    return f"{text} ({_(info.default_note)})" if info.default_note else text
 
 
 def help_text(path: str) -> tuple[str, str]:
@@ -69,13 +72,14 @@ def help_text(path: str) -> tuple[str, str]:
     info, default, comp = describe(path)
     if info is None:
         leaf = re.sub(r"(\[\d+\])+$", "", path.rsplit(".", 1)[-1])
-        return _OTHER_HELP.get(leaf, ("", ""))
+        what, default_note = _OTHER_HELP.get(leaf, ("", ""))
+        return _(what), _(default_note)
     for index, what, default_note in info.component_help:
         if comp == index:
-            return what, default_note
-    what = info.help
+            return _(what), _(default_note)
+    what = _(info.help)
     if info.range is not None:
-        what += f" Range: {info.range.describe()}."
+        what += " " + _("Range: {range}.").format(range=_(info.range.describe()))
     return what, default_text(info, default, comp)
 
 

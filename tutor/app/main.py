@@ -11,13 +11,22 @@ from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pitfalls.md)
 
+from .. import i18n
+from ..i18n import N_, _
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import settings
+from . import fonts, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
 AUTOSAVE_DELAY = 2.0
+NO_CJK_FONT = ("No CJK font found (Noto Sans CJK or WenQuanYi on Linux, Microsoft YaHei or SimHei on Windows, "
+               "PingFang on macOS; on Debian: apt install fonts-wqy-microhei): the window stays in English.")
+
+
+def window_label(name: str) -> str:
+    """A dockable window's title in the current language; its imgui id stays the English ``name``."""
+    return f"{_(name)}###{name}"
 
 
 def _one_line(text: str, limit: int = 300) -> str:
@@ -37,7 +46,7 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
     except (OSError, ValueError):  # a preset name, a missing file (the loader says which), a NUL in the name
         st = None
     if st is not None and not stat.S_ISREG(st.st_mode):
-        return None, [f"{_one_line(path)}: not a regular file"]
+        return None, [_("{path}: not a regular file").format(path=_one_line(path))]
     try:
         return load_scene(path), []
     except SceneError as e:
@@ -45,7 +54,7 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
     except OSError as e:
         return None, [_one_line(f"{path}: {e.strerror or e}")]
     except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
-        return None, [_one_line(f"{path}: cannot be read ({type(e).__name__}: {e})")]
+        return None, [_one_line(_("{path}: cannot be read ({error})").format(path=path, error=f"{type(e).__name__}: {e}"))]
 
 
 def gl_defaults(scene: Scene) -> Scene:
@@ -62,13 +71,16 @@ class App:
     """One window on one document."""
 
     def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
-                 config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True) -> None:
+                 config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True,
+                 lang: str | None = None) -> None:
         from ..render import world_camera
         from ..shaders.variants import TERMS
 
         self.doc = Document(scene, path)
         self.ui = UiState()
         self.ui.terms_available = TERMS
+        self.cjk_font = fonts.find_cjk_font()
+        self.font_report: fonts.FontReport | None = None
         self.ui.world_camera = world_camera(scene)
         self.config = config or config_dir()
         problem = settings.prepare(self.config)
@@ -91,9 +103,44 @@ class App:
         self.frame_count = 0
         self.ui.recent = self._load_recent()
         self.ui.save_path = path if path and (os.path.dirname(path) or path.endswith(".toml")) else ""
+        if lang is not None:
+            self.set_language(lang, remember=False)
         if offer_autosave:
             self._check_autosave()
         self.runner_params = self._runner_params(size, use_ini and self._layout_usable())
+
+    # -- the language (View > Language, --lang, the system locale) --------------
+    def set_language(self, lang: str, remember: bool = True) -> bool:
+        """Switch the window's language now; ``remember`` it for the next window. Chinese needs a CJK
+        font: without one the window says so in one line and stays in English."""
+        lang = i18n.normalize(lang)
+        if lang != i18n.ENGLISH and self.cjk_font is None:
+            i18n.set_language(i18n.ENGLISH)
+            self.ui.notices.append(NO_CJK_FONT)
+            self.ui.status = NO_CJK_FONT
+            return False
+        ok = i18n.set_language(lang)
+        self._inspect_key = None  # the inspector's rows are worded in the language
+        self._relabel_windows()
+        if remember and self.config.is_dir():
+            problem = settings.write_language(self.config, i18n.language())
+            if problem:
+                self.ui.status = _("the language is not remembered: {problem}").format(problem=problem)
+        return ok
+
+    def _relabel_windows(self) -> None:
+        """The dockable windows' titles in the current language (their ids do not change)."""
+        params = getattr(self, "runner_params", None)
+        if params is None:
+            return
+        try:
+            params = hello_imgui.get_runner_params()
+        except Exception:  # not running yet
+            pass
+        windows = params.docking_params.dockable_windows
+        for w in windows:
+            w.label = window_label(w.label.split("###")[-1])
+        params.docking_params.dockable_windows = windows
 
     def _layout_usable(self) -> bool:
         """Whether hello_imgui may read and write layout.ini; if not, the default layout, and a notice."""
@@ -101,7 +148,7 @@ class App:
             return False
         problem = settings.settings_file_problem(self.config / "layout.ini")
         if problem:
-            self.ui.notices.append(f"The window layout is not read or saved: {_one_line(problem)}.")
+            self.ui.notices.append(_("The window layout is not read or saved: {problem}.").format(problem=_one_line(problem)))
         return not problem
 
     # -- the one place edits are applied ---------------------------------------
@@ -149,7 +196,7 @@ class App:
         """The answer to :data:`UNSAVED`: "save" (to ``save_path`` or the open file), "discard" or "cancel"."""
         pending, self.ui.pending_open = self.ui.pending_open, None
         if pending is None or choice == "cancel":
-            self.ui.status = "open cancelled; the scene is unchanged"
+            self.ui.status = _("open cancelled; the scene is unchanged")
             return False
         if choice == "save" and not self.save(save_path or pending["save_to"] or None, ask=False):
             self.ui.pending_open = pending  # not saved: ask again
@@ -161,7 +208,7 @@ class App:
         self.doc.open(scene, path)
         self._autosaved_changes = self.doc.changes
         self._new_scene_view()
-        self.ui.status = f"opened {path}"
+        self.ui.status = _("opened {path}").format(path=path)
         self.ui.save_path = path if os.path.exists(path) else ""
         self._remember(path)
         return True
@@ -184,7 +231,7 @@ class App:
         ok = self.doc.redo() if redo else self.doc.undo()
         if ok and self.doc.path != path:
             self._new_scene_view()
-            self.ui.status = f"back to {self.doc.path or '(untitled)'}"
+            self.ui.status = _("back to {path}").format(path=self.doc.path or _("(untitled)"))
         return ok
 
     def save(self, path: str | None, ask: bool = True) -> bool:
@@ -194,16 +241,16 @@ class App:
             if ask:
                 self.ui.popup = "Save scene as"
             else:
-                self.ui.status = "cannot save: give a file to save to"
+                self.ui.status = _("cannot save: give a file to save to")
             return False
         try:
             save_scene(self.doc.scene, path)
         except (OSError, SceneError) as e:
-            self.ui.status = f"cannot save {path}: {e}"
+            self.ui.status = _("cannot save {path}: {error}").format(path=path, error=e)
             return False
         self.doc.path = path
         self.doc.saved_scene = self.doc.scene
-        self.ui.status = f"saved {path}"
+        self.ui.status = _("saved {path}").format(path=path)
         self._remember(path)
         return True
 
@@ -212,28 +259,28 @@ class App:
 
         try:
             atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
-            self.ui.status = f"wrote {path}"
+            self.ui.status = _("wrote {path}").format(path=path)
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = _("cannot write {path}: {error}").format(path=path, error=e.strerror or e)
 
     def save_png(self, path: str) -> None:
         from ..render.headless import save_png
 
         if self.views is None or "screen" not in self.views.targets:
-            self.ui.status = "no screen view yet"
+            self.ui.status = _("no screen view yet")
             return
         try:
             save_png(self.views.targets["screen"].read(), path)
-            self.ui.status = f"wrote {path}"
+            self.ui.status = _("wrote {path}").format(path=path)
         except OSError as e:
-            self.ui.status = f"cannot write {path}: {e.strerror or e}"
+            self.ui.status = _("cannot write {path}: {error}").format(path=path, error=e.strerror or e)
 
     # -- autosave --------------------------------------------------------------
     def _autosave_off(self, reason: str) -> None:
         """Autosave stops; the window says why (a modal now, the status bar for as long as it lasts)."""
-        self.ui.autosave_warning = f"autosave is off: {_one_line(reason)}"
-        self.ui.notices.append(f"Autosave is off: {_one_line(reason)}. "
-                               "The tutor runs on; save your work with File > Save.")
+        self.ui.autosave_warning = _("autosave is off: {reason}").format(reason=_one_line(reason))
+        self.ui.notices.append(_("Autosave is off: {reason}. The tutor runs on; save your work with File > Save.")
+                               .format(reason=_one_line(reason)))
         if getattr(self, "slot", None) is not None:
             self.slot.release()
             self.slot = None
@@ -247,11 +294,11 @@ class App:
         scene, problems = read_scene(str(path))
         if scene is None:
             try:
-                where = f"it was moved to {settings.move_aside(path)}"
+                where = _("it was moved to {path}").format(path=settings.move_aside(path))
             except OSError as e:
-                where = f"it could not be moved aside ({e.strerror or e})"
-            self.ui.notices.append(f"The autosave {path} could not be read and is not offered; {where}. "
-                                   f"First problem: {problems[0]}")
+                where = _("it could not be moved aside ({error})").format(error=e.strerror or e)
+            self.ui.notices.append(_("The autosave {path} could not be read and is not offered; {where}. First problem: "
+                                     "{problem}").format(path=path, where=where, problem=problems[0]))
             return
         if scene != self.doc.scene:
             self.ui.autosave_offer = scene
@@ -273,7 +320,7 @@ class App:
                 elif self.autosave_path.exists():
                     self.autosave_path.unlink()
             except OSError as e:
-                self._autosave_off(f"{self.autosave_path} cannot be written ({e.strerror or e})")
+                self._autosave_off(_("{path} cannot be written ({error})").format(path=self.autosave_path, error=e.strerror or e))
 
     # -- requests from panels --------------------------------------------------
     def _do_requests(self) -> None:
@@ -289,6 +336,8 @@ class App:
                 self.save_png(args[0])
             elif cmd == "unsaved":
                 self.answer_unsaved(*args)
+            elif cmd == "language":
+                self.set_language(args[0])
             elif cmd == "undo":
                 self.undo()
             elif cmd == "redo":
@@ -320,7 +369,7 @@ class App:
 
                 self.ui.pick = pick(self.display_scene(), args[0], args[1])
                 if self.ui.pick is None:
-                    self.ui.status = "no object there"
+                    self.ui.status = _("no object there")
 
     # -- GL work beside the views: the speed/accuracy sweep, auto --------------
     def start_measure(self, size=None, levels=None, frames=None) -> None:
@@ -358,7 +407,7 @@ class App:
             self.sweep = None
             self._set_idling(True)
             acc = self.ui.accuracy
-            self.ui.status = acc.error or f"measured {len(acc.rows)} settings and the current one"
+            self.ui.status = acc.error or _("measured {n} settings and the current one").format(n=len(acc.rows))
 
     def _restore_gl(self) -> None:
         import moderngl
@@ -388,9 +437,9 @@ class App:
             edits.append(Edit("state", scene.state, state))
         ok = self.apply(edits)
         if ok and new == obj and state == scene.state:
-            text += " (The object was already tessellated and shaded so: nothing changed.)"
+            text += " " + _("(The object was already tessellated and shaded so: nothing changed.)")
         self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
-                             "text": text if ok else f"auto chose {dict(new.args)}, but {self.ui.error}"}
+                             "text": text if ok else _("auto chose {args}, but {error}").format(args=dict(new.args), error=self.ui.error)}
         shading = state.shading
         self.ui.status = ("auto: " + shading + ", " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape])
                           if ok else self.ui.error)
@@ -466,6 +515,14 @@ class App:
 
     def _load_fonts(self) -> None:
         hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
+        # the CJK glyphs merge into the default font, at its size (before the mono font is loaded)
+        loaded = imgui.get_io().fonts.fonts
+        self.font_report = fonts.load_cjk(loaded[len(loaded) - 1].legacy_size if len(loaded) else 15.0, self.cjk_font)
+        if self.font_report.path is None and self.cjk_font is not None:  # the file would not load
+            self.cjk_font = None
+            if i18n.language() != i18n.ENGLISH:
+                self.set_language(i18n.ENGLISH, remember=False)
+                self.ui.notices.append(self.font_report.error)
         try:
             self.mono_font = hello_imgui.load_font("fonts/Inconsolata-Medium.ttf", 16.0)
         except Exception:
@@ -506,8 +563,14 @@ class App:
         files.menus(self.doc.scene, self.ui, self.doc.history.can_undo(), self.doc.history.can_redo())
 
     def _status(self) -> None:
-        name = self.doc.path or "(untitled)"
-        imgui.text(f"{name}{' *' if self.doc.dirty else ''}   {self.doc.scene.title}")
+        name = self.doc.path or _("(untitled)")
+        imgui.text(f"{name}{' *' if self.doc.dirty else ''}   {_(self.doc.scene.title)}")
+        if self.doc.scene.notes and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.begin_tooltip()  # the scene's notes: what it teaches
+            imgui.push_text_wrap_pos(imgui.get_font_size() * 36)
+            imgui.text_unformatted(_(self.doc.scene.notes))
+            imgui.pop_text_wrap_pos()
+            imgui.end_tooltip()
         if self.ui.status:
             imgui.same_line()
             imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
@@ -519,7 +582,7 @@ class App:
         from .panels import chart, code, editors, inspector, views as view_panels
 
         rp = hello_imgui.RunnerParams()
-        rp.app_window_params.window_title = "OpenGL Lighting Tutor"
+        rp.app_window_params.window_title = _("OpenGL Lighting Tutor")
         rp.app_window_params.window_geometry.size = size
         rp.app_window_params.restore_previous_geometry = False
         rp.imgui_window_params.default_imgui_window_type = hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space
@@ -579,13 +642,13 @@ class App:
             hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
         ]
         windows = [
-            hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
-            hello_imgui.DockableWindow("World-space view", "WorldSpace", self._panel(view_panels.world)),
-            hello_imgui.DockableWindow("Command manipulation", "MainDockSpace", self._panel(code_panel)),
-            hello_imgui.DockableWindow("Editors", "RightSpace", self._panel(editors.show)),
-            hello_imgui.DockableWindow("Why this color", "InspectorSpace", self._panel(inspector.show)),
+            hello_imgui.DockableWindow(window_label(N_("Screen-space view")), "LeftSpace", self._panel(view_panels.screen)),
+            hello_imgui.DockableWindow(window_label(N_("World-space view")), "WorldSpace", self._panel(view_panels.world)),
+            hello_imgui.DockableWindow(window_label(N_("Command manipulation")), "MainDockSpace", self._panel(code_panel)),
+            hello_imgui.DockableWindow(window_label(N_("Editors")), "RightSpace", self._panel(editors.show)),
+            hello_imgui.DockableWindow(window_label(N_("Why this color")), "InspectorSpace", self._panel(inspector.show)),
             # a tab behind the code (docked after it, so the code shows at start)
-            hello_imgui.DockableWindow("Speed vs accuracy", "MainDockSpace", self._panel(chart.show)),
+            hello_imgui.DockableWindow(window_label(N_("Speed vs accuracy")), "MainDockSpace", self._panel(chart.show)),
         ]
         for w in windows:
             w.can_be_closed = False
@@ -608,7 +671,13 @@ def no_display_message() -> str | None:
             "`tutor render SCENE -o out.png`, or run the window under a virtual display: `xvfb-run tutor`")
 
 
-def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:
+def window_language(lang: str | None, config: Path) -> str:
+    """The window's language: ``--lang``, else the one last chosen in View > Language, else the system locale's."""
+    return lang or settings.read_language(config) or i18n.system_language()
+
+
+def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False,
+        lang: str | None = None) -> int:
     msg = no_display_message()
     if msg:
         print(msg, file=sys.stderr)
@@ -621,8 +690,8 @@ def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool
     if frames is not None:
         from .drag_replay import run_bench
 
-        return run_bench(scene, scene_arg, frames, stats)
-    app = App(scene, scene_arg)
+        return run_bench(scene, scene_arg, frames, stats, lang=window_language(lang, config_dir()))
+    app = App(scene, scene_arg, lang=window_language(lang, config_dir()))
     app._remember(scene_arg)
     app.run()
     return 0

@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..accuracy.sweep import Bench, iter_rows, make_row
+from ..i18n import _
 from ..render.headless import Offscreen
 from ..scene.model import SHADINGS
 from ..accuracy.tessellation import CURVED, choose_setting, measure, shading_of, with_shading
@@ -39,9 +40,9 @@ def first_curved(scene) -> int | None:
 
 
 def no_curved_message(scene) -> str:
-    return (f"nothing to tessellate: this scene has no {', '.join(CURVED)} "
-            f"({', '.join(sorted({o.shape for o in scene.objects})) or 'no objects'}); "
-            "the levels would all draw the same picture.")
+    return _("nothing to tessellate: this scene has no {curved} ({shapes}); the levels would all draw the same "
+             "picture.").format(curved=", ".join(CURVED),
+                                shapes=", ".join(sorted({o.shape for o in scene.objects})) or _("no objects"))
 
 
 class AccuracySweep:
@@ -57,7 +58,7 @@ class AccuracySweep:
         self.size, self.levels, self.frames = tuple(size), tuple(levels), frames
         state.rows, state.current, state.error, state.plotted = [], None, "", {}
         state.scene, state.size, state.frames = scene, self.size, frames
-        state.done, state.total, state.what = 0, 3 * len(self.levels) + 1, "ground truth"
+        state.done, state.total, state.what = 0, 3 * len(self.levels) + 1, _("ground truth")
         self.bench = None
         self.rows = None
         state.running = True
@@ -67,7 +68,7 @@ class AccuracySweep:
     def _finish(self, error: str = "") -> None:
         self.state.error = error
         self.state.running = False
-        self.state.what = "stopped" if error else "done"
+        self.state.what = _("stopped") if error else _("done")
         if self.rows is not None:
             self.rows.close()
             self.rows = None
@@ -92,7 +93,7 @@ class AccuracySweep:
             if row is not None:
                 st.rows.append(row)
                 st.done = len(st.rows)
-                st.what = f"{row['method']} level {row['level']}"
+                st.what = _("{shading} level {level}").format(shading=_(row['method']), level=row['level'])
                 return True
             st.current = self.measure_current()
             st.done = st.total
@@ -100,7 +101,7 @@ class AccuracySweep:
             return False
         except Exception as e:  # the ground truth refuses a teapot, GL refuses a scene: say why, stop
             msg = str(e) or type(e).__name__
-            self._finish(f"cannot measure this scene: {msg}")
+            self._finish(_("cannot measure this scene: {reason}").format(reason=msg))
             return False
 
     def measure_current(self) -> dict:
@@ -120,7 +121,7 @@ class AccuracySweep:
 
     def cancel(self) -> None:
         if self.state.running:
-            self._finish("stopped")
+            self._finish(_("stopped"))
 
 
 def auto_tessellation(scene, index: int, ctx=None):
@@ -135,11 +136,12 @@ def auto_tessellation(scene, index: int, ctx=None):
     obj = scene.objects[index]
     off = Offscreen(*scene.size, ctx=ctx)
     try:
-        method, args, text, _ = choose_setting(scene, index, offscreen=off)
+        method, args, text, _measured = choose_setting(scene, index, offscreen=off)
     finally:
         off.release()
     state = with_shading(scene, method).state
     if state != scene.state and len(scene.objects) > 1:
-        text += (f" The shading is the whole scene's: the other objects are now "
-                 f"{'shaded per pixel' if method == 'per-pixel' else 'Gouraud shaded'} too.")
+        text += " " + (_("The shading is the whole scene's: the other objects are now shaded per pixel too.")
+                       if method == "per-pixel" else
+                       _("The shading is the whole scene's: the other objects are now Gouraud shaded too."))
     return dataclasses.replace(obj, args=tuple(args)), state, text

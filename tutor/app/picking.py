@@ -14,6 +14,7 @@ from pyrr import ray
 
 from ..geometry import mesh_for
 from ..lighting import transforms
+from ..i18n import N_, _
 from ..scene import Object, Scene
 from .state import Pick
 
@@ -123,15 +124,16 @@ def breakdown(scene: Scene, p: Pick):
     total = (shading.back if back else shading.front)[0]
     rows: list[tuple[str, tuple | None, str]] = []
     if terms is None:
-        rows.append(("lighting off: the color is glColor", tuple(total), ""))
+        rows.append((N_("lighting off: the color is glColor"), tuple(total), ""))
         return shading, None, rows, tuple(total)
-    rows.append(("emission", tuple(terms.emission[0]), "e_cm"))
-    rows.append(("global ambient", tuple(terms.scene_ambient[0]), "a_cm * a_cs"))
+    rows.append((N_("emission"), tuple(terms.emission[0]), "e_cm"))
+    rows.append((N_("global ambient"), tuple(terms.scene_ambient[0]), "a_cm * a_cs"))
     for lt in terms.lights:
         rows.append((f"GL_LIGHT{lt.id}", None,
-                     f"attenuation {lt.attenuation[0]:.4g}   spot {lt.spot[0]:.4g}   "
-                     f"N.L {lt.n_dot_l[0]:.4g}   N.H {lt.n_dot_h[0]:.4g}"))
-        rows.append(("  ambient", tuple(lt.ambient[0]), "att * spot * a_cm * a_cl"))
-        rows.append(("  diffuse", tuple(lt.diffuse[0]), "att * spot * max(N.L,0) * d_cm * d_cl"))
-        rows.append(("  specular", tuple(lt.specular[0]), "att * spot * max(N.H,0)^s * s_cm * s_cl"))
+                     _("attenuation {att}   spot {spot}   N.L {nl}   N.H {nh}").format(
+                         att=f"{lt.attenuation[0]:.4g}", spot=f"{lt.spot[0]:.4g}", nl=f"{lt.n_dot_l[0]:.4g}",
+                         nh=f"{lt.n_dot_h[0]:.4g}")))
+        rows.append((N_("  ambient"), tuple(lt.ambient[0]), "att * spot * a_cm * a_cl"))
+        rows.append((N_("  diffuse"), tuple(lt.diffuse[0]), "att * spot * max(N.L,0) * d_cm * d_cl"))
+        rows.append((N_("  specular"), tuple(lt.specular[0]), "att * spot * max(N.H,0)^s * s_cm * s_cl"))
     return shading, terms, rows, tuple(total)

@@ -146,3 +146,23 @@ def move_aside(path: Path) -> Path:
         n += 1
     os.replace(path, target)
     return target
+
+
+LANGUAGE_FILE = "language.txt"  # the language chosen in View > Language ("zh_CN" or "en")
+
+
+def read_language(config: Path) -> str:
+    """The language last chosen in the window ("" if none was, or the file is unusable)."""
+    text = read_settings_text(config / LANGUAGE_FILE)
+    return (text or "").strip()[:16]
+
+
+def write_language(config: Path, lang: str) -> str:
+    """Remember ``lang`` for the next window: "" if written, else why not (one line)."""
+    from ..scene import atomic_write
+
+    try:
+        atomic_write(config / LANGUAGE_FILE, (lang + "\n").encode("ascii"))
+    except (OSError, UnicodeEncodeError) as e:
+        return f"{config / LANGUAGE_FILE} cannot be written ({_reason(e)})"
+    return ""

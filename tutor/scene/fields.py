@@ -31,6 +31,12 @@ KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "ch
 VECTOR_SIZES = {"color": (3, 4), "vec3": (3,), "vec4": (4,), "vec6": (6,)}
 
 
+def N_(message: str) -> str:
+    """Marks a help text or label for the window's message catalog (Babel finds ``N_("...")``); the
+    window translates it where it shows it (``tutor.i18n``). The scene itself keeps English."""
+    return message
+
+
 def fmt_number(x: float) -> str:
     """A number as a person writes it: 1 not 1.0, 0.25, 1e-05."""
     x = float(x)
@@ -65,7 +71,7 @@ class Range:
             return f"{'> ' if self.lo_open else '>= '}{fmt_number(self.lo)}"
         if self.hi is not None:
             return f"{'< ' if self.hi_open else '<= '}{fmt_number(self.hi)}"
-        return "any number"
+        return N_("any number")
 
     def contains(self, x: float) -> bool:
         if x in self.also:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .fields import NON_NEGATIVE, POSITIVE, FieldInfo, Range, described, gl_field, info
+from .fields import NON_NEGATIVE, POSITIVE, FieldInfo, N_, Range, described, gl_field, info
 
 Color = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
@@ -36,14 +36,14 @@ class LookAt:
     """gluLookAt(eye, center, up)."""
 
     eye: Vec3 = gl_field(
-        (0.0, 0.0, 0.0), kind="vec3", gl="gluLookAt eye", label="eye", no_default="(0, 0, 0) (no gluLookAt)",
-        help="gluLookAt eye: where the camera is, in world coordinates.")
+        (0.0, 0.0, 0.0), kind="vec3", gl="gluLookAt eye", label="eye", no_default=N_("(0, 0, 0) (no gluLookAt)"),
+        help=N_("gluLookAt eye: where the camera is, in world coordinates."))
     center: Vec3 = gl_field(
         (0.0, 0.0, -1.0), kind="vec3", gl="gluLookAt center", label="center",
-        help="gluLookAt center: the point the camera looks at.")
+        help=N_("gluLookAt center: the point the camera looks at."))
     up: Vec3 = gl_field(
         (0.0, 1.0, 0.0), kind="vec3", gl="gluLookAt up", label="up",
-        help="gluLookAt up: which way is up on the screen.")
+        help=N_("gluLookAt up: which way is up on the screen."))
 
 
 @dataclass(frozen=True)
@@ -52,15 +52,15 @@ class Perspective:
     kind: the defaults here are the tutor's, for a new one."""
 
     fovy: float = gl_field(
-        60.0, kind="number", gl="gluPerspective fovy", label="fovy", speed=0.25, no_default="(the program's)",
-        range=Range(lo=0.0, hi=180.0, lo_open=True, hi_open=True, text="0..180 (exclusive)"),
-        help="gluPerspective fovy: the vertical field of view in degrees.")
+        60.0, kind="number", gl="gluPerspective fovy", label="fovy", speed=0.25, no_default=N_("(the program's)"),
+        range=Range(lo=0.0, hi=180.0, lo_open=True, hi_open=True, text=N_("0..180 (exclusive)")),
+        help=N_("gluPerspective fovy: the vertical field of view in degrees."))
     near: float = gl_field(
-        0.5, kind="number", gl="gluPerspective zNear", label="near", range=POSITIVE, no_default="(the program's)",
-        help="gluPerspective zNear: the near clipping distance.")
+        0.5, kind="number", gl="gluPerspective zNear", label="near", range=POSITIVE, no_default=N_("(the program's)"),
+        help=N_("gluPerspective zNear: the near clipping distance."))
     far: float = gl_field(
-        50.0, kind="number", gl="gluPerspective zFar", label="far", range=POSITIVE, no_default="(the program's)",
-        help="gluPerspective zFar: the far clipping distance, beyond zNear.")
+        50.0, kind="number", gl="gluPerspective zFar", label="far", range=POSITIVE, no_default=N_("(the program's)"),
+        help=N_("gluPerspective zFar: the far clipping distance, beyond zNear."))
 
 
 ORTHO_NAMES = ("left", "right", "bottom", "top", "near", "far")
@@ -79,8 +79,8 @@ class Camera:
     look_at: LookAt | None = None
     perspective: Perspective | None = None
     ortho: tuple[float, float, float, float, float, float] | None = gl_field(
-        None, kind="vec6", gl="glOrtho", label="ortho", no_default="(-1, 1, -1, 1, -1, 1)",
-        help="glOrtho(left, right, bottom, top, near, far): a parallel projection.")
+        None, kind="vec6", gl="glOrtho", label="ortho", no_default=N_("(-1, 1, -1, 1, -1, 1)"),
+        help=N_("glOrtho(left, right, bottom, top, near, far): a parallel projection."))
 
     def ortho_box(self) -> tuple[float, float, float, float, float, float]:
         """The glOrtho arguments before widening (the default when none)."""
@@ -93,13 +93,13 @@ class ColorMaterial:
 
     face: str = gl_field(
         "front_and_back", kind="choice", gl="glColorMaterial face", label="face",
-        choices=(("front", "GL_FRONT"), ("back", "GL_BACK"), ("front_and_back", "GL_FRONT_AND_BACK")),
-        help="glColorMaterial face: which faces' material follows glColor.")
+        choices=((N_("front"), "GL_FRONT"), (N_("back"), "GL_BACK"), (N_("front_and_back"), "GL_FRONT_AND_BACK")),
+        help=N_("glColorMaterial face: which faces' material follows glColor."))
     mode: str = gl_field(
         "ambient_and_diffuse", kind="choice", gl="glColorMaterial mode", label="mode",
-        choices=(("ambient", "GL_AMBIENT"), ("diffuse", "GL_DIFFUSE"), ("specular", "GL_SPECULAR"),
-                 ("emission", "GL_EMISSION"), ("ambient_and_diffuse", "GL_AMBIENT_AND_DIFFUSE")),
-        help="glColorMaterial mode: which material colors glColor sets while GL_COLOR_MATERIAL is on.")
+        choices=((N_("ambient"), "GL_AMBIENT"), (N_("diffuse"), "GL_DIFFUSE"), (N_("specular"), "GL_SPECULAR"),
+                 (N_("emission"), "GL_EMISSION"), (N_("ambient_and_diffuse"), "GL_AMBIENT_AND_DIFFUSE")),
+        help=N_("glColorMaterial mode: which material colors glColor sets while GL_COLOR_MATERIAL is on."))
 
 
 SHADINGS = ("flat", "smooth", "per-pixel")
@@ -111,35 +111,35 @@ class State:
 
     lighting: bool = gl_field(
         False, kind="bool", gl="GL_LIGHTING", call="glEnable", label="GL_LIGHTING",
-        help="glEnable(GL_LIGHTING): compute each vertex's color from the lights and the material; "
-             "off, the vertex takes glColor as it is.")
+        help=N_("glEnable(GL_LIGHTING): compute each vertex's color from the lights and the material; "
+             "off, the vertex takes glColor as it is."))
     shading: str = gl_field(
-        "smooth", kind="choice", gl="glShadeModel", call="glShadeModel", label="shading",
-        choices=(("flat", "GL_FLAT"), ("smooth", "GL_SMOOTH"), ("per-pixel", "GL_SMOOTH")),
-        help="glShadeModel: flat gives each triangle its last vertex's color; smooth (Gouraud) "
+        "smooth", kind="choice", gl="glShadeModel", call="glShadeModel", label=N_("shading"),
+        choices=((N_("flat"), "GL_FLAT"), (N_("smooth"), "GL_SMOOTH"), (N_("per-pixel"), "GL_SMOOTH")),
+        help=N_("glShadeModel: flat gives each triangle its last vertex's color; smooth (Gouraud) "
              "interpolates the vertices' colors. per-pixel evaluates the same equation at every pixel "
-             "(Phong shading), which GL 1.x cannot: the exported C draws it smooth.")
+             "(Phong shading), which GL 1.x cannot: the exported C draws it smooth."))
     normalize: bool = gl_field(
         False, kind="bool", gl="GL_NORMALIZE", call="glEnable", label="GL_NORMALIZE",
-        help="glEnable(GL_NORMALIZE): rescale every normal to length 1 after the modelview matrix, "
-             "so glScale does not brighten or darken the lighting.")
+        help=N_("glEnable(GL_NORMALIZE): rescale every normal to length 1 after the modelview matrix, "
+             "so glScale does not brighten or darken the lighting."))
     rescale_normal: bool = gl_field(
         False, kind="bool", gl="GL_RESCALE_NORMAL", call="glEnable", label="GL_RESCALE_NORMAL",
-        help="glEnable(GL_RESCALE_NORMAL): undo a uniform glScale on the normals (cheaper than "
-             "GL_NORMALIZE, exact only for uniform scales and unit normals).")
+        help=N_("glEnable(GL_RESCALE_NORMAL): undo a uniform glScale on the normals (cheaper than "
+             "GL_NORMALIZE, exact only for uniform scales and unit normals)."))
     depth_test: bool = gl_field(
         False, kind="bool", gl="GL_DEPTH_TEST", call="glEnable", label="GL_DEPTH_TEST",
-        help="glEnable(GL_DEPTH_TEST): hide what is behind something nearer.")
+        help=N_("glEnable(GL_DEPTH_TEST): hide what is behind something nearer."))
     cull_face: str = gl_field(
-        "none", kind="choice", gl="GL_CULL_FACE", call="glCullFace", label="cull face",
-        choices=(("none", ""), ("back", "GL_BACK"), ("front", "GL_FRONT"), ("front_and_back", "GL_FRONT_AND_BACK")),
-        help="glCullFace + glEnable(GL_CULL_FACE): skip the triangles that face away (back) or toward "
-             "(front) the eye; none: glDisable(GL_CULL_FACE).")
+        "none", kind="choice", gl="GL_CULL_FACE", call="glCullFace", label=N_("cull face"),
+        choices=((N_("none"), ""), (N_("back"), "GL_BACK"), (N_("front"), "GL_FRONT"), (N_("front_and_back"), "GL_FRONT_AND_BACK")),
+        help=N_("glCullFace + glEnable(GL_CULL_FACE): skip the triangles that face away (back) or toward "
+             "(front) the eye; none: glDisable(GL_CULL_FACE)."))
     color_material: ColorMaterial | None = None
     clip_planes: tuple[Vec4, ...] = gl_field(
-        (), kind="planes", gl="glClipPlane", label="clip planes", no_default="(0, 0, 0, 0)",
-        help="glClipPlane(a, b, c, d): keeps the points where ax + by + cz + d >= 0 (eye space of the "
-             "modelview matrix current at the call).")
+        (), kind="planes", gl="glClipPlane", label=N_("clip planes"), no_default=N_("(0, 0, 0, 0)"),
+        help=N_("glClipPlane(a, b, c, d): keeps the points where ax + by + cz + d >= 0 (eye space of the "
+             "modelview matrix current at the call)."))
 
 
 @dataclass(frozen=True)
@@ -148,23 +148,23 @@ class LightModel:
 
     ambient: Color = gl_field(
         (0.2, 0.2, 0.2, 1.0), kind="color", gl="GL_LIGHT_MODEL_AMBIENT", call="glLightModelfv",
-        label="global ambient", speed=_COLOR_SPEED,
-        help="GL_LIGHT_MODEL_AMBIENT: the global ambient light, added to every lit vertex as material "
-             "ambient x this color, whether or not any light is on.")
+        label=N_("global ambient"), speed=_COLOR_SPEED,
+        help=N_("GL_LIGHT_MODEL_AMBIENT: the global ambient light, added to every lit vertex as material "
+             "ambient x this color, whether or not any light is on."))
     local_viewer: bool = gl_field(
-        False, kind="bool", gl="GL_LIGHT_MODEL_LOCAL_VIEWER", call="glLightModeli", label="local viewer",
-        help="GL_LIGHT_MODEL_LOCAL_VIEWER: true takes the direction to the eye from each vertex "
-             "(highlights as a near eye sees them); false takes it as (0, 0, 1), faster.")
+        False, kind="bool", gl="GL_LIGHT_MODEL_LOCAL_VIEWER", call="glLightModeli", label=N_("local viewer"),
+        help=N_("GL_LIGHT_MODEL_LOCAL_VIEWER: true takes the direction to the eye from each vertex "
+             "(highlights as a near eye sees them); false takes it as (0, 0, 1), faster."))
     two_side: bool = gl_field(
-        False, kind="bool", gl="GL_LIGHT_MODEL_TWO_SIDE", call="glLightModeli", label="two-sided",
-        help="GL_LIGHT_MODEL_TWO_SIDE: true lights back faces with the back material and the normal "
-             "reversed; false lights every face as a front face.")
+        False, kind="bool", gl="GL_LIGHT_MODEL_TWO_SIDE", call="glLightModeli", label=N_("two-sided"),
+        help=N_("GL_LIGHT_MODEL_TWO_SIDE: true lights back faces with the back material and the normal "
+             "reversed; false lights every face as a front face."))
     color_control: str = gl_field(
         "single_color", kind="choice", gl="GL_LIGHT_MODEL_COLOR_CONTROL", call="glLightModeli",
-        label="color control",
-        choices=(("single_color", "GL_SINGLE_COLOR"), ("separate_specular_color", "GL_SEPARATE_SPECULAR_COLOR")),
-        help="GL_LIGHT_MODEL_COLOR_CONTROL: separate specular adds the highlight after texturing, "
-             "as a second color; single color sums everything into one.")
+        label=N_("color control"),
+        choices=((N_("single_color"), "GL_SINGLE_COLOR"), (N_("separate_specular_color"), "GL_SEPARATE_SPECULAR_COLOR")),
+        help=N_("GL_LIGHT_MODEL_COLOR_CONTROL: separate specular adds the highlight after texturing, "
+             "as a second color; single color sums everything into one."))
 
 
 def default_light_color(light_id: int) -> Color:
@@ -186,69 +186,69 @@ class Light:
 
     id: int = gl_field(
         0, kind="int", gl="GL_LIGHTi", label="id", range=Range(lo=0, hi=MAX_LIGHTS - 1),
-        help="Which light: GL_LIGHT0 + id.")
+        help=N_("Which light: GL_LIGHT0 + id."))
     enabled: bool = gl_field(
-        True, kind="bool", gl="GL_LIGHTi", call="glEnable", label="on (glEnable)",
-        help="glEnable(GL_LIGHTi): a disabled light adds nothing.")
+        True, kind="bool", gl="GL_LIGHTi", call="glEnable", label=N_("on (glEnable)"),
+        help=N_("glEnable(GL_LIGHTi): a disabled light adds nothing."))
     frame: str = gl_field(
-        "world", kind="choice", gl="glLightfv(GL_POSITION) order", label="frame",
-        choices=(("world", "after gluLookAt"), ("eye", "before gluLookAt")),
-        help="world: GL_POSITION is set after gluLookAt, so the light is fixed in the scene; eye: "
-             "before it, so the light moves with the eye.")
+        "world", kind="choice", gl="glLightfv(GL_POSITION) order", label=N_("frame"),
+        choices=((N_("world"), "after gluLookAt"), (N_("eye"), "before gluLookAt")),
+        help=N_("world: GL_POSITION is set after gluLookAt, so the light is fixed in the scene; eye: "
+             "before it, so the light moves with the eye."))
     position: Vec4 = gl_field(
-        (0.0, 0.0, 1.0, 0.0), kind="vec4", gl="GL_POSITION", call="glLightfv", label="position",
-        modelview=True, default_note="directional, from +z",
-        component_help=((3, "GL_POSITION w: 0 makes a directional light (x, y, z is the direction it comes "
-                            "from, attenuation and spot do nothing); 1 makes a positional light at (x, y, z).",
-                         "0 (directional)"),),
-        help="GL_POSITION: where the light is (w = 1) or where it shines from (w = 0). It is transformed "
+        (0.0, 0.0, 1.0, 0.0), kind="vec4", gl="GL_POSITION", call="glLightfv", label=N_("position"),
+        modelview=True, default_note=N_("directional, from +z"),
+        component_help=((3, N_("GL_POSITION w: 0 makes a directional light (x, y, z is the direction it comes "
+                               "from, attenuation and spot do nothing); 1 makes a positional light at (x, y, z)."),
+                         N_("0 (directional)")),),
+        help=N_("GL_POSITION: where the light is (w = 1) or where it shines from (w = 0). It is transformed "
              "by the modelview matrix current when glLightfv is called: after gluLookAt it is fixed in the "
-             "world, before it moves with the eye.")
+             "world, before it moves with the eye."))
     ambient: Color = gl_field(
-        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_AMBIENT", call="glLightfv", label="ambient",
+        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_AMBIENT", call="glLightfv", label=N_("ambient"),
         speed=_COLOR_SPEED,
-        help="GL_AMBIENT of the light: light that reaches every surface from every direction; multiplied "
-             "by the material's ambient.")
+        help=N_("GL_AMBIENT of the light: light that reaches every surface from every direction; multiplied "
+             "by the material's ambient."))
     diffuse: Color = gl_field(
-        None, kind="color", gl="GL_DIFFUSE", call="glLightfv", label="diffuse", speed=_COLOR_SPEED,
+        None, kind="color", gl="GL_DIFFUSE", call="glLightfv", label=N_("diffuse"), speed=_COLOR_SPEED,
         per_light_default=True,
-        help="GL_DIFFUSE of the light: scattered equally in all directions, scaled by max(N.L, 0); "
-             "multiplied by the material's diffuse.")
+        help=N_("GL_DIFFUSE of the light: scattered equally in all directions, scaled by max(N.L, 0); "
+             "multiplied by the material's diffuse."))
     specular: Color = gl_field(
-        None, kind="color", gl="GL_SPECULAR", call="glLightfv", label="specular", speed=_COLOR_SPEED,
+        None, kind="color", gl="GL_SPECULAR", call="glLightfv", label=N_("specular"), speed=_COLOR_SPEED,
         per_light_default=True,
-        help="GL_SPECULAR of the light: the highlight, scaled by max(N.H, 0)^shininess; multiplied by "
-             "the material's specular.")
+        help=N_("GL_SPECULAR of the light: the highlight, scaled by max(N.H, 0)^shininess; multiplied by "
+             "the material's specular."))
     spot_direction: Vec3 = gl_field(
-        (0.0, 0.0, -1.0), kind="vec3", gl="GL_SPOT_DIRECTION", call="glLightfv", label="spot direction",
+        (0.0, 0.0, -1.0), kind="vec3", gl="GL_SPOT_DIRECTION", call="glLightfv", label=N_("spot direction"),
         modelview=True,
-        help="GL_SPOT_DIRECTION: the axis of the spot cone (transformed by the modelview matrix like the "
-             "position; w is always 0). Only used when the cutoff is below 180.")
+        help=N_("GL_SPOT_DIRECTION: the axis of the spot cone (transformed by the modelview matrix like the "
+             "position; w is always 0). Only used when the cutoff is below 180."))
     spot_exponent: float = gl_field(
-        0.0, kind="number", gl="GL_SPOT_EXPONENT", call="glLightf", label="spot exponent",
-        range=Range(lo=0.0, hi=128.0), speed=0.25, default_note="uniform inside the cone",
-        help="GL_SPOT_EXPONENT: how the light falls off from the cone's axis, "
-             "spot factor = max(-L.D, 0)^exponent.")
+        0.0, kind="number", gl="GL_SPOT_EXPONENT", call="glLightf", label=N_("spot exponent"),
+        range=Range(lo=0.0, hi=128.0), speed=0.25, default_note=N_("uniform inside the cone"),
+        help=N_("GL_SPOT_EXPONENT: how the light falls off from the cone's axis, "
+             "spot factor = max(-L.D, 0)^exponent."))
     spot_cutoff: float = gl_field(
-        180.0, kind="number", gl="GL_SPOT_CUTOFF", call="glLightf", label="spot cutoff",
-        range=Range(lo=0.0, hi=90.0, also=(180.0,), text="0..90 (or 180)"), speed=0.25,
-        default_note="not a spot light",
-        help="GL_SPOT_CUTOFF: half the cone's opening angle in degrees; 180 for no spot light at all. "
-             "Outside the cone the light contributes nothing.")
+        180.0, kind="number", gl="GL_SPOT_CUTOFF", call="glLightf", label=N_("spot cutoff"),
+        range=Range(lo=0.0, hi=90.0, also=(180.0,), text=N_("0..90 (or 180)")), speed=0.25,
+        default_note=N_("not a spot light"),
+        help=N_("GL_SPOT_CUTOFF: half the cone's opening angle in degrees; 180 for no spot light at all. "
+             "Outside the cone the light contributes nothing."))
     constant_attenuation: float = gl_field(
-        1.0, kind="number", gl="GL_CONSTANT_ATTENUATION", call="glLightf", label="constant att.",
+        1.0, kind="number", gl="GL_CONSTANT_ATTENUATION", call="glLightf", label=N_("constant att."),
         range=NON_NEGATIVE, speed=0.005,
-        help="GL_CONSTANT_ATTENUATION k_c: attenuation = 1 / (k_c + k_l d + k_q d^2), d the distance "
-             "to the light; positional lights only.")
+        help=N_("GL_CONSTANT_ATTENUATION k_c: attenuation = 1 / (k_c + k_l d + k_q d^2), d the distance "
+             "to the light; positional lights only."))
     linear_attenuation: float = gl_field(
-        0.0, kind="number", gl="GL_LINEAR_ATTENUATION", call="glLightf", label="linear att.",
+        0.0, kind="number", gl="GL_LINEAR_ATTENUATION", call="glLightf", label=N_("linear att."),
         range=NON_NEGATIVE, speed=0.005,
-        help="GL_LINEAR_ATTENUATION k_l: attenuation = 1 / (k_c + k_l d + k_q d^2); positional lights only.")
+        help=N_("GL_LINEAR_ATTENUATION k_l: attenuation = 1 / (k_c + k_l d + k_q d^2); positional lights only."))
     quadratic_attenuation: float = gl_field(
-        0.0, kind="number", gl="GL_QUADRATIC_ATTENUATION", call="glLightf", label="quadratic att.",
+        0.0, kind="number", gl="GL_QUADRATIC_ATTENUATION", call="glLightf", label=N_("quadratic att."),
         range=NON_NEGATIVE, speed=0.005,
-        help="GL_QUADRATIC_ATTENUATION k_q: attenuation = 1 / (k_c + k_l d + k_q d^2), the physically "
-             "right fall-off; positional lights only.")
+        help=N_("GL_QUADRATIC_ATTENUATION k_q: attenuation = 1 / (k_c + k_l d + k_q d^2), the physically "
+             "right fall-off; positional lights only."))
 
     def __post_init__(self) -> None:
         if self.diffuse is None:
@@ -274,27 +274,27 @@ class Material:
     """glMaterial parameters for one face."""
 
     ambient: Color = gl_field(
-        (0.2, 0.2, 0.2, 1.0), kind="color", gl="GL_AMBIENT", call="glMaterialfv", label="ambient",
+        (0.2, 0.2, 0.2, 1.0), kind="color", gl="GL_AMBIENT", call="glMaterialfv", label=N_("ambient"),
         speed=_COLOR_SPEED,
-        help="GL_AMBIENT of the material: how much ambient light (global and per light) it reflects.")
+        help=N_("GL_AMBIENT of the material: how much ambient light (global and per light) it reflects."))
     diffuse: Color = gl_field(
-        (0.8, 0.8, 0.8, 1.0), kind="color", gl="GL_DIFFUSE", call="glMaterialfv", label="diffuse",
+        (0.8, 0.8, 0.8, 1.0), kind="color", gl="GL_DIFFUSE", call="glMaterialfv", label=N_("diffuse"),
         speed=_COLOR_SPEED,
-        help="GL_DIFFUSE of the material: its color under direct light; the alpha of the lit color is "
-             "the diffuse alpha.")
+        help=N_("GL_DIFFUSE of the material: its color under direct light; the alpha of the lit color is "
+             "the diffuse alpha."))
     specular: Color = gl_field(
-        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_SPECULAR", call="glMaterialfv", label="specular",
-        speed=_COLOR_SPEED, default_note="no highlight",
-        help="GL_SPECULAR of the material: the color of its highlight.")
+        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_SPECULAR", call="glMaterialfv", label=N_("specular"),
+        speed=_COLOR_SPEED, default_note=N_("no highlight"),
+        help=N_("GL_SPECULAR of the material: the color of its highlight."))
     emission: Color = gl_field(
-        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_EMISSION", call="glMaterialfv", label="emission",
+        (0.0, 0.0, 0.0, 1.0), kind="color", gl="GL_EMISSION", call="glMaterialfv", label=N_("emission"),
         speed=_COLOR_SPEED,
-        help="GL_EMISSION of the material: light the surface gives off itself, added unchanged; it does "
-             "not light anything else.")
+        help=N_("GL_EMISSION of the material: light the surface gives off itself, added unchanged; it does "
+             "not light anything else."))
     shininess: float = gl_field(
-        0.0, kind="number", gl="GL_SHININESS", call="glMaterialfv", label="shininess",
+        0.0, kind="number", gl="GL_SHININESS", call="glMaterialfv", label=N_("shininess"),
         range=Range(lo=0.0, hi=128.0), speed=0.25,
-        help="GL_SHININESS: the specular exponent. Higher is a smaller, sharper highlight.")
+        help=N_("GL_SHININESS: the specular exponent. Higher is a smaller, sharper highlight."))
 
 
 @dataclass(frozen=True)
@@ -321,14 +321,17 @@ SHAPE_ARGS: dict[str, tuple[tuple[str, float | int], ...]] = {
     "triangles": (),
 }
 INT_ARGS = frozenset({"slices", "stacks", "sides", "rings"})
-_TESSELLATION_HELP = ("GLUT tessellation: more pieces, smoother silhouettes and highlights (Gouraud "
-                      "shading interpolates between the vertices).")
+_TESSELLATION_HELP = N_("GLUT tessellation: more pieces, smoother silhouettes and highlights (Gouraud "
+                         "shading interpolates between the vertices).")
+_GLUT_ARG_HELP = {"radius": N_("GLUT's radius argument."), "size": N_("GLUT's size argument."),
+                  "base": N_("GLUT's base argument."), "height": N_("GLUT's height argument."),
+                  "inner_radius": N_("GLUT's inner radius argument."), "outer_radius": N_("GLUT's outer radius argument.")}
 # The GLUT arguments are no dataclass fields (Object.args holds them): their descriptions.
 SHAPE_ARG_INFO: dict[str, FieldInfo] = {
-    **{name: FieldInfo(kind="int", gl=f"glutSolid* {name}", label=name, speed=0.2, no_default="(the program's)",
+    **{name: FieldInfo(kind="int", gl=f"glutSolid* {name}", label=name, speed=0.2, no_default=N_("(the program's)"),
                        help=_TESSELLATION_HELP) for name in sorted(INT_ARGS)},
     **{name: FieldInfo(kind="number", gl=f"glutSolid* {name}", label=name.replace("_", " "), range=POSITIVE,
-                       no_default="(the program's)", help=f"GLUT's {name.replace('_', ' ')} argument.")
+                       no_default=N_("(the program's)"), help=_GLUT_ARG_HELP[name])
        for name in ("radius", "size", "base", "height", "inner_radius", "outer_radius")},
 }
 # GLUT's smallest accepted tessellation per argument and shape: freeglut 3.x
@@ -363,14 +366,14 @@ class Object:
     material: str | Material | None = None
     back_material: str | Material | None = None
     color: Color = gl_field(
-        (1.0, 1.0, 1.0, 1.0), kind="color", gl="glColor4f", call="glColor4fv", label="color", speed=_COLOR_SPEED,
-        help="glColor: the vertex color. Unlit it is the color drawn; lit, it matters only through "
-             "GL_COLOR_MATERIAL.")
+        (1.0, 1.0, 1.0, 1.0), kind="color", gl="glColor4f", call="glColor4fv", label=N_("color"), speed=_COLOR_SPEED,
+        help=N_("glColor: the vertex color. Unlit it is the color drawn; lit, it matters only through "
+             "GL_COLOR_MATERIAL."))
     front_face: str = gl_field(
-        None, kind="choice", gl="glFrontFace", call="glFrontFace", label="front face",
-        choices=(("ccw", "GL_CCW"), ("cw", "GL_CW")), no_default="ccw (cw for the teapot, as GLUT draws it)",
-        help="glFrontFace: which winding faces the eye on a front face: counter-clockwise (GL's default) "
-             "or clockwise.")
+        None, kind="choice", gl="glFrontFace", call="glFrontFace", label=N_("front face"),
+        choices=((N_("ccw"), "GL_CCW"), (N_("cw"), "GL_CW")), no_default=N_("ccw (cw for the teapot, as GLUT draws it)"),
+        help=N_("glFrontFace: which winding faces the eye on a front face: counter-clockwise (GL's default) "
+             "or clockwise."))
     # shape = "triangles" only:
     vertices: tuple[Vec3, ...] = ()
     normals: tuple[Vec3, ...] | None = None
@@ -405,8 +408,8 @@ class Scene:
     notes: str = ""
     size: tuple[int, int] = (500, 500)
     clear_color: Color = gl_field(
-        (0.0, 0.0, 0.0, 0.0), kind="color", gl="glClearColor", call="glClearColor", label="clear color",
-        speed=_COLOR_SPEED, help="glClearColor: the background, what glClear fills the window with.")
+        (0.0, 0.0, 0.0, 0.0), kind="color", gl="glClearColor", call="glClearColor", label=N_("clear color"),
+        speed=_COLOR_SPEED, help=N_("glClearColor: the background, what glClear fills the window with."))
     camera: Camera = field(default_factory=Camera)
     state: State = field(default_factory=State)
     light_model: LightModel = field(default_factory=LightModel)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from imgui_bundle import imgui
 
 from ...codegen import snippet_spans
+from ...i18n import _
 from ...scene import Scene
 from ..state import Edit, UiState
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
@@ -76,17 +77,17 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         imgui.text_colored(ERROR, ui.error)
         imgui.pop_text_wrap_pos()
     else:
-        imgui.text_colored(COMMENT, "Press on a number and drag to change it; ctrl-click or double-click to type; hover for help.")
+        imgui.text_colored(COMMENT, _("Press on a number and drag to change it; ctrl-click or double-click to type; hover for help."))
     # one-click toggles: where each light's GL_POSITION call goes
     for i, light in enumerate(scene.lights):
         if i:
             imgui.same_line()
-        where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
-        if imgui.small_button(f"GL_LIGHT{light.id}: {where}##frame{i}"):
+        where = _("after gluLookAt (world)") if light.frame == "world" else _("before gluLookAt (eye)")
+        if imgui.small_button(f"GL_LIGHT{light.id}: {where}###frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
-        imgui.set_item_tooltip("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
-                               "before, the light moves with the eye; after, it stays put in the world.")
+        imgui.set_item_tooltip(_("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
+                                 "before, the light moves with the eye; after, it stays put in the world."))
     imgui.separator()
     if mono_font is not None:
         imgui.push_font(mono_font, 0.0)

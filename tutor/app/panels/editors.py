@@ -8,6 +8,7 @@ from imgui_bundle import imgui
 
 from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
                       object_materials, presets)
+from ...i18n import N_, _
 from ...scene.fields import info
 from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
 from ...accuracy.tessellation import CURVED
@@ -15,6 +16,10 @@ from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
+# The words the editors build from the scene's own names: GLUT's arguments and the transforms' kinds.
+WORDS = {w: w for w in (N_("radius"), N_("size"), N_("base"), N_("height"), N_("inner_radius"), N_("outer_radius"),
+                        N_("slices"), N_("stacks"), N_("sides"), N_("rings"),
+                        N_("translate"), N_("rotate"), N_("scale"))}
 
 
 def _add(edits: list[Edit], e: Edit | None) -> None:
@@ -30,8 +35,8 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             if not imgui.begin_tab_item(label)[0]:
                 continue
             if lid not in present:
-                imgui.text_colored(DIM, f"GL_LIGHT{lid} is not set up (GL defaults, disabled).")
-                if imgui.button(f"Add GL_LIGHT{lid}"):
+                imgui.text_colored(DIM, _("GL_LIGHT{n} is not set up (GL defaults, disabled).").format(n=lid))
+                if imgui.button(_("Add GL_LIGHT{n}").format(n=lid) + f"###add{lid}"):
                     lights = tuple(sorted(scene.lights + (Light(id=lid, enabled=True, position=(0.0, 0.0, 1.0, 0.0)),), key=lambda L: L.id))
                     edits.append(Edit("lights", scene.lights, lights))
                 imgui.end_tab_item()
@@ -41,7 +46,7 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             p = f"lights[{i}]"
             _add(edits, field_widget(scene, ui, f"{p}.enabled", info(Light, "enabled")))
             kind = 0 if L.directional else (2 if L.spot else 1)
-            changed, kind_new = imgui.combo(f"type##{p}", kind, ["directional", "point", "spot"])
+            changed, kind_new = imgui.combo(_("type") + f"###type{p}", kind, [_("directional"), _("point"), _("spot")])
             if changed and kind_new != kind:
                 pos = list(L.position)
                 pos[3] = 0.0 if kind_new == 0 else 1.0
@@ -50,7 +55,7 @@ def _lights(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
                 if cutoff != L.spot_cutoff:
                     edits.append(Edit(f"{p}.spot_cutoff", L.spot_cutoff, cutoff))
             edits += described_widgets(scene, ui, Light, p, skip=("id", "enabled"))
-            if imgui.button(f"Remove GL_LIGHT{lid}"):
+            if imgui.button(_("Remove GL_LIGHT{n}").format(n=lid) + f"###remove{lid}"):
                 edits.append(Edit("lights", scene.lights, scene.lights[:i] + scene.lights[i + 1 :]))
             imgui.end_tab_item()
         imgui.end_tab_bar()
@@ -78,29 +83,29 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
     mat = front if which == "material" else back
     ref = getattr(obj, which)
     p = f"objects[{i}].{which}"
-    name = ref if isinstance(ref, str) else ("GL default" if ref is None else "inline")
-    if imgui.begin_combo(f"preset##{p}", name):
+    name = ref if isinstance(ref, str) else (_("GL default") if ref is None else _("inline"))
+    if imgui.begin_combo(_("preset") + f"###preset{p}", name):
         for m in presets.material_names():
             if imgui.selectable(m, m == ref)[0]:
                 edits.append(Edit(p, ref, presets.material(m)))
         imgui.end_combo()
-    imgui.set_item_tooltip("Copies a preset material (from the lecture's tables) into this object; then every value is editable.")
+    imgui.set_item_tooltip(_("Copies a preset material (from the lecture's tables) into this object; then every value is editable."))
     if which == "back_material":
         imgui.same_line()
         if ref is None:
-            if imgui.small_button(f"separate back##{p}"):
+            if imgui.small_button(_("separate back") + f"###separate{p}"):
                 edits.append(Edit(p, None, front))
-            imgui.text_colored(DIM, "The back face uses the front material.")
+            imgui.text_colored(DIM, _("The back face uses the front material."))
             return
-        if imgui.small_button(f"same as front##{p}"):
+        if imgui.small_button(_("same as front") + f"###same{p}"):
             edits.append(Edit(p, ref, None))
             return
     if not isinstance(ref, Material):
         # a named or default material: show it, and make it inline on the first change
-        if imgui.small_button(f"make editable##{p}"):
+        if imgui.small_button(_("make editable") + f"###editable{p}"):
             edits.append(Edit(p, ref, mat))
-        imgui.text_colored(DIM, f"ambient {tuple(round(v, 3) for v in mat.ambient)}  diffuse {tuple(round(v, 3) for v in mat.diffuse)}")
-        imgui.text_colored(DIM, f"specular {tuple(round(v, 3) for v in mat.specular)}  shininess {mat.shininess:g}")
+        imgui.text_colored(DIM, f"{_('ambient')} {tuple(round(v, 3) for v in mat.ambient)}  {_('diffuse')} {tuple(round(v, 3) for v in mat.diffuse)}")
+        imgui.text_colored(DIM, f"{_('specular')} {tuple(round(v, 3) for v in mat.specular)}  {_('shininess')} {mat.shininess:g}")
         return
     edits += described_widgets(scene, ui, Material, p)
 
@@ -108,13 +113,13 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
 def _auto(scene: Scene, ui: UiState, i: int) -> None:
     """The "auto (choose slices)" button and, until the next structural change, what it chose and why."""
     p = f"objects[{i}]"
-    if imgui.button(f"auto (choose shading and slices)##{p}"):
+    if imgui.button(_("auto (choose shading and slices)") + f"###auto{p}"):
         ui.request("auto_tessellation", i)
-        ui.status = f"auto: measuring {p} ..."
+        ui.status = _("auto: measuring {object} ...").format(object=p)
     ui.widget_ids[f"auto:{p}"] = imgui.get_item_id()
-    imgui.set_item_tooltip("The coarsest model that is good enough: for Gouraud and for per-pixel shading, the fewest "
-                           "slices and stacks whose picture stays within 2/255 of the lighting equation on the exact "
-                           "surface, for this view, lights and material; then the faster of the two (one undoable edit).")
+    imgui.set_item_tooltip(_("The coarsest model that is good enough: for Gouraud and for per-pixel shading, the fewest "
+                             "slices and stacks whose picture stays within 2/255 of the lighting equation on the exact "
+                             "surface, for this view, lights and material; then the faster of the two (one undoable edit)."))
     note = ui.auto_note
     if note is not None and note.get("structure") != structure_key(scene):
         note = ui.auto_note = None  # an object or light added, removed or replaced: the note no longer applies
@@ -131,9 +136,9 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
         ui.selected_object = min(ui.selected_object, n - 1)
         names = [f"{k}: {o.shape}" for k, o in enumerate(scene.objects)]
         imgui.set_next_item_width(imgui.get_font_size() * 10)
-        _, ui.selected_object = imgui.combo("object", ui.selected_object, names)
+        ui.selected_object = imgui.combo(_("object") + "###object", ui.selected_object, names)[1]
         imgui.same_line()
-    if imgui.begin_combo("##add", "add a GLUT solid", imgui.ComboFlags_.width_fit_preview):
+    if imgui.begin_combo("##add", _("add a GLUT solid"), imgui.ComboFlags_.width_fit_preview):
         for s in SHAPES:
             if imgui.selectable(s, False)[0]:
                 edits.append(Edit("objects", scene.objects, scene.objects + (Object(shape=s, material=Material()),)))
@@ -144,35 +149,35 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     i = ui.selected_object
     obj = scene.objects[i]
     p = f"objects[{i}]"
-    if imgui.small_button(f"remove##{p}"):
+    if imgui.small_button(_("remove") + f"###remove{p}"):
         edits.append(Edit("objects", scene.objects, scene.objects[:i] + scene.objects[i + 1 :]))
         return
     if obj.shape != "triangles":
         cur = SHAPES.index(obj.shape) if obj.shape in SHAPES else 0
-        changed, new = imgui.combo(f"shape##{p}", cur, list(SHAPES))
+        changed, new = imgui.combo(_("shape") + f"###shape{p}", cur, list(SHAPES))
         if changed and SHAPES[new] != obj.shape:
             o2 = Object(shape=SHAPES[new], transform=obj.transform, material=obj.material, back_material=obj.back_material, color=obj.color)
             edits.append(Edit(p, obj, o2))
-        for name, _ in obj.args:
-            _add(edits, drag(name, scene, ui, f"{p}.{name}"))
+        for name, _value in obj.args:
+            _add(edits, drag(_(WORDS.get(name, name)), scene, ui, f"{p}.{name}"))
         if obj.shape in CURVED:
             _auto(scene, ui, i)
     edits += described_widgets(scene, ui, Object, p)
-    imgui.text("transforms (applied in this order, as in the code):")
+    imgui.text(_("transforms (applied in this order, as in the code):"))
     for j, t in enumerate(obj.transform):
-        _add(edits, drag_vec(t.kind, scene, ui, f"{p}.transform[{j}].values", speed=0.5 if t.kind == "rotate" else 0.02))
+        _add(edits, drag_vec(_(WORDS.get(t.kind, t.kind)), scene, ui, f"{p}.transform[{j}].values", speed=0.5 if t.kind == "rotate" else 0.02))
         imgui.same_line()
         if imgui.small_button(f"x##{p}t{j}"):
             edits.append(Edit(f"{p}.transform", obj.transform, obj.transform[:j] + obj.transform[j + 1 :]))
     for kind, values in (("translate", (0.0, 0.0, 0.0)), ("rotate", (0.0, 0.0, 1.0, 0.0)), ("scale", (1.0, 1.0, 1.0))):
-        if imgui.small_button(f"+ {kind}##{p}"):
+        if imgui.small_button(f"+ {_(WORDS[kind])}###{kind}{p}"):
             edits.append(Edit(f"{p}.transform", obj.transform, obj.transform + (Transform(kind, values),)))
         imgui.same_line()
     imgui.new_line()
-    if imgui.tree_node(f"front material##{p}"):
+    if imgui.tree_node(_("front material") + f"###front{p}"):
         _material(scene, ui, edits, i, "material")
         imgui.tree_pop()
-    if imgui.tree_node(f"back material##{p}"):
+    if imgui.tree_node(_("back material") + f"###back{p}"):
         _material(scene, ui, edits, i, "back_material")
         imgui.tree_pop()
 
@@ -180,28 +185,28 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
 def _camera(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     cam = scene.camera
     if cam.look_at is None:
-        if imgui.button("add gluLookAt"):
+        if imgui.button(_("add gluLookAt") + "###lookat"):
             edits.append(Edit("camera.look_at", None, LookAt(eye=(0.0, 0.0, 3.0), center=(0.0, 0.0, 0.0))))
     else:
         edits += described_widgets(scene, ui, LookAt, "camera.look_at")
     if cam.perspective is not None:
         edits += described_widgets(scene, ui, Perspective, "camera.perspective")
-    elif imgui.button("use gluPerspective"):
+    elif imgui.button(_("use gluPerspective") + "###perspective"):
         edits.append(Edit("camera", cam, dataclasses.replace(cam, perspective=Perspective(), ortho=None)))
 
 
 def show(scene: Scene, ui: UiState) -> list[Edit]:
     edits: list[Edit] = []
     imgui.push_item_width(-imgui.get_font_size() * 7.5)
-    if imgui.collapsing_header("Lights", imgui.TreeNodeFlags_.default_open):
+    if imgui.collapsing_header(_("Lights") + "###Lights", imgui.TreeNodeFlags_.default_open):
         _lights(scene, ui, edits)
-    if imgui.collapsing_header("Objects and materials", imgui.TreeNodeFlags_.default_open):
+    if imgui.collapsing_header(_("Objects and materials") + "###Objects", imgui.TreeNodeFlags_.default_open):
         _objects(scene, ui, edits)
-    if imgui.collapsing_header("Light model"):
+    if imgui.collapsing_header(_("Light model") + "###Light model"):
         _light_model(scene, ui, edits)
-    if imgui.collapsing_header("State: shading, normals, color material"):
+    if imgui.collapsing_header(_("State: shading, normals, color material") + "###State"):
         _state(scene, ui, edits)
-    if imgui.collapsing_header("Camera"):
+    if imgui.collapsing_header(_("Camera") + "###Camera"):
         _camera(scene, ui, edits)
     imgui.pop_item_width()
     return edits

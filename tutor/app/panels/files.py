@@ -5,91 +5,113 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from ... import i18n
+from ...i18n import N_, _
 from ...scene import Scene, presets
 from ..state import Edit, UiState
 from .widgets import ERROR
 
 OPEN, SAVE_AS, EXPORT, PNG, PROBLEMS, AUTOSAVE = (
-    "Open scene", "Save scene as", "Export C program", "Save screen view as PNG", "Cannot open", "Restore autosave?")
-UNSAVED, NOTICE = "Unsaved changes", "Notice"
+    N_("Open scene"), N_("Save scene as"), N_("Export C program"), N_("Save screen view as PNG"), N_("Cannot open"),
+    N_("Restore autosave?"))
+UNSAVED, NOTICE = N_("Unsaved changes"), N_("Notice")
+
+
+def title(name: str) -> str:
+    """A modal's title in the current language; its imgui id stays the English ``name``."""
+    return f"{_(name)}###{name}"
+
+
+def _language_menu(ui: UiState) -> None:
+    """View > Language: switches the window's language now (remembered for the next window)."""
+    # "语言 (Language)": the way back is readable whatever the language is now
+    label = _("Language") if i18n.language() == i18n.ENGLISH else f"{_('Language')} (Language)"
+    if imgui.begin_menu(label):
+        for code, name in i18n.LANGUAGES:
+            if imgui.menu_item(name, "", i18n.language() == code)[0] and i18n.language() != code:
+                ui.request("language", code)
+        imgui.end_menu()
 
 
 def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edit]:
-    if imgui.begin_menu("File"):
-        if imgui.menu_item("Open...", "Ctrl+O", False)[0]:
+    if imgui.begin_menu(_("File")):
+        if imgui.menu_item(_("Open..."), "Ctrl+O", False)[0]:
             ui.popup = OPEN
-        if imgui.begin_menu("Open preset"):
+        if imgui.begin_menu(_("Open preset")):
             for name in presets.scene_names():
                 if imgui.menu_item(name, "", False)[0]:
                     ui.request("open", name)
             imgui.end_menu()
-        if imgui.begin_menu("Recent", bool(ui.recent)):
+        if imgui.begin_menu(_("Recent"), bool(ui.recent)):
             for path in ui.recent:
                 if imgui.menu_item(path, "", False)[0]:
                     ui.request("open", path)
             imgui.end_menu()
         imgui.separator()
-        if imgui.menu_item("Save", "Ctrl+S", False)[0]:
+        if imgui.menu_item(_("Save"), "Ctrl+S", False)[0]:
             ui.request("save", None)
-        if imgui.menu_item("Save as...", "", False)[0]:
+        if imgui.menu_item(_("Save as..."), "", False)[0]:
             ui.popup = SAVE_AS
-        if imgui.menu_item("Export C...", "", False)[0]:
+        if imgui.menu_item(_("Export C..."), "", False)[0]:
             ui.popup = EXPORT
-        if imgui.menu_item("Save screen view as PNG...", "", False)[0]:
+        if imgui.menu_item(_("Save screen view as PNG..."), "", False)[0]:
             ui.popup = PNG
         imgui.separator()
-        if imgui.menu_item("Reset lighting to GL defaults", "", False)[0]:
+        if imgui.menu_item(_("Reset lighting to GL defaults"), "", False)[0]:
             ui.request("reset_defaults")
         imgui.end_menu()
-    if imgui.begin_menu("Edit"):
-        if imgui.menu_item("Undo", "Ctrl+Z", False, can_undo)[0]:
+    if imgui.begin_menu(_("Edit")):
+        if imgui.menu_item(_("Undo"), "Ctrl+Z", False, can_undo)[0]:
             ui.request("undo")
-        if imgui.menu_item("Redo", "Ctrl+Shift+Z", False, can_redo)[0]:
+        if imgui.menu_item(_("Redo"), "Ctrl+Shift+Z", False, can_redo)[0]:
             ui.request("redo")
+        imgui.end_menu()
+    if imgui.begin_menu("View"):  # hello_imgui's own View menu (its items are its own, in English): appended to
+        _language_menu(ui)
         imgui.end_menu()
     return []
 
 
 def _path_dialog(name: str, ui: UiState, attr: str, button: str, command: str) -> None:
-    if imgui.begin_popup_modal(name, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("File (or, to open, a preset name):" if command == "open" else "File:")
+    if imgui.begin_popup_modal(title(name), None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.text(_("File (or, to open, a preset name):") if command == "open" else _("File:"))
         imgui.set_next_item_width(imgui.get_font_size() * 28)
         if imgui.is_window_appearing():
             imgui.set_keyboard_focus_here()
         enter, value = imgui.input_text(f"##{attr}", getattr(ui, attr), imgui.InputTextFlags_.enter_returns_true)
         setattr(ui, attr, value)
-        if imgui.button(button) or enter:
+        if imgui.button(_(button)) or enter:
             if value.strip():
                 ui.request(command, value.strip())
             imgui.close_current_popup()
         imgui.same_line()
-        if imgui.button("Cancel") or imgui.is_key_pressed(imgui.Key.escape):
+        if imgui.button(_("Cancel")) or imgui.is_key_pressed(imgui.Key.escape):
             imgui.close_current_popup()
         imgui.end_popup()
 
 
 def _unsaved_dialog(ui: UiState) -> None:
     """Save / Discard / Cancel before an Open replaces a scene with unsaved edits."""
-    if not imgui.begin_popup_modal(UNSAVED, None, imgui.WindowFlags_.always_auto_resize)[0]:
+    if not imgui.begin_popup_modal(title(UNSAVED), None, imgui.WindowFlags_.always_auto_resize)[0]:
         return
     pending = ui.pending_open or {"path": "", "save_to": ""}
-    imgui.text(f"The scene has unsaved changes. Save them before opening {pending['path']}?")
-    imgui.text("(Discarded changes come back with Edit > Undo.)")
+    imgui.text(_("The scene has unsaved changes. Save them before opening {path}?").format(path=pending['path']))
+    imgui.text(_("(Discarded changes come back with Edit > Undo.)"))
     if pending["save_to"]:
-        imgui.text(f"Save to: {pending['save_to']}")
+        imgui.text(_("Save to: {path}").format(path=pending['save_to']))
     else:
-        imgui.text("Save to file:")
+        imgui.text(_("Save to file:"))
         imgui.set_next_item_width(imgui.get_font_size() * 28)
         ui.save_path = imgui.input_text("##unsaved_path", ui.save_path)[1]
-    if imgui.button("Save##unsaved"):
+    if imgui.button(_("Save") + "##unsaved"):
         ui.request("unsaved", "save", pending["save_to"] or ui.save_path.strip())
         imgui.close_current_popup()
     imgui.same_line()
-    if imgui.button("Discard##unsaved"):
+    if imgui.button(_("Discard") + "##unsaved"):
         ui.request("unsaved", "discard")
         imgui.close_current_popup()
     imgui.same_line()
-    if imgui.button("Cancel##unsaved") or imgui.is_key_pressed(imgui.Key.escape):
+    if imgui.button(_("Cancel") + "##unsaved") or imgui.is_key_pressed(imgui.Key.escape):
         ui.request("unsaved", "cancel")
         imgui.close_current_popup()
     imgui.end_popup()
@@ -98,12 +120,12 @@ def _unsaved_dialog(ui: UiState) -> None:
 def _notice_dialog(ui: UiState) -> None:
     """The oldest notice, in a modal of its own once no other modal is open."""
     if ui.notices and not imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id):
-        imgui.open_popup(NOTICE)
-    if imgui.begin_popup_modal(NOTICE, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.open_popup(title(NOTICE))
+    if imgui.begin_popup_modal(title(NOTICE), None, imgui.WindowFlags_.always_auto_resize)[0]:
         imgui.push_text_wrap_pos(imgui.get_font_size() * 40)
         imgui.text_wrapped(ui.notices[0] if ui.notices else "")
         imgui.pop_text_wrap_pos()
-        if imgui.button("OK##notice") or imgui.is_key_pressed(imgui.Key.escape):
+        if imgui.button(_("OK") + "##notice") or imgui.is_key_pressed(imgui.Key.escape):
             if ui.notices:
                 ui.notices.pop(0)
             imgui.close_current_popup()
@@ -112,33 +134,33 @@ def _notice_dialog(ui: UiState) -> None:
 
 def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     if ui.popup:
-        imgui.open_popup(ui.popup)
+        imgui.open_popup(title(ui.popup))
         ui.popup = ""
     _unsaved_dialog(ui)
-    _path_dialog(OPEN, ui, "open_path", "Open", "open")
-    _path_dialog(SAVE_AS, ui, "save_path", "Save", "save")
-    _path_dialog(EXPORT, ui, "export_path", "Export", "export_c")
-    _path_dialog(PNG, ui, "png_path", "Save", "png")
-    if imgui.begin_popup_modal(PROBLEMS, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("The scene was not opened; the open scene is unchanged.")
+    _path_dialog(OPEN, ui, "open_path", N_("Open"), "open")
+    _path_dialog(SAVE_AS, ui, "save_path", N_("Save"), "save")
+    _path_dialog(EXPORT, ui, "export_path", N_("Export"), "export_c")
+    _path_dialog(PNG, ui, "png_path", N_("Save"), "png")
+    if imgui.begin_popup_modal(title(PROBLEMS), None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.text(_("The scene was not opened; the open scene is unchanged."))
         for p in ui.file_problems[:40]:
             imgui.text_colored(ERROR, p)
         if len(ui.file_problems) > 40:
-            imgui.text(f"... and {len(ui.file_problems) - 40} more")
-        if imgui.button("OK##problems") or imgui.is_key_pressed(imgui.Key.escape):
+            imgui.text(_("... and {n} more").format(n=len(ui.file_problems) - 40))
+        if imgui.button(_("OK") + "##problems") or imgui.is_key_pressed(imgui.Key.escape):
             ui.file_problems = []
             imgui.close_current_popup()
         imgui.end_popup()
-    if imgui.begin_popup_modal(AUTOSAVE, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("The last session ended with unsaved changes, autosaved.")
+    if imgui.begin_popup_modal(title(AUTOSAVE), None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.text(_("The last session ended with unsaved changes, autosaved."))
         offer = ui.autosave_offer
         if offer is not None:
-            imgui.text(f"Autosaved scene: {offer.title or '(untitled)'}")
-        if imgui.button("Restore"):
+            imgui.text(_("Autosaved scene: {title}").format(title=_(offer.title) if offer.title else _("(untitled)")))
+        if imgui.button(_("Restore")):
             ui.request("restore_autosave")
             imgui.close_current_popup()
         imgui.same_line()
-        if imgui.button("Discard"):
+        if imgui.button(_("Discard")):
             ui.request("discard_autosave")
             imgui.close_current_popup()
         imgui.end_popup()

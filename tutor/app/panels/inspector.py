@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from ...i18n import _
 from ...scene import Scene
 from ..state import Edit, UiState
 from .widgets import DIM
@@ -18,25 +19,25 @@ def _swatch(label: str, rgba) -> None:
 def show(scene: Scene, ui: UiState) -> list[Edit]:
     ins = getattr(ui, "inspection", None)
     if ui.pick is None or ins is None:
-        imgui.text_wrapped("Click a point of the object in the screen-space view to see how OpenGL computes its "
-                           "color: emission + global ambient + for each light attenuation x spot x "
-                           "(ambient + diffuse + specular).")
+        imgui.text_wrapped(_("Click a point of the object in the screen-space view to see how OpenGL computes its "
+                             "color: emission + global ambient + for each light attenuation x spot x "
+                             "(ambient + diffuse + specular)."))
         return []
     p = ui.pick
     imgui.text(f"objects[{p.object_index}] ({scene.objects[p.object_index].shape if p.object_index < len(scene.objects) else '?'}), "
-               f"{'front' if p.front_facing else 'back'} face")
-    imgui.text_colored(DIM, "object-space point " + ", ".join(f"{v:.3f}" for v in p.position))
-    imgui.text_colored(DIM, "normal " + ", ".join(f"{v:.3f}" for v in p.normal))
+               + (_("front face") if p.front_facing else _("back face")))
+    imgui.text_colored(DIM, _("object-space point") + " " + ", ".join(f"{v:.3f}" for v in p.position))
+    imgui.text_colored(DIM, _("normal") + " " + ", ".join(f"{v:.3f}" for v in p.normal))
     ui.inspector_rows = []
     flags = imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.row_bg | imgui.TableFlags_.sizing_fixed_fit
     if imgui.begin_table("terms", 6, flags):
-        for h in ("term", "", "R", "G", "B", "how"):
+        for h in (_("term"), "", "R", "G", "B", _("how")):
             imgui.table_setup_column(h)
         imgui.table_headers_row()
         for label, rgba, extra in ins["rows"]:
             imgui.table_next_row()
             imgui.table_next_column()
-            imgui.text_unformatted(label)
+            imgui.text_unformatted(_(label))
             imgui.table_next_column()
             if rgba is not None:
                 _swatch(label, rgba)
@@ -54,15 +55,15 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
             ui.inspector_rows.append((label, rgba, extra))
         imgui.table_next_row()
         imgui.table_next_column()
-        imgui.text("total (clamped)")
+        imgui.text(_("total (clamped)"))
         imgui.table_next_column()
         _swatch("total", ins["total"])
         for v in ins["total"][:3]:
             imgui.table_next_column()
             imgui.text(f"{v:.4f}")
         imgui.table_next_column()
-        imgui.text_colored(DIM, f"alpha {ins['total'][3]:.3f}")
+        imgui.text_colored(DIM, f"{_('alpha')} {ins['total'][3]:.3f}")
         imgui.end_table()
-    if imgui.small_button("clear pick"):
+    if imgui.small_button(_("clear pick") + "###clearpick"):
         ui.pick = None
     return []

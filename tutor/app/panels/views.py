@@ -7,18 +7,19 @@ import math
 
 from imgui_bundle import imgui
 
+from ...i18n import N_, _
 from ...scene import Scene
 from ..state import NO_SPIN, Edit, UiState, spin_by
 from .widgets import DIM
 
 TERM_LABELS = {
-    "all": "everything",
-    "emission": "emission only",
-    "ambient": "ambient only",
-    "diffuse": "diffuse only",
-    "specular": "specular only",
-    "attenuation": "attenuation factor",
-    "spot": "spot factor",
+    "all": N_("everything"),
+    "emission": N_("emission only"),
+    "ambient": N_("ambient only"),
+    "diffuse": N_("diffuse only"),
+    "specular": N_("specular only"),
+    "attenuation": N_("attenuation factor"),
+    "spot": N_("spot factor"),
 }
 
 _press: dict[str, float] = {}
@@ -54,14 +55,14 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
     if len(ui.terms_available) > 1:
         imgui.set_next_item_width(imgui.get_font_size() * 10)
         cur = ui.terms_available.index(ui.term) if ui.term in ui.terms_available else 0
-        changed, new = imgui.combo("show##term", cur, [TERM_LABELS.get(t, t) for t in ui.terms_available])
+        changed, new = imgui.combo(_("show") + "###term", cur, [_(TERM_LABELS.get(t, t)) for t in ui.terms_available])
         if changed:
             ui.term = ui.terms_available[new]
         imgui.same_line()
-    if imgui.small_button("reset spin/zoom"):
+    if imgui.small_button(_("reset spin/zoom") + "###resetspin"):
         ui.spin, ui.zoom = NO_SPIN, 1.0
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
+    imgui.text_colored(DIM, _("drag: spin  wheel: zoom  click: why this color"))
     pos, w, h = _image_area("screen", ui)
     io = imgui.get_io()
     travel = _travel("screen")
@@ -87,11 +88,11 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
 def world(scene: Scene, ui: UiState) -> list[Edit]:
     from ..glyph_drag import drag_light, hit_light
 
-    if imgui.small_button("reset camera"):
+    if imgui.small_button(_("reset camera") + "###resetcamera"):
         ui.world_camera = None
         ui.request("frame_world")
     imgui.same_line()
-    imgui.text_colored(DIM, "drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan")
+    imgui.text_colored(DIM, _("drag: orbit (a light's glyph: move it)  wheel: distance   N yellow, L orange, H cyan"))
     pos, w, h = _image_area("world", ui)
     io = imgui.get_io()
     cam = ui.world_camera
@@ -124,6 +125,6 @@ def world(scene: Scene, ui: UiState) -> list[Edit]:
         hover = hit_light(scene, cam, (w, h), xy)
         if hover is not None:
             imgui.set_mouse_cursor(imgui.MouseCursor_.hand)
-            imgui.set_tooltip(f"GL_LIGHT{scene.lights[hover.light].id}: drag to "
-                              f"{'turn its direction' if hover.directional else 'move it'}")
+            imgui.set_tooltip((_("GL_LIGHT{n}: drag to turn its direction") if hover.directional
+                               else _("GL_LIGHT{n}: drag to move it")).format(n=scene.lights[hover.light].id))
     return edits

@@ -6,6 +6,7 @@ import functools
 
 from imgui_bundle import imgui
 
+from ...i18n import _
 from ...scene import Scene, fields, get_path
 from ..help import component_name, display_format, drag_speed, help_text, value_range
 from ..state import Edit, UiState
@@ -23,12 +24,12 @@ def tooltip_for(scene: Scene, path: str) -> None:
     comp = component_name(path)
     imgui.begin_tooltip()
     imgui.push_text_wrap_pos(imgui.get_font_size() * 30)
-    imgui.text_colored(NUMBER, path + (f"  ({comp})" if comp else ""))
+    imgui.text_colored(NUMBER, path + (f"  ({_(comp)})" if comp else ""))
     if what:
         imgui.text_unformatted(what)
     if default:
-        imgui.text_colored(DIM, "GL default: " + default)
-    imgui.text_colored(DIM, "Drag to change; ctrl-click or double-click to type.")
+        imgui.text_colored(DIM, _("GL default: {value}").format(value=default))
+    imgui.text_colored(DIM, _("Drag to change; ctrl-click or double-click to type."))
     imgui.pop_text_wrap_pos()
     imgui.end_tooltip()
 
@@ -102,12 +103,12 @@ def drag(label: str, scene: Scene, ui: UiState, path: str, speed: float | None =
     old = get_path(scene, path)
     fmt = display_format(path) if fmt is None else fmt
     if isinstance(old, int) and not isinstance(old, bool):
-        changed, new = imgui.drag_int(f"{label}##{path}", old, 0.2 if speed is None else speed)
+        changed, new = imgui.drag_int(f"{label}###{path}", old, 0.2 if speed is None else speed)
         _mark(ui, path)
         tooltip_for(scene, path)
         return Edit(path, old, int(new)) if changed and new != old else None
     lo, hi = value_range(path)
-    changed, new = imgui.drag_float(f"{label}##{path}", float(old), drag_speed(path) if speed is None else speed, lo, hi, fmt)
+    changed, new = imgui.drag_float(f"{label}###{path}", float(old), drag_speed(path) if speed is None else speed, lo, hi, fmt)
     _mark(ui, path)
     tooltip_for(scene, path)
     return Edit(path, old, float(new)) if changed and new != old else None
@@ -117,7 +118,7 @@ def drag_vec(label: str, scene: Scene, ui: UiState, path: str, speed: float | No
     old = tuple(get_path(scene, path))
     fmt = display_format(path) if fmt is None else fmt
     fn = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[len(old)]
-    changed, new = fn(f"{label}##{path}", list(old), drag_speed(path + "[0]") if speed is None else speed, 0.0, 0.0, fmt)
+    changed, new = fn(f"{label}###{path}", list(old), drag_speed(path + "[0]") if speed is None else speed, 0.0, 0.0, fmt)
     _mark(ui, path)
     tooltip_for(scene, path)
     new = tuple(float(v) for v in new)
@@ -126,7 +127,7 @@ def drag_vec(label: str, scene: Scene, ui: UiState, path: str, speed: float | No
 
 def color(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
     old = tuple(get_path(scene, path))
-    changed, new = imgui.color_edit4(f"{label}##{path}", list(old), imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.hdr)
+    changed, new = imgui.color_edit4(f"{label}###{path}", list(old), imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.hdr)
     _mark(ui, path)
     tooltip_for(scene, path)
     new = tuple(float(v) for v in new)
@@ -135,7 +136,7 @@ def color(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
 
 def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
     old = bool(get_path(scene, path))
-    changed, new = imgui.checkbox(f"{label}##{path}", old)
+    changed, new = imgui.checkbox(f"{label}###{path}", old)
     ui.widget_ids[path] = imgui.get_item_id()
     tooltip_for(scene, path)
     return Edit(path, old, bool(new)) if changed and new != old else None
@@ -144,7 +145,7 @@ def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
 def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, ...]) -> Edit | None:
     old = get_path(scene, path)
     idx = options.index(old) if old in options else 0
-    changed, new = imgui.combo(f"{label}##{path}", idx, list(options))
+    changed, new = imgui.combo(f"{label}###{path}", idx, [_(o) for o in options])
     ui.widget_ids[path] = imgui.get_item_id()
     tooltip_for(scene, path)
     return Edit(path, old, options[new]) if changed and options[new] != old else None
@@ -152,7 +153,7 @@ def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, 
 
 def field_widget(scene: Scene, ui: UiState, path: str, info: fields.FieldInfo, label: str | None = None) -> Edit | None:
     """The editor widget a described field's kind calls for, labelled by its description."""
-    label = info.label if label is None else label
+    label = _(info.label) if label is None else label
     kind = info.kind
     if kind == "bool":
         return checkbox(label, scene, ui, path)
