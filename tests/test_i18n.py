@@ -1,0 +1,258 @@
+"""The window's languages: the zh_CN catalog is complete and compiled, uses the lecture's terms,
+every character it uses has a glyph in the CJK font the window finds, and what must stay English
+(the command line, the C code) does.
+
+The catalog checks are scripts/i18n.py's own (the command that updates the catalogs runs them too);
+the negative controls at the bottom show that each of them fails when it should.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tutor import i18n
+
+ROOT = Path(__file__).resolve().parent.parent
+LECTURE = ROOT.parent / "shared" / "seed"
+
+
+def _tools():
+    spec = importlib.util.spec_from_file_location("i18n_tools", ROOT / "scripts" / "i18n.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+pytest.importorskip("babel", reason="the catalog checks need Babel (the test extra)")
+tools = _tools()
+
+
+@pytest.fixture(scope="module")
+def template():
+    return tools.extract()
+
+
+@pytest.fixture(scope="module")
+def zh():
+    return tools.read_po(tools.po_path("zh_CN"))
+
+
+@pytest.fixture
+def chinese():
+    assert i18n.set_language("zh_CN")
+    yield
+    i18n.set_language(i18n.ENGLISH)
+
+
+# -- the catalog ------------------------------------------------------------------------------
+
+def test_every_ui_string_has_its_zh_CN_translation(template, zh):
+    """Extracted from the code as it is now: a new _("...") without a translation fails here."""
+    assert len([m for m in template if m.id]) > 300
+    problems = tools.catalog_problems(template, zh, "zh_CN")
+    assert problems == [], "\n".join(problems[:30]) + "\nrun: python scripts/i18n.py (then translate the new strings)"
+
+
+def test_nothing_fuzzy_nothing_stale(template, zh):
+    ids = {m.id for m in template if m.id}
+    assert [m.id for m in zh if m.id and m.fuzzy] == []
+    assert [m.id for m in zh if m.id and m.id not in ids] == [], "strings no code uses: run python scripts/i18n.py"
+    assert not zh.obsolete
+
+
+def test_the_compiled_catalog_is_the_po():
+    mo = tools.po_path("zh_CN").with_suffix(".mo")
+    assert mo.read_bytes() == tools.compiled("zh_CN"), "run: python scripts/i18n.py compile"
+
+
+def test_the_fields_help_and_the_presets_are_in_the_catalog(template):
+    from tutor.scene import fields
+    from tutor.scene import model
+    from tutor.scene import load_scene
+    from tutor.scene.presets import scene_names
+
+    ids = {m.id for m in template}
+    for cls in (model.LookAt, model.Perspective, model.Camera, model.ColorMaterial, model.State, model.LightModel,
+                model.Light, model.Material, model.Object, model.Scene):
+        for d in fields.described(cls):
+            assert d.info.help in ids, f"{cls.__name__}.{d.name}'s help is not marked with N_"
+    for name in scene_names():
+        scene = load_scene(name)
+        assert scene.title in ids and scene.notes in ids, name
+
+
+# -- the glossary -----------------------------------------------------------------------------
+
+def test_the_glossary_has_the_issues_terms():
+    rows = {gl: terms for gl, terms, _words in tools.read_glossary()}
+    for gl, term in (("GL_AMBIENT", "环境光"), ("GL_DIFFUSE", "漫反射"), ("GL_SPECULAR", "镜面反射"),
+                     ("GL_EMISSION", "发光"), ("glLightModel", "光照模型"), ("GL_LIGHT_MODEL_TWO_SIDE", "双面光照"),
+                     ("attenuation", "衰减"), ("spot light", "聚光灯"), ("GL_LIGHT_MODEL_AMBIENT", "全局环境光"),
+                     ("glNormal", "法向量"), ("highlight", "高光"), ("glMaterial", "材质"), ("GL_LIGHTi", "光源")):
+        assert term in rows[gl], (gl, rows.get(gl))
+
+
+def test_the_catalog_uses_the_glossarys_terms(zh):
+    problems = tools.glossary_problems(zh, tools.read_glossary())
+    assert problems == [], "\n".join(problems[:20])
+
+
+@pytest.mark.skipif(not LECTURE.is_dir(), reason="the course lecture (../shared/seed) is not beside this checkout")
+def test_the_glossarys_terms_are_the_lectures():
+    text = "".join(p.read_text(encoding="utf-8") for p in sorted(LECTURE.glob("*.txt")))
+    assert text
+    missing = [t for _gl, terms, _w in tools.read_glossary() for t in terms if t not in text]
+    assert missing == []
+
+
+# -- the font ---------------------------------------------------------------------------------
+
+def test_every_catalog_character_has_a_glyph_in_the_font_found(zh):
+    """Through the font file's own character map (fontTools), for the font the window would load."""
+    ttlib = pytest.importorskip("fontTools.ttLib")
+    from tutor.app.fonts import find_cjk_font
+
+    path = find_cjk_font()
+    if path is None:
+        if os.environ.get("CI"):
+            pytest.fail("no CJK font found (scripts/setup.sh installs fonts-wqy-microhei)")
+        pytest.skip("no CJK font on this machine (scripts/setup.sh installs fonts-wqy-microhei)")
+    font = ttlib.TTCollection(str(path)).fonts[0] if path.suffix.lower() == ".ttc" else ttlib.TTFont(str(path))
+    cmap = font.getBestCmap()
+    chars = {c for m in zh if m.id and m.string for c in m.string if not c.isspace()}
+    assert len(chars) > 500
+    missing = sorted(c for c in chars if ord(c) not in cmap)
+    assert missing == [], f"{path.name} lacks {len(missing)} characters: {''.join(missing[:40])}"
+
+
+def test_font_candidates_on_each_system():
+    from tutor.app import fonts
+
+    win = [p.name for p in fonts.candidates("win32", {"WINDIR": "D:\\Windows"})]
+    assert win[:3] == ["msyh.ttc", "msyh.ttf", "simhei.ttf"]
+    assert str(fonts.candidates("win32", {"WINDIR": "D:\\Windows"})[0]).startswith("D:")
+    assert any("PingFang" in str(p) for p in fonts.candidates("darwin", {}))
+    linux = [str(p) for p in fonts.candidates("linux", {})]
+    assert any("NotoSansCJK" in p for p in linux) and any("wqy" in p for p in linux)
+    assert fonts.find_cjk_font({"TUTOR_CJK_FONT": ""}) is None
+    assert fonts.find_cjk_font({"TUTOR_CJK_FONT": str(ROOT / "no-such-font.ttc")}) is None
+
+
+# -- the language -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("env, lang", [
+    ({"LANG": "zh_CN.UTF-8"}, "zh_CN"), ({"LANG": "en_US.UTF-8"}, "en"), ({}, "en"), ({"LANG": "C"}, "en"),
+    ({"LANG": "en_US.UTF-8", "LC_ALL": "zh_CN.UTF-8"}, "zh_CN"), ({"LANGUAGE": "en:zh_CN", "LANG": "zh_CN.UTF-8"}, "en"),
+    ({"LC_MESSAGES": "zh_TW.UTF-8"}, "zh_CN"),
+])
+def test_the_system_locale_picks_the_language(env, lang):
+    assert i18n.system_language(env) == lang
+
+
+def test_set_language_switches_and_falls_back():
+    try:
+        assert i18n.set_language("zh_CN") and i18n.language() == "zh_CN"
+        assert i18n._("Save") == "保存" and i18n._("") == ""
+        assert i18n._("a string no catalog has") == "a string no catalog has"
+        assert not i18n.set_language("fr") and i18n.language() == "en" and i18n._("Save") == "Save"
+    finally:
+        i18n.set_language(i18n.ENGLISH)
+
+
+def test_the_help_is_shown_in_chinese(chinese):
+    from tutor.app.help import help_text
+
+    what, default = help_text("lights[0].spot_cutoff")
+    assert what.startswith("GL_SPOT_CUTOFF：") and "聚光灯" in what
+    assert "取值范围：0..90（或 180）。" in what and default == "180 (不是聚光灯)"
+    what, default = help_text("lights[0].diffuse[1]")
+    assert "漫反射" in what and "GL_LIGHT0 为 (1, 1, 1, 1)" in default
+
+
+def test_remembered_language(tmp_path):
+    from tutor.app import settings
+
+    assert settings.read_language(tmp_path) == ""
+    assert settings.write_language(tmp_path, "zh_CN") == ""
+    assert settings.read_language(tmp_path) == "zh_CN"
+    assert "cannot be written" in settings.write_language(tmp_path / "missing" / "dir", "en")
+
+
+def test_lang_option():
+    from tutor.cli import _window_argv, build_parser
+
+    assert _window_argv(["--lang", "zh_CN"]) == ["open", "--lang", "zh_CN"]
+    assert build_parser().parse_args(["open", "--lang", "en", "hw5"]).lang == "en"
+    r = subprocess.run([sys.executable, "-m", "tutor", "--lang", "fr"], capture_output=True, text=True, cwd=ROOT,
+                       timeout=60)
+    assert r.returncode != 0 and "zh_CN" in r.stderr
+
+
+# -- what stays English -----------------------------------------------------------------------
+
+def test_the_command_line_stays_english(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("format = 1\n[[lights]]\nid = 0\nspot_cutoff = 95\n")
+    env = dict(os.environ, LANG="zh_CN.UTF-8", LC_ALL="zh_CN.UTF-8")
+    r = subprocess.run([sys.executable, "-m", "tutor", "check", str(bad)], capture_output=True, text=True, cwd=ROOT,
+                       env=env, timeout=60)
+    assert r.returncode == 1 and "is outside 0..90 (or 180)" in r.stdout + r.stderr
+    assert all(ord(c) < 128 for c in (r.stdout + r.stderr).replace(str(bad), ""))
+
+
+def test_the_c_code_stays_c(chinese):
+    from tutor.codegen import program_text, snippet_text
+    from tutor.scene import load_scene
+
+    scene = load_scene("spotlight")
+    zh_code = (snippet_text(scene), program_text(scene))
+    i18n.set_language(i18n.ENGLISH)
+    assert zh_code == (snippet_text(scene), program_text(scene))
+
+
+def test_no_function_hides_gettext():
+    """A function that binds ``_`` (``x, _ = ...``) and also calls ``_()`` would call its own local."""
+    bad = []
+    for path in sorted((ROOT / "tutor").rglob("*.py")):
+        for fn in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                names = list(ast.walk(fn))
+                binds = any(isinstance(n, ast.Name) and n.id == "_" and isinstance(n.ctx, ast.Store) for n in names)
+                calls = any(isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id == "_" for n in names)
+                if binds and calls:
+                    bad.append(f"{path.relative_to(ROOT)}:{fn.lineno} {fn.name}")
+    assert bad == []
+
+
+# -- negative controls: each check fails when it should -----------------------------------------
+
+def _catalog(pairs, fuzzy=()):
+    from babel.messages.catalog import Catalog
+
+    cat = Catalog(locale="zh_CN")
+    for mid, mstr in pairs:
+        cat.add(mid, mstr, flags=("fuzzy",) if mid in fuzzy else ())
+    return cat
+
+
+def test_the_checks_catch_what_they_are_for():
+    template = _catalog([("Save", None), ("opened {path}", None), ("Undo", None), ("Redo", None)])
+    zh = _catalog([("Save", "保存"), ("opened {path}", "已打开 {file}"), ("Undo", "撤销")])
+    zh.get("Undo").flags.add("fuzzy")
+    problems = tools.catalog_problems(template, zh, "zh_CN")
+    assert any("placeholders" in p and "opened" in p for p in problems)
+    assert any("fuzzy" in p and "Undo" in p for p in problems)
+    assert any("no translation" in p and "Redo" in p for p in problems)
+    assert len(problems) == 3
+    glossary = tools.read_glossary()
+    wrong = _catalog([("global ambient", "整体环境光"), ("the light model", "光照模式"), ("ambient only", "仅环境光"),
+                      ("GL_AMBIENT_AND_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE"), ("light.c: a sphere", "light.c：球体")])
+    found = tools.glossary_problems(wrong, glossary)
+    assert len(found) == 2 and "全局环境光" in found[0] + found[1] and "光照模型" in found[0] + found[1]
