@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set up everything the tutor and its tests need on a fresh Debian machine:
-# the system packages (Xvfb, gcc, freeglut, Mesa's EGL/GL/GLU) and a virtual
+# the system packages (Xvfb, gcc, freeglut, Mesa's EGL/GL/GLU, a CJK font) and a virtual
 # environment in .venv with the tutor and its test extra installed.
 # Safe to run again: it installs only what is missing.
 set -euo pipefail
@@ -13,6 +13,9 @@ command -v gcc >/dev/null 2>&1 || need+=(gcc)
 [ -f /usr/include/GL/glu.h ] || need+=(libglu1-mesa-dev)
 ldconfig -p | grep -q 'libEGL_mesa.so' || need+=(libegl-mesa0 libegl1)
 ldconfig -p | grep -q 'libGLX_mesa.so' || need+=(libglx-mesa0 libgl1-mesa-dri)
+# a CJK font for the Chinese UI: WenQuanYi Micro Hei, 1.6 MB to download, 5 MB installed, has every
+# glyph of the zh_CN catalog (fonts-noto-cjk: 57 MB / 91 MB; fonts-wqy-zenhei: 7.5 MB / 16 MB)
+{ command -v fc-list >/dev/null 2>&1 && [ -n "$(fc-list :lang=zh-cn file)" ]; } || need+=(fonts-wqy-microhei)
 if ((${#need[@]})); then
     echo "setup: installing system packages: ${need[*]}"
     sudo=""
