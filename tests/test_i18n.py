@@ -256,3 +256,51 @@ def test_the_checks_catch_what_they_are_for():
                       ("GL_AMBIENT_AND_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE"), ("light.c: a sphere", "light.c：球体")])
     found = tools.glossary_problems(wrong, glossary)
     assert len(found) == 2 and "全局环境光" in found[0] + found[1] and "光照模型" in found[0] + found[1]
+
+
+# -- the loader's problems, as the window shows them ------------------------------------------------
+
+BAD_SCENES = {
+    "range": "format = 1\n[[lights]]\nid = 0\nspot_cutoff = 95\n",
+    "below": "format = 1\n[[lights]]\nid = 0\nconstant_attenuation = -1\n",
+    "kind": "format = 1\n[light_model]\nambient = 'grey'\n",
+    "number": "format = 1\n[[objects]]\nshape = 'sphere'\nmaterial = { shininess = 'high' }\n",
+    "key": "format = 1\n[light_model]\nambiant = [0.1, 0.1, 0.1, 1]\n",
+    "choice": "format = 1\n[state]\nshading = 'phong'\n",
+    "count": "format = 1\n[light_model]\nambient = [0.1, 0.1]\n",
+    "toml": "format = 1\n[state\n",
+    "shape": "format = 1\n[[objects]]\nshape = 'pyramid'\n",
+    "bool": "format = 1\n[state]\nlighting = 1\n",
+    "material": "format = 1\n[[objects]]\nshape = 'sphere'\nmaterial = 'no-such-material'\n",
+    "format": "format = 99\n",
+    "lookat": "format = 1\n[camera.look_at]\neye = [1, 1, 1]\ncenter = [1, 1, 1]\n",
+    "id": "format = 1\n[[lights]]\nid = 1\n[[lights]]\nid = 1\n",
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_SCENES))
+def test_the_loaders_problems_are_shown_translated(case, tmp_path, chinese):
+    from tutor.app import messages
+    from tutor.scene import SceneError, load_scene
+
+    path = tmp_path / f"{case}.toml"
+    path.write_text(BAD_SCENES[case])
+    with pytest.raises(SceneError) as err:
+        load_scene(str(path))
+    for p in err.value.problems:
+        line = f"{path}: {p}"
+        shown = messages.problem(line)
+        assert shown.startswith(f"{path}: ") and any("\u4e00" <= c <= "\u9fff" for c in shown[len(str(path)):]), shown
+        i18n.set_language(i18n.ENGLISH)
+        assert messages.problem(line) == line  # English: as the loader words it
+        i18n.set_language("zh_CN")
+
+
+def test_a_refused_edit_and_an_unknown_message(chinese):
+    from tutor.app import messages
+
+    text = ("refused: lights[0].spot_cutoff: 95 is outside 0..90 (or 180); "
+            "objects[0].material.shininess: 'x' is a string; expected a number")
+    assert messages.error(text) == ("被拒绝：lights[0].spot_cutoff: 95 超出取值范围 0..90（或 180）; "
+                                    "objects[0].material.shininess: 'x' 是字符串；应为一个数")
+    assert messages.problem("a.toml: something no template knows") == "a.toml: something no template knows"

@@ -14,7 +14,7 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 from .. import i18n
 from ..i18n import N_, _
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import fonts, settings
+from . import fonts, messages, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
@@ -573,7 +573,7 @@ class App:
             imgui.end_tooltip()
         if self.ui.status:
             imgui.same_line()
-            imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + self.ui.status)
+            imgui.text_colored(imgui.ImVec4(0.7, 0.8, 1.0, 1.0), "   " + messages.error(self.ui.status))
         if self.ui.autosave_warning:
             imgui.same_line()
             imgui.text_colored(imgui.ImVec4(1.0, 0.7, 0.2, 1.0), "   " + self.ui.autosave_warning)

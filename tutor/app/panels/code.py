@@ -7,6 +7,7 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...i18n import _
 from ...scene import Scene
+from .. import messages
 from ..state import Edit, UiState
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
 
@@ -74,7 +75,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     edits: list[Edit] = []
     if ui.error:
         imgui.push_text_wrap_pos(0.0)
-        imgui.text_colored(ERROR, ui.error)
+        imgui.text_colored(ERROR, messages.error(ui.error))
         imgui.pop_text_wrap_pos()
     else:
         imgui.text_colored(COMMENT, _("Press on a number and drag to change it; ctrl-click or double-click to type; hover for help."))

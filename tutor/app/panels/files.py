@@ -8,6 +8,7 @@ from imgui_bundle import imgui
 from ... import i18n
 from ...i18n import N_, _
 from ...scene import Scene, presets
+from .. import messages
 from ..state import Edit, UiState
 from .widgets import ERROR
 
@@ -144,7 +145,7 @@ def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     if imgui.begin_popup_modal(title(PROBLEMS), None, imgui.WindowFlags_.always_auto_resize)[0]:
         imgui.text(_("The scene was not opened; the open scene is unchanged."))
         for p in ui.file_problems[:40]:
-            imgui.text_colored(ERROR, p)
+            imgui.text_colored(ERROR, messages.problem(p))
         if len(ui.file_problems) > 40:
             imgui.text(_("... and {n} more").format(n=len(ui.file_problems) - 40))
         if imgui.button(_("OK") + "##problems") or imgui.is_key_pressed(imgui.Key.escape):
