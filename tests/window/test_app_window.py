@@ -376,7 +376,9 @@ def test_view_drags_spin_and_orbit_without_editing_the_scene(make_app):
 def _focus(name):
     from imgui_bundle import hello_imgui
 
-    hello_imgui.get_runner_params().docking_params.focus_dockable_window(name)
+    from tutor.app.main import window_label
+
+    hello_imgui.get_runner_params().docking_params.focus_dockable_window(window_label(name))
 
 
 def _measure(app, ctx, frames=400):
