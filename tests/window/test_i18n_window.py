@@ -80,14 +80,21 @@ def test_starts_in_chinese_switches_live_and_remembers(make_app, xdisplay, monke
         out["start"] = (i18n.language(), title("Editors"))
         font = imgui.get_font()
         out["missing"] = sorted(c for c in chars if not font.is_glyph_in_font(ord(c)))
+        x, y, w, h = app.ui.view_rects["screen"]  # a point picked: the inspector's terms show, translated
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.33, y + h * 0.42))
+        ctx.mouse_click(0)
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.9))
+        ctx.yield_(8)
+        out["zh_rows"] = list(app.ui.inspector_rows)
         out["zh_shot"] = _grab(xdisplay, "window-zh_CN.png")
         ctx.set_ref("##MainMenuBar")
-        ctx.menu_click("View/语言 (Language)/English")
+        ctx.menu_click("View##kdsflmkdflm/语言 (Language)/English")
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + w * 0.5, y + h * 0.9))
         ctx.yield_(5)
         out["en"] = (i18n.language(), title("Editors"), (config / "language.txt").read_text().strip())
         out["en_shot"] = _grab(xdisplay, "window-en.png")
         ctx.set_ref("##MainMenuBar")
-        ctx.menu_click("View/Language/中文（简体）")
+        ctx.menu_click("View##kdsflmkdflm/Language/中文（简体）")
         ctx.yield_(3)
         out["back"] = (i18n.language(), title("Editors"), (config / "language.txt").read_text().strip())
 
@@ -96,6 +103,7 @@ def test_starts_in_chinese_switches_live_and_remembers(make_app, xdisplay, monke
     finally:
         i18n.set_language(i18n.ENGLISH)
     assert out["start"] == ("zh_CN", "编辑器###Editors")
+    assert out["zh_rows"] and out["zh_rows"][0][0] == "emission"  # the state keeps English; the panel translates
     assert out["missing"] == [], f"{len(out['missing'])} catalog characters have no glyph: {''.join(out['missing'][:40])}"
     assert out["en"] == ("en", "Editors###Editors", "en")
     assert out["back"] == ("zh_CN", "编辑器###Editors", "zh_CN")

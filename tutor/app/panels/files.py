@@ -67,7 +67,7 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
         if imgui.menu_item(_("Redo"), "Ctrl+Shift+Z", False, can_redo)[0]:
             ui.request("redo")
         imgui.end_menu()
-    if imgui.begin_menu("View"):  # hello_imgui's own View menu (its items are its own, in English): appended to
+    if imgui.begin_menu("View##kdsflmkdflm"):  # hello_imgui's own View menu (its id; its items, in English): appended to
         _language_menu(ui)
         imgui.end_menu()
     return []
