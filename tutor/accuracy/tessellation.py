@@ -33,6 +33,7 @@ import math
 
 import numpy as np
 
+from ..i18n import _
 from ..scene import Scene, object_materials
 from ..scene.model import MIN_TESSELLATION, SHADINGS
 
@@ -140,7 +141,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
 
     obj = scene.objects[object_index]
     if obj.shape not in CURVED:
-        return obj.args, f"{obj.shape}: GLUT draws it with a fixed mesh; nothing to choose.", []
+        return obj.args, _("{shape}: GLUT draws it with a fixed mesh; nothing to choose.").format(shape=obj.shape), []
     size = tuple(size or scene.size)
     alone = dataclasses.replace(scene, objects=(obj,))
     truth = ground_truth(alone, size)
@@ -163,42 +164,48 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     finally:
         if own:
             off.release()
-    pixels = int(truth.covered.sum())
-    radius_px = math.sqrt(pixels / math.pi)
-    front, _ = object_materials(scene, obj)
+    front, _material = object_materials(scene, obj)
     hl = _highlight_degrees(front.shininess) if scene.state.lighting and any(
         max(L.specular[:3]) > 0 for L in scene.lights if L.enabled) and max(front.specular[:3]) > 0 else None
-    names = CURVED[obj.shape][:2]
-    why_size = f"it covers {pixels:,} pixels (about {2 * radius_px:.0f} px across)"
+    text = _explanation(obj, method, limit, measurements, chosen, int(truth.covered.sum()), hl, front.shininess)
+    return (chosen or measurements[-1])["args"], text, measurements
+
+
+def _explanation(obj, method: str, limit: float, measurements: list, chosen: dict | None, pixels: int,
+                 hl: float | None, shininess: float) -> str:
+    """What :func:`choose_tessellation` chose and why, in the window's language (``tutor.i18n``)."""
+    radius_px = math.sqrt(pixels / math.pi)
+    a_name, b_name = CURVED[obj.shape][:2]
+    why_size = _("it covers {pixels} pixels (about {across} px across)").format(
+        pixels=f"{pixels:,}", across=f"{2 * radius_px:.0f}")
     if hl is not None:
         # a highlight of half-angle a on a curved surface of projected radius R spans about 2 R a pixels
-        why_hl = (f"shininess {front.shininess:g} makes a highlight about {2 * hl:.1f} degrees wide "
-                  f"(about {2 * radius_px * math.radians(hl):.0f} px)")
+        why_hl = _("shininess {shininess} makes a highlight about {degrees} degrees wide (about {px} px)").format(
+            shininess=f"{shininess:g}", degrees=f"{2 * hl:.1f}", px=f"{2 * radius_px * math.radians(hl):.0f}")
     else:
-        why_hl = "no highlight to catch"
-    method_name = f"{method} shading's"
+        why_hl = _("no highlight to catch")
+    common = dict(shape=obj.shape, a=a_name, b=b_name, method=method, limit=f"{limit:.0f}",
+                  share=f"{100 * (1 - AUTO_SHARE):.0f}", why_size=why_size, why_hl=why_hl)
     if chosen is not None:
-        a = dict(chosen["args"])
+        args = dict(chosen["args"])
         prev = measurements[-2] if len(measurements) > 1 else None
         tail = ""
         if prev is not None:
             pa = dict(prev["args"])
-            tail = (f" The next coarser, {names[0]} {pa[names[0]]} x {names[1]} {pa[names[1]]}, left "
-                    f"{100 * prev['share_over_threshold']:.1f}% of them off.")
-        text = (f"{obj.shape}: {names[0]} {a[names[0]]}, {names[1]} {a[names[1]]} ({chosen['triangles']:,} triangles): "
-                f"the fewest for which {method_name} picture stays within {limit:.0f}/255 of the equation evaluated "
-                f"per pixel on the exact surface on {100 * (1 - AUTO_SHARE):.0f}% of its pixels in this view "
-                f"({100 * chosen['share_over_threshold']:.2f}% off, worst {chosen['max_interior']:.0f}/255): "
-                f"{why_size}; {why_hl}.{tail}")
-        return chosen["args"], text, measurements
+            tail = " " + _("The next coarser, {a} {na} x {b} {nb}, left {off}% of them off.").format(
+                a=a_name, na=pa[a_name], b=b_name, nb=pa[b_name], off=f"{100 * prev['share_over_threshold']:.1f}")
+        return _("{shape}: {a} {na}, {b} {nb} ({triangles} triangles): the fewest for which {method} shading's "
+                 "picture stays within {limit}/255 of the equation evaluated per pixel on the exact surface on "
+                 "{share}% of its pixels in this view ({off}% off, worst {worst}/255): {why_size}; {why_hl}.").format(
+            na=args[a_name], nb=args[b_name], triangles=f"{chosen['triangles']:,}",
+            off=f"{100 * chosen['share_over_threshold']:.2f}", worst=f"{chosen['max_interior']:.0f}", **common) + tail
     last = measurements[-1]
-    a = dict(last["args"])
-    text = (f"{obj.shape}: no tessellation up to {names[0]} {a[names[0]]} x {names[1]} {a[names[1]]} brings "
-            f"{method_name} picture within {limit:.0f}/255 of the equation evaluated per pixel on the exact surface on "
-            f"{100 * (1 - AUTO_SHARE):.0f}% of its pixels ({100 * last['share_over_threshold']:.1f}% still off): "
-            f"{why_size}; {why_hl}. {'Use per-pixel shading; ' if method != 'per-pixel' else ''}"
-            f"{names[0]} {a[names[0]]} is the finest tried.")
-    return last["args"], text, measurements
+    args = dict(last["args"])
+    advice = (_("Use per-pixel shading;") + " ") if method != "per-pixel" else ""
+    return _("{shape}: no tessellation up to {a} {na} x {b} {nb} brings {method} shading's picture within {limit}/255 "
+             "of the equation evaluated per pixel on the exact surface on {share}% of its pixels ({off}% still off): "
+             "{why_size}; {why_hl}. {advice}{a} {na} is the finest tried.").format(
+        na=args[a_name], nb=args[b_name], off=f"{100 * last['share_over_threshold']:.1f}", advice=advice, **common)
 
 
 def _share_over(off, truth, scene, limit: float) -> float:
@@ -258,8 +265,10 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     other = "per-pixel" if best == "smooth" else "smooth"
     first, second = CURVED[scene.objects[object_index].shape][:2]
     oa = dict(res[other][1])
-    text = (f"{best.capitalize()} shading. {res[best][2]} {other.capitalize()} shading"
-            f"{' would need' if res[other][4] else ' never got within the threshold, even at'} "
-            f"{first} {oa[first]} x {second} {oa[second]} and draws in {res[other][0]:.2f} ms a frame; "
-            f"{best} shading draws in {res[best][0]:.2f} ms, so auto takes it.")
+    template = (_("{Best} shading. {why} {Other} shading would need {a} {na} x {b} {nb} and draws in {ms} ms a frame; "
+                  "{best} shading draws in {best_ms} ms, so auto takes it.") if res[other][4] else
+                _("{Best} shading. {why} {Other} shading never got within the threshold, even at {a} {na} x {b} {nb} "
+                  "and draws in {ms} ms a frame; {best} shading draws in {best_ms} ms, so auto takes it."))
+    text = template.format(Best=best.capitalize(), why=res[best][2], Other=other.capitalize(), a=first, na=oa[first],
+                           b=second, nb=oa[second], ms=f"{res[other][0]:.2f}", best=best, best_ms=f"{res[best][0]:.2f}")
     return best, res[best][1], text, {m: (v[0], v[3]) for m, v in res.items()}
