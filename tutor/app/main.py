@@ -86,7 +86,7 @@ class App:
         problem = settings.prepare(self.config)
         self.slot = None if problem else settings.claim_slot(self.config)
         if self.slot is None:
-            self._autosave_off(problem or f"no autosave slot in {self.config} could be locked")
+            self._autosave_off(problem or _("no autosave slot in {path} could be locked").format(path=self.config))
         self.autosave_path = self.slot.path if self.slot is not None else None
         self.views = None
         self.ctx = None

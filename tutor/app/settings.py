@@ -24,6 +24,8 @@ import time
 from pathlib import Path
 from typing import IO
 
+from ..i18n import _
+
 APP_NAME = "gl-lighting-tutor"
 MAX_SLOTS = 16
 MAX_SETTINGS_BYTES = 1 << 20  # recent.json and layout.ini are a few KB
@@ -53,9 +55,9 @@ def settings_file_problem(path: Path) -> str:
     except (OSError, ValueError):
         return ""
     if not stat.S_ISREG(st.st_mode):
-        return f"{path} is not a regular file"
+        return _("{path} is not a regular file").format(path=path)
     if st.st_size > MAX_SETTINGS_BYTES:
-        return f"{path} is {st.st_size} bytes; the limit is {MAX_SETTINGS_BYTES}"
+        return _("{path} is {size} bytes; the limit is {limit}").format(path=path, size=st.st_size, limit=MAX_SETTINGS_BYTES)
     return ""
 
 
@@ -75,15 +77,15 @@ def prepare(path: Path) -> str:
     try:
         path.mkdir(parents=True, exist_ok=True)
     except (OSError, ValueError) as e:  # a file there or above it, a read-only file system, no permission
-        return f"the config directory {path} cannot be created ({_reason(e)})"
+        return _("the config directory {path} cannot be created ({error})").format(path=path, error=_reason(e))
     if not path.is_dir():
-        return f"the config directory {path} is not a directory"
+        return _("the config directory {path} is not a directory").format(path=path)
     try:
         fd, probe = tempfile.mkstemp(prefix=".probe.", dir=path)
         os.close(fd)
         os.unlink(probe)
     except OSError as e:
-        return f"the config directory {path} cannot be written ({_reason(e)})"
+        return _("the config directory {path} cannot be written ({error})").format(path=path, error=_reason(e))
     return ""
 
 
@@ -164,5 +166,5 @@ def write_language(config: Path, lang: str) -> str:
     try:
         atomic_write(config / LANGUAGE_FILE, (lang + "\n").encode("ascii"))
     except (OSError, UnicodeEncodeError) as e:
-        return f"{config / LANGUAGE_FILE} cannot be written ({_reason(e)})"
+        return _("{path} cannot be written ({error})").format(path=config / LANGUAGE_FILE, error=_reason(e))
     return ""
