@@ -275,6 +275,9 @@ BAD_SCENES = {
     "format": "format = 99\n",
     "lookat": "format = 1\n[camera.look_at]\neye = [1, 1, 1]\ncenter = [1, 1, 1]\n",
     "id": "format = 1\n[[lights]]\nid = 1\n[[lights]]\nid = 1\n",
+    "lights": "format = 1\nlights = 3\n",
+    "vertices": "format = 1\n[[objects]]\nshape = 'triangles'\nvertices = [[0, 0, 0], [1, 0, 0]]\n",
+    "transform": "format = 1\n[[objects]]\nshape = 'cube'\ntransform = [{ translate = [1, 0, 0], scale = [1, 1, 1] }]\n",
 }
 
 
@@ -304,3 +307,4 @@ def test_a_refused_edit_and_an_unknown_message(chinese):
     assert messages.error(text) == ("被拒绝：lights[0].spot_cutoff: 95 超出取值范围 0..90（或 180）; "
                                     "objects[0].material.shininess: 'x' 是字符串；应为一个数")
     assert messages.problem("a.toml: something no template knows") == "a.toml: something no template knows"
+    assert messages.problem("/x/none.toml: no such file") == "/x/none.toml: 没有这个文件"

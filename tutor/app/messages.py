@@ -48,6 +48,18 @@ TEMPLATES = (
     N_("cannot be read: {error}"),
     N_("no such file, and no preset of that name (presets: {choices})"),
     N_("cannot be set ({error})"),
+    N_("no such file"),
+    N_("is a folder, not a scene file"),
+    N_("given together with shade_model or per_pixel (its old form); give shading alone"),
+    N_("{value} must be a table with exactly one of translate, rotate, scale"),
+    N_("a string of {count} characters is longer than {n}"),
+    N_("{count} vertices; a triangle list needs a positive multiple of 3"),
+    N_("{count} vertices is more than {n}"),
+    N_("{count} objects is more than {n}"),
+    N_("{count} planes; OpenGL has at most {n}"),
+    N_("{count} given; expected one per vertex ({n})"),
+    N_("{value} is not [width, height]"),
+    N_("{value} is {kind}; expected {what}"),  # the rest of "expected ...": GL's and the file's own names
 )
 # what _kind() calls a value in "{value} is {kind}; expected ..."
 KINDS = {k: k for k in (N_("a boolean"), N_("a number"), N_("a string"), N_("a list"), N_("a table"))}
