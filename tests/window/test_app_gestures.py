@@ -17,7 +17,7 @@ def _reveal_code(app, ctx, field):
     from imgui_bundle import imgui
 
     key = "code:" + field
-    win = imgui.internal.find_window_by_name("Command manipulation")
+    win = imgui.internal.find_window_by_name("###Command manipulation")
     ctx.mouse_move_to_pos(imgui.ImVec2(win.pos.x + win.size.x * 0.5, win.pos.y + win.size.y * 0.6))
     ctx.mouse_wheel_y(50.0)  # from the top of the code down
     top, bottom = win.pos.y + 2 * imgui.get_frame_height(), win.pos.y + win.size.y - 2 * imgui.get_frame_height()
@@ -165,8 +165,8 @@ def test_esc_asks_before_quitting_over_unsaved_edits_and_f1_shows_the_help(make_
         app.apply([Edit(SHINY, get_path(app.doc.scene, SHINY), 77.0)])
         ctx.key_press(imgui.Key.escape)
         ctx.yield_(3)
-        out["asked"] = ctx.item_exists("//Quit with unsaved changes?/Cancel##quit")
-        ctx.item_click("//Quit with unsaved changes?/Cancel##quit")
+        out["asked"] = ctx.item_exists("//###Quit with unsaved changes?/Cancel##quit")
+        ctx.item_click("//###Quit with unsaved changes?/Cancel##quit")
         ctx.yield_(3)
         out["exit"] = __import__("imgui_bundle").hello_imgui.get_runner_params().app_shall_exit
 

@@ -19,6 +19,7 @@ import os
 
 from imgui_bundle import hello_imgui, imgui
 
+from ..i18n import N_, _
 from ..scene import Scene
 from .state import Edit, UiState
 
@@ -28,7 +29,7 @@ KEYS = {
     "swap_frame": ("S", imgui.Key.s),
     "quit": ("Esc", imgui.Key.escape),
 }
-QUIT = "Quit with unsaved changes?"
+QUIT = N_("Quit with unsaved changes?")
 
 def key_label(command: str) -> str:
     """The key of ``command`` as the menus show it."""
@@ -57,7 +58,7 @@ def handle_keys(app) -> None:
         return
     if imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id):
         return
-    for command, (_, key) in KEYS.items():
+    for command, (_label, key) in KEYS.items():
         if imgui.is_key_pressed(key, False):
             run(app, command)
 
@@ -106,7 +107,7 @@ def answer_quit(app, choice: str, path: str = "") -> None:
 def dialogs(app) -> None:
     """The question before quitting over unsaved edits (F1's help is tutor.app.panels.help_pages)."""
     ui = app.ui
-    if imgui.begin_popup_modal(QUIT, None, imgui.WindowFlags_.always_auto_resize)[0]:
+    if imgui.begin_popup_modal(f"{_(QUIT)}###{QUIT}", None, imgui.WindowFlags_.always_auto_resize)[0]:
         has_file = bool(app.doc.path) and os.path.isfile(app.doc.path)
         imgui.text("The scene has unsaved changes. Save them before quitting?")
         if not has_file:

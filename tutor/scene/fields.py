@@ -65,6 +65,12 @@ def shortest_decimal(x: float) -> float:
     return float(f"{target:.9g}")  # 9 significant digits always give a float32 back
 
 
+def N_(message: str) -> str:
+    """Marks a help text or label for the window's message catalog (Babel finds ``N_("...")``); the
+    window translates it where it shows it (``tutor.i18n``). The scene itself keeps English."""
+    return message
+
+
 def fmt_number(x: float) -> str:
     """A number as a person writes it: 1 not 1.0, 0.25, 1e-05; a float32 as its shortest
     decimal (GL's 0.2 is 0.20000000298... in float32, written 0.2)."""
@@ -102,7 +108,7 @@ class Range:
             return f"{'> ' if self.lo_open else '>= '}{fmt_number(self.lo)}"
         if self.hi is not None:
             return f"{'< ' if self.hi_open else '<= '}{fmt_number(self.hi)}"
-        return "any number"
+        return N_("any number")
 
     def contains(self, x: float) -> bool:
         if x in self.also:

@@ -7,7 +7,9 @@ import textwrap
 from imgui_bundle import imgui
 
 from ...codegen import snippet_spans
+from ...i18n import _
 from ...scene import Scene
+from .. import messages
 from ..state import Edit, UiState
 from .menus import code_menu
 from .widgets import COMMENT, ERROR, NumberSpec, code_number, hint, pop_code_style, push_code_style
@@ -93,25 +95,25 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     edits: list[Edit] = []
     if ui.error:
         imgui.push_text_wrap_pos(0.0)
-        imgui.text_colored(ERROR, ui.error)
+        imgui.text_colored(ERROR, messages.error(ui.error))
         imgui.pop_text_wrap_pos()
     else:
-        hint("Press on a number and drag it up or down (or sideways; shift: finely); "
-             "ctrl-click or double-click to type; hover for help; right-click: menu.")
+        hint(_("Press on a number and drag it up or down (or sideways; shift: finely); "
+               "ctrl-click or double-click to type; hover for help; right-click: menu."))
     # one-click toggles: where each light's GL_POSITION call goes
     for i, light in enumerate(scene.lights):
         if i:
             imgui.same_line()
-        where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
+        where = _("after gluLookAt (world)") if light.frame == "world" else _("before gluLookAt (eye)")
         key = " [S]" if i == ui.selected_light else ""
         if imgui.small_button(f"GL_LIGHT{light.id}: {where}{key}###frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
             ui.selected_light = i
-        imgui.set_item_tooltip("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
-                               "before, the light moves with the eye; after, it stays put in the world. "
-                               "Key S swaps the selected light (the last one clicked here or chosen in the "
-                               "world view's menu).")
+        imgui.set_item_tooltip(_("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
+                                 "before, the light moves with the eye; after, it stays put in the world. "
+                                 "Key S swaps the selected light (the last one clicked here or chosen in the "
+                                 "world view's menu)."))
     imgui.separator()
     if mono_font is not None:
         imgui.push_font(mono_font, 0.0)
