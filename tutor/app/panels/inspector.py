@@ -32,9 +32,9 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
     flags = (imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.borders_inner_v | imgui.TableFlags_.row_bg
              | imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.resizable)
     if imgui.begin_table("terms", 6, flags):
-        for h in (_("term"), "", "R", "G", "B", _("how")):
+        for h in (_("term"), "", "R", "G", "B"):
             imgui.table_setup_column(h)
-        imgui.table_setup_column("how", imgui.TableColumnFlags_.width_stretch)
+        imgui.table_setup_column(_("how"), imgui.TableColumnFlags_.width_stretch)
         imgui.table_headers_row()
         for label, rgba, extra in ins["rows"]:
             imgui.table_next_row()
