@@ -162,7 +162,6 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
         names = [f"{k}: {o.shape}" for k, o in enumerate(scene.objects)]
         imgui.set_next_item_width(imgui.get_font_size() * 10)
         ui.selected_object = imgui.combo(_("object") + "###object", ui.selected_object, names)[1]
-        imgui.same_line()
     if imgui.begin_combo("##add", _("add a GLUT solid"), imgui.ComboFlags_.width_fit_preview):
         for s in SHAPES:
             if imgui.selectable(s, False)[0]:
