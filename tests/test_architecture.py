@@ -87,7 +87,8 @@ def part(module: str, package: str = "tutor") -> str | None:
 
 
 def _private(name: str | None) -> bool:
-    return bool(name) and name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+    """A leading underscore, except dunders and gettext's ``_`` (tutor.i18n's public translate function)."""
+    return bool(name) and name != "_" and name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
 
 
 def _only(importer_part: str, allowed: set[str]):
@@ -105,6 +106,9 @@ RULES = {
     # the C export prints the face normals tutor.geometry.triangles computes for the renderer
     "codegen imports only scene and geometry": _only("codegen", {"scene", "geometry"}),
     "render imports only shaders, geometry, lighting and scene": _only("render", {"shaders", "geometry", "lighting", "scene"}),
+    # lessons score pictures with the headless renderer: GL only through tutor.render, never imgui
+    "lessons imports only scene, render, lighting and i18n": _only("lessons", {"scene", "render", "lighting", "i18n"}),
+    "lessons imports no GL": lambda u: part(u.importer) == "lessons" and u.target.split(".")[0] in GL,
     "nothing below app imports imgui": lambda u: part(u.importer) != "app" and u.target.split(".")[0] in IMGUI,
     "lighting imports no GL": lambda u: part(u.importer) == "lighting" and u.target.split(".")[0] in GL,
     "nothing imports cli": lambda u: u.target == "tutor.cli" and u.importer != "tutor.__main__",
@@ -171,6 +175,8 @@ BROKEN = {  # file -> (its text, the rule it breaks)
     "tutor/bench/speed.py": ("from ..cli import main\n", "nothing imports cli"),
     "tutor/app/measure.py": ("from ..bench import speed\n", "only cli imports the benchmarks"),
     "tutor/scene/presets.py": ("from .io import _Reader\n", "no module takes another's private names"),
+    "tutor/lessons/hints.py": ("from ..app import state\n", "lessons imports only scene, render, lighting and i18n"),
+    "tutor/lessons/scoring.py": ("import moderngl\n", "lessons imports no GL"),
     "tutor/app/view_targets.py": ("from ..render import uniforms\nuniforms._mat4\n", "no module takes another's private names"),
 }
 

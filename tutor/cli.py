@@ -145,6 +145,34 @@ def _cmd_open(args: argparse.Namespace) -> int:
     return run(args.scene, frames=args.frames, stats=args.stats)
 
 
+def _cmd_lesson(args: argparse.Namespace) -> int:
+    from .lessons import commands
+
+    if args.what == "list":
+        return commands.list_lessons()
+    from .lessons.catalog import LESSONS
+
+    if not args.what.isdigit() or not 1 <= int(args.what) <= len(LESSONS):
+        print(f"tutor lesson: {args.what!r} is not 'list' or a lesson number 1..{len(LESSONS)}", file=sys.stderr)
+        return 1
+    from .app import run
+
+    return run(lesson=int(args.what))
+
+
+def _cmd_exercise(args: argparse.Namespace) -> int:
+    from .lessons import commands
+
+    if args.what == "list":
+        return commands.list_exercises()
+    if args.what == "measure":
+        return commands.measure(args.per_field, args.seed)
+    if len(args.args) < 2:
+        print("tutor exercise check: give the exercise's NAME and at least one SCENE file", file=sys.stderr)
+        return 1
+    return commands.check(args.args[0], args.args[1:])
+
+
 def _add_window_options(c: argparse.ArgumentParser) -> None:
     c.add_argument("--frames", type=int, default=None, metavar="N",
                    help="replay a scripted drag for N frames at 1280x800 and print frame times, then exit")
@@ -184,6 +212,17 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("scene", metavar="SCENE", nargs="?", default="lightmaterial")
     _add_window_options(c)
     c.set_defaults(func=_cmd_open)
+
+    c = sub.add_parser("lesson", help="list the lessons, or open the window at lesson N")
+    c.add_argument("what", metavar="list|N")
+    c.set_defaults(func=_cmd_lesson)
+
+    c = sub.add_parser("exercise", help="list the exercises; check NAME SCENE...: grade saved scenes (exit 1 on a fail)")
+    c.add_argument("what", choices=["list", "check", "measure"])
+    c.add_argument("args", nargs="*", metavar="NAME SCENE")
+    c.add_argument("--per-field", type=int, default=2, help="measure: perturbations of each editable value")
+    c.add_argument("--seed", type=int, default=16, help="measure: the random seed")
+    c.set_defaults(func=_cmd_exercise)
     return p
 
 
