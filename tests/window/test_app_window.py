@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -642,3 +643,50 @@ def test_config_dir_that_is_a_file_warns_that_autosave_is_off(make_app, tmp_path
     assert out["notice"] and out["notices_left"] == []
     assert "autosave is off" in out["warning"] and "config" in out["warning"]
     assert (tmp_path / "config").read_text() == "a file, not a directory"
+
+
+def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_path):
+    """Lesson 8, its shininess exercise: the target beside the view, a locked field refused, a failing check
+    with its hint, the number typed in the command panel, a passing check, the progress saved."""
+    from imgui_bundle import imgui
+
+    from tutor.app.state import Edit
+    from tutor.scene import get_path
+
+    app = make_app()
+    out = {}
+
+    def click(ctx, key):
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids[key]))
+        ctx.yield_(4)
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.ui.request("lesson", 8)
+        ctx.yield_(4)
+        out["lesson"], out["highlight"] = app.course.lesson.number, app.ui.highlight
+        out["full_width"] = app.ui.view_sizes["screen"][0]
+        click(ctx, "exercise:shininess")
+        out["target"] = "target" in app.ui.textures
+        out["half_width"] = app.ui.view_sizes["screen"][0]
+        light = get_path(app.doc.scene, "lights[0].diffuse[0]")
+        out["locked"] = app.apply([Edit("lights[0].diffuse[0]", light, 0.5)]), app.ui.error
+        click(ctx, "exercise:check")
+        out["first"] = app.course.result
+        _reveal(app, ctx, SHINY)
+        ctx.item_input_value(imgui.test_engine.TestRef(app.ui.widget_ids[SHINY]), 60.0)
+        ctx.yield_(3)
+        out["typed"] = get_path(app.doc.scene, SHINY)
+        click(ctx, "exercise:check")
+        out["second"] = app.course.result
+
+    run(app, test)
+    assert out["lesson"] == 8 and out["highlight"] == ("objects[0].material.shininess",)
+    assert out["target"] and out["half_width"] < 0.6 * out["full_width"]
+    assert out["locked"][0] is False and "is locked in this exercise" in out["locked"][1]
+    first = out["first"]
+    assert not first.passed and first.hint.path == SHINY and first.hint.direction == "too low"
+    assert out["typed"] == 60.0
+    assert out["second"].passed and out["second"].score == 1.0
+    saved = json.loads((tmp_path / "config" / "progress.json").read_text())
+    assert saved["shininess"] == {"attempts": 2, "solved": True, "best": 1.0}

@@ -76,6 +76,10 @@ class App:
         if self.slot is None:
             self._autosave_off(problem or f"no autosave slot in {self.config} could be locked")
         self.autosave_path = self.slot.path if self.slot is not None else None
+        from .course import Course
+
+        self.course = self.ui.course = Course(None if problem else self.config)
+        self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -143,7 +147,7 @@ class App:
             self.ui.pending_open = {"path": path, "scene": scene, "save_to": self.doc.path if has_file else ""}
             self.ui.popup = UNSAVED
             return False
-        return self._open_scene(scene, path)
+        return self.open_scene(scene, path)
 
     def answer_unsaved(self, choice: str, save_path: str | None = None) -> bool:
         """The answer to :data:`UNSAVED`: "save" (to ``save_path`` or the open file), "discard" or "cancel"."""
@@ -155,9 +159,9 @@ class App:
             self.ui.pending_open = pending  # not saved: ask again
             self.ui.popup = UNSAVED
             return False
-        return self._open_scene(pending["scene"], pending["path"])
+        return self.open_scene(pending["scene"], pending["path"])
 
-    def _open_scene(self, scene: Scene, path: str) -> bool:
+    def open_scene(self, scene: Scene, path: str) -> bool:
         self.doc.open(scene, path)
         self._autosaved_changes = self.doc.changes
         self._new_scene_view()
@@ -277,6 +281,8 @@ class App:
 
     # -- requests from panels --------------------------------------------------
     def _do_requests(self) -> None:
+        from . import course_view
+
         reqs, self.ui.requests = self.ui.requests, []
         for cmd, *args in reqs:
             if cmd == "open":
@@ -315,6 +321,8 @@ class App:
                 self.sweep.cancel()
             elif cmd == "auto_tessellation":
                 self.auto_tessellation(args[0])
+            elif cmd in course_view.COMMANDS:
+                course_view.do(self, cmd, *args)
             elif cmd == "pick":
                 from .picking import pick
 
@@ -353,14 +361,14 @@ class App:
         try:
             more = sweep.step()
         finally:
-            self._restore_gl()
+            self.restore_gl()
         if not more:
             self.sweep = None
             self._set_idling(True)
             acc = self.ui.accuracy
             self.ui.status = acc.error or f"measured {len(acc.rows)} settings and the current one"
 
-    def _restore_gl(self) -> None:
+    def restore_gl(self) -> None:
         import moderngl
 
         self.ctx.screen.use()
@@ -382,7 +390,7 @@ class App:
             self.ui.status = f"auto: {e}"
             return False
         finally:
-            self._restore_gl()
+            self.restore_gl()
         edits = [Edit(f"objects[{index}]", obj, new)]
         if state != scene.state:
             edits.append(Edit("state", scene.state, state))
@@ -441,6 +449,11 @@ class App:
         ins = self._inspect(scene)
         arrows = ins["arrows"] if ins else None
         self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows)
+        from . import course_view
+
+        target = course_view.target_texture(self)
+        if target is not None:
+            self.ui.textures["target"] = target
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()
@@ -459,6 +472,9 @@ class App:
             self.sweep.cancel()
             self.sweep = None
         if self.views is not None:
+            from . import course_view
+
+            course_view.release(self)
             self.views.release()
             self.views = None
         if self.slot is not None:
@@ -516,7 +532,7 @@ class App:
             imgui.text_colored(imgui.ImVec4(1.0, 0.7, 0.2, 1.0), "   " + self.ui.autosave_warning)
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
-        from .panels import chart, code, editors, inspector, views as view_panels
+        from .panels import chart, code, editors, inspector, lessons, views as view_panels
 
         rp = hello_imgui.RunnerParams()
         rp.app_window_params.window_title = "OpenGL Lighting Tutor"
@@ -577,6 +593,7 @@ class App:
             hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
             hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, 0.36),
             hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
+            hello_imgui.DockingSplit("RightSpace", "LessonSpace", imgui.Dir.up, 0.45),
         ]
         windows = [
             hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
@@ -584,6 +601,7 @@ class App:
             hello_imgui.DockableWindow("Command manipulation", "MainDockSpace", self._panel(code_panel)),
             hello_imgui.DockableWindow("Editors", "RightSpace", self._panel(editors.show)),
             hello_imgui.DockableWindow("Why this color", "InspectorSpace", self._panel(inspector.show)),
+            hello_imgui.DockableWindow("Lessons", "LessonSpace", self._panel(lessons.show)),
             # a tab behind the code (docked after it, so the code shows at start)
             hello_imgui.DockableWindow("Speed vs accuracy", "MainDockSpace", self._panel(chart.show)),
         ]
@@ -608,11 +626,18 @@ def no_display_message() -> str | None:
             "`tutor render SCENE -o out.png`, or run the window under a virtual display: `xvfb-run tutor`")
 
 
-def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:
+def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False,
+        lesson: int | None = None) -> int:
+    """The window on ``scene_arg`` (or, with ``lesson``, at that lesson with its scene)."""
     msg = no_display_message()
     if msg:
         print(msg, file=sys.stderr)
         return 2
+    if lesson is not None:
+        app = App(load_scene("lightmaterial"), "lightmaterial")
+        app.ui.request("lesson", lesson)
+        app.run()
+        return 0
     scene, problems = read_scene(scene_arg)
     if scene is None:
         for p in problems:

@@ -172,6 +172,7 @@ class Document:
         self.error: str = ""  # why the last edit was refused (shown in red)
         self.saved_scene: Scene = scene
         self.changes = 0  # bumped on every change (autosave watches it)
+        self.lock = None  # an exercise's check: path -> why it is locked (None: editable); None: nothing locked
 
     @property
     def dirty(self) -> bool:
@@ -186,6 +187,10 @@ class Document:
         edits = [e for e in edits if e.path == WHOLE_SCENE or e.old != e.new or type(e.old) is not type(e.new)]
         if not edits:
             return True
+        locked = [p for p in (self.lock(e.path) for e in edits) if p] if self.lock is not None else []
+        if locked:
+            self.error = "refused: " + "; ".join(locked)
+            return False
         try:
             new = apply_edits(self.scene, edits)
         except EditRefused as err:
@@ -374,6 +379,9 @@ class UiState:
     accuracy: AccuracyState = field(default_factory=AccuracyState)
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
+    course: Any = None  # a tutor.app.course.Course: the lesson, its step, the exercise and its result
+    highlight: tuple[str, ...] = ()  # field paths whose widgets are outlined (a lesson's step)
+    scroll_to: str | None = None  # a field the command panel scrolls into view once
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

@@ -7,7 +7,7 @@ from imgui_bundle import imgui
 from ...codegen import snippet_spans
 from ...scene import Scene
 from ..state import Edit, UiState
-from .widgets import COMMENT, ERROR, NumberSpec, code_number, pop_code_style, push_code_style
+from .widgets import COMMENT, ERROR, NumberSpec, code_number, outline, pop_code_style, push_code_style
 
 _CACHE: dict = {"scene": None, "lines": [], "specs": {}}
 
@@ -69,6 +69,14 @@ def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
                 edits.append(e)
 
 
+def _scroll_to(lines, field: str) -> None:
+    """Scroll the listing so that the first line holding ``field`` (or a number under it) is in view."""
+    for k, (_, items) in enumerate(lines):
+        if any(f is not None and (f == field or f.startswith(field + "[")) for _, f in items):
+            imgui.set_scroll_y(max(0.0, (k - 3) * imgui.get_text_line_height_with_spacing()))
+            return
+
+
 def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     edits: list[Edit] = []
     if ui.error:
@@ -85,6 +93,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
         if imgui.small_button(f"GL_LIGHT{light.id}: {where}##frame{i}"):
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
+        outline(ui, f"lights[{i}].frame")
         imgui.set_item_tooltip("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
                                "before, the light moves with the eye; after, it stays put in the world.")
     imgui.separator()
@@ -94,6 +103,9 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0, 1))
     push_code_style()
     lines = _lines(scene)
+    if ui.scroll_to is not None:
+        _scroll_to(lines, ui.scroll_to)
+        ui.scroll_to = None
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
     clipper = imgui.ListClipper()

@@ -24,9 +24,9 @@ TERM_LABELS = {
 _press: dict[str, float] = {}
 
 
-def _image_area(name: str, ui: UiState, height_reserved: float = 0.0):
+def _image_area(name: str, ui: UiState, height_reserved: float = 0.0, share: float = 1.0):
     avail = imgui.get_content_region_avail()
-    w, h = int(max(avail.x, 16)), int(max(avail.y - height_reserved, 16))
+    w, h = int(max(avail.x * share, 16)), int(max(avail.y - height_reserved, 16))
     ui.view_sizes[name] = (w, h)
     pos = imgui.get_cursor_screen_pos()
     ui.view_rects[name] = (pos.x, pos.y, w, h)
@@ -62,7 +62,11 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
         ui.spin, ui.zoom = NO_SPIN, 1.0
     imgui.same_line()
     imgui.text_colored(DIM, "drag: spin  wheel: zoom  click: why this color")
-    pos, w, h = _image_area("screen", ui)
+    course = ui.course
+    beside = course is not None and course.exercise is not None
+    pos, w, h = _image_area("screen", ui, share=0.5 if beside else 1.0)
+    if beside:
+        _target_beside(ui, pos, w, h)
     io = imgui.get_io()
     travel = _travel("screen")
     if imgui.is_item_active() and imgui.is_mouse_dragging(0, 2.0):
@@ -82,6 +86,21 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
         dl.add_line(imgui.ImVec2(x - 6, y), imgui.ImVec2(x + 6, y), col, 1.5)
         dl.add_line(imgui.ImVec2(x, y - 6), imgui.ImVec2(x, y + 6), col, 1.5)
     return []
+
+
+def _target_beside(ui: UiState, pos, w: int, h: int) -> None:
+    """The exercise's target picture to the right of the student's view (same size, spin and zoom)."""
+    from ...i18n import _
+
+    dl = imgui.get_window_draw_list()
+    x0 = pos.x + w + 4
+    tex = ui.textures.get("target")
+    if tex:
+        dl.add_image(imgui.ImTextureRef(tex), imgui.ImVec2(x0, pos.y), imgui.ImVec2(x0 + w, pos.y + h),
+                     imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
+    white = imgui.get_color_u32(imgui.ImVec4(1.0, 1.0, 1.0, 0.9))
+    dl.add_text(imgui.ImVec2(pos.x + 4, pos.y + 2), white, _("yours"))
+    dl.add_text(imgui.ImVec2(x0 + 4, pos.y + 2), white, _("target"))
 
 
 def world(scene: Scene, ui: UiState) -> list[Edit]:

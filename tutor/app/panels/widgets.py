@@ -51,8 +51,27 @@ def tooltip_for(scene: Scene, path: str) -> None:
     imgui.end_tooltip()
 
 
+HIGHLIGHT = imgui.ImVec4(1.0, 0.8, 0.15, 1.0)
+
+
+def _related(a: str, b: str) -> bool:
+    """One path is the other or lies under it (``lights[0].diffuse`` and ``lights[0].diffuse[1]``)."""
+    short, long_ = (a, b) if len(a) <= len(b) else (b, a)
+    return long_ == short or long_.startswith(short + "[") or long_.startswith(short + ".")
+
+
+def outline(ui: UiState, path: str) -> None:
+    """A frame around the last widget when a lesson's step (or an exercise) points at its field."""
+    if ui.highlight and any(_related(h, path) for h in ui.highlight):
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        imgui.get_window_draw_list().add_rect(imgui.ImVec2(lo.x - 2, lo.y - 1), imgui.ImVec2(hi.x + 2, hi.y + 1),
+                                              imgui.get_color_u32(HIGHLIGHT), 2.0, 2.0)
+        ui.widget_ids["highlighted:" + path] = imgui.get_item_id()
+
+
 def _mark(ui: UiState, path: str) -> None:
     ui.widget_ids[path] = imgui.get_item_id()
+    outline(ui, path)
     if imgui.is_item_active():
         ui.active_field = path
 
@@ -155,6 +174,7 @@ def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
     old = bool(get_path(scene, path))
     changed, new = imgui.checkbox(f"{label}##{path}", old)
     ui.widget_ids[path] = imgui.get_item_id()
+    outline(ui, path)
     tooltip_for(scene, path)
     return Edit(path, old, bool(new)) if changed and new != old else None
 
@@ -164,6 +184,7 @@ def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, 
     idx = options.index(old) if old in options else 0
     changed, new = imgui.combo(f"{label}##{path}", idx, list(options))
     ui.widget_ids[path] = imgui.get_item_id()
+    outline(ui, path)
     tooltip_for(scene, path)
     return Edit(path, old, options[new]) if changed and options[new] != old else None
 

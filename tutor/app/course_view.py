@@ -1,0 +1,124 @@
+"""The app's side of lessons and exercises: opening them, the target picture, checking a match.
+
+The Lessons panel asks for these by request (``ui.request("lesson", 3)``);
+:func:`do` carries them out on the app.  The target picture is drawn with the
+views' renderer into a framebuffer of its own, at the screen view's size and
+with the screen view's spin and zoom, so the two pictures stay side by side
+and comparable; the score and the hint are computed at the scoring size
+(:mod:`tutor.lessons.scoring`), whatever the window.
+"""
+
+from __future__ import annotations
+
+from ..lessons.hints import hint
+from ..lessons.scoring import Painter, score
+from .state import display_scene
+from .view_targets import Target
+
+COMMANDS = ("lesson", "lesson_step", "exercise", "leave_exercise", "check", "inspect_lesson")
+
+
+def do(app, cmd: str, *args) -> None:
+    course = app.course
+    if cmd == "lesson":
+        start_lesson(app, args[0])
+    elif cmd == "lesson_step" and course.lesson is not None:
+        course.step = max(0, min(args[0], len(course.lesson.steps) - 1))
+        highlight(app)
+    elif cmd == "exercise":
+        start_exercise(app, args[0])
+    elif cmd == "leave_exercise":
+        course.leave()
+        app.doc.lock = None
+        app.ui.status = "left the exercise: every field can be edited again"
+    elif cmd == "check":
+        check(app)
+    elif cmd == "inspect_lesson":
+        inspect(app)
+
+
+def start_lesson(app, number: int) -> None:
+    course = app.course
+    course.leave()
+    app.doc.lock = None
+    scene, name = course.lesson_scene(number)
+    course.open_lesson(number)
+    app.open_scene(scene, name)
+    highlight(app)
+    inspect(app)
+
+
+def start_exercise(app, name: str) -> None:
+    course = app.course
+    ex = course.start(name)
+    app.open_scene(ex.start, f"{ex.name} (exercise)")
+    app.doc.lock = course.lock
+    app.ui.highlight = ex.editable
+    app.ui.scroll_to = ex.editable[0]
+
+
+def highlight(app) -> None:
+    field = app.course.step_field()
+    app.ui.highlight = () if field is None else (field,)
+    app.ui.scroll_to = field
+
+
+def inspect(app) -> None:
+    """Point the inspector at the lesson's chosen pixel."""
+    from .picking import pick
+
+    item = app.course.lesson
+    if item is None:
+        return
+    size = app.ui.view_sizes.get("screen", (400, 400))
+    app.ui.pick = pick(app.display_scene(), item.pick, size)
+
+
+def check(app) -> None:
+    """Score the student's scene against the target; record it; a hint when it fails."""
+    course = app.course
+    ex = course.exercise
+    if ex is None or app.ctx is None:
+        return
+    if getattr(app, "painter", None) is None:
+        app.painter = Painter(app.ctx)
+    try:
+        m = score(app.painter, app.doc.scene, ex.target)
+        h = None if m.score >= ex.pass_score else hint(app.painter, app.doc.scene, ex.target, ex.scalar_fields())
+    finally:
+        app.restore_gl()
+    r = course.record(m.score, h)
+    app.ui.status = f"{ex.name}: score {r.score:.3f} ({'pass' if r.passed else 'not yet'})"
+
+
+def target_texture(app) -> int | None:
+    """The target picture's texture (drawn when its inputs change), or None outside an exercise."""
+    ex = app.course.exercise
+    size = app.ui.view_sizes.get("screen")
+    if ex is None or size is None or app.views is None or size[0] < 2 or size[1] < 2:
+        return None
+    scene = display_scene(ex.target, app.ui.spin, app.ui.zoom)
+    key = (ex.name, size, app.ui.spin, app.ui.zoom)
+    t = getattr(app, "target_view", None)
+    if t is None or t.size != tuple(size):
+        if t is not None:
+            app.ctx.screen.use()
+            t.release()
+        t = app.target_view = Target(app.ctx, tuple(size))
+        app.target_key = None
+    if app.target_key != key:
+        app.views.renderer.draw(scene, t.fbo)
+        app.target_key = key
+        app.restore_gl()
+    return t.texture.glo
+
+
+def release(app) -> None:
+    t = getattr(app, "target_view", None)
+    if t is not None:
+        app.ctx.screen.use()
+        t.release()
+        app.target_view = None
+    if getattr(app, "painter", None) is not None:
+        app.painter.release()
+        app.painter = None
