@@ -181,6 +181,12 @@ def test_cli_lists_lessons_and_exercises():
     assert r.returncode == 0 and [line.split()[0] for line in r.stdout.splitlines()] == NAMES
     r = _tutor("lesson", "99")
     assert r.returncode == 1 and "lesson number 1.." in r.stderr
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    r = subprocess.run([sys.executable, "-m", "tutor", "lesson", "3"], cwd=ROOT, capture_output=True, text=True,
+                       timeout=60, env=env)
+    assert r.returncode == 2 and "no display" in r.stderr  # the window's own message, not a traceback
 
 
 def test_cli_check_grades_saved_scenes(tmp_path, painter):
@@ -199,3 +205,33 @@ def test_cli_check_grades_saved_scenes(tmp_path, painter):
     assert hints and hints[0].startswith("hint: objects[0].material.shininess: too low")
     r = _tutor("exercise", "check", "no-such", str(good))
     assert r.returncode == 1 and "no such exercise" in r.stderr
+
+
+def _marked_strings() -> set[str]:
+    """Every string the lessons' code marks with _() or N_(), and each exercise's title and task."""
+    import ast
+    import tomllib
+
+    out = set()
+    for rel in ("tutor/lessons/catalog.py", "tutor/lessons/hints.py", "tutor/app/course.py",
+                "tutor/app/panels/lessons.py", "tutor/app/panels/views.py"):
+        for node in ast.walk(ast.parse((ROOT / rel).read_text(encoding="utf-8"))):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("_", "N_")
+                    and node.args and isinstance(node.args[0], ast.Constant)):
+                out.add(node.args[0].value)
+    for name in NAMES:
+        table = tomllib.loads(load_exercise(name).path.read_text(encoding="utf-8"))["exercise"]
+        out |= {table["title"], table["task"]}
+    return out
+
+
+def test_every_lesson_and_exercise_text_has_its_chinese_translation():
+    babel = pytest.importorskip("babel.messages.pofile")
+    with open(ROOT / "tutor" / "lessons" / "zh_CN.po", "rb") as f:
+        catalog = babel.read_po(f)
+    zh = {m.id: m.string for m in catalog if m.id}
+    wanted = _marked_strings()
+    assert wanted - set(zh) == set()
+    for msgid in wanted:
+        assert zh[msgid] and sorted(re.findall(r"\{[^}]*\}", msgid)) == sorted(re.findall(r"\{[^}]*\}", zh[msgid])), msgid
+    assert all(item.title in zh and item.text in zh and all(s.text in zh for s in item.steps) for item in LESSONS)

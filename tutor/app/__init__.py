@@ -5,7 +5,7 @@ no window; ``tutor.app.main`` runs it.
 """
 
 
-def run(scene: str = "lightmaterial", frames: int | None = None, stats: bool = False) -> int:
+def run(scene: str = "lightmaterial", frames: int | None = None, stats: bool = False, lesson: int | None = None) -> int:
     from .main import no_display_message
 
     msg = no_display_message()
@@ -16,4 +16,4 @@ def run(scene: str = "lightmaterial", frames: int | None = None, stats: bool = F
         return 2
     from .main import run as _run
 
-    return _run(scene, frames, stats)
+    return _run(scene, frames, stats, lesson)

@@ -593,7 +593,7 @@ class App:
             hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
             hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, 0.36),
             hello_imgui.DockingSplit("RightSpace", "InspectorSpace", imgui.Dir.down, 0.33),
-            hello_imgui.DockingSplit("RightSpace", "LessonSpace", imgui.Dir.up, 0.45),
+            hello_imgui.DockingSplit("RightSpace", "LessonSpace", imgui.Dir.up, 0.55),
         ]
         windows = [
             hello_imgui.DockableWindow("Screen-space view", "LeftSpace", self._panel(view_panels.screen)),
