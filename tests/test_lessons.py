@@ -139,10 +139,21 @@ def test_the_lock_refuses_other_fields_with_the_reason():
     doc.lock = course.lock
     old = get_path(doc.scene, "lights[0].diffuse[0]")
     assert not doc.apply([Edit("lights[0].diffuse[0]", old, 0.5)])
-    assert "lights[0].diffuse[0] is locked" in doc.error and "objects[0].material.shininess" in doc.error
+    assert "lights[0].diffuse[0]: locked" in doc.error and "objects[0].material.shininess" in doc.error
     assert doc.scene is ex.start
     assert doc.apply([Edit("objects[0].material.shininess", 8.0, 20.0)])
     assert get_path(doc.scene, "objects[0].material.shininess") == 20.0
+    gold = course.start("gold-teapot")
+    doc = Document(gold.start)
+    doc.lock = course.lock
+    old = get_path(doc.scene, "objects[0].material.diffuse")
+    assert doc.apply([Edit("objects[0].material.diffuse", old, (0.7, 0.6, 0.2, old[3]))])  # a color picker's edit
+    assert not doc.apply([Edit("objects[0].material.diffuse", doc.scene.objects[0].material.diffuse, (0.7, 0.6, 0.2, 0.5))])
+    assert "objects[0].material.diffuse[3]: locked" in doc.error  # alpha is never seen: never editable
+    other = set_path(set_path(doc.scene, "lights[0].ambient", (0.3, 0.3, 0.3, 1.0)), "objects[0].material.shininess", 9.0)
+    assert not doc.apply([Edit("", doc.scene, other)])  # a whole-scene edit is checked value by value
+    assert "lights[0].ambient[0], lights[0].ambient[1], lights[0].ambient[2]: locked" in doc.error
+    assert doc.apply([Edit("", doc.scene, gold.start)])  # back to the start changes only editable values
 
 
 def test_progress_is_kept_in_the_settings_directory(tmp_path):

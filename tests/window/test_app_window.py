@@ -683,7 +683,7 @@ def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_pa
     run(app, test)
     assert out["lesson"] == 8 and out["highlight"] == ("objects[0].material.shininess",)
     assert out["target"] and out["half_width"] < 0.6 * out["full_width"]
-    assert out["locked"][0] is False and "is locked in this exercise" in out["locked"][1]
+    assert out["locked"][0] is False and "locked in this exercise" in out["locked"][1]
     first = out["first"]
     assert not first.passed and first.hint.path == SHINY and first.hint.direction == "too low"
     assert out["typed"] == 60.0

@@ -77,14 +77,16 @@ class Course:
         self.exercise = None
         self.result = None
 
-    def lock(self, path: str) -> str | None:
-        """Why an edit of ``path`` is refused (None: allowed); the Document's lock while an exercise runs."""
+    def lock(self, edit) -> str | None:
+        """Why ``edit`` (a tutor.app.state.Edit) is refused (None: allowed); the Document's lock in an exercise."""
         if self.exercise is None:
             return None
-        if self.exercise.allows(path):
+        locked = self.exercise.locked(edit.path, edit.old, edit.new)
+        if not locked:
             return None
-        return _("{path} is locked in this exercise; you may change: {fields}").format(
-            path=path or _("the whole scene"), fields=", ".join(self.exercise.editable))
+        shown = ", ".join(locked[:3]) + (", ..." if len(locked) > 3 else "")
+        return _("{path}: locked in this exercise; you may change: {fields}").format(
+            path=shown, fields=", ".join(self.exercise.editable))
 
     def record(self, score: float, hint) -> Result:
         ex = self.exercise

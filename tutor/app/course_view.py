@@ -53,7 +53,7 @@ def start_exercise(app, name: str) -> None:
     ex = course.start(name)
     app.open_scene(ex.start, f"{ex.name} (exercise)")
     app.doc.lock = course.lock
-    app.ui.highlight = ex.editable
+    app.ui.highlight = ex.scalar_fields()
     app.ui.scroll_to = ex.editable[0]
 
 

@@ -172,7 +172,7 @@ class Document:
         self.error: str = ""  # why the last edit was refused (shown in red)
         self.saved_scene: Scene = scene
         self.changes = 0  # bumped on every change (autosave watches it)
-        self.lock = None  # an exercise's check: path -> why it is locked (None: editable); None: nothing locked
+        self.lock = None  # an exercise's check: Edit -> why it is refused (None: allowed); None: nothing locked
 
     @property
     def dirty(self) -> bool:
@@ -187,7 +187,7 @@ class Document:
         edits = [e for e in edits if e.path == WHOLE_SCENE or e.old != e.new or type(e.old) is not type(e.new)]
         if not edits:
             return True
-        locked = [p for p in (self.lock(e.path) for e in edits) if p] if self.lock is not None else []
+        locked = [p for p in (self.lock(e) for e in edits) if p] if self.lock is not None else []
         if locked:
             self.error = "refused: " + "; ".join(locked)
             return False

@@ -11,8 +11,9 @@ An exercise is one file, ``presets/exercises/NAME.toml``: the starting scene
     pass = 0.99                # the score needed (tutor.lessons.scoring)
     task = "Make the highlight as small and sharp as the target's."
 
-An editable path covers everything under it (``lights[0].diffuse`` covers
-``lights[0].diffuse[1]``); the window refuses edits of any other field.
+An editable path covers the single values under it (``lights[0].diffuse``
+covers its red, green and blue; a color's alpha is never seen, so never
+editable); the window refuses an edit that changes any other value.
 No GL here.
 """
 
@@ -50,16 +51,11 @@ class Exercise:
     pass_score: float
     path: Path
 
-    def allows(self, path: str) -> bool:
-        """Whether an edit of ``path`` touches only editable fields (a path under an editable one)."""
-        return any(is_under(path, e) for e in self.editable)
-
-    def locked_problem(self, path: str) -> str | None:
-        """Why an edit of ``path`` is refused in this exercise (None when it is allowed)."""
-        if self.allows(path):
-            return None
-        return (f"{path or 'the whole scene'} is locked in this exercise; "
-                f"you may change: {', '.join(self.editable)}")
+    def locked(self, path: str, old: Any, new: Any) -> list[str]:
+        """The single values an edit of ``path`` from ``old`` to ``new`` changes that are not editable
+        (a color's alpha never is: it is never seen); [] when the edit is allowed."""
+        allowed = set(self.scalar_fields())
+        return [p for p in changed_values(path, old, new) if p not in allowed]
 
     def scalar_fields(self) -> tuple[str, ...]:
         """The editable fields as single values (each component of a vector), in file order."""
@@ -76,8 +72,14 @@ class Exercise:
         return out
 
 
-def is_under(path: str, base: str) -> bool:
-    return path == base or path.startswith(base + "[") or path.startswith(base + ".")
+def changed_values(path: str, old: Any, new: Any) -> list[str]:
+    """The paths of the single values that differ between ``old`` and ``new`` (the value at ``path``)."""
+    if dataclasses.is_dataclass(old) and type(old) is type(new):
+        return [p for f in dataclasses.fields(old)
+                for p in changed_values(f"{path}.{f.name}" if path else f.name, getattr(old, f.name), getattr(new, f.name))]
+    if isinstance(old, tuple) and isinstance(new, tuple) and len(old) == len(new):
+        return [p for i, (a, b) in enumerate(zip(old, new)) for p in changed_values(f"{path}[{i}]", a, b)]
+    return [path] if old != new or type(old) is not type(new) else []
 
 
 _COLOR_ALPHA = re.compile(r"\[3\]$")

@@ -13,6 +13,9 @@
 4. What the student sees is said from the pictures of that term (the highlight
    wider or narrower, the lit area larger or smaller, brighter or darker).
 
+A term picture is clamped to 0..1 like the whole picture, so a difference only
+the sum shows (a negative color) is looked for the same way in the whole picture.
+
 Nothing here is a table from fields to messages: a field is named only because
 changing it explains the difference.  No GL here but through the renderer.
 """
@@ -47,8 +50,10 @@ OBSERVATIONS = {
     ("ambient", "darker"): N_("the ambient light on the surface is darker than the target's"),
     ("emission", "brighter"): N_("the surface's own glow (emission) is brighter than the target's"),
     ("emission", "darker"): N_("the surface's own glow (emission) is darker than the target's"),
+    ("all", "brighter"): N_("the picture is brighter than the target's where they differ"),
+    ("all", "darker"): N_("the picture is darker than the target's where they differ"),
 }
-for _term in ("emission", "ambient"):  # an area of these terms is the object's own outline: never wider or narrower
+for _term in ("emission", "ambient", "all"):  # an area of these terms is the object's own outline: never wider or narrower
     OBSERVATIONS[(_term, "wider")] = OBSERVATIONS[(_term, "brighter")]
     OBSERVATIONS[(_term, "narrower")] = OBSERVATIONS[(_term, "darker")]
 CHANNELS = (N_("red"), N_("green"), N_("blue"))
@@ -144,12 +149,12 @@ def trial_values(scene: Scene, path: str) -> list:
 class TermPictures:
     """The term pictures of scenes at one size, as float arrays (0..1)."""
 
-    def __init__(self, painter: Painter, size: tuple[int, int]) -> None:
-        self.painter, self.size = painter, size
+    def __init__(self, painter: Painter, size: tuple[int, int], terms: tuple[str, ...] = TERMS) -> None:
+        self.painter, self.size, self.terms = painter, size, terms
 
     def of(self, scene: Scene) -> np.ndarray:
-        """(4, H, W, 3): emission, ambient, diffuse, specular."""
-        return np.stack([self.painter.picture(scene, self.size, t) for t in TERMS]).astype(np.float32) / 255.0
+        """(len(terms), H, W, 3): emission, ambient, diffuse, specular (or the whole picture)."""
+        return np.stack([self.painter.picture(scene, self.size, t) for t in self.terms]).astype(np.float32) / 255.0
 
 
 def _dominant_term(student_terms: np.ndarray, target_terms: np.ndarray, where: np.ndarray) -> int:
@@ -212,12 +217,12 @@ class Trial:
             self.gain, self.best = gain, x
 
 
-def _look(term: int, student: np.ndarray, target: np.ndarray, where: np.ndarray) -> tuple[str, int | None]:
+def _look(term: str, student: np.ndarray, target: np.ndarray, where: np.ndarray) -> tuple[str, int | None]:
     """What the difference of one term looks like: (wider | narrower | brighter | darker, channel or None)."""
     s, t = student.max(axis=2), target.max(axis=2)
     peak = max(float(s.max()), float(t.max()), 1e-6)
     area_s, area_t = int((s > 0.25 * peak).sum()), int((t > 0.25 * peak).sum())
-    if TERMS[term] in ("specular", "diffuse") and abs(area_s - area_t) > 0.15 * max(area_s, area_t, 1):
+    if term in ("specular", "diffuse") and abs(area_s - area_t) > 0.15 * max(area_s, area_t, 1):
         return ("wider" if area_s > area_t else "narrower"), None
     d = (student - target)[where].mean(axis=0) if where.any() else np.zeros(3)
     look = "brighter" if float(d.sum()) > 0 else "darker"
@@ -234,7 +239,24 @@ def hint(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...
     where = differs(painter.picture(student, size), painter.picture(target, size))
     if not where.any():
         return None
-    pics = TermPictures(painter, size)
+    # Each term's picture is clamped to 0..1: a change only their sum shows (a negative color, a term
+    # above 1) is looked for in the whole picture.
+    found = _culprit(TermPictures(painter, size), student, target, fields, where)
+    if found is None:
+        found = _culprit(TermPictures(painter, size, ("all",)), student, target, fields, where)
+    if found is None:
+        return None
+    path, best, term, look, channel = found
+    value = get_path(student, path)
+    if isinstance(value, (bool, str)):
+        direction = "wrong"
+    else:
+        direction = "too low" if best > value else "too high"
+    return Hint(path, direction, gl_name(path), term, look, channel)
+
+
+def _culprit(pics: TermPictures, student: Scene, target: Scene, fields: tuple[str, ...], where: np.ndarray):
+    """(field, its best value, the term, its look, its channel) among ``fields``, or None if no change helps."""
     now, goal = pics.of(student), pics.of(target)
     k = _dominant_term(now, goal, where)
     tried = {p: _best_change(student, p, pics, goal, now, k, where) for p in fields}
@@ -246,10 +268,5 @@ def hint(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...
         if not moving:
             return None
         path = max(moving, key=lambda p: tried[p].toward)
-    value, best = get_path(student, path), tried[path].best
-    if isinstance(value, (bool, str)):
-        direction = "wrong"
-    else:
-        direction = "too low" if best > value else "too high"
-    look, channel = _look(k, now[k], goal[k], where)
-    return Hint(path, direction, gl_name(path), TERMS[k], look, channel)
+    look, channel = _look(pics.terms[k], now[k], goal[k], where)
+    return path, tried[path].best, pics.terms[k], look, channel
