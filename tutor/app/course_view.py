@@ -15,7 +15,7 @@ from ..lessons.scoring import Painter, score
 from .state import display_scene
 from .view_targets import Target
 
-COMMANDS = ("lesson", "lesson_step", "exercise", "leave_exercise", "check", "inspect_lesson")
+COMMANDS = ("lesson", "lesson_step", "exercise", "leave_exercise", "check", "check_now", "inspect_lesson")
 
 
 def do(app, cmd: str, *args) -> None:
@@ -31,7 +31,10 @@ def do(app, cmd: str, *args) -> None:
         course.leave()
         app.doc.lock = None
         app.ui.status = "left the exercise: every field can be edited again"
-    elif cmd == "check":
+    elif cmd == "check":  # the status shows for a frame first: a hint takes a second or two
+        app.ui.status = "checking your match against the target..."
+        app.ui.request("check_now")
+    elif cmd == "check_now":
         check(app)
     elif cmd == "inspect_lesson":
         inspect(app)

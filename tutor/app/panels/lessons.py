@@ -18,11 +18,17 @@ from .widgets import DIM, ERROR, NUMBER
 PASS = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
 
 
+def _progress(course, number: int) -> str:
+    """"  (1/3)": the lesson's exercises solved, of all; "" for a lesson without exercises."""
+    names = [e.name for e in course.exercises_of(number)]
+    return f"  ({sum(course.progress.get(n).solved for n in names)}/{len(names)})" if names else ""
+
+
 def _lesson_picker(ui: UiState) -> None:
     course = ui.course
     solved, total = course.solved_count()
     current = course.lesson.number if course.lesson is not None else 0
-    labels = [f"{item.number}. {_(item.title)}" for item in course.lessons]
+    labels = [f"{item.number}. {_(item.title)}{_progress(course, item.number)}" for item in course.lessons]
     imgui.set_next_item_width(imgui.get_font_size() * 16)
     changed, new = imgui.combo("##lesson", max(current - 1, 0), labels)
     ui.widget_ids["lesson:combo"] = imgui.get_item_id()
