@@ -216,6 +216,9 @@ def test_cli_check_grades_saved_scenes(tmp_path, painter):
     assert hints and hints[0].startswith("hint: objects[0].material.shininess: too low")
     r = _tutor("exercise", "check", "no-such", str(good))
     assert r.returncode == 1 and "no such exercise" in r.stderr
+    r = _tutor("exercise", "check", "gold-teapot", "presets/scenes/hw5.toml")  # objects[0].material is a name there
+    assert r.returncode == 1 and r.stderr.strip() == ("presets/scenes/hw5.toml: objects[0].material.ambient[0]: no such "
+                                                      "field here; this is not a scene of exercise gold-teapot")
 
 
 def _marked_strings() -> set[str]:

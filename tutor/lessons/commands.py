@@ -12,7 +12,7 @@ import dataclasses
 import sys
 import tomllib
 
-from ..scene import Scene, SceneError, scene_from_dict
+from ..scene import Scene, SceneError, get_path, scene_from_dict
 from ..scene.io import Problem
 from .catalog import LESSONS
 from .exercises import MAX_EXERCISE_BYTES, Exercise, exercise_names, load_exercise
@@ -51,6 +51,16 @@ def read_student_scene(path: str) -> Scene:
     return scene
 
 
+def _missing_fields(ex: Exercise, scene: Scene) -> str:
+    """The first editable field the scene does not have ("" if it has them all)."""
+    for p in ex.scalar_fields():
+        try:
+            get_path(scene, p)
+        except (KeyError, IndexError, TypeError):
+            return p
+    return ""
+
+
 def _locked_changed(ex: Exercise, scene: Scene) -> bool:
     kept = dataclasses.replace(ex.with_editable_from(scene), title=scene.title, notes=scene.notes)
     return kept != scene
@@ -75,6 +85,11 @@ def check(name: str, files: list[str]) -> int:
             failed += 1
             for p in e.problems:
                 print(f"{path}: {p}", file=sys.stderr)
+            continue
+        missing = _missing_fields(ex, scene)
+        if missing:
+            failed += 1
+            print(f"{path}: {missing}: no such field here; this is not a scene of exercise {ex.name}", file=sys.stderr)
             continue
         m = score(painter, scene, ex.target)
         ok = m.score >= ex.pass_score
