@@ -89,11 +89,17 @@ def extract_toml(fileobj, keywords, comment_tags, options):
     """
     import tomllib
 
+    if getattr(fileobj, "name", "").endswith(".target.toml"):
+        return  # an exercise's target: the student never sees its title or notes
     data = fileobj.read()
     scene = tomllib.loads(data.decode("utf-8"))
     lines = data.decode("utf-8").splitlines()
-    for key in ("title", "notes"):
-        text = scene.get(key)
-        if isinstance(text, str) and text:
-            line = next((n for n, s in enumerate(lines, 1) if s.startswith(f"{key} =")), 1)
-            yield line, "_", text, [f"scene {key}"]
+    tables = [("", scene, ("title", "notes"))]
+    if isinstance(scene.get("exercise"), dict):  # an exercise's start scene: its [exercise] title and task
+        tables.append(("exercise ", scene["exercise"], ("title", "task")))
+    for what, table, keys in tables:
+        for key in keys:
+            text = table.get(key)
+            if isinstance(text, str) and text:
+                line = next((n for n, s in enumerate(lines, 1) if s.startswith(f"{key} =")), 1)
+                yield line, "_", text, [f"{what or 'scene '}{key}"]

@@ -22,6 +22,7 @@ MIN_EDITORS_PX = 330.0
 MAX_EDITORS_PX = 460.0  # beyond this the code panel takes the width
 VIEWS_SHARE = 0.52  # of what the code leaves, the views' part (the editors get the rest)
 INSPECTOR_RATIO = 0.42  # of the center column's height
+LESSONS_RATIO = 0.45  # of the right column's height: the Lessons panel above the editors
 
 
 def code_columns(scene: Scene) -> int:
@@ -57,4 +58,5 @@ def docking_splits(width: float, scene: Scene) -> list:
         hello_imgui.DockingSplit("LeftSpace", "WorldSpace", imgui.Dir.down, 0.5),
         hello_imgui.DockingSplit("MainDockSpace", "RightSpace", imgui.Dir.right, editors),
         hello_imgui.DockingSplit("MainDockSpace", "InspectorSpace", imgui.Dir.down, INSPECTOR_RATIO),
+        hello_imgui.DockingSplit("RightSpace", "LessonSpace", imgui.Dir.up, LESSONS_RATIO),
     ]

@@ -107,6 +107,10 @@ class App:
         if self.slot is None:
             self._autosave_off(problem or _("no autosave slot in {path} could be locked").format(path=self.config))
         self.autosave_path = self.slot.path if self.slot is not None else None
+        from .course import Course
+
+        self.course = self.ui.course = Course(None if problem else self.config)
+        self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -210,7 +214,7 @@ class App:
             self.ui.pending_open = {"path": path, "scene": scene, "save_to": self.doc.path if has_file else ""}
             self.ui.popup = UNSAVED
             return False
-        return self._open_scene(scene, path)
+        return self.open_scene(scene, path)
 
     def answer_unsaved(self, choice: str, save_path: str | None = None) -> bool:
         """The answer to :data:`UNSAVED`: "save" (to ``save_path`` or the open file), "discard" or "cancel"."""
@@ -222,9 +226,9 @@ class App:
             self.ui.pending_open = pending  # not saved: ask again
             self.ui.popup = UNSAVED
             return False
-        return self._open_scene(pending["scene"], pending["path"])
+        return self.open_scene(pending["scene"], pending["path"])
 
-    def _open_scene(self, scene: Scene, path: str) -> bool:
+    def open_scene(self, scene: Scene, path: str) -> bool:
         # an imported C program is never the file Save writes: Save asks, offering PROGRAM.toml
         self.doc.open(scene, None if is_c_program(path) else path)
         self._autosaved_changes = self.doc.changes
@@ -345,6 +349,8 @@ class App:
 
     # -- requests from panels --------------------------------------------------
     def _do_requests(self) -> None:
+        from . import course_view
+
         reqs, self.ui.requests = self.ui.requests, []
         for cmd, *args in reqs:
             if commands.run(self, cmd, *args):
@@ -387,6 +393,8 @@ class App:
                 self.sweep.cancel()
             elif cmd == "auto_tessellation":
                 self.auto_tessellation(args[0])
+            elif cmd in course_view.COMMANDS:
+                course_view.do(self, cmd, *args)
             elif cmd == "pick":
                 from .picking import pick
 
@@ -425,14 +433,14 @@ class App:
         try:
             more = sweep.step()
         finally:
-            self._restore_gl()
+            self.restore_gl()
         if not more:
             self.sweep = None
             self._set_idling(True)
             acc = self.ui.accuracy
             self.ui.status = acc.error or _("measured {n} settings and the current one").format(n=len(acc.rows))
 
-    def _restore_gl(self) -> None:
+    def restore_gl(self) -> None:
         import moderngl
 
         self.ctx.screen.use()
@@ -454,7 +462,7 @@ class App:
             self.ui.status = f"auto: {e}"
             return False
         finally:
-            self._restore_gl()
+            self.restore_gl()
         edits = [Edit(f"objects[{index}]", obj, new)]
         if state != scene.state:
             edits.append(Edit("state", scene.state, state))
@@ -515,6 +523,11 @@ class App:
         arrows = ins["arrows"] if ins else None
         self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows,
                                              self.ui.world_glyphs)
+        from . import course_view
+
+        target = course_view.target_texture(self)
+        if target is not None:
+            self.ui.textures["target"] = target
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()
@@ -535,6 +548,9 @@ class App:
             self.sweep.cancel()
             self.sweep = None
         if self.views is not None:
+            from . import course_view
+
+            course_view.release(self)
             self.views.release()
             self.views = None
         if self.slot is not None:
@@ -611,7 +627,7 @@ class App:
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
         from . import layout
-        from .panels import chart, code, editors, inspector, views as view_panels
+        from .panels import chart, code, editors, inspector, lessons, views as view_panels
 
         rp = hello_imgui.RunnerParams()
         rp.app_window_params.window_title = _("OpenGL Lighting Tutor")
@@ -673,6 +689,7 @@ class App:
             hello_imgui.DockableWindow(window_label(N_("Command manipulation")), "MainDockSpace", self._panel(code_panel)),
             hello_imgui.DockableWindow(window_label(N_("Editors")), "RightSpace", self._panel(editors.show)),
             hello_imgui.DockableWindow(window_label(N_("Why this color")), "InspectorSpace", self._panel(inspector.show)),
+            hello_imgui.DockableWindow(window_label(N_("Lessons")), "LessonSpace", self._panel(lessons.show)),
             # a tab behind the code (docked after it, so the code shows at start)
             hello_imgui.DockableWindow(window_label(N_("Speed vs accuracy")), "MainDockSpace", self._panel(chart.show)),
         ]
@@ -710,11 +727,17 @@ def window_language(lang: str | None, config: Path) -> str:
 
 
 def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False,
-        lang: str | None = None) -> int:
+        lang: str | None = None, lesson: int | None = None) -> int:
+    """The window on ``scene_arg`` (or, with ``lesson``, at that lesson with its scene)."""
     msg = no_display_message()
     if msg:
         print(msg, file=sys.stderr)
         return 2
+    if lesson is not None:
+        app = App(load_scene("lightmaterial"), "lightmaterial", lang=window_language(lang, config_dir()))
+        app.ui.request("lesson", lesson)
+        app.run()
+        return 0
     scene, problems = read_scene(scene_arg)
     if scene is None:
         for p in problems:

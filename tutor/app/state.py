@@ -180,6 +180,7 @@ class Document:
         self.saved_scene: Scene = scene
         self.opened: Scene = scene  # the scene as it was opened (what reset goes back to)
         self.changes = 0  # bumped on every change (autosave watches it)
+        self.lock = None  # an exercise's check: Edit -> why it is refused (None: allowed); None: nothing locked
 
     @property
     def dirty(self) -> bool:
@@ -194,6 +195,10 @@ class Document:
         edits = [e for e in edits if e.path == WHOLE_SCENE or e.old != e.new or type(e.old) is not type(e.new)]
         if not edits:
             return True
+        locked = [p for p in (self.lock(e) for e in edits) if p] if self.lock is not None else []
+        if locked:
+            self.error = "refused: " + "; ".join(locked)
+            return False
         try:
             new = apply_edits(self.scene, edits)
         except EditRefused as err:
@@ -395,6 +400,9 @@ class UiState:
     about: dict = field(default_factory=dict)  # "About": versions, the GL renderer, where files go
     number_drag: Any = None  # a tutor.app.gesture.NumberDrag while a code number is pressed
     world_glyphs: frozenset | None = None  # the world view's glyphs shown (tutor.render.glyphs.GLYPHS); None: all
+    course: Any = None  # a tutor.app.course.Course: the lesson, its step, the exercise and its result
+    highlight: tuple[str, ...] = ()  # field paths whose widgets are outlined (a lesson's step)
+    scroll_to: str | None = None  # a field the command panel scrolls into view once
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

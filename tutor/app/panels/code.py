@@ -12,7 +12,7 @@ from ...scene import Scene
 from .. import messages
 from ..state import Edit, UiState
 from .menus import code_menu
-from .widgets import COMMENT, ERROR, NumberSpec, code_number, hint, pop_code_style, push_code_style
+from .widgets import COMMENT, ERROR, NumberSpec, code_number, hint, outline, pop_code_style, push_code_style
 
 _CACHE: dict = {"scene": None, "columns": None, "lines": [], "specs": {}}
 
@@ -91,6 +91,14 @@ def _line(scene: Scene, ui: UiState, line, edits: list[Edit]) -> None:
                 edits.append(e)
 
 
+def _scroll_to(lines, field: str) -> None:
+    """Scroll the listing so that the first line holding ``field`` (or a number under it) is in view."""
+    for k, (_comment, items) in enumerate(lines):
+        if any(f is not None and (f == field or f.startswith(field + "[")) for _text, f in items):
+            imgui.set_scroll_y(max(0.0, (k - 3) * imgui.get_text_line_height_with_spacing()))
+            return
+
+
 def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     edits: list[Edit] = []
     if ui.error:
@@ -110,6 +118,7 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
             new = "eye" if light.frame == "world" else "world"
             edits.append(Edit(f"lights[{i}].frame", light.frame, new))
             ui.selected_light = i
+        outline(ui, f"lights[{i}].frame")
         imgui.set_item_tooltip(_("Move this light's glLightfv(GL_POSITION) before or after gluLookAt: "
                                  "before, the light moves with the eye; after, it stays put in the world. "
                                  "Key S swaps the selected light (the last one clicked here or chosen in the "
@@ -126,6 +135,9 @@ def show(scene: Scene, ui: UiState, mono_font=None) -> list[Edit]:
     goto = code_menu(ui, lines)
     if goto is not None:
         imgui.set_scroll_y(goto * imgui.get_text_line_height_with_spacing())
+    if ui.scroll_to is not None:
+        _scroll_to(lines, ui.scroll_to)
+        ui.scroll_to = None
     # Only the lines in view are submitted (every line is one text line high):
     # teapots' code is 350 lines, of which about 40 show.
     clipper = imgui.ListClipper()
