@@ -131,7 +131,9 @@ def test_tutor_keeps_the_rule(rule):
 
 def test_the_graph_sees_the_tutor():
     graph = import_graph(ROOT)
-    assert Use("tutor.render.renderer", "tutor.shaders.variants", None, 23) in graph  # `from ..shaders import variants`
+    source = (ROOT / "tutor" / "render" / "renderer.py").read_text(encoding="utf-8").splitlines()
+    line = source.index("from ..shaders import variants") + 1
+    assert Use("tutor.render.renderer", "tutor.shaders.variants", None, line) in graph
     assert any(u.importer == "tutor.app.main" and u.target == "tutor.app.view_targets" for u in graph)  # in a method
     assert any(u.importer.startswith("tutor.app.panels") and u.target.startswith("imgui_bundle") for u in graph)
 

@@ -43,7 +43,7 @@ from tutor.scene import (
     scene_from_dict,
     set_path,
 )
-from tutor.scene.model import SHAPE_ARGS
+from tutor.scene.model import SHAPE_ARG_INFO, SHAPE_ARGS
 
 PRESET_SCENES = sorted(presets.scene_names())
 PRESET_FILES = {name: presets.scene_path(name) for name in PRESET_SCENES}
@@ -94,7 +94,13 @@ def rich_scene(rng: np.random.Generator) -> Scene:
     for shape, arg_defs in SHAPE_ARGS.items():
         args = []
         for name, default in arg_defs:
-            if isinstance(default, int):
+            if isinstance(default, bool):
+                args.append((name, bool(rng.random() < 0.5)))
+            elif isinstance(default, str):  # an OBJ model's path and choices
+                # a scene read from a file holds its OBJ paths absolute (the reader joins them to its folder)
+                choices = SHAPE_ARG_INFO[name].choice_values or ("/models/a b.obj", "/abs/m.obj", '/q"uote.obj')
+                args.append((name, choices[int(rng.integers(len(choices)))]))
+            elif isinstance(default, int):
                 args.append((name, int(rng.integers(2, 60))))
             else:
                 args.append((name, float(rng.uniform(0.01, 3.0))))
@@ -293,7 +299,7 @@ def test_material_defaults():
 
 @pytest.mark.parametrize("shape", sorted(SHAPE_ARGS))
 def test_front_face_default_teapot_cw_others_ccw(shape):
-    extra = "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n" if shape == "triangles" else ""
+    extra = {"triangles": "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n", "obj": "path = 'm.obj'\n"}.get(shape, "")
     s = parse_scene(f"[[objects]]\nshape = '{shape}'\n{extra}")
     assert s.objects[0].front_face == ("cw" if shape == "teapot" else "ccw")
     assert Object(shape=shape).front_face == ("cw" if shape == "teapot" else "ccw")

@@ -65,11 +65,25 @@ def _load(name: str):
         return None
 
 
+def _model_warnings(scene, command: str) -> bool:
+    """Print the warnings of the scene's OBJ models (a missing .mtl); False, after one line, if
+    a model cannot be read."""
+    from .geometry import GeometryError, model_warnings
+
+    try:
+        for w in model_warnings(scene):
+            print(f"tutor {command}: warning: {w}", file=sys.stderr)
+    except GeometryError as e:
+        print(f"tutor {command}: {e}", file=sys.stderr)
+        return False
+    return True
+
+
 def _cmd_render(args: argparse.Namespace) -> int:
     from .render import RenderError
 
     scene = _load(args.scene)
-    if scene is None:
+    if scene is None or not _model_warnings(scene, "render"):
         return 1
     try:
         from .render.headless import render_scene, save_png
@@ -114,7 +128,7 @@ def _cmd_export_c(args: argparse.Namespace) -> int:
     from .scene import atomic_write
 
     scene = _load(args.scene)
-    if scene is None:
+    if scene is None or not _model_warnings(scene, "export-c"):
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")

@@ -21,13 +21,14 @@ quoting).
 
 from __future__ import annotations
 
+import os
 import re
 from typing import NamedTuple
 
 import numpy as np
 
 from ..scene import Material, Object, Scene, presets
-from ..scene.fields import described, info
+from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
 from . import cfmt
 
@@ -402,6 +403,10 @@ class _Gen:
             d, body = self._triangles(i, obj)
             decls += d
             lines += body
+        elif obj.shape == "obj":
+            d, body = self._obj(i, obj)
+            decls += d
+            lines += body
         else:
             args = []
             for name, value in obj.args:
@@ -461,6 +466,57 @@ class _Gen:
             body.append([_t(f"        glColor4fv({p}_colors[k]);")])
         body += [[_t(f"        glVertex3fv({p}_vertices[k]);")], [_t("    }")], [_t("    glEnd();")], [_t("}")]]
         return decls, body
+
+    def _obj(self, i: int, obj: Object) -> tuple[list, list]:
+        """An OBJ model as static arrays (the corners as glm prepares them, shared where
+        position and normal agree) and one glBegin/glEnd per material group, so the
+        program needs no file beside it."""
+        from .. import geometry
+
+        model = geometry.object_model(obj)
+        mesh = model.mesh
+        rows = np.hstack([mesh.positions, mesh.normals])
+        table, index = np.unique(rows, axis=0, return_inverse=True)
+        index = index.reshape(-1)
+        p = self.names.prefix(f"obj{i}", ("vertices", "normals", "index"))
+        a = obj.arg_dict
+        name = os.path.basename(str(a["path"]))
+        decls = [_comment(f"objects[{i}]: {name}, {mesh.triangle_count} triangles, {len(table)} vertices, read as "
+                          f"glm reads it (normals {a['normals']}, smoothing angle {fmt_number(a['smoothing_angle'])}, "
+                          f"unitize {'on' if a['unitize'] else 'off'}, materials {a['materials']})")]
+        for label, cols in (("vertices", slice(0, 3)), ("normals", slice(3, 6))):
+            decls.append([_t(f"static const GLfloat {p}_{label}[{len(table)}][3] = {{")])
+            decls += [[_t("    { " + ", ".join(cfmt.c_float(x) for x in row[cols]) + " },")] for row in table]
+            decls.append([_t("};")])
+        decls.append([_t(f"static const unsigned int {p}_index[{len(index)}] = {{")])
+        decls += [[_t("    " + ", ".join(str(int(k)) for k in index[j:j + 16]) + ",")] for j in range(0, len(index), 16)]
+        decls.append([_t("};")])
+        body = [[_t("{")], [_t("    int k;")]]
+        for n, g in enumerate(model.groups):
+            if g.material is not None or n > 0:  # a group after another sets its material again
+                body.append([_t("    ")] + _comment(f"usemtl {g.name}: {g.count} triangles" if g.name else
+                                                   f"no usemtl: {g.count} triangles, the object's material"))
+                body += [[_t("    ")] + line for line in self._obj_group_material(p, n, g, i, decls)]
+            first, last = 3 * g.first, 3 * (g.first + g.count)
+            body += [[_t("    glBegin(GL_TRIANGLES);")],
+                     [_t(f"    for (k = {first}; k < {last}; k++) {{")],
+                     [_t(f"        glNormal3fv({p}_normals[{p}_index[k]]);")],
+                     [_t(f"        glVertex3fv({p}_vertices[{p}_index[k]]);")],
+                     [_t("    }")], [_t("    glEnd();")]]
+        body.append([_t("}")])
+        return decls, body
+
+    def _obj_group_material(self, p: str, n: int, g, i: int, decls: list) -> list:
+        """The glMaterialfv calls of one OBJ group (glmDraw: GL_FRONT_AND_BACK), declaring its arrays."""
+        if g.material is None:
+            return self.object_material_calls(i)
+        q = self.names.prefix(f"{p}_mtl{n}", tuple(param for param, _ in _MAT_PARAMS) + ("shininess",))
+        mat = g.material
+        decls += [_array("GLfloat", f"{q}_{param}", getattr(mat, param), None) for param, _ in _MAT_PARAMS]
+        decls.append([_t(f"GLfloat {q}_shininess[] = {{ "), _f(mat.shininess, None), _t(" };")])
+        lines = [_call("glMaterialfv", "GL_FRONT_AND_BACK", gl, f"{q}_{param}") for param, gl in _MAT_PARAMS]
+        lines.append(_call("glMaterialfv", "GL_FRONT_AND_BACK", info(Material, "shininess").gl, f"{q}_shininess"))
+        return lines
 
     # -- init() state ---------------------------------------------------------------------
     def state_lines(self) -> list:

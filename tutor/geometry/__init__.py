@@ -24,9 +24,10 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from . import glut, platonic, teapot_bezier as _teapot
-from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS
+from . import glut, obj, platonic, teapot_bezier as _teapot
+from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS, Object, Scene
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh, check_float, check_int, check_triangle_budget
+from .obj import ObjError, ObjGroup, ObjModel, shipped_models
 
 __all__ = [
     "DEFAULTS",
@@ -34,6 +35,9 @@ __all__ = [
     "SHAPES",
     "GeometryError",
     "Mesh",
+    "ObjError",
+    "ObjGroup",
+    "ObjModel",
     "cache_clear",
     "cache_info",
     "cone",
@@ -42,8 +46,13 @@ __all__ = [
     "dodecahedron",
     "icosahedron",
     "mesh_for",
+    "model_warnings",
+    "obj",
+    "object_mesh",
+    "object_model",
     "octahedron",
     "rhombic_dodecahedron",
+    "shipped_models",
     "sphere",
     "teapot",
     "tetrahedron",
@@ -52,7 +61,8 @@ __all__ = [
 ]
 
 #: The tutor's default arguments per shape, in GLUT's argument order (the scene's own table).
-DEFAULTS: dict[str, dict[str, float | int]] = {shape: dict(args) for shape, args in SHAPE_ARGS.items() if shape != "triangles"}
+DEFAULTS: dict[str, dict[str, float | int]] = {
+    shape: dict(args) for shape, args in SHAPE_ARGS.items() if shape not in ("triangles", "obj")}
 
 
 # --- argument normalization: (shape, args) -> canonical cache key ----------
@@ -175,6 +185,36 @@ def mesh_for(shape: str, **args: Any) -> Mesh:
         )
     merged = {**DEFAULTS[shape], **args}
     return _solid(shape, tuple(merged[name] for name in DEFAULTS[shape]))
+
+
+def object_model(o: Object) -> ObjModel:
+    """The prepared OBJ model of a ``shape = "obj"`` object (cached until its file changes).
+
+    Its triangle count, ``len(model.mesh.indices)``, is checked against
+    :data:`MAX_TRIANGLES` while the file is read.
+    """
+    a = o.arg_dict
+    return obj.load_obj(a["path"], a["normals"], a["smoothing_angle"], a["unitize"], a["materials"])
+
+
+def model_warnings(scene: Scene) -> list[str]:
+    """The warnings of the scene's OBJ models (a missing .mtl, an unknown usemtl), each model read.
+
+    Raises
+    ------
+    GeometryError
+        A model cannot be read (``FILE:LINE: what``).
+    """
+    return [w for o in scene.objects if o.shape == "obj" for w in object_model(o).warnings]
+
+
+def object_mesh(o: Object) -> Mesh:
+    """The mesh a scene object draws: its GLUT solid, its own triangles or its OBJ model."""
+    if o.shape == "triangles":
+        return triangles(vertices=o.vertices, normals=o.normals, colors=o.colors)
+    if o.shape == "obj":
+        return object_model(o).mesh
+    return mesh_for(o.shape, **o.arg_dict)
 
 
 def cache_info():

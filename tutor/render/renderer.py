@@ -12,12 +12,14 @@ dragged rebuilds uniform values only.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import moderngl
 import numpy as np
 
-from ..geometry import GeometryError, mesh_for
+from ..geometry import GeometryError, object_mesh, object_model
+from ..geometry import obj as obj_file
 from ..lighting import transforms
 from ..scene import Object, Scene, object_materials
 from ..shaders import variants
@@ -36,26 +38,38 @@ class RenderError(RuntimeError):
     """A scene the renderer cannot draw, or a GL failure; the message says which."""
 
 
-def _object_mesh(obj: Object):
-    if obj.shape == "triangles":
-        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-    return mesh_for(obj.shape, **obj.arg_dict)
+def _parts(scene: Scene, index: int, count: int) -> list[tuple[Scene, int, int]]:
+    """(the scene whose object ``index`` has the part's material, first triangle, triangles)
+    for each part of an object drawn with its own material: an OBJ model's .mtl groups."""
+    obj = scene.objects[index]
+    if obj.shape != "obj" or obj.arg("materials") != "mtl":
+        return [(scene, 0, count)]
+    out = []
+    for g in object_model(obj).groups:
+        s = scene
+        if g.material is not None:
+            objects = list(scene.objects)
+            objects[index] = dataclasses.replace(obj, material=g.material, back_material=None)
+            s = dataclasses.replace(scene, objects=tuple(objects))
+        out.append((s, g.first, g.count))
+    return out
 
 
-def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0) -> int:
-    """Draw an indexed triangle list, with a glFlush every FLUSH_TRIANGLES triangles
-    (a big mesh in runs of that many, in order: the same picture).  ``unflushed``
-    counts the triangles drawn since the last flush; the new count is returned."""
+def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0, first: int = 0) -> int:
+    """Draw an indexed triangle list (from triangle ``first``), with a glFlush every
+    FLUSH_TRIANGLES triangles (a big mesh in runs of that many, in order: the same
+    picture).  ``unflushed`` counts the triangles drawn since the last flush; the
+    new count is returned."""
     if triangles <= 2 * FLUSH_TRIANGLES:
-        vao.render(moderngl.TRIANGLES)
+        vao.render(moderngl.TRIANGLES, vertices=3 * triangles, first=3 * first)
         unflushed += triangles
         if unflushed >= FLUSH_TRIANGLES:  # let llvmpipe rasterize these while the next are binned
             gl_flush()
             unflushed = 0
         return unflushed
-    for first in range(0, triangles, FLUSH_TRIANGLES):
-        n = min(FLUSH_TRIANGLES, triangles - first)
-        vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * first)
+    for start in range(0, triangles, FLUSH_TRIANGLES):
+        n = min(FLUSH_TRIANGLES, triangles - start)
+        vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * (first + start))
         gl_flush()
     return 0
 
@@ -63,6 +77,8 @@ def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0
 def _mesh_key(obj: Object):
     if obj.shape == "triangles":
         return ("triangles", obj.vertices, obj.normals, obj.colors)
+    if obj.shape == "obj":  # a new mesh when the file changes
+        return (obj.shape, obj.args, obj_file.file_stamp(obj.arg("path")))
     return (obj.shape, obj.args)
 
 
@@ -97,11 +113,11 @@ class _GpuMesh:
 class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
-    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles")
+    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first")
 
-    def __init__(self, vao, uniforms, values, front_face, triangles: int = 0) -> None:
+    def __init__(self, vao, uniforms, values, front_face, triangles: int = 0, first: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
-        self.triangles = triangles
+        self.triangles, self.first = triangles, first
 
 
 class _Uniforms:
@@ -168,7 +184,7 @@ class Renderer:
         gm = self.meshes.get(key)
         if gm is None:
             try:
-                gm = _GpuMesh(self.ctx, _object_mesh(obj))
+                gm = _GpuMesh(self.ctx, object_mesh(obj))
             except GeometryError as e:
                 raise RenderError(f"cannot build {obj.shape}: {e}") from None
             self.meshes[key] = gm
@@ -182,6 +198,7 @@ class Renderer:
         lights = tuple((L.id, L.ambient, L.diffuse, L.specular)
                        for L in sorted(scene.lights, key=lambda L: L.id) if L.enabled)
         self._objects = [self._object_uniforms(scene, i, lights) for i in range(len(scene.objects))]
+        self._lights = lights
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
@@ -268,7 +285,7 @@ class Renderer:
             if item.front_face != front_face:
                 ctx.front_face = front_face = item.front_face
             t0 = time.perf_counter()
-            unflushed = render_flushed(item.vao, item.triangles, unflushed)
+            unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
             self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
@@ -300,9 +317,10 @@ class Renderer:
                 key = variants.key_for(scene, obj, gm.cbo is not None, term, term_light)
                 self._keys[(index, term, term_light)] = key
             prog = self.program(key)
-            slots, modelview = self._objects[index]
-            items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
-                               {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, gm.count // 3))
+            for part, first, count in _parts(scene, index, gm.count // 3):
+                slots, modelview = self._objects[index] if part is scene else self._object_uniforms(part, index, self._lights)
+                items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
+                                   {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first))
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 

@@ -112,8 +112,9 @@ def _kind(value: Any) -> str:
 class _Reader:
     """Walks a parsed TOML document, converting and collecting problems."""
 
-    def __init__(self) -> None:
+    def __init__(self, base_dir: str | None = None) -> None:
         self.problems: list[Problem] = []
+        self.base_dir = base_dir  # the scene file's folder: OBJ paths are relative to it
 
     def problem(self, path: str, message: str) -> None:
         self.problems.append(Problem(path, message))
@@ -508,7 +509,22 @@ def _read_shape_arg(r: _Reader, shape: str, name: str, value: Any, path: str) ->
     info = SHAPE_ARG_INFO[name]
     if info.kind == "int":
         return r.integer(value, path, MIN_TESSELLATION.get((shape, name), 1), MAX_TESSELLATION)
+    if name == "path":
+        return _read_obj_path(r, value, path)
     return _read_value(r, info, value, path)
+
+
+def _read_obj_path(r: _Reader, value: Any, path: str) -> str | None:
+    """An OBJ model's path, made absolute against the scene file's folder (when there is one)."""
+    text = r.string(value, path, max_len=4096)
+    if text is None:
+        return None
+    if not text.strip():
+        r.problem(path, "empty; the .obj file, relative to the scene file")
+        return None
+    if r.base_dir is not None and not os.path.isabs(text):
+        text = os.path.normpath(os.path.join(r.base_dir, text))
+    return text
 
 
 def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Material]) -> Object | None:
@@ -536,6 +552,8 @@ def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Ma
             if v is not None:
                 args.append((name, v))
     kw["args"] = tuple(args)
+    if shape == "obj" and "path" not in t:
+        r.problem(f"{path}.path", "missing; an obj object needs the .obj file, relative to the scene file")
     if "transform" in t:
         kw["transform"] = _read_transform(r, t["transform"], f"{path}.transform")
     for key in ("material", "back_material"):
@@ -587,12 +605,15 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
         kw[key] = tuple(vals)
 
 
-def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | None, list[Problem]]:
+def scene_from_dict(doc: Any, require_format: bool = False,
+                    base_dir: str | os.PathLike | None = None) -> tuple[Scene | None, list[Problem]]:
     """Validate a parsed TOML document and build the scene.
 
+    ``base_dir``: the scene file's folder; an OBJ object's relative ``path`` is
+    made absolute against it (None: paths are kept as written).
     Returns ``(scene, [])`` or ``(None, problems)``.
     """
-    r = _Reader()
+    r = _Reader(None if base_dir is None else os.path.abspath(base_dir))
     t = r.table(doc, "", TOP_KEYS)
     if t is None:
         return None, r.problems
@@ -646,8 +667,9 @@ def scene_from_dict(doc: Any, require_format: bool = False) -> tuple[Scene | Non
     return Scene(**{k: v for k, v in kw.items() if v is not None}), []
 
 
-def parse_scene(text: str | bytes, source: str = "<scene>") -> Scene:
-    """Parse TOML text into a scene, or raise :class:`SceneError`."""
+def parse_scene(text: str | bytes, source: str = "<scene>", base_dir: str | os.PathLike | None = None) -> Scene:
+    """Parse TOML text into a scene, or raise :class:`SceneError` (``base_dir``: see
+    :func:`scene_from_dict`)."""
     if isinstance(text, bytes):
         if len(text) > MAX_FILE_BYTES:
             raise SceneError(source, [Problem("", f"file is {len(text)} bytes; the limit is {MAX_FILE_BYTES}")])
@@ -663,7 +685,7 @@ def parse_scene(text: str | bytes, source: str = "<scene>") -> Scene:
         raise SceneError(source, [Problem("", "not valid TOML: an integer with too many digits")]) from None
     except RecursionError:
         raise SceneError(source, [Problem("", "not valid TOML: nested too deeply")]) from None
-    scene, problems = scene_from_dict(doc)
+    scene, problems = scene_from_dict(doc, base_dir=base_dir)
     if problems:
         raise SceneError(source, problems)
     assert scene is not None
@@ -705,7 +727,7 @@ def load_scene(path_or_preset: str | os.PathLike) -> Scene:
             raise SceneError(source, [Problem("", f"file is more than {MAX_FILE_BYTES} bytes; the limit is {MAX_FILE_BYTES}")])
     except OSError as e:
         raise SceneError(source, [Problem("", f"cannot be read: {e.strerror or e}")]) from None
-    return parse_scene(data, source)
+    return parse_scene(data, source, base_dir=path.parent)
 
 
 # -- writing -------------------------------------------------------------------
@@ -756,10 +778,21 @@ def _write_state(st: State) -> dict[str, Any]:
     return out
 
 
-def _write_object(o: Object) -> dict[str, Any]:
+def _relative_path(text: str, base_dir: str | None) -> str:
+    """An OBJ path as the file at ``base_dir`` writes it: relative to it where it can be (a
+    relative path not read from a file is taken from the working folder)."""
+    if base_dir is None:
+        return text
+    try:
+        return Path(os.path.relpath(os.path.abspath(text), base_dir)).as_posix()
+    except ValueError:  # another drive (Windows)
+        return text
+
+
+def _write_object(o: Object, base_dir: str | None = None) -> dict[str, Any]:
     d: dict[str, Any] = {"shape": o.shape}
     for name, value in o.args:
-        d[name] = _write_value(SHAPE_ARG_INFO[name], value)
+        d[name] = _relative_path(value, base_dir) if name == "path" else _write_value(SHAPE_ARG_INFO[name], value)
     if o.shape == "triangles":
         d["vertices"] = [_vec(v) for v in o.vertices]
         if o.normals is not None:
@@ -776,8 +809,12 @@ def _write_object(o: Object) -> dict[str, Any]:
     return d
 
 
-def scene_to_dict(scene: Scene) -> dict[str, Any]:
-    """The scene as a TOML-ready dict; every field written, so files are explicit."""
+def scene_to_dict(scene: Scene, base_dir: str | os.PathLike | None = None) -> dict[str, Any]:
+    """The scene as a TOML-ready dict; every field written, so files are explicit.
+
+    ``base_dir``: the folder of the file it goes to; OBJ paths are written
+    relative to it (None: as they are)."""
+    base = None if base_dir is None else os.path.abspath(base_dir)
     doc: dict[str, Any] = {"format": FORMAT_VERSION}
     for key in ("title", "notes"):
         if getattr(scene, key):
@@ -794,12 +831,12 @@ def scene_to_dict(scene: Scene) -> dict[str, Any]:
     if scene.materials:
         doc["materials"] = {name: _write_fields(m) for name, m in scene.materials}
     if scene.objects:
-        doc["objects"] = [_write_object(o) for o in scene.objects]
+        doc["objects"] = [_write_object(o, base) for o in scene.objects]
     return doc
 
 
-def dumps_scene(scene: Scene) -> str:
-    return tomli_w.dumps(scene_to_dict(scene))
+def dumps_scene(scene: Scene, base_dir: str | os.PathLike | None = None) -> str:
+    return tomli_w.dumps(scene_to_dict(scene, base_dir))
 
 
 def atomic_write(path: str | os.PathLike, data: bytes) -> None:
@@ -846,5 +883,5 @@ def atomic_write(path: str | os.PathLike, data: bytes) -> None:
 
 
 def save_scene(scene: Scene, path: str | os.PathLike) -> None:
-    """Write the scene atomically (see :func:`atomic_write`)."""
-    atomic_write(path, dumps_scene(scene).encode("utf-8"))
+    """Write the scene atomically (see :func:`atomic_write`); OBJ paths relative to its folder."""
+    atomic_write(path, dumps_scene(scene, os.path.dirname(os.path.abspath(path))).encode("utf-8"))

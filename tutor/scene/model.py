@@ -306,7 +306,8 @@ class Transform:
 
 
 # Shape name -> ordered (argument, default) pairs, as GLUT names them.
-SHAPE_ARGS: dict[str, tuple[tuple[str, float | int], ...]] = {
+ArgValue = float | int | str | bool
+SHAPE_ARGS: dict[str, tuple[tuple[str, ArgValue], ...]] = {
     "sphere": (("radius", 1.0), ("slices", 20), ("stacks", 16)),
     "cube": (("size", 1.0),),
     "cone": (("base", 1.0), ("height", 1.0), ("slices", 20), ("stacks", 16)),
@@ -319,7 +320,11 @@ SHAPE_ARGS: dict[str, tuple[tuple[str, float | int], ...]] = {
     "icosahedron": (),
     "rhombic_dodecahedron": (),
     "triangles": (),
+    # A Wavefront OBJ model, prepared as Nate Robins' glm.c prepares it (tutor.geometry.obj).
+    "obj": (("path", ""), ("normals", "smooth"), ("smoothing_angle", 90.0), ("unitize", True), ("materials", "mtl")),
 }
+#: The arguments of shape = "obj" that are file-level choices, not GLUT numbers.
+OBJ_ARGS = tuple(name for name, _ in SHAPE_ARGS["obj"])
 INT_ARGS = frozenset({"slices", "stacks", "sides", "rings"})
 _TESSELLATION_HELP = ("GLUT tessellation: more pieces, smoother silhouettes and highlights (Gouraud "
                       "shading interpolates between the vertices).")
@@ -330,6 +335,27 @@ SHAPE_ARG_INFO: dict[str, FieldInfo] = {
     **{name: FieldInfo(kind="number", gl=f"glutSolid* {name}", label=name.replace("_", " "), range=POSITIVE,
                        no_default="(the program's)", help=f"GLUT's {name.replace('_', ' ')} argument.")
        for name in ("radius", "size", "base", "height", "inner_radius", "outer_radius")},
+    "path": FieldInfo(kind="text", gl="glmReadOBJ", label="path", no_default="(required)",
+                      help="The .obj file, relative to the scene file (or absolute). Its .mtl files (mtllib) "
+                           "are read from beside it."),
+    "normals": FieldInfo(kind="choice", gl="glmFacetNormals / glmVertexNormals", label="normals",
+                         choices=(("file", "the file's vn"), ("facet", "glmFacetNormals"),
+                                  ("smooth", "glmVertexNormals")),
+                         help="file: the normals the file gives (vn); facet: each triangle's own normal "
+                              "(glmFacetNormals, faceted whatever the shade model); smooth: each corner averages "
+                              "the facet normals around its vertex within the smoothing angle (glmVertexNormals)."),
+    "smoothing_angle": FieldInfo(kind="number", gl="glmVertexNormals angle", label="smoothing angle",
+                                 range=Range(lo=0.0, hi=180.0), speed=0.5,
+                                 help="glmVertexNormals(model, angle): facets meeting at more than this angle "
+                                      "(degrees) keep a hard edge; Nate's tutors use 90."),
+    "unitize": FieldInfo(kind="bool", gl="glmUnitize", label="unitize",
+                         help="glmUnitize: move the model's bounding box to the origin and scale it to fit "
+                              "[-1, 1], as Nate's tutors do; off, the file's coordinates are drawn as they are."),
+    "materials": FieldInfo(kind="choice", gl="glmDraw GLM_MATERIAL", label="materials",
+                           choices=(("mtl", "GLM_MATERIAL"), ("object", "")),
+                           help="mtl: each usemtl group is drawn with its .mtl material (Ka, Kd, Ks, Ke, Ns, d as "
+                                "glMaterialfv(GL_FRONT_AND_BACK, ...), Ns / 1000 * 128 as GL_SHININESS); "
+                                "object: the whole model takes this object's material."),
 }
 # GLUT's smallest accepted tessellation per argument and shape: freeglut 3.x
 # generates nothing for a sphere with slices == 0 or stacks < 2, a cone or a
@@ -349,16 +375,18 @@ MAX_TESSELLATION = 4096
 
 @dataclass(frozen=True)
 class Object:
-    """One glutSolid* call (or a triangle list) with its transforms and materials.
+    """One glutSolid* call (or a triangle list, or an OBJ model) with its transforms and materials.
 
     ``args`` holds the GLUT arguments as ``(name, value)`` pairs in GLUT's
-    order (see :data:`SHAPE_ARGS`); :meth:`arg` reads one.  ``material`` and
+    order (see :data:`SHAPE_ARGS`), or an OBJ model's path and options
+    (:data:`OBJ_ARGS`: the path as the file was read, resolved against the
+    scene file's folder by the reader); :meth:`arg` reads one.  ``material`` and
     ``back_material`` are a name (the scene's ``[materials]`` or a preset) or an
     inline :class:`Material`; ``material`` None means GL's default material.
     """
 
     shape: str = "sphere"
-    args: tuple[tuple[str, float | int], ...] = ()
+    args: tuple[tuple[str, ArgValue], ...] = ()
     transform: tuple[Transform, ...] = ()
     material: str | Material | None = None
     back_material: str | Material | None = None
@@ -385,14 +413,14 @@ class Object:
             full = tuple((name, given.get(name, default)) for name, default in SHAPE_ARGS[self.shape])
             object.__setattr__(self, "args", full)
 
-    def arg(self, name: str) -> float | int:
+    def arg(self, name: str) -> ArgValue:
         for key, value in self.args:
             if key == name:
                 return value
         raise KeyError(f"{self.shape} has no argument {name!r}")
 
     @property
-    def arg_dict(self) -> dict[str, float | int]:
+    def arg_dict(self) -> dict[str, ArgValue]:
         return dict(self.args)
 
 

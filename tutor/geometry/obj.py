@@ -1,0 +1,407 @@
+"""Wavefront OBJ models, read and prepared as Nate Robins' glm.c prepares them.
+
+Written from a reading of glm.c (Nate Robins, 1997, the OBJ reader his
+lightposition and lightmaterial tutors use; copies of it are on GitHub with
+his name in the header). The facts taken from it, no code:
+
+- ``glmReadOBJ``: a polygon ``f a b c d ...`` becomes the fan
+  ``(a, b, c), (a, c, d), ...``; ``v``, ``v/t``, ``v//n`` and ``v/t/n``
+  references; ``usemtl`` picks the material, ``mtllib`` reads a .mtl file
+  beside the .obj.
+- ``glmReadMTL``: a material starts as ambient 0.2, diffuse 0.8, specular 0,
+  shininess 65; ``Ka`` / ``Kd`` / ``Ks`` set the colors and ``Ns`` (0..1000)
+  becomes ``GL_SHININESS = Ns / 1000 * 128``. glm reads no ``Ke`` or ``d``;
+  here ``Ke`` is GL_EMISSION and ``d`` (or ``Tr = 1 - d``) the alpha of
+  every color (GL's lit alpha is the diffuse alpha).
+- ``glmUnitize``: center the bounding box on the origin and scale by
+  ``2 / max(w, h, d)``, where glm's width is ``|max x| + |min x|`` (not
+  ``max - min``; kept, so a model lands where Nate's does).
+- ``glmFacetNormals``: ``normalize((v1 - v0) x (v2 - v0))`` per triangle.
+- ``glmVertexNormals(model, angle)``: each vertex takes its triangles in the
+  order glm lists them (last triangle first); the first is the reference,
+  and the facet normals whose dot product with the reference's is greater
+  than ``cos(angle)`` are summed and normalized into one normal for those
+  corners; every other corner keeps its triangle's facet normal.
+
+Everything is float32 as glm's GLfloat. Differences from glm, chosen: faces
+are drawn grouped by material in file order (glm draws its groups newest
+first); faces before any ``usemtl``, or naming a material the .mtl lacks,
+take the object's own material (glm: its default material, GL's default
+colors); a zero-area triangle gets the facet normal (0, 0, 0) (glm: 0/0).
+
+Bad input raises :class:`ObjError` with one line ``FILE:LINE: what``.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from ..scene import Material, presets
+from .mesh import MAX_TRIANGLES, GeometryError, Mesh
+
+#: Largest .obj or .mtl file read, in bytes.
+MAX_OBJ_BYTES = 256 * 1024 * 1024
+
+NORMALS = ("file", "facet", "smooth")
+MATERIALS = ("mtl", "object")
+
+_f32 = np.float32
+
+
+class ObjError(GeometryError):
+    """An OBJ or MTL file that cannot be read; the message is ``FILE:LINE: what``."""
+
+
+@dataclass(frozen=True)
+class ObjGroup:
+    """A run of triangles drawn with one material.
+
+    ``material`` None means the object's own material (no ``usemtl``, an
+    unknown name, ``materials = "object"`` or a missing .mtl).
+    """
+
+    name: str
+    material: Material | None
+    first: int
+    count: int
+
+
+@dataclass(frozen=True, eq=False)
+class ObjModel:
+    """An OBJ file made ready to draw: one mesh, its material runs, and warnings.
+
+    The mesh has three vertices per triangle (each corner its own normal, as
+    glm gives each corner its own normal index), triangles ``(3k, 3k+1, 3k+2)``
+    in draw order, front faces counter-clockwise.
+    """
+
+    mesh: Mesh
+    groups: tuple[ObjGroup, ...]
+    warnings: tuple[str, ...]
+
+
+@dataclass
+class _Parsed:
+    positions: list
+    normals: list
+    corners: list  # per triangle: ((v, n), (v, n), (v, n)), 0-based, n -1 if none
+    tri_material: list  # per triangle: material name or None
+    tri_line: list
+    mtllibs: list  # (name, line)
+    usemtl: dict  # material name -> the line of its first usemtl
+    texcoords: int = 0
+
+
+def _decode(data: bytes, source: str) -> str:
+    if len(data) > MAX_OBJ_BYTES:
+        raise ObjError(f"{source}: the file is more than {MAX_OBJ_BYTES:,} bytes, the limit")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise ObjError(f"{source}:{line}: not UTF-8 text (byte {e.start}); OBJ files are text") from None
+
+
+def _numbers(words: list[str], count: tuple[int, int], source: str, line: int, what: str) -> list[float]:
+    lo, hi = count
+    if not lo <= len(words) <= hi:
+        want = f"{lo}" if lo == hi else f"{lo} to {hi}"
+        raise ObjError(f"{source}:{line}: {what} needs {want} numbers, got {len(words)}")
+    out = []
+    for w in words:
+        try:
+            x = float(w)
+        except ValueError:
+            raise ObjError(f"{source}:{line}: {w!r} is not a number") from None
+        if not math.isfinite(x):
+            raise ObjError(f"{source}:{line}: {w} is not a finite number")
+        out.append(x)
+    return out
+
+
+_PLURAL = {"vertex": "vertices", "normal": "normals", "texture coordinate": "texture coordinates"}
+
+
+def _index(text: str, count: int, source: str, line: int, what: str) -> int:
+    """A 1-based (or negative, counted back from the last) OBJ index -> 0-based."""
+    try:
+        k = int(text)
+    except ValueError:
+        raise ObjError(f"{source}:{line}: {what} index {text!r} is not an integer") from None
+    i = k - 1 if k > 0 else count + k
+    if k == 0 or not 0 <= i < count:
+        raise ObjError(f"{source}:{line}: {what} index {k} is out of range "
+                       f"(1..{count} or -1..-{count}: the file has {count} {_PLURAL[what]} so far)")
+    return i
+
+
+def _face(words: list[str], p: _Parsed, material: str | None, source: str, line: int) -> None:
+    if len(words) < 3:
+        raise ObjError(f"{source}:{line}: a face needs at least 3 vertices, got {len(words)}")
+    refs = []
+    for w in words:
+        parts = w.split("/")
+        if len(parts) > 3 or parts[0] == "":
+            raise ObjError(f"{source}:{line}: {w!r} is not v, v/t, v//n or v/t/n")
+        v = _index(parts[0], len(p.positions), source, line, "vertex")
+        if len(parts) > 1 and parts[1] != "":
+            _index(parts[1], p.texcoords, source, line, "texture coordinate")
+        n = _index(parts[2], len(p.normals), source, line, "normal") if len(parts) == 3 and parts[2] != "" else -1
+        refs.append((v, n))
+    if len(p.corners) + len(refs) - 2 > MAX_TRIANGLES:
+        raise ObjError(f"{source}:{line}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
+    for k in range(1, len(refs) - 1):  # glm's fan
+        p.corners.append((refs[0], refs[k], refs[k + 1]))
+        p.tri_material.append(material)
+        p.tri_line.append(line)
+
+
+def parse_obj(text: str, source: str) -> _Parsed:
+    """The statements of an OBJ file (``source`` names it in messages)."""
+    p = _Parsed([], [], [], [], [], [], {})
+    material: str | None = None
+    for number, raw in enumerate(text.splitlines(), 1):
+        words = raw.split("#", 1)[0].split()
+        if not words:
+            continue
+        key, rest = words[0], words[1:]
+        if key == "v":
+            p.positions.append(_numbers(rest, (3, 7), source, number, "v")[:3])
+        elif key == "vn":
+            p.normals.append(_numbers(rest, (3, 3), source, number, "vn"))
+        elif key == "vt":
+            _numbers(rest, (1, 3), source, number, "vt")
+            p.texcoords += 1
+        elif key == "f":
+            _face(rest, p, material, source, number)
+        elif key == "usemtl":
+            material = " ".join(rest) or None
+            p.usemtl.setdefault(material, number)
+        elif key == "mtllib":
+            p.mtllibs += [(name, number) for name in rest]
+    if not p.corners:
+        raise ObjError(f"{source}: no faces (f lines); nothing to draw")
+    return p
+
+
+def _read_text(path: Path) -> str:
+    try:
+        size = path.stat().st_size
+        if size > MAX_OBJ_BYTES:
+            raise ObjError(f"{path}: the file is {size:,} bytes; the limit is {MAX_OBJ_BYTES:,}")
+        with open(path, "rb") as f:  # bounded: a pipe or a device has no size to check first
+            data = f.read(MAX_OBJ_BYTES + 1)
+    except OSError as e:
+        raise ObjError(f"{path}: cannot be read: {e.strerror or e}") from None
+    return _decode(data, str(path))
+
+
+def parse_mtl(text: str, source: str) -> dict[str, Material]:
+    """The materials of an MTL file, mapped as glm maps them (see the module's docstring)."""
+    out: dict[str, Material] = {}
+    name, values = None, {}
+
+    def finish():
+        if name is not None:
+            out[name] = _material(values)
+
+    for number, raw in enumerate(text.splitlines(), 1):
+        words = raw.split("#", 1)[0].split()
+        if not words:
+            continue
+        key, rest = words[0], words[1:]
+        if key == "newmtl":
+            finish()
+            name, values = " ".join(rest), {}
+        elif key in ("Ka", "Kd", "Ks", "Ke"):
+            values[key] = _numbers(rest[:3], (3, 3), source, number, key)
+        elif key in ("Ns", "d", "Tr"):
+            values[key] = _numbers(rest[-1:] if key == "d" else rest, (1, 1), source, number, key)[0]
+    finish()
+    return out
+
+
+def _material(values: dict) -> Material:
+    alpha = values.get("d", 1.0 - values.get("Tr", 0.0))
+    alpha = min(max(alpha, 0.0), 1.0)
+
+    def color(key, default):
+        rgb = values.get(key, (default,) * 3)
+        return tuple(float(_f32(c)) for c in rgb) + (float(_f32(alpha)),)
+
+    shininess = float(_f32(values["Ns"]) / _f32(1000.0) * _f32(128.0)) if "Ns" in values else 65.0
+    return Material(ambient=color("Ka", 0.2), diffuse=color("Kd", 0.8), specular=color("Ks", 0.0),
+                    emission=color("Ke", 0.0), shininess=min(max(shininess, 0.0), 128.0))
+
+
+def unitize(positions: np.ndarray) -> np.ndarray:
+    """glmUnitize: centered on the bounding box's center, scaled by 2 / glm's largest extent."""
+    v = np.asarray(positions, dtype=_f32)
+    hi, lo = v.max(axis=0), v.min(axis=0)
+    extent = np.abs(hi) + np.abs(lo)  # glm's width: |max| + |min|
+    center = ((hi.astype(np.float64) + lo) / 2.0).astype(_f32)
+    largest = float(extent.max())
+    scale = _f32(2.0 / largest) if largest > 0 else _f32(1.0)
+    return (v - center) * scale
+
+
+def facet_normals(corners: np.ndarray) -> np.ndarray:
+    """glmFacetNormals: (M, 3, 3) triangle corners -> (M, 3) unit normals, float32 (0 for zero area)."""
+    c = np.asarray(corners, dtype=_f32)
+    n = np.cross(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]).astype(_f32)
+    length = np.sqrt((n * n).sum(axis=1, dtype=_f32).astype(np.float64)).astype(_f32)
+    out = np.zeros_like(n)
+    ok = length > 0
+    out[ok] = n[ok] / length[ok, None]
+    return out
+
+
+def vertex_normals(vertex_ids: np.ndarray, facets: np.ndarray, angle: float) -> np.ndarray:
+    """glmVertexNormals: a normal for each corner, (M, 3) vertex ids -> (M, 3, 3) float32."""
+    ids = np.asarray(vertex_ids).reshape(-1)
+    m = len(facets)
+    tri = np.repeat(np.arange(m), 3)
+    cos_angle = _f32(math.cos(angle * math.pi / 180.0))
+    # glm's list for a vertex: its triangles, newest first; the first one is the reference
+    order = np.lexsort((-tri, ids))
+    sid, stri = ids[order], tri[order]
+    starts = np.flatnonzero(np.r_[True, sid[1:] != sid[:-1]])
+    ref = np.repeat(stri[starts], np.diff(np.r_[starts, len(sid)]))
+    dots = (facets[stri] * facets[ref]).sum(axis=1, dtype=_f32)
+    averaged = dots > cos_angle
+    contrib = np.where(averaged[:, None], facets[stri], _f32(0.0)).astype(_f32)
+    sums = np.add.reduceat(contrib, starts, axis=0, dtype=_f32)
+    length = np.sqrt((sums * sums).sum(axis=1, dtype=_f32).astype(np.float64)).astype(_f32)
+    safe = np.where(length > 0, length, _f32(1.0))
+    avg = sums / safe[:, None]
+    group = np.repeat(np.arange(len(starts)), np.diff(np.r_[starts, len(sid)]))
+    out_sorted = np.where(averaged[:, None], avg[group], facets[stri])
+    out = np.empty((len(ids), 3), dtype=_f32)
+    out[order] = out_sorted
+    return out.reshape(m, 3, 3)
+
+
+def _normals(p: _Parsed, positions: np.ndarray, mode: str, angle: float, source: str,
+             warnings: list[str]) -> np.ndarray:
+    """Each corner's normal, (M, 3, 3) float32: the file's (a face without them takes its
+    facet normal, with a warning), the facet normals, or glm's smooth normals."""
+    vids = np.array([[c[0] for c in t] for t in p.corners], dtype=np.int64)
+    facets = facet_normals(positions[vids])
+    if mode == "file":
+        nids = np.array([[c[1] for c in t] for t in p.corners], dtype=np.int64)
+        missing = (nids < 0).any(axis=1)
+        out = np.repeat(facets[:, None, :], 3, axis=1)
+        if p.normals:
+            table = np.asarray(p.normals, dtype=_f32)
+            out[~missing] = table[nids[~missing]]
+        if missing.any():
+            line = p.tri_line[int(np.flatnonzero(missing)[0])]
+            warnings.append(f"{source}:{line}: {int(missing.sum())} triangles have no normals (v//n) although "
+                            "normals = \"file\"; they take their facet normals")
+        return out
+    if mode == "facet":
+        return np.repeat(facets[:, None, :], 3, axis=1)
+    return vertex_normals(vids, facets, angle)
+
+
+def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Material]:
+    out: dict[str, Material] = {}
+    read = False
+    for name, line in p.mtllibs:
+        mtl = path.parent / name
+        if not mtl.is_file():
+            warnings.append(f"{path}:{line}: mtllib {name}: no such file beside the model; "
+                            "its faces take the object's material")
+            continue
+        out.update(parse_mtl(_read_text(mtl), str(mtl)))
+        read = True
+    if read:
+        for name in sorted({m for m in p.tri_material if m is not None} - set(out)):
+            line = p.usemtl[name]
+            warnings.append(f"{path}:{line}: usemtl {name}: no such material in the .mtl files; "
+                            "its faces take the object's material")
+    return out
+
+
+def _groups(p: _Parsed, materials: dict[str, Material] | None) -> tuple[np.ndarray, tuple[ObjGroup, ...]]:
+    """The draw order (triangles grouped by material, first use first) and the runs."""
+    names = [m if materials is not None and m in materials else None for m in p.tri_material]
+    first_use: dict[str | None, int] = {}
+    for name in names:
+        first_use.setdefault(name, len(first_use))
+    rank = np.array([first_use[n] for n in names])
+    order = np.argsort(rank, kind="stable")
+    groups, start = [], 0
+    for name, _ in sorted(first_use.items(), key=lambda kv: kv[1]):
+        count = int((rank == first_use[name]).sum())
+        groups.append(ObjGroup(name or "", None if name is None else materials[name], start, count))
+        start += count
+    return order, tuple(groups)
+
+
+def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle: float = 90.0,
+              unitize_model: bool = True, materials: str = "mtl") -> ObjModel:
+    """Read ``path`` and prepare it as glm does (see the module's docstring).
+
+    Raises
+    ------
+    ObjError
+        The file cannot be read, or a line is bad (``FILE:LINE: what``).
+    """
+    if normals not in NORMALS:
+        raise GeometryError(f"normals must be one of {', '.join(NORMALS)}, not {normals!r}")
+    if materials not in MATERIALS:
+        raise GeometryError(f"materials must be one of {', '.join(MATERIALS)}, not {materials!r}")
+    path = Path(path)
+    source = str(path)
+    p = parse_obj(_read_text(path), source)
+    positions = np.asarray(p.positions, dtype=_f32)
+    if unitize_model:
+        positions = unitize(positions)
+    warnings: list[str] = []
+    corner_normals = _normals(p, positions, normals, smoothing_angle, source, warnings)
+    mats = _mtl_materials(p, path, warnings) if materials == "mtl" else None
+    order, groups = _groups(p, mats)
+    vids = np.array([[c[0] for c in t] for t in p.corners], dtype=np.int64)[order]
+    pos = positions[vids].reshape(-1, 3)
+    nrm = corner_normals[order].reshape(-1, 3)
+    indices = np.arange(len(pos), dtype=np.uint32).reshape(-1, 3)
+    return ObjModel(Mesh(pos, nrm, indices, "ccw"), groups, tuple(warnings))
+
+
+@lru_cache(maxsize=32)
+def _cached(path: str, stamp: tuple, normals: str, angle: float, unitize_model: bool, materials: str) -> ObjModel:
+    return build_obj(path, normals, angle, unitize_model, materials)
+
+
+def file_stamp(path: str | os.PathLike) -> tuple | None:
+    """What tells a changed file: (modification time, size); None if it cannot be read."""
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return None
+    return (st.st_mtime_ns, st.st_size)
+
+
+def load_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle: float = 90.0,
+             unitize: bool = True, materials: str = "mtl") -> ObjModel:
+    """:func:`build_obj`, cached until the file (its size or modification time) changes."""
+    stamp = file_stamp(path)
+    if stamp is None:
+        return build_obj(path, normals, smoothing_angle, unitize, materials)  # raises the reason
+    return _cached(os.path.abspath(path), stamp, normals, float(smoothing_angle), bool(unitize), materials)
+
+
+def models_dir() -> Path:
+    """Where the shipped models are: presets/models (package data tutor/presets/models)."""
+    return presets.presets_dir() / "models"
+
+
+def shipped_models() -> list[tuple[str, Path]]:
+    """The models the tutor ships, as (name, path to the .obj), by name."""
+    return [(p.stem, p) for p in sorted(models_dir().glob("*.obj"))]
