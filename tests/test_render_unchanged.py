@@ -6,6 +6,10 @@ The pictures in tests/golden/unchanged/ were made by make_at_3d3b778.py there,
 run on commit 3d3b778; CLI renders of the same presets matched them exactly.
 They were themselves checked against Mesa by the image tests of that commit
 (test_render_vs_mesa.py); this test only guards that nothing a user sees changed.
+
+Changed on purpose since: lightposition's five pictures (issue 12: the soccer ball,
+an OBJ model, in place of the sphere), made with render_scene as below and matched
+against the exported C program under Mesa by tests/test_obj.py.
 """
 
 from __future__ import annotations
