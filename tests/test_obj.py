@@ -76,6 +76,17 @@ def test_groups_usemtl_and_mtllib(tmp_path):
     assert np.array_equal(corners[1][:, :2], obj.unitize(np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.0]]))[[1, 2, 3]][:, :2])
 
 
+def test_forward_references_and_mtl_names_with_spaces(tmp_path):
+    # glm counts the vertices in a first pass, so a face may name a vertex written after it
+    _write(tmp_path, "newmtl red\nKd 1 0 0\n", "my red.mtl")
+    p = _write(tmp_path, "mtllib my red.mtl\nusemtl red\nf 1 2 3\n" + SQUARE + "f -4 -3 -2\n")
+    m = obj.build_obj(p)
+    assert m.mesh.triangle_count == 2 and m.groups[0].material.diffuse[:3] == (1.0, 0.0, 0.0)
+    assert np.array_equal(m.mesh.positions[0:3], m.mesh.positions[3:6])
+    with pytest.raises(ObjError, match=r":3: vertex index -1 is out of range \(1..4, or -1..-0 counted back"):
+        obj.build_obj(_write(tmp_path, "mtllib my red.mtl\nusemtl red\nf 1 2 -1\n" + SQUARE))
+
+
 def test_missing_mtl_warns_and_falls_back_to_the_object(tmp_path):
     p = _write(tmp_path, "mtllib nowhere.mtl\n" + SQUARE + "usemtl red\nf 1 2 3\n")
     m = obj.build_obj(p)
@@ -340,3 +351,26 @@ def test_other_arguments_are_refused_by_the_builder():
         obj.build_obj("x.obj", materials="none")
     assert Object(shape="obj").arg_dict == {"path": "", "normals": "smooth", "smoothing_angle": 90.0,
                                             "unitize": True, "materials": "mtl"}
+
+
+# -- the window's model edits (File > Import model, the Models menu) --------------------------
+
+
+def test_use_model_replaces_the_selected_shape_and_keeps_its_material(tmp_path):
+    from tutor.app.models import use_model
+    from tutor.scene import Scene, set_path
+
+    scene = load_scene("lightmaterial")
+    before = scene.objects[0]
+    path = dict(shipped_models())["goblet"]
+    edit, warnings = use_model(scene, 0, path)
+    after = set_path(scene, edit.path, edit.new)
+    o = after.objects[0]
+    assert o.shape == "obj" and o.arg("path") == str(path) and warnings == ()
+    assert (o.material, o.transform, o.color) == (before.material, before.transform, before.color)
+    assert object_model(o).mesh.triangle_count > 100
+    edit, _ = use_model(Scene(), 3, path)  # no object yet: a new one
+    assert edit.path == "objects" and edit.new[0].arg("path") == str(path)
+    _write(tmp_path, SQUARE + "f 1 2\n")
+    with pytest.raises(ObjError, match=r"m.obj:5: a face needs at least 3 vertices"):
+        use_model(scene, 0, tmp_path / "m.obj")

@@ -13,6 +13,7 @@ from .cliargs import Parser, parse_size
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
+    from .geometry import GeometryError, model_warnings
     from .scene import SceneError, load_scene
 
     bad = 0
@@ -20,10 +21,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
     for name in args.files:
         try:
             scene = load_scene(name)
+            for w in model_warnings(scene):  # the OBJ models are read too
+                print(f"{name}: warning: {w}")
         except SceneError as e:
             bad += 1
             for p in e.problems:
                 print(f"{name}: {p}")
+            continue
+        except GeometryError as e:
+            bad += 1
+            print(f"{name}: {e}")
             continue
         lights = sum(1 for L in scene.lights if L.enabled)
         summaries.append(f"{name}: ok ({len(scene.objects)} objects, {lights} lights on)")

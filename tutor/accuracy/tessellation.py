@@ -75,15 +75,9 @@ def shading_of(scene: Scene) -> str:
 
 
 def triangle_count(scene: Scene) -> int:
-    from ..geometry import mesh_for
+    from ..geometry import object_mesh
 
-    total = 0
-    for obj in scene.objects:
-        if obj.shape == "triangles":
-            total += len(obj.vertices) // 3
-        else:
-            total += len(mesh_for(obj.shape, **obj.arg_dict).indices)
-    return total
+    return sum(object_mesh(obj).triangle_count for obj in scene.objects)
 
 
 def coverage(offscreen, scene: Scene) -> np.ndarray:

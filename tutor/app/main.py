@@ -210,11 +210,31 @@ class App:
     def export_c(self, path: str) -> None:
         from ..codegen import program_text
 
+        from ..geometry import GeometryError
+
         try:
             atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
             self.ui.status = f"wrote {path}"
         except OSError as e:
             self.ui.status = f"cannot write {path}: {e.strerror or e}"
+        except GeometryError as e:  # an OBJ model that can no longer be read
+            self.ui.status = f"not exported: {e}"
+
+    def import_model(self, path: str) -> bool:
+        """File > Import model: the .obj at ``path`` as the selected object (undoable); a file
+        that cannot be read is a notice and the scene stays."""
+        from ..geometry import GeometryError
+        from .models import use_model
+
+        try:
+            edit, warnings = use_model(self.doc.scene, self.ui.selected_object, path)
+        except GeometryError as e:
+            self.ui.notices.append(f"The model was not imported: {e}")
+            return False
+        if not self.apply([edit]):
+            return False
+        self.ui.status = f"imported {path}" + "".join(f"; warning: {w}" for w in warnings)
+        return True
 
     def save_png(self, path: str) -> None:
         from ..render.headless import save_png
@@ -287,6 +307,8 @@ class App:
                 self.export_c(args[0])
             elif cmd == "png":
                 self.save_png(args[0])
+            elif cmd == "import_model":
+                self.import_model(args[0])
             elif cmd == "unsaved":
                 self.answer_unsaved(*args)
             elif cmd == "undo":

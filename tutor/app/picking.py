@@ -12,16 +12,14 @@ from __future__ import annotations
 import numpy as np
 from pyrr import ray
 
-from ..geometry import mesh_for
+from ..geometry import object_mesh
 from ..lighting import transforms
 from ..scene import Object, Scene
 from .state import Pick
 
 
 def _mesh(obj: Object):
-    if obj.shape == "triangles":
-        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-    return mesh_for(obj.shape, **obj.arg_dict)
+    return object_mesh(obj)
 
 
 def ndc_ray(inv: np.ndarray, x_ndc: float, y_ndc: float) -> np.ndarray | None:

@@ -355,6 +355,7 @@ class UiState:
     open_path: str = ""
     save_path: str = ""
     export_path: str = ""
+    import_path: str = ""
     png_path: str = "screen.png"
     file_problems: list[str] = field(default_factory=list)
     recent: list[str] = field(default_factory=list)

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geometry import mesh_for
+from ..geometry import object_mesh
 from ..lighting import transforms
 from ..scene import Object, Scene, object_materials
 from ..scene.fields import described, info
@@ -143,10 +143,7 @@ class FixedFunctionFrame:
         for obj in scene.objects:
             GL.glPushMatrix()
             set_object(GL, scene, obj)
-            if obj.shape == "triangles":
-                mesh = mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-            else:
-                mesh = mesh_for(obj.shape, **obj.arg_dict)
+            mesh = object_mesh(obj)
             pos = np.ascontiguousarray(mesh.positions, dtype=np.float32)
             nrm = np.ascontiguousarray(mesh.normals, dtype=np.float32)
             idx = np.ascontiguousarray(mesh.indices, dtype=np.uint32)

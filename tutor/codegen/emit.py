@@ -370,9 +370,12 @@ class _Gen:
                 return f"material {key[1]!r}"
             return f"preset {key[1]!r}"
 
-        text = f"objects[{i}]: {obj.shape}, {describe(front)}"
+        what = obj.shape if obj.shape != "obj" else f"the OBJ model {os.path.basename(str(obj.arg('path')))}"
+        text = f"objects[{i}]: {what}, {describe(front)}"
         if back is not None:
             text += f" in front, {describe(back)} at the back"
+        if obj.shape == "obj" and obj.arg("materials") == "mtl":
+            text += " where its .mtl gives none"
         return text
 
     def material_sections(self) -> list[Section]:

@@ -92,8 +92,9 @@ class _Parsed:
     corners: list  # per triangle: ((v, n), (v, n), (v, n)), 0-based, n -1 if none
     tri_material: list  # per triangle: material name or None
     tri_line: list
-    mtllibs: list  # (name, line)
+    mtllibs: list  # (the words after mtllib, line)
     usemtl: dict  # material name -> the line of its first usemtl
+    totals: dict  # "v", "vn", "vt" -> how many the whole file has
     texcoords: int = 0
 
 
@@ -127,16 +128,18 @@ def _numbers(words: list[str], count: tuple[int, int], source: str, line: int, w
 _PLURAL = {"vertex": "vertices", "normal": "normals", "texture coordinate": "texture coordinates"}
 
 
-def _index(text: str, count: int, source: str, line: int, what: str) -> int:
-    """A 1-based (or negative, counted back from the last) OBJ index -> 0-based."""
+def _index(text: str, counts: tuple[int, int], source: str, line: int, what: str) -> int:
+    """A 1-based OBJ index (up to ``counts[1]``, the file's total, as glm counts them in a first
+    pass) or a negative one (counted back from the ``counts[0]`` read so far) -> 0-based."""
+    so_far, total = counts
     try:
         k = int(text)
     except ValueError:
         raise ObjError(f"{source}:{line}: {what} index {text!r} is not an integer") from None
-    i = k - 1 if k > 0 else count + k
-    if k == 0 or not 0 <= i < count:
-        raise ObjError(f"{source}:{line}: {what} index {k} is out of range "
-                       f"(1..{count} or -1..-{count}: the file has {count} {_PLURAL[what]} so far)")
+    i = k - 1 if k > 0 else so_far + k
+    if k == 0 or not 0 <= i < (total if k > 0 else so_far):
+        raise ObjError(f"{source}:{line}: {what} index {k} is out of range (1..{total}, or -1..-{so_far} "
+                       f"counted back: the file has {total} {_PLURAL[what]}, {so_far} before this line)")
     return i
 
 
@@ -148,10 +151,12 @@ def _face(words: list[str], p: _Parsed, material: str | None, source: str, line:
         parts = w.split("/")
         if len(parts) > 3 or parts[0] == "":
             raise ObjError(f"{source}:{line}: {w!r} is not v, v/t, v//n or v/t/n")
-        v = _index(parts[0], len(p.positions), source, line, "vertex")
+        v = _index(parts[0], (len(p.positions), p.totals["v"]), source, line, "vertex")
         if len(parts) > 1 and parts[1] != "":
-            _index(parts[1], p.texcoords, source, line, "texture coordinate")
-        n = _index(parts[2], len(p.normals), source, line, "normal") if len(parts) == 3 and parts[2] != "" else -1
+            _index(parts[1], (p.texcoords, p.totals["vt"]), source, line, "texture coordinate")
+        n = -1
+        if len(parts) == 3 and parts[2] != "":
+            n = _index(parts[2], (len(p.normals), p.totals["vn"]), source, line, "normal")
         refs.append((v, n))
     if len(p.corners) + len(refs) - 2 > MAX_TRIANGLES:
         raise ObjError(f"{source}:{line}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
@@ -163,9 +168,13 @@ def _face(words: list[str], p: _Parsed, material: str | None, source: str, line:
 
 def parse_obj(text: str, source: str) -> _Parsed:
     """The statements of an OBJ file (``source`` names it in messages)."""
-    p = _Parsed([], [], [], [], [], [], {})
+    lines = text.splitlines()
+    starts = [raw.lstrip()[:3] for raw in lines]
+    totals = {key: sum(1 for s in starts if s.startswith(key + " ") or s.startswith(key + "\t"))
+              for key in ("v", "vn", "vt")}
+    p = _Parsed([], [], [], [], [], [], {}, totals)
     material: str | None = None
-    for number, raw in enumerate(text.splitlines(), 1):
+    for number, raw in enumerate(lines, 1):
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -182,8 +191,8 @@ def parse_obj(text: str, source: str) -> _Parsed:
         elif key == "usemtl":
             material = " ".join(rest) or None
             p.usemtl.setdefault(material, number)
-        elif key == "mtllib":
-            p.mtllibs += [(name, number) for name in rest]
+        elif key == "mtllib" and rest:
+            p.mtllibs.append((tuple(rest), number))
     if not p.corners:
         raise ObjError(f"{source}: no faces (f lines); nothing to draw")
     return p
@@ -312,7 +321,11 @@ def _normals(p: _Parsed, positions: np.ndarray, mode: str, angle: float, source:
 def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Material]:
     out: dict[str, Material] = {}
     read = False
-    for name, line in p.mtllibs:
+    names = []
+    for words, line in p.mtllibs:  # file names separated by spaces, or one name with spaces in it
+        whole = " ".join(words)
+        names += [(whole, line)] if (path.parent / whole).is_file() else [(w, line) for w in words]
+    for name, line in names:
         mtl = path.parent / name
         if not mtl.is_file():
             warnings.append(f"{path}:{line}: mtllib {name}: no such file beside the model; "

@@ -7,14 +7,14 @@ import dataclasses
 from imgui_bundle import imgui
 
 from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
-                      object_materials, presets)
+                      get_path, object_materials, presets)
 from ...scene.fields import info
-from ...scene.model import MAX_LIGHTS, SHAPE_ARGS
+from ...scene.model import MAX_LIGHTS, OBJ_ARGS, SHAPE_ARG_INFO, SHAPE_ARGS
 from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
-SHAPES = tuple(s for s in SHAPE_ARGS if s != "triangles")
+SHAPES = tuple(s for s in SHAPE_ARGS if s not in ("triangles", "obj"))  # obj: File > Import model
 
 
 def _add(edits: list[Edit], e: Edit | None) -> None:
@@ -147,7 +147,9 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     if imgui.small_button(f"remove##{p}"):
         edits.append(Edit("objects", scene.objects, scene.objects[:i] + scene.objects[i + 1 :]))
         return
-    if obj.shape != "triangles":
+    if obj.shape == "obj":
+        _obj_args(scene, ui, edits, p)
+    elif obj.shape != "triangles":
         cur = SHAPES.index(obj.shape) if obj.shape in SHAPES else 0
         changed, new = imgui.combo(f"shape##{p}", cur, list(SHAPES))
         if changed and SHAPES[new] != obj.shape:
@@ -175,6 +177,14 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     if imgui.tree_node(f"back material##{p}"):
         _material(scene, ui, edits, i, "back_material")
         imgui.tree_pop()
+
+
+def _obj_args(scene: Scene, ui: UiState, edits: list[Edit], p: str) -> None:
+    """An OBJ model's file (shown) and its options (edited, by their descriptions)."""
+    obj = get_path(scene, p)
+    imgui.text(f"model: {obj.arg('path')}")
+    for name in OBJ_ARGS[1:]:
+        _add(edits, field_widget(scene, ui, f"{p}.{name}", SHAPE_ARG_INFO[name]))
 
 
 def _camera(scene: Scene, ui: UiState, edits: list[Edit]) -> None:

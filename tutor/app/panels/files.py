@@ -11,6 +11,7 @@ from .widgets import ERROR
 
 OPEN, SAVE_AS, EXPORT, PNG, PROBLEMS, AUTOSAVE = (
     "Open scene", "Save scene as", "Export C program", "Save screen view as PNG", "Cannot open", "Restore autosave?")
+IMPORT = "Import model"
 UNSAVED, NOTICE = "Unsaved changes", "Notice"
 
 
@@ -28,6 +29,8 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
                 if imgui.menu_item(path, "", False)[0]:
                     ui.request("open", path)
             imgui.end_menu()
+        if imgui.menu_item("Import model...", "", False)[0]:  # an .obj as the selected object
+            ui.popup = IMPORT
         imgui.separator()
         if imgui.menu_item("Save", "Ctrl+S", False)[0]:
             ui.request("save", None)
@@ -52,7 +55,8 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
 
 def _path_dialog(name: str, ui: UiState, attr: str, button: str, command: str) -> None:
     if imgui.begin_popup_modal(name, None, imgui.WindowFlags_.always_auto_resize)[0]:
-        imgui.text("File (or, to open, a preset name):" if command == "open" else "File:")
+        imgui.text({"open": "File (or, to open, a preset name):",
+                    "import_model": "Wavefront .obj file (it replaces the selected object's shape):"}.get(command, "File:"))
         imgui.set_next_item_width(imgui.get_font_size() * 28)
         if imgui.is_window_appearing():
             imgui.set_keyboard_focus_here()
@@ -119,6 +123,7 @@ def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     _path_dialog(SAVE_AS, ui, "save_path", "Save", "save")
     _path_dialog(EXPORT, ui, "export_path", "Export", "export_c")
     _path_dialog(PNG, ui, "png_path", "Save", "png")
+    _path_dialog(IMPORT, ui, "import_path", "Import", "import_model")
     if imgui.begin_popup_modal(PROBLEMS, None, imgui.WindowFlags_.always_auto_resize)[0]:
         imgui.text("The scene was not opened; the open scene is unchanged.")
         for p in ui.file_problems[:40]:
