@@ -374,3 +374,28 @@ def test_use_model_replaces_the_selected_shape_and_keeps_its_material(tmp_path):
     _write(tmp_path, SQUARE + "f 1 2\n")
     with pytest.raises(ObjError, match=r"m.obj:5: a face needs at least 3 vertices"):
         use_model(scene, 0, tmp_path / "m.obj")
+
+
+def test_why_this_color_on_a_black_panel_uses_its_mtl_material():
+    from tutor.app.picking import breakdown, pick
+
+    scene = load_scene("lightposition")
+    # per-pixel: the picture evaluates the equation where the breakdown does (Gouraud interpolates colors)
+    scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading="per-pixel"))
+    img = render_scene(scene).astype(int)
+    o = scene.objects[0]
+    plain = dataclasses.replace(o, args=tuple((k, "object" if k == "materials" else v) for k, v in o.args))
+    lit = render_scene(dataclasses.replace(scene, objects=(plain,))).max(axis=2) > 150
+    black = np.argwhere(lit & (img.max(axis=2) < 60))
+    white = np.argwhere(lit & (img.min(axis=2) > 150))
+    assert len(black) and len(white)
+    h, w = img.shape[:2]
+    for (y, x), mtl in ((black[len(black) // 2], "black"), (white[len(white) // 2], "white")):
+        p = pick(scene, ((x + 0.5) / w, (y + 0.5) / h), (w, h))
+        groups = {g.name: g.material for g in object_model(o).groups}
+        assert p is not None and p.material == groups[mtl]
+        total = np.asarray(breakdown(scene, p)[3][:3]) * 255
+        wrong = np.asarray(breakdown(scene, dataclasses.replace(p, material=None))[3][:3]) * 255
+        # within 3/255 (the ray through the pixel's center is not quite where the rasterizer samples)
+        assert np.abs(total - img[y, x]).max() <= 3, (total, img[y, x])
+        assert mtl == "white" or np.abs(wrong - img[y, x]).max() > 30, (wrong, img[y, x])  # the object's own

@@ -9,10 +9,12 @@ the point and the normal interpolated as GL interpolates it.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from pyrr import ray
 
-from ..geometry import object_mesh
+from ..geometry import object_mesh, object_model
 from ..lighting import transforms
 from ..scene import Object, Scene
 from .state import Pick
@@ -102,7 +104,9 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
             if np.linalg.det(mv[:3, :3]) < 0:
                 geo_n = -geo_n
             front = float(np.dot(geo_n, d)) < 0.0
-            best = (depth, Pick(index, tuple(map(float, p_obj)), tuple(map(float, n)), (float(uv[0]), float(uv[1])), front))
+            mtl = object_model(obj).material_at(int(k)) if obj.shape == "obj" and obj.arg("materials") == "mtl" else None
+            best = (depth, Pick(index, tuple(map(float, p_obj)), tuple(map(float, n)), (float(uv[0]), float(uv[1])),
+                                front, mtl))
     return None if best is None else best[1]
 
 
@@ -115,6 +119,10 @@ def breakdown(scene: Scene, p: Pick):
     """
     from ..lighting import shade
 
+    if p.material is not None:  # an OBJ model's group: lit with its .mtl material, as it is drawn
+        objects = list(scene.objects)
+        objects[p.object_index] = dataclasses.replace(objects[p.object_index], material=p.material, back_material=None)
+        scene = dataclasses.replace(scene, objects=tuple(objects))
     shading = shade(scene, p.object_index, np.array([p.position]), np.array([p.normal]))
     back = not p.front_facing and shading.back_terms is not None
     terms = shading.back_terms if back else shading.front_terms

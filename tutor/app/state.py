@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from pyrr import quaternion
 
-from ..scene import Scene, Transform, scene_from_dict, scene_to_dict, set_path
+from ..scene import Material, Scene, Transform, scene_from_dict, scene_to_dict, set_path
 
 WHOLE_SCENE = ""  # an Edit whose path is "" replaces the whole scene
 
@@ -314,6 +314,7 @@ class Pick:
     normal: tuple[float, float, float]
     uv: tuple[float, float]
     front_facing: bool = True
+    material: Material | None = None  # an OBJ model's .mtl material there (None: the object's own)
 
 
 @dataclass

@@ -84,6 +84,13 @@ class ObjModel:
     groups: tuple[ObjGroup, ...]
     warnings: tuple[str, ...]
 
+    def material_at(self, triangle: int) -> Material | None:
+        """The .mtl material triangle ``triangle`` (in draw order) is drawn with; None: the object's."""
+        for g in self.groups:
+            if g.first <= triangle < g.first + g.count:
+                return g.material
+        return None
+
 
 @dataclass
 class _Parsed:
