@@ -98,13 +98,14 @@ def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
     edge = 2.0
     faces = [f for f in itertools.combinations(range(12), 3)
              if all(abs(np.linalg.norm(v[i] - v[j]) - edge) < 1e-9 for i, j in itertools.combinations(f, 2))]
-    # turn it so that one face (a hexagon of the ball) faces +z, toward the default eye, as in Nate's picture
+    # turn it so that one face (a hexagon of the ball) faces +z, toward the default eye, with a
+    # pentagon above it, as in Nate's picture
     c = v[list(faces[0])].mean(axis=0)
     c /= np.linalg.norm(c)
     axis = np.cross(c, (0.0, 0.0, 1.0))
     s, cos = np.linalg.norm(axis), c[2]
     k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]) / s
-    rot = np.eye(3) + s * k + (1 - cos) * (k @ k)
+    rot = np.diag([-1.0, -1.0, 1.0]) @ (np.eye(3) + s * k + (1 - cos) * (k @ k))  # then half a turn about z
     return v @ rot.T, faces
 
 
@@ -133,7 +134,7 @@ def _truncated_icosahedron() -> list[tuple[str, list[np.ndarray]]]:
     return panels
 
 
-def soccerball(steps: int = 4, seam: float = 0.012) -> Builder:
+def soccerball(steps: int = 4, seam: float = 0.025) -> Builder:
     b = Builder()
     for kind, ring in _truncated_icosahedron():
         c = np.mean(ring, axis=0)
@@ -263,8 +264,9 @@ def car() -> Builder:
 
 
 MODELS = {
-    "soccerball": (soccerball, {"white": {"Ka": (0.2, 0.2, 0.2), "Kd": (0.8, 0.8, 0.8), "Ks": (0.5, 0.5, 0.5), "Ns": (200,)},
-                                "black": {"Ka": (0.02, 0.02, 0.02), "Kd": (0.05, 0.05, 0.05), "Ks": (0.5, 0.5, 0.5), "Ns": (200,)}}),
+    # the colors Nate's soccerball.mtl gives his ball (numbers only), so the two pictures look alike
+    "soccerball": (soccerball, {"white": {"Ka": (0.2, 0.2, 0.2), "Kd": (1.0, 1.0, 1.0), "Ks": (0.6, 0.6, 0.6), "Ns": (300,)},
+                                "black": {"Ka": (0.1, 0.1, 0.1), "Kd": (0.1, 0.1, 0.1), "Ks": (0.6, 0.6, 0.6), "Ns": (300,)}}),
     "goblet": (goblet, {"silver": {"Ka": (0.19, 0.19, 0.19), "Kd": (0.51, 0.51, 0.51), "Ks": (0.51, 0.51, 0.51),
                                    "Ns": (400,)}}),
     "torusknot": (torusknot, {"gold": {"Ka": (0.25, 0.2, 0.07), "Kd": (0.75, 0.61, 0.23), "Ks": (0.63, 0.56, 0.37),

@@ -87,6 +87,16 @@ def test_forward_references_and_mtl_names_with_spaces(tmp_path):
         obj.build_obj(_write(tmp_path, "mtllib my red.mtl\nusemtl red\nf 1 2 -1\n" + SQUARE))
 
 
+def test_a_groups_material_named_after_its_faces_as_glm_reads_it(tmp_path):
+    # Nate's al.obj lists every face first and only then "group NAME" + "usemtl NAME": glm gives
+    # the whole group the material (its parser takes any word starting with g as a group)
+    _write(tmp_path, "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n", "m.mtl")
+    text = ("mtllib m.mtl\n" + SQUARE + "g a\nf 1 2 3\ng b\nf 1 3 4\nusemtl blue\nf 2 3 4\n"
+            "group a\nusemtl red\n")
+    m = obj.build_obj(_write(tmp_path, text))
+    assert [(g.name, g.first, g.count) for g in m.groups] == [("red", 0, 1), ("blue", 1, 2)]
+
+
 def test_missing_mtl_warns_and_falls_back_to_the_object(tmp_path):
     p = _write(tmp_path, "mtllib nowhere.mtl\n" + SQUARE + "usemtl red\nf 1 2 3\n")
     m = obj.build_obj(p)
@@ -276,7 +286,7 @@ def test_soccer_ball_has_black_pentagons_and_white_hexagons():
     m = object_model(load_scene("lightposition").objects[0])
     groups = {g.name: g for g in m.groups}
     assert set(groups) == {"black", "white"} and m.warnings == ()
-    assert groups["black"].material.diffuse[0] < 0.1 < 0.7 < groups["white"].material.diffuse[0]
+    assert groups["black"].material.diffuse[0] < 0.2 < 0.9 < groups["white"].material.diffuse[0]
     assert groups["white"].count == 2 * groups["black"].count  # 20 hexagons of 6 sides, 12 pentagons of 5
 
 
@@ -386,8 +396,15 @@ def test_why_this_color_on_a_black_panel_uses_its_mtl_material():
     o = scene.objects[0]
     plain = dataclasses.replace(o, args=tuple((k, "object" if k == "materials" else v) for k, v in o.args))
     lit = render_scene(dataclasses.replace(scene, objects=(plain,))).max(axis=2) > 150
-    black = np.argwhere(lit & (img.max(axis=2) < 60))
-    white = np.argwhere(lit & (img.min(axis=2) > 150))
+    def inside(mask):  # pixels whose 9 x 9 neighbourhood is all in the mask: away from the seams
+        out = mask.copy()
+        for dy in range(-4, 5):
+            for dx in range(-4, 5):
+                out &= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
+        return np.argwhere(out)
+
+    black = inside(lit & (img.max(axis=2) < 60))
+    white = inside(lit & (img.min(axis=2) > 150))
     assert len(black) and len(white)
     h, w = img.shape[:2]
     for (y, x), mtl in ((black[len(black) // 2], "black"), (white[len(white) // 2], "white")):

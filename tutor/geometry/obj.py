@@ -98,6 +98,7 @@ class _Parsed:
     normals: list
     corners: list  # per triangle: ((v, n), (v, n), (v, n)), 0-based, n -1 if none
     tri_material: list  # per triangle: material name or None
+    tri_group: list  # per triangle: its group's name
     tri_line: list
     mtllibs: list  # (the words after mtllib, line)
     usemtl: dict  # material name -> the line of its first usemtl
@@ -150,7 +151,7 @@ def _index(text: str, counts: tuple[int, int], source: str, line: int, what: str
     return i
 
 
-def _face(words: list[str], p: _Parsed, material: str | None, source: str, line: int) -> None:
+def _face(words: list[str], p: _Parsed, material: str | None, group: str, source: str, line: int) -> None:
     if len(words) < 3:
         raise ObjError(f"{source}:{line}: a face needs at least 3 vertices, got {len(words)}")
     refs = []
@@ -170,6 +171,7 @@ def _face(words: list[str], p: _Parsed, material: str | None, source: str, line:
     for k in range(1, len(refs) - 1):  # glm's fan
         p.corners.append((refs[0], refs[k], refs[k + 1]))
         p.tri_material.append(material)
+        p.tri_group.append(group)
         p.tri_line.append(line)
 
 
@@ -179,8 +181,9 @@ def parse_obj(text: str, source: str) -> _Parsed:
     starts = [raw.lstrip()[:3] for raw in lines]
     totals = {key: sum(1 for s in starts if s.startswith(key + " ") or s.startswith(key + "\t"))
               for key in ("v", "vn", "vt")}
-    p = _Parsed([], [], [], [], [], [], {}, totals)
+    p = _Parsed([], [], [], [], [], [], [], {}, totals)
     material: str | None = None
+    group, group_material = "default", {"default": None}  # glm's groups, each with its own material
     for number, raw in enumerate(lines, 1):
         words = raw.split("#", 1)[0].split()
         if not words:
@@ -194,14 +197,20 @@ def parse_obj(text: str, source: str) -> _Parsed:
             _numbers(rest, (1, 3), source, number, "vt")
             p.texcoords += 1
         elif key == "f":
-            _face(rest, p, material, source, number)
+            _face(rest, p, material, group, source, number)
         elif key == "usemtl":
-            material = " ".join(rest) or None
+            material = group_material[group] = " ".join(rest) or None
             p.usemtl.setdefault(material, number)
+        elif key in ("g", "group"):  # glm: the group takes the material current now, until a usemtl in it
+            group = " ".join(rest)
+            group_material[group] = material
         elif key == "mtllib" and rest:
             p.mtllibs.append((tuple(rest), number))
     if not p.corners:
         raise ObjError(f"{source}: no faces (f lines); nothing to draw")
+    # a face read before any usemtl takes its group's last material, as glm gives a whole group
+    # the material of its last usemtl (files such as Nate's al.obj name them after the faces)
+    p.tri_material = [m if m is not None else group_material[g] for m, g in zip(p.tri_material, p.tri_group)]
     return p
 
 
