@@ -182,7 +182,7 @@ def test_vertex_normals_are_glms(model, angle):
     path = dict(shipped_models())[model]
     parsed = obj.parse_obj(path.read_text(), str(path))
     positions = obj.unitize(np.asarray(parsed.positions)).astype(np.float64)
-    tris = [tuple(c[0] for c in t) for t in parsed.corners]
+    tris = [tuple(t) for t in np.reshape(parsed.tri_v, (-1, 3))]
     want = _glm_vertex_normals(positions, tris, angle)
     m = obj.build_obj(path, normals="smooth", smoothing_angle=angle, materials="object")
     got = m.mesh.normals[m.mesh.indices]
@@ -193,7 +193,7 @@ def test_smoothing_angle_keeps_a_cubes_edges():
     text = ("v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
             "f 5 6 7 8\nf 2 1 4 3\nf 6 2 3 7\nf 1 5 8 4\nf 8 7 3 4\nf 1 2 6 5\n")
     parsed = obj.parse_obj(text, "cube")
-    tris = [tuple(c[0] for c in t) for t in parsed.corners]
+    tris = [tuple(t) for t in np.reshape(parsed.tri_v, (-1, 3))]
     pos = np.asarray(parsed.positions, dtype=np.float64)
     for angle, hard in ((89.0, True), (90.0, True), (91.0, False)):
         got = obj.vertex_normals(np.array(tris), obj.facet_normals(pos[np.array(tris)]), angle)

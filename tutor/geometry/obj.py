@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -96,7 +97,8 @@ class ObjModel:
 class _Parsed:
     positions: list
     normals: list
-    corners: list  # per triangle: ((v, n), (v, n), (v, n)), 0-based, n -1 if none
+    tri_v: list  # 3 per triangle: the corners' vertex indices, 0-based
+    tri_n: list  # 3 per triangle: the corners' normal indices, 0-based, -1 if none
     tri_material: list  # per triangle: material name or None
     tri_group: list  # per triangle: its group's name
     tri_line: list
@@ -151,37 +153,51 @@ def _index(text: str, counts: tuple[int, int], source: str, line: int, what: str
     return i
 
 
+def _fast_indices(words: list[str], so_far: int, total: int) -> list[int] | None:
+    """Plain vertex indices (``f 1 2 3``), 0-based, when every one is a valid integer; else None
+    (the careful path then says what is wrong)."""
+    try:
+        ks = [int(w) for w in words]
+    except ValueError:
+        return None
+    out = [k - 1 if k > 0 else so_far + k for k in ks]
+    if min(ks) < 0 and any(k < 0 and not 0 <= i < so_far for k, i in zip(ks, out)):
+        return None
+    return out if 0 not in ks and max(out) < total else None
+
+
 def _face(words: list[str], p: _Parsed, material: str | None, group: str, source: str, line: int) -> None:
     if len(words) < 3:
         raise ObjError(f"{source}:{line}: a face needs at least 3 vertices, got {len(words)}")
-    refs = []
-    for w in words:
-        parts = w.split("/")
-        if len(parts) > 3 or parts[0] == "":
-            raise ObjError(f"{source}:{line}: {w!r} is not v, v/t, v//n or v/t/n")
-        v = _index(parts[0], (len(p.positions), p.totals["v"]), source, line, "vertex")
-        if len(parts) > 1 and parts[1] != "":
-            _index(parts[1], (p.texcoords, p.totals["vt"]), source, line, "texture coordinate")
-        n = -1
-        if len(parts) == 3 and parts[2] != "":
-            n = _index(parts[2], (len(p.normals), p.totals["vn"]), source, line, "normal")
-        refs.append((v, n))
-    if len(p.corners) + len(refs) - 2 > MAX_TRIANGLES:
+    vs = _fast_indices(words, len(p.positions), p.totals["v"])
+    ns = [-1] * len(words)
+    if vs is None:
+        vs = []
+        for k, w in enumerate(words):
+            parts = w.split("/")
+            if len(parts) > 3 or parts[0] == "":
+                raise ObjError(f"{source}:{line}: {w!r} is not v, v/t, v//n or v/t/n")
+            vs.append(_index(parts[0], (len(p.positions), p.totals["v"]), source, line, "vertex"))
+            if len(parts) > 1 and parts[1] != "":
+                _index(parts[1], (p.texcoords, p.totals["vt"]), source, line, "texture coordinate")
+            if len(parts) == 3 and parts[2] != "":
+                ns[k] = _index(parts[2], (len(p.normals), p.totals["vn"]), source, line, "normal")
+    count = len(words) - 2
+    if len(p.tri_line) + count > MAX_TRIANGLES:
         raise ObjError(f"{source}:{line}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
-    for k in range(1, len(refs) - 1):  # glm's fan
-        p.corners.append((refs[0], refs[k], refs[k + 1]))
-        p.tri_material.append(material)
-        p.tri_group.append(group)
-        p.tri_line.append(line)
+    for k in range(1, len(words) - 1):  # glm's fan
+        p.tri_v += (vs[0], vs[k], vs[k + 1])
+        p.tri_n += (ns[0], ns[k], ns[k + 1])
+    p.tri_material += [material] * count
+    p.tri_group += [group] * count
+    p.tri_line += [line] * count
 
 
 def parse_obj(text: str, source: str) -> _Parsed:
     """The statements of an OBJ file (``source`` names it in messages)."""
     lines = text.splitlines()
-    starts = [raw.lstrip()[:3] for raw in lines]
-    totals = {key: sum(1 for s in starts if s.startswith(key + " ") or s.startswith(key + "\t"))
-              for key in ("v", "vn", "vt")}
-    p = _Parsed([], [], [], [], [], [], [], {}, totals)
+    totals = {key: len(re.findall(rf"^[ \t]*{key}[ \t]", text, re.M)) for key in ("v", "vn", "vt")}
+    p = _Parsed([], [], [], [], [], [], [], [], {}, totals)
     material: str | None = None
     group, group_material = "default", {"default": None}  # glm's groups, each with its own material
     for number, raw in enumerate(lines, 1):
@@ -206,7 +222,7 @@ def parse_obj(text: str, source: str) -> _Parsed:
             group_material[group] = material
         elif key == "mtllib" and rest:
             p.mtllibs.append((tuple(rest), number))
-    if not p.corners:
+    if not p.tri_line:
         raise ObjError(f"{source}: no faces (f lines); nothing to draw")
     # a face read before any usemtl takes its group's last material, as glm gives a whole group
     # the material of its last usemtl (files such as Nate's al.obj name them after the faces)
@@ -315,10 +331,10 @@ def _normals(p: _Parsed, positions: np.ndarray, mode: str, angle: float, source:
              warnings: list[str]) -> np.ndarray:
     """Each corner's normal, (M, 3, 3) float32: the file's (a face without them takes its
     facet normal, with a warning), the facet normals, or glm's smooth normals."""
-    vids = np.array([[c[0] for c in t] for t in p.corners], dtype=np.int64)
+    vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)
     facets = facet_normals(positions[vids])
     if mode == "file":
-        nids = np.array([[c[1] for c in t] for t in p.corners], dtype=np.int64)
+        nids = np.array(p.tri_n, dtype=np.int64).reshape(-1, 3)
         missing = (nids < 0).any(axis=1)
         out = np.repeat(facets[:, None, :], 3, axis=1)
         if p.normals:
@@ -396,7 +412,7 @@ def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle:
     corner_normals = _normals(p, positions, normals, smoothing_angle, source, warnings)
     mats = _mtl_materials(p, path, warnings) if materials == "mtl" else None
     order, groups = _groups(p, mats)
-    vids = np.array([[c[0] for c in t] for t in p.corners], dtype=np.int64)[order]
+    vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)[order]
     pos = positions[vids].reshape(-1, 3)
     nrm = corner_normals[order].reshape(-1, 3)
     indices = np.arange(len(pos), dtype=np.uint32).reshape(-1, 3)
