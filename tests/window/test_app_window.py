@@ -642,3 +642,41 @@ def test_config_dir_that_is_a_file_warns_that_autosave_is_off(make_app, tmp_path
     assert out["notice"] and out["notices_left"] == []
     assert "autosave is off" in out["warning"] and "config" in out["warning"]
     assert (tmp_path / "config").read_text() == "a file, not a directory"
+
+
+def test_file_import_model_draws_it_and_undo_restores(make_app, tmp_path):
+    from imgui_bundle import imgui
+
+    from tutor.geometry import shipped_models
+
+    goblet = str(dict(shipped_models())["goblet"])
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nf 1 2 3\n")
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(5)
+        before_scene, before_img = app.doc.scene, _snap(app, ctx)
+        ctx.set_ref("##MainMenuBar")
+        ctx.menu_click("File/Import model...")
+        ctx.yield_(2)
+        out["dialog"] = ctx.item_exists("//Import model/Import")
+        ctx.item_input_value("//Import model/##import_path", goblet)  # typed, then Enter: Import
+        ctx.yield_(5)
+        out["after_scene"], out["after_img"] = app.doc.scene, _snap(app, ctx)
+        ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
+        ctx.yield_(3)
+        out["undone"] = app.doc.scene
+        app.ui.request("import_model", str(bad))
+        ctx.yield_(3)
+        out["bad_scene"], out["notices"] = app.doc.scene, list(app.ui.notices)
+        out["before_scene"], out["before_img"] = before_scene, before_img
+
+    run(app, test)
+    o = out["after_scene"].objects[0]
+    assert out["dialog"] and o.shape == "obj" and o.arg("path") == goblet
+    assert o.material == out["before_scene"].objects[0].material  # the torus's material, kept
+    assert np.abs(out["after_img"].astype(int) - out["before_img"].astype(int)).sum() > 1000
+    assert out["undone"] == out["before_scene"] and out["bad_scene"] == out["before_scene"]
+    assert any(f"{bad}:3: vertex index 3 is out of range" in n for n in out["notices"])
