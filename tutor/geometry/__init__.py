@@ -16,6 +16,10 @@ Meshes are cached by shape and arguments and shared: calling
 (read-only) object, and nothing is built before it is asked for.
 
 Defaults are the tutor's (GLUT has none): see :data:`DEFAULTS`.
+
+A scene object's mesh, whatever its shape (a GLUT solid, its own
+``triangles`` or an OBJ model, :mod:`tutor.geometry.obj`), is
+:func:`object_mesh`.
 """
 from __future__ import annotations
 

@@ -23,11 +23,21 @@ his name in the header). The facts taken from it, no code:
   than ``cos(angle)`` are summed and normalized into one normal for those
   corners; every other corner keeps its triangle's facet normal.
 
-Everything is float32 as glm's GLfloat. Differences from glm, chosen: faces
-are drawn grouped by material in file order (glm draws its groups newest
-first); faces before any ``usemtl``, or naming a material the .mtl lacks,
-take the object's own material (glm: its default material, GL's default
-colors); a zero-area triangle gets the facet normal (0, 0, 0) (glm: 0/0).
+- Groups: glm's parser takes any word starting with ``g`` as a group; a
+  group takes the material current when it starts and then that of each
+  ``usemtl`` in it, and glm draws all its faces with the last one. Here a face
+  takes the material of the ``usemtl`` before it, and a face before any
+  ``usemtl`` its group's last material (so Nate's al.obj, which names its
+  groups' materials after all the faces, is colored as glm colors it).
+
+Everything is float32 as glm's GLfloat. Differences from glm, chosen: a
+group with two ``usemtl`` keeps both (glm: the last for all its faces);
+faces are drawn grouped by material in the order the materials are first
+used (glm draws its groups newest first); faces with no material, or naming
+one the .mtl lacks, take the object's own material (glm: its default
+material, GL's default colors); a zero-area triangle gets the facet normal
+(0, 0, 0) (glm: 0/0); a face may name vertices written after it, as glm's
+first pass counts them all.
 
 Bad input raises :class:`ObjError` with one line ``FILE:LINE: what``.
 """
