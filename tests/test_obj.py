@@ -17,7 +17,8 @@ import codegen_harness as ch
 from test_render_vs_mesa import compare
 from tutor.geometry import GeometryError, ObjError, obj, object_model, shipped_models
 from tutor.render.headless import Offscreen, render_scene
-from tutor.scene import Object, Transform, SceneError, dumps_scene, load_scene, parse_scene, save_scene
+from tutor.scene import (ColorMaterial, Material, Object, SceneError, Transform, dumps_scene, load_scene, parse_scene,
+                         save_scene)
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -416,3 +417,37 @@ def test_why_this_color_on_a_black_panel_uses_its_mtl_material():
         # within 3/255 (the ray through the pixel's center is not quite where the rasterizer samples)
         assert np.abs(total - img[y, x]).max() <= 3, (total, img[y, x])
         assert mtl == "white" or np.abs(wrong - img[y, x]).max() > 30, (wrong, img[y, x])  # the object's own
+
+
+def _mixed_scene(tmp_path):
+    """Two faces with no usemtl (the object's red material), two .mtl green ones: the exported
+    program must set the object's material again after the green group."""
+    _write(tmp_path, "newmtl green\nKa 0 0.3 0\nKd 0 0.8 0\nKs 0.5 0.5 0.5\nNs 200\n", "m.mtl")
+    p = _write(tmp_path, "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 0.5\n"
+                         "usemtl green\nf 3 4 5\nf 4 1 5\nusemtl\nf 1 2 5\nf 2 3 5\n")
+    base = load_scene("lightposition")
+    o = base.objects[0]
+    o = dataclasses.replace(o, args=tuple((k, str(p) if k == "path" else v) for k, v in o.args),
+                            material=Material(diffuse=(0.9, 0.1, 0.1, 1.0)), color=(0.2, 0.4, 1.0, 1.0))
+    return dataclasses.replace(base, size=(160, 160), objects=(o,))
+
+
+@pytest.mark.parametrize("variant", ["mixed", "color_material", "two_side"])
+def test_groups_with_and_without_mtl_match_the_exported_c(display, tmp_path, variant):
+    scene = _mixed_scene(tmp_path)
+    assert [g.material is None for g in object_model(scene.objects[0]).groups] == [False, True]
+    if variant == "color_material":
+        scene = dataclasses.replace(scene, state=dataclasses.replace(scene.state, color_material=ColorMaterial()))
+    if variant == "two_side":
+        scene = dataclasses.replace(scene, light_model=dataclasses.replace(scene.light_model, two_side=True))
+    ref = ch.compile_and_dump(scene, tmp_path / "c", display=display)
+    off = Offscreen(*scene.size)
+    try:
+        ours = off.render(scene)
+    finally:
+        off.release()
+    stats = compare(ref, ours, f"obj-groups-{variant}")
+    assert stats["ok"], stats
+    red = (ref[..., 0].astype(int) > 2 * ref[..., 1]) & (ref[..., 0] > 60)
+    green = (ref[..., 1].astype(int) > 2 * ref[..., 0]) & (ref[..., 1] > 60)
+    assert variant == "color_material" or (red.sum() > 500 and green.sum() > 500)  # both materials drawn
