@@ -103,6 +103,14 @@ def _differences(want: Scene, got: Scene) -> str:
 def test_presets_round_trip(name, tmp_path):
     scene = load_scene(name)
     got = round_trip(scene, tmp_path, name)
+    if any(o.shape == "obj" for o in scene.objects):
+        # the program holds an OBJ model as arrays, one glBegin loop per .mtl group: it comes back as
+        # triangle lists with the groups' materials, which draw the same picture
+        from tutor.render.headless import render_scene
+
+        assert all(o.shape == "triangles" for o in got.objects) and len(got.materials) >= 2
+        assert np.array_equal(render_scene(got), render_scene(scene))
+        return
     want = as_program_says(scene, got)
     assert got == want, _differences(want, got)
 

@@ -40,7 +40,9 @@ OPEN = Kind("Open scene", "Open", "open", "", ("Scene files (.toml)", "*.toml", 
 SAVE_AS = Kind("Save scene as", "Save", "save", ".toml", ("Scene files (.toml)", "*.toml"))
 EXPORT = Kind("Export C program", "Export", "export_c", ".c", ("C programs (.c)", "*.c"))
 PNG = Kind("Save screen view as PNG", "Save", "png", ".png", ("PNG images (.png)", "*.png"))
-KINDS = {k.title: k for k in (OPEN, SAVE_AS, EXPORT, PNG)}
+IMPORT = Kind("Import model", "Import", "import_model", ".obj", ("Wavefront OBJ models (.obj)", "*.obj", "All files", "*"))
+KINDS = {k.title: k for k in (OPEN, SAVE_AS, EXPORT, PNG, IMPORT)}
+OPENERS = (OPEN, IMPORT)  # the dialogs that pick an existing file
 
 
 def native_available() -> bool:
@@ -75,13 +77,13 @@ def resolve(folder: str, name: str) -> str:
 def start(kind: Kind, ui: UiState) -> None:
     """Open the dialog ``kind``: the system's (polled by :func:`poll`) or the typed-path modal."""
     folder = start_folder(ui.doc_path)
-    name = default_name(ui.doc_path, kind.ext)
+    name = "" if kind in OPENERS else default_name(ui.doc_path, kind.ext)
     if native_available():
         try:
             from imgui_bundle import portable_file_dialogs as pfd
 
             path = os.path.join(folder, name) if name else folder + os.sep
-            if kind is OPEN:
+            if kind in OPENERS:
                 ui.native_dialog = (kind, pfd.open_file(kind.title, path, list(kind.filters)))
             else:
                 ui.native_dialog = (kind, pfd.save_file(kind.title, path, list(kind.filters)))
