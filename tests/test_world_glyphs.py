@@ -198,7 +198,10 @@ def test_an_objects_size_is_a_glyph_input_as_it_moves_the_far_plane():
     from tutor.app.state import Edit, apply_edits
     from tutor.render.glyphs import glyph_inputs
 
-    scene = load_scene("lightposition")
+    from tutor.scene import Object
+
+    # lightposition with a unit sphere in place of its soccer ball (an OBJ model, always unitized)
+    scene = dataclasses.replace(load_scene("lightposition"), objects=(Object(shape="sphere", args=(("radius", 1.0),)),))
     big = apply_edits(scene, [Edit("objects[0].args", scene.objects[0].args, (("radius", 3.0), ("slices", 20), ("stacks", 16)))])
     assert glyph_inputs(big) != glyph_inputs(scene)
     inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))

@@ -67,6 +67,7 @@ def _write_output(command: str, path: str, data: bytes) -> bool:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
+    from .geometry import GeometryError, model_warnings
     from .scene import SceneError, load_scene, warnings
 
     bad = 0
@@ -74,10 +75,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
     for name in args.files:
         try:
             scene = load_scene(name)
+            for w in model_warnings(scene):  # the OBJ models are read too
+                print(f"{name}: warning: {w}")
         except SceneError as e:
             bad += 1
             for line in _problem_lines(name, e):
                 print(line)
+            continue
+        except GeometryError as e:
+            bad += 1
+            print(f"{name}: {e}")
             continue
         for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
             print(f"{name}: warning: {w}")
@@ -120,11 +127,25 @@ def _load(name: str):
         return None
 
 
+def _model_warnings(scene, command: str) -> bool:
+    """Print the warnings of the scene's OBJ models (a missing .mtl); False, after one line, if
+    a model cannot be read."""
+    from .geometry import GeometryError, model_warnings
+
+    try:
+        for w in model_warnings(scene):
+            print(f"tutor {command}: warning: {w}", file=sys.stderr)
+    except GeometryError as e:
+        print(f"tutor {command}: {e}", file=sys.stderr)
+        return False
+    return True
+
+
 def _cmd_render(args: argparse.Namespace) -> int:
     from .render import RenderError
 
     scene = _load(args.scene)
-    if scene is None:
+    if scene is None or not _model_warnings(scene, "render"):
         return 1
     try:
         from .render.headless import png_bytes, render_scene
@@ -173,7 +194,7 @@ def _cmd_export_c(args: argparse.Namespace) -> int:
     from .codegen import program_text, snippet_text
 
     scene = _load(args.scene)
-    if scene is None:
+    if scene is None or not _model_warnings(scene, "export-c"):
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")

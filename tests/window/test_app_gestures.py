@@ -140,10 +140,17 @@ def test_a_right_click_menu_picks_a_model(make_app):
         ctx.yield_(3)
         out["shape1"] = app.doc.scene.objects[0].shape
         out["redrawn"] = app.views.renders["screen"] > renders
+        ctx.item_click(ref, imgui.MouseButton_.right)
+        ctx.yield_(2)
+        ctx.set_ref("//$FOCUSED")
+        ctx.menu_click("Models/goblet.obj")  # a shipped OBJ model
+        ctx.yield_(3)
+        out["model2"] = app.doc.scene.objects[0]
 
     run(app, test)
-    assert out["shape0"] == "sphere" and out["shape1"] == "torus"
+    assert out["shape0"] == "obj" and out["shape1"] == "torus"  # lightposition's soccer ball, then GLUT's torus
     assert out["pick"] is None and out["redrawn"]
+    assert out["model2"].shape == "obj" and out["model2"].arg("path").endswith("goblet.obj")
 
 
 def test_esc_asks_before_quitting_over_unsaved_edits_and_f1_shows_the_help(make_app):

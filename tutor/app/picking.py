@@ -9,10 +9,12 @@ the point and the normal interpolated as GL interpolates it.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from pyrr import ray
 
-from ..geometry import mesh_for
+from ..geometry import object_mesh, object_model
 from ..lighting import transforms
 from ..i18n import N_, _
 from ..scene import Object, Scene
@@ -20,9 +22,7 @@ from .state import Pick
 
 
 def _mesh(obj: Object):
-    if obj.shape == "triangles":
-        return mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
-    return mesh_for(obj.shape, **obj.arg_dict)
+    return object_mesh(obj)
 
 
 def ndc_ray(inv: np.ndarray, x_ndc: float, y_ndc: float) -> np.ndarray | None:
@@ -105,7 +105,9 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
             if np.linalg.det(mv[:3, :3]) < 0:
                 geo_n = -geo_n
             front = float(np.dot(geo_n, d)) < 0.0
-            best = (depth, Pick(index, tuple(map(float, p_obj)), tuple(map(float, n)), (float(uv[0]), float(uv[1])), front))
+            mtl = object_model(obj).material_at(int(k)) if obj.shape == "obj" and obj.arg("materials") == "mtl" else None
+            best = (depth, Pick(index, tuple(map(float, p_obj)), tuple(map(float, n)), (float(uv[0]), float(uv[1])),
+                                front, mtl))
     return None if best is None else best[1]
 
 
@@ -118,6 +120,10 @@ def breakdown(scene: Scene, p: Pick):
     """
     from ..lighting import shade
 
+    if p.material is not None:  # an OBJ model's group: lit with its .mtl material, as it is drawn
+        objects = list(scene.objects)
+        objects[p.object_index] = dataclasses.replace(objects[p.object_index], material=p.material, back_material=None)
+        scene = dataclasses.replace(scene, objects=tuple(objects))
     shading = shade(scene, p.object_index, np.array([p.position]), np.array([p.normal]))
     back = not p.front_facing and shading.back_terms is not None
     terms = shading.back_terms if back else shading.front_terms

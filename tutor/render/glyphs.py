@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from pyrr import quaternion
 
-from ..geometry import GeometryError, mesh_for
+from ..geometry import GeometryError, object_mesh
 from ..lighting import transforms
 from ..lighting.equation import light_eye
 from ..scene import Object, Scene
@@ -322,7 +322,7 @@ def _object_box(obj) -> np.ndarray:
         if obj.shape == "triangles":
             pos = np.asarray(obj.vertices, dtype=np.float64).reshape(-1, 3)
         else:
-            pos = mesh_for(obj.shape, **obj.arg_dict).positions
+            pos = object_mesh(obj).positions
     except (GeometryError, ValueError, TypeError):
         return np.zeros((0, 3))
     if not len(pos):

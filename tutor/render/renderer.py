@@ -12,12 +12,14 @@ work and no compile, and a drag refolds only the objects that read the number.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import moderngl
 import numpy as np
 
-from ..geometry import GeometryError, mesh_for
+from ..geometry import GeometryError, object_mesh, object_model
+from ..geometry import obj as obj_file
 from ..lighting import transforms
 from ..scene import Object, Scene
 from ..shaders import variants
@@ -38,26 +40,39 @@ class RenderError(RuntimeError):
 
 def _mesh_inputs(obj: Object) -> tuple:
     """What an object's mesh is built from, (shape, ((argument, value), ...)): the
-    mesh cache's key, and all that :meth:`Renderer.gpu_mesh` builds the mesh from."""
+    mesh cache's key, and all that :meth:`Renderer.gpu_mesh` builds the mesh from (an
+    OBJ model's also its file's stamp, so that a changed file makes a new mesh)."""
     if obj.shape == "triangles":
         return "triangles", (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
+    if obj.shape == "obj":
+        return obj.shape, obj.args + (("stamp", obj_file.file_stamp(obj.arg("path"))),)
     return obj.shape, obj.args
 
 
-def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0) -> int:
-    """Draw an indexed triangle list, with a glFlush every FLUSH_TRIANGLES triangles
-    (a big mesh in runs of that many, in order: the same picture).  ``unflushed``
-    counts the triangles drawn since the last flush; the new count is returned."""
+def _parts(obj: Object, inputs: ObjectInputs, count: int) -> list[tuple[ObjectInputs, int, int]]:
+    """(its uniforms' inputs, first triangle, triangles) for each part of an object drawn with
+    its own material: an OBJ model's .mtl groups (glmDraw's GL_FRONT_AND_BACK materials)."""
+    if obj.shape != "obj" or obj.arg("materials") != "mtl" or inputs.materials is None:
+        return [(inputs, 0, count)]
+    return [(inputs if g.material is None else dataclasses.replace(inputs, materials=(g.material, g.material)),
+             g.first, g.count) for g in object_model(obj).groups]
+
+
+def render_flushed(vao: moderngl.VertexArray, triangles: int, unflushed: int = 0, first: int = 0) -> int:
+    """Draw an indexed triangle list (from triangle ``first``), with a glFlush every
+    FLUSH_TRIANGLES triangles (a big mesh in runs of that many, in order: the same
+    picture).  ``unflushed`` counts the triangles drawn since the last flush; the
+    new count is returned."""
     if triangles <= 2 * FLUSH_TRIANGLES:
-        vao.render(moderngl.TRIANGLES)
+        vao.render(moderngl.TRIANGLES, vertices=3 * triangles, first=3 * first)
         unflushed += triangles
         if unflushed >= FLUSH_TRIANGLES:  # let llvmpipe rasterize these while the next are binned
             gl_flush()
             unflushed = 0
         return unflushed
-    for first in range(0, triangles, FLUSH_TRIANGLES):
-        n = min(FLUSH_TRIANGLES, triangles - first)
-        vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * first)
+    for start in range(0, triangles, FLUSH_TRIANGLES):
+        n = min(FLUSH_TRIANGLES, triangles - start)
+        vao.render(moderngl.TRIANGLES, vertices=3 * n, first=3 * (first + start))
         gl_flush()
     return 0
 
@@ -93,11 +108,11 @@ class _GpuMesh:
 class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
-    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles")
+    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first")
 
-    def __init__(self, vao, uniforms, values, front_face, triangles: int = 0) -> None:
+    def __init__(self, vao, uniforms, values, front_face, triangles: int = 0, first: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
-        self.triangles = triangles
+        self.triangles, self.first = triangles, first
 
 
 class _Uniforms:
@@ -163,9 +178,8 @@ class Renderer:
         key = _mesh_inputs(obj)
         gm = self.meshes.get(key)
         if gm is None:
-            shape, args = key
             try:
-                gm = _GpuMesh(self.ctx, mesh_for(shape, **dict(args)))
+                gm = _GpuMesh(self.ctx, object_mesh(obj))
             except GeometryError as e:
                 raise RenderError(f"cannot build {obj.shape}: {e}") from None
             self.meshes[key] = gm
@@ -176,7 +190,8 @@ class Renderer:
             return
         self._scene_uniforms = scene_uniforms(scene)
         shared = scene_inputs(scene)  # the same for every object: made once
-        self._objects = [self._object_uniforms(object_inputs(scene, i, shared)) for i in range(len(scene.objects))]
+        self._inputs = [object_inputs(scene, i, shared) for i in range(len(scene.objects))]
+        self._objects = [self._object_uniforms(inputs) for inputs in self._inputs]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
 
@@ -261,7 +276,7 @@ class Renderer:
             if item.front_face != front_face:
                 ctx.front_face = front_face = item.front_face
             t0 = time.perf_counter()
-            unflushed = render_flushed(item.vao, item.triangles, unflushed)
+            unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
             self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
@@ -293,9 +308,10 @@ class Renderer:
             if key is None:
                 key = self._keys[args] = variants.key_for(scene, *args)
             prog = self.program(key)
-            slots, modelview = self._objects[index]
-            items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
-                               {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, gm.count // 3))
+            for part, first, count in _parts(obj, self._inputs[index], gm.count // 3):
+                slots, modelview = self._object_uniforms(part)
+                items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
+                                   {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first))
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 

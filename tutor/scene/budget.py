@@ -31,6 +31,8 @@ def triangles_of(shape: str, args: dict, vertices: int = 0) -> int:
     """The triangles ``mesh_for(shape, **args)`` builds (``vertices``: a triangle list's count)."""
     if shape == "triangles":
         return vertices // 3
+    if shape == "obj":  # known only once tutor.geometry reads the file, which refuses one over MAX_OBJECT_TRIANGLES
+        return 0
     if shape in FIXED_TRIANGLES:
         return FIXED_TRIANGLES[shape]
     if shape == "sphere":

@@ -18,6 +18,7 @@ from .widgets import ERROR
 OPEN, SAVE_AS, EXPORT, PNG = (k.title for k in (file_dialogs.OPEN, file_dialogs.SAVE_AS, file_dialogs.EXPORT,
                                                  file_dialogs.PNG))
 PROBLEMS, AUTOSAVE = N_("Cannot open"), N_("Restore autosave?")
+IMPORT = file_dialogs.IMPORT.title
 UNSAVED, NOTICE = N_("Unsaved changes"), N_("Notice")
 
 
@@ -51,6 +52,8 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
                 if imgui.menu_item(path, "", False)[0]:
                     ui.request("open", path)
             imgui.end_menu()
+        if imgui.menu_item("Import model...", "", False)[0]:  # an .obj as the selected object
+            ui.popup = IMPORT
         imgui.separator()
         if imgui.menu_item(_("Save"), "Ctrl+S", False)[0]:
             ui.request("save", None)
