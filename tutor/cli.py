@@ -105,6 +105,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import accuracy
 
         return accuracy.main(args.rest)
+    if args.what == "window":
+        from .bench import window
+
+        return window.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
@@ -167,8 +171,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry)")
-    c.add_argument("what", choices=["speed", "lighting", "geometry", "accuracy"])
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy)")
+    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -311,6 +312,14 @@ def test_frames_stats(xdisplay, tmp_path):
                        capture_output=True, text=True, timeout=180, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     assert "p50" in r.stdout and "p99" in r.stdout and "programs compiled during the drag: 0" in r.stdout
+    # the floor, timed in the same run, and the ratios to it: printed, never asserted
+    assert "the floor, the same window (1280x800, same backend options and style) showing nothing, 20 frames" in r.stdout
+    assert re.search(r"ratios to the floor \(p50 / floor p50\): idle frame \d+\.\d\d, drag frame \d+\.\d\d", r.stdout)
+    assert re.search(r"rendering the two views \d+%, the UI \d+% \(the panels built in Python \d+%", r.stdout)
+    assert "views re-rendered in the 20 drag frames: screen 20, world 20" in r.stdout
+    last = r.stdout.strip().splitlines()[-1]
+    m = re.fullmatch(r"ratios: idle/floor=(\d+\.\d\d) drag/floor=(\d+\.\d\d)", last)
+    assert m and float(m[1]) > 0 and float(m[2]) > 0, last
 
 
 def test_layout_and_autosave_persist(make_app, tmp_path):

@@ -1,4 +1,24 @@
-"""`tutor --frames N --stats`: replay a scripted drag in the real window and time the frames."""
+"""`tutor --frames N --stats`: replay a scripted drag in the real window and time its frames against
+the window's own floor.
+
+Milliseconds say more about the machine than about the tutor, so the same
+process also times the *floor*: the same window (size, backend options,
+style) showing nothing, only its cleared background (:meth:`App.show_nothing`).
+The frames are timed in blocks that take turns, so that whatever else loads
+the machine loads every kind alike:
+
+* ``floor``: the window showing nothing;
+* ``drag``: the scripted drag of one number (N frames);
+* ``idle``: the whole window, nothing changing;
+* ``timed``: the drag again, with a glFinish before and after the views are
+  rendered and the panels' Python timed, which gives the share of a drag
+  frame spent rendering the two views and the share spent in the UI (these
+  frames are not counted in the drag's percentiles: the brackets cost time).
+
+The first frames of each block are not counted (the window lays itself out
+again after the floor; a drag's last change is rendered).  The last line,
+``ratios: idle/floor=X drag/floor=Y``, is for scripts (``tutor bench window``).
+"""
 
 from __future__ import annotations
 
@@ -9,6 +29,11 @@ import numpy as np
 
 from ..scene import Material, Scene, get_path
 from .state import Edit
+
+BLOCK = 12  #: frames a block
+SETTLE = 3  #: first frames of a block not counted
+WARMUP = 10  #: frames before the first block (programs, meshes, layout)
+KINDS = ("floor", "drag", "idle", "timed")
 
 
 def drag_field(scene: Scene) -> str:
@@ -29,71 +54,149 @@ def script_value(path: str, start: float, frame: int) -> float:
     return float(start + 2.0 * math.sin(frame * 0.05))
 
 
-def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800), quiet: bool = False) -> int:
+def quotas(frames: int) -> dict[str, int]:
+    """Frames counted of each kind: N drag and N floor frames, half as many idle and timed ones."""
+    half = max(1, (frames + 1) // 2)
+    return {"floor": frames, "drag": frames, "idle": half, "timed": half}
+
+
+class Replay:
+    """The frame hook that runs the blocks and keeps each counted frame's figures."""
+
+    def __init__(self, scene: Scene, frames: int) -> None:
+        self.path = drag_field(scene)
+        self.start = float(get_path(scene, self.path))
+        self.quota = quotas(frames)
+        self.ms: dict[str, list[float]] = {k: [] for k in KINDS}
+        self.cpu: dict[str, list[float]] = {k: [] for k in KINDS}  # the whole process's CPU ms a frame (llvmpipe's threads too)
+        self.views: list[float] = []  # ms rendering the views, a timed frame
+        self.panels: list[float] = []  # ms building the panels (Python), a timed frame
+        self.renders = {"screen": 0, "world": 0}  # views re-rendered in counted drag frames
+        self.info: dict = {}
+        self.frame = 0  # hook calls so far
+        self.block = -1  # blocks begun
+        self.kind = "warmup"
+        self.in_block = 0
+        self.step = 0  # the drag script's position, across blocks
+        self.last: tuple | None = None  # (kind, counted, perf_counter, process_time, renders) of the frame under way
+
+    def _next_kind(self) -> str | None:
+        for _ in KINDS:
+            self.block += 1
+            kind = KINDS[self.block % len(KINDS)]
+            if len(self.ms[kind]) < self.quota[kind]:
+                return kind
+        return None
+
+    def _record(self, app, now: float, now_cpu: float) -> None:
+        kind, counted, t0, c0, renders = self.last
+        if not counted or len(self.ms[kind]) >= self.quota[kind]:
+            return
+        ms = (now - t0) * 1000.0
+        self.ms[kind].append(ms)
+        self.cpu[kind].append((now_cpu - c0) * 1000.0)
+        if kind == "drag":
+            for name, n in app.views.renders.items():
+                self.renders[name] = self.renders.get(name, 0) + n - renders.get(name, 0)
+        if kind == "timed":
+            timing = app.timing or {}
+            self.views.append(timing.get("views", 0.0) * 1000.0)
+            self.panels.append(timing.get("panels", 0.0) * 1000.0)
+
+    def __call__(self, app) -> None:
+        now, now_cpu = time.perf_counter(), time.process_time()
+        if self.last is not None:
+            self._record(app, now, now_cpu)
+        self.frame += 1
+        if self.frame == WARMUP:
+            self.info["compiles_before"] = app.views.renderer.compiles if app.views else 0
+        if self.frame >= WARMUP and (self.kind == "warmup" or self.in_block >= BLOCK):
+            kind = self._next_kind()
+            if kind is None:
+                self._finish(app)
+                return
+            if (kind == "floor") != (self.kind == "floor"):
+                app.show_nothing(kind == "floor")
+            self.kind, self.in_block = kind, 0
+        app.timing = {} if self.kind == "timed" else None
+        counted = self.kind != "warmup" and self.in_block >= SETTLE
+        self.in_block += 1
+        renders = dict(app.views.renders) if app.views else {}
+        self.last = (self.kind, counted, time.perf_counter(), time.process_time(), renders)
+        if self.kind in ("drag", "timed") or self.kind == "warmup" and self.frame > WARMUP // 2:
+            self.step += 1
+            old = get_path(app.doc.scene, self.path)
+            app.apply([Edit(self.path, old, script_value(self.path, self.start, self.step))], key=self.path)
+
+    def _finish(self, app) -> None:
+        app.show_nothing(False)
+        app.timing = None
+        self.info["compiles_after"] = app.views.renderer.compiles
+        self.info["gpu"] = app.views.gpu_objects()
+        self.info["gl"] = app.ctx.info.get("GL_RENDERER", "?")
+        app.runner_params.app_shall_exit = True
+        self.last = None
+
+
+def _shares(r: Replay) -> tuple[float, float, float, float]:
+    """The timed frames' p50 ms and the medians of the views', panels' and the rest's shares of them."""
+    t = np.array(r.ms["timed"])
+    v, p = np.array(r.views[: len(t)]), np.array(r.panels[: len(t)])
+    rest = np.maximum(t - v - p, 0.0)
+    return float(np.median(t)), float(np.median(v / t)), float(np.median(p / t)), float(np.median(rest / t))
+
+
+def report(r: Replay, name: str, size: tuple[int, int], stats: bool) -> list[str]:
+    """What `--frames N [--stats]` prints; the last line is ``ratios: idle/floor=X drag/floor=Y``."""
+    p = {k: np.percentile(v, [50, 90, 99]) for k, v in r.ms.items() if v}
+    floor = p["floor"][0]
+    drag, idle = p["drag"][0] / floor, p["idle"][0] / floor
+    w, h = size
+    lines = [f"{name}: {len(r.ms['drag'])} frames at {w}x{h} dragging {r.path}: "
+             f"p50 {p['drag'][0]:.2f} ms, p90 {p['drag'][1]:.2f} ms, p99 {p['drag'][2]:.2f} ms"]
+    if stats:
+        timed, views, panels, rest = _shares(r)
+        compiled = r.info.get("compiles_after", 0) - r.info.get("compiles_before", 0)
+        lines += [
+            f"  the floor, the same window ({w}x{h}, same backend options and style) showing nothing, "
+            f"{len(r.ms['floor'])} frames: p50 {floor:.2f} ms, p90 {p['floor'][1]:.2f} ms",
+            f"  the whole window idle (nothing changes, nothing re-rendered), {len(r.ms['idle'])} frames: "
+            f"p50 {p['idle'][0]:.2f} ms",
+            f"  (frames timed in blocks of {BLOCK} taking turns, floor / drag / idle / timed drag, the first "
+            f"{SETTLE} of each block not counted; no vsync; ms on GL renderer {r.info.get('gl', '?')})",
+            f"  ratios to the floor (p50 / floor p50): idle frame {idle:.2f}, drag frame {drag:.2f}",
+            f"  a drag frame with glFinish around the views, {len(r.ms['timed'])} frames (p50 {timed:.2f} ms, "
+            f"{timed / floor:.2f}x the floor): rendering the two views {views:.0%}, the UI {1 - views:.0%} "
+            f"(the panels built in Python {panels:.0%}, imgui drawing the window and the swap {rest:.0%})",
+            f"  CPU time a frame, all threads (2 cores: a frame takes at least half of it): p50 "
+            + ", ".join(f"{k} {np.median(r.cpu[k]):.2f} ms" for k in ("floor", "idle", "drag")),
+            f"  programs compiled during the drag: {compiled} "
+            f"(compiles {r.info.get('compiles_before', 0)} before, {r.info.get('compiles_after', 0)} after); "
+            f"views re-rendered in the {len(r.ms['drag'])} drag frames: screen {r.renders.get('screen', 0)}, "
+            f"world {r.renders.get('world', 0)}; GPU objects {r.info.get('gpu')}",
+        ]
+    lines.append(f"ratios: idle/floor={idle:.2f} drag/floor={drag:.2f}")
+    return lines
+
+
+def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800)) -> int:
     from .main import App
 
     app = App(scene, name, size=size, use_ini=False, offer_autosave=False)
     app.autosave_path = app.config / "bench-autosave.toml"  # never touch the user's autosave
     rp = app.runner_params
     rp.fps_idling.enable_idling = False
+    # Time the work, not the display's refresh: with vsync a frame waits for the
+    # next refresh (60 Hz: 16.7 ms), the floor would be that wait, and every
+    # ratio to it a count of refreshes.  (Xvfb has no vsync to wait for.)
+    rp.fps_idling.vsync_to_monitor = False
     rp.app_window_params.window_geometry.size = size
-    path = drag_field(scene)
-    start = float(get_path(scene, path))
-    warmup = 10
-    idle_frames = min(30, frames)
-    idle: list[float] = []
-    times: list[float] = []
-    cpu: list[float] = []  # the whole process's CPU time a frame (llvmpipe's threads too)
-    info: dict = {}
-    state = {"last": None, "i": 0, "cpu": None}
-
-    def hook(app: App) -> None:
-        now = time.perf_counter()
-        now_cpu = time.process_time()
-        i = state["i"]
-        state["i"] += 1
-        if warmup <= i <= warmup + idle_frames and state["last"] is not None and i > warmup:
-            idle.append((now - state["last"]) * 1000.0)
-        if i < warmup + idle_frames:
-            state["last"] = now
-            return
-        if i == warmup + idle_frames:
-            info["compiles_before"] = app.views.renderer.compiles if app.views else 0
-            info["renders_before"] = dict(app.views.renders) if app.views else {}
-        if i > warmup + idle_frames:
-            times.append((now - state["last"]) * 1000.0)
-            cpu.append((now_cpu - state["cpu"]) * 1000.0)
-        state["last"], state["cpu"] = now, now_cpu
-        k = i - warmup - idle_frames
-        if k >= frames:
-            info["compiles_after"] = app.views.renderer.compiles
-            info["renders_after"] = dict(app.views.renders)
-            info["gpu"] = app.views.gpu_objects()
-            app.runner_params.app_shall_exit = True
-            return
-        old = get_path(app.doc.scene, path)
-        app.apply([Edit(path, old, script_value(path, start, k + 1))], key=path)
-
-    app.frame_hooks.append(hook)
+    replay = Replay(scene, frames)
+    app.frame_hooks.append(replay)
     app.run()
-    if not times:
-        print("tutor: no frames were timed", flush=True)
+    if any(len(replay.ms[k]) < replay.quota[k] for k in KINDS):
+        print("tutor: the window closed before every frame was timed", flush=True)
         return 1
-    t = np.array(times)
-    p50, p90, p99 = np.percentile(t, [50, 90, 99])
-    compiled = info.get("compiles_after", 0) - info.get("compiles_before", 0)
-    rb, ra = info.get("renders_before", {}), info.get("renders_after", {})
-    rendered = {k: ra.get(k, 0) - rb.get(k, 0) for k in ra}
-    line = (f"{name}: {len(t)} frames at {size[0]}x{size[1]} dragging {path}: "
-            f"p50 {p50:.2f} ms, p90 {p90:.2f} ms, p99 {p99:.2f} ms")
-    print(line, flush=True)
-    if stats:
-        print(f"  CPU time a drag frame, all threads: p50 {np.percentile(cpu, 50):.2f} ms "
-              f"(2 cores: a frame takes at least half of it)", flush=True)
-        if idle:
-            print(f"  idle frames (nothing changed, nothing re-rendered): p50 {np.percentile(idle, 50):.2f} ms", flush=True)
-        print(f"  programs compiled during the drag: {compiled} "
-              f"(compiles {info.get('compiles_before', 0)} before, {info.get('compiles_after', 0)} after); "
-              f"views re-rendered: screen {rendered.get('screen', 0)}, world {rendered.get('world', 0)}; "
-              f"GPU objects {info.get('gpu')}", flush=True)
+    for line in report(replay, name, size, stats):
+        print(line, flush=True)
     return 0

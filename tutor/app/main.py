@@ -89,6 +89,8 @@ class App:
         self.sweep = None  # the speed/accuracy measurement under way (tutor.app.measure.AccuracySweep)
         self._idling = None  # fps idling as it was before a sweep turned it off
         self.frame_count = 0
+        self.empty = False  # the floor of `--frames --stats`: the same window showing nothing (show_nothing)
+        self.timing: dict | None = None  # when a dict: this frame's views (glFinish-bracketed) and panels, in seconds
         self.ui.recent = self._load_recent()
         self.ui.save_path = path if path and (os.path.dirname(path) or path.endswith(".toml")) else ""
         if offer_autosave:
@@ -437,10 +439,19 @@ class App:
         self._autosave(time.monotonic())
         if self.views is None:
             return
+        if self.empty:
+            return
         scene = self.display_scene()
         ins = self._inspect(scene)
         arrows = ins["arrows"] if ins else None
+        timing = self.timing
+        if timing is not None:
+            self.ctx.finish()
+            t0 = time.perf_counter()
         self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows)
+        if timing is not None:
+            self.ctx.finish()
+            timing["views"] = timing.get("views", 0.0) + time.perf_counter() - t0
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()
@@ -484,9 +495,33 @@ class App:
         elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.o, False):
             self.ui.popup = "Open scene"
 
+    def show_nothing(self, on: bool) -> None:
+        """Hide (or show again) every panel, the menu bar and the status bar: the window, its
+        size, backend options and style stay, and it draws only its cleared background."""
+        self.empty = on
+        rp = hello_imgui.get_runner_params()
+        for w in rp.docking_params.dockable_windows:
+            w.is_visible = not on
+        rp.imgui_window_params.show_menu_bar = not on
+        rp.imgui_window_params.show_status_bar = not on
+
+    def _timed(self, fn):
+        """``fn``, its time added to ``timing["panels"]`` while :attr:`timing` is set."""
+        def call(*args):
+            if self.timing is None:
+                return fn(*args)
+            t0 = time.perf_counter()
+            try:
+                return fn(*args)
+            finally:
+                self.timing["panels"] = self.timing.get("panels", 0.0) + time.perf_counter() - t0
+        return call
+
     def _show_gui(self) -> None:
         from .panels import files
 
+        if self.empty:
+            return
         self._shortcuts()
         self.apply(files.dialogs(self.doc.scene, self.ui))
         if not imgui.is_any_item_active():
@@ -498,7 +533,7 @@ class App:
             self.ui.active_field = None
             edits = fn(self.doc.scene, self.ui)
             self.apply(edits, key=self.ui.active_field)
-        return gui
+        return self._timed(gui)
 
     def _menus(self) -> None:
         from .panels import files
@@ -547,9 +582,9 @@ class App:
         cb.post_init = self._post_init
         cb.before_exit = self._before_exit
         cb.pre_new_frame = self._pre_new_frame
-        cb.show_gui = self._show_gui
-        cb.show_menus = self._menus
-        cb.show_status = self._status
+        cb.show_gui = self._timed(self._show_gui)
+        cb.show_menus = self._timed(self._menus)
+        cb.show_status = self._timed(self._status)
         cb.load_additional_fonts = self._load_fonts
         default_style = cb.setup_imgui_style
 
