@@ -149,8 +149,10 @@ def _cmd_open(args: argparse.Namespace) -> int:
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
     c.add_argument("--frames", type=int, default=None, metavar="N",
-                   help="replay a scripted drag for N frames at 1280x800 and print frame times, then exit")
-    c.add_argument("--stats", action="store_true", help="with --frames: also print compiles and re-renders")
+                   help="replay a scripted drag for N frames at 1280x800 and print frame times and their "
+                        "ratios to the same window showing nothing (the floor), then exit")
+    c.add_argument("--stats", action="store_true",
+                   help="with --frames: also print the floor, the views' and the UI's shares, compiles and re-renders")
 
 
 def build_parser() -> argparse.ArgumentParser:
