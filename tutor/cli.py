@@ -186,6 +186,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import limits
 
         return limits.main(args.rest)
+    if args.what == "window":
+        from .bench import window
+
+        return window.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
@@ -268,8 +272,10 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
     c.add_argument("--frames", type=int, default=None, metavar="N",
-                   help="replay a scripted drag for N frames at 1280x800 and print frame times, then exit")
-    c.add_argument("--stats", action="store_true", help="with --frames: also print compiles and re-renders")
+                   help="replay a scripted drag for N frames at 1280x800 and print frame times and their "
+                        "ratios to the same window showing nothing (the floor), then exit")
+    c.add_argument("--stats", action="store_true",
+                   help="with --frames: also print the floor, the views' and the UI's shares, compiles and re-renders")
     c.add_argument("--lang", choices=["zh_CN", "en"], default=None,
                    help="the window's language (default: the one chosen in View > Language, else the system "
                         "locale's); this command line's own messages stay English")
@@ -293,8 +299,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (speed, lighting, geometry, accuracy, limits)")
-    c.add_argument("what", choices=["speed", "lighting", "geometry", "accuracy", "limits"])
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits)")
+    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 
