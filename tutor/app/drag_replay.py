@@ -149,6 +149,7 @@ class Replay:
         self.info["compiles_after"] = app.views.renderer.compiles
         self.info["gpu"] = app.views.gpu_objects()
         self.info["gl"] = app.ctx.info.get("GL_RENDERER", "?")
+        self.info["atlas"] = fonts.atlas_size()  # while imgui's context is alive
         app.runner_params.app_shall_exit = True
         self.last = None
 
@@ -219,7 +220,6 @@ def run_bench(scene: Scene, name: str, frames: int, stats: bool, size=(1280, 800
     if any(len(replay.ms[k]) < replay.quota[k] for k in KINDS):
         print("tutor: the window closed before every frame was timed", flush=True)
         return 1
-    replay.info["atlas"] = fonts.atlas_size()
     lines = report(replay, name, size, stats)
     if stats:
         first = replay.info.get("first_frame")
