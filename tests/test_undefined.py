@@ -59,3 +59,18 @@ def test_check_prints_warnings_and_passes(tmp_path):
     lines = r.stdout.splitlines()
     assert lines[0].startswith(f"{f}: warning: lights[0].spot_direction: is [0, 0, 0]") and "undefined" in lines[0]
     assert lines[1] == f"{f}: ok (0 objects, 1 lights on)"
+
+
+@pytest.mark.parametrize("case", sorted(WARNED))
+def test_the_window_shows_each_warning_translated(case):
+    """The "(!)" tooltip shows ``_(message)``: each warning's message is in the zh_CN catalog."""
+    from tutor import i18n
+
+    (w,) = warnings(parse_scene(WARNED[case][0]))
+    assert i18n.set_language("zh_CN")
+    try:
+        shown = i18n._(w.message)
+    finally:
+        i18n.set_language(i18n.ENGLISH)
+    assert shown != w.message and any("\u4e00" <= c <= "\u9fff" for c in shown), shown
+    assert i18n._(w.message) == w.message  # tutor check's English, unchanged

@@ -159,7 +159,7 @@ def test_esc_asks_before_quitting_over_unsaved_edits_and_f1_shows_the_help(make_
         ctx.yield_(3)
         ctx.key_press(imgui.Key.f1)
         ctx.yield_(3)
-        out["help"] = app.ui.help_page == "Gestures and keys" and ctx.item_exists("//Help")
+        out["help"] = app.ui.help_page == "Gestures and keys" and ctx.item_exists("//###Help")
         ctx.key_press(imgui.Key.f1)
         ctx.yield_(2)
         app.apply([Edit(SHINY, get_path(app.doc.scene, SHINY), 77.0)])

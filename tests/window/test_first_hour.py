@@ -35,7 +35,7 @@ def test_f1_and_the_help_menu_show_every_page_and_a_topic_opens_its_preset(make_
         ctx.key_press(imgui.Key.f1)
         ctx.yield_(3)
         out["after_f1"] = app.ui.help_page
-        out["help_window"] = imgui.internal.find_window_by_name("Help") is not None
+        out["help_window"] = imgui.internal.find_window_by_name("###Help") is not None
         for page in help_pages.PAGES:
             ctx.menu_click(f"//##MainMenuBar/Help/{page}")
             ctx.yield_(2)
@@ -43,8 +43,8 @@ def test_f1_and_the_help_menu_show_every_page_and_a_topic_opens_its_preset(make_
         out["about"] = dict(app.ui.about)
         ctx.menu_click("//##MainMenuBar/Help/Spot lights and attenuation")
         ctx.yield_(2)
-        ctx.set_ref("//Help")
-        ctx.item_click("**/Open spotlight##help")
+        ctx.set_ref("//###Help")
+        ctx.item_click("**/###help-open-spotlight")
         ctx.yield_(3)
         out["opened"] = app.doc.path
         ctx.key_press(imgui.Key.f1)
@@ -100,8 +100,8 @@ def test_export_dialog_without_a_system_dialog_types_a_path_with_a_default(make_
         app.ui.popup = dialogs.EXPORT.title
         ctx.yield_(3)
         out["folder"], out["name"] = app.ui.dialog_folder, app.ui.dialog_name
-        out["modal"] = ctx.item_exists(f"//{dialogs.EXPORT.title}/Export")
-        ctx.item_click(f"//{dialogs.EXPORT.title}/Export")
+        out["modal"] = ctx.item_exists(f"//###{dialogs.EXPORT.title}/Export")
+        ctx.item_click(f"//###{dialogs.EXPORT.title}/Export")
         ctx.yield_(3)
         out["status"] = app.ui.status
         app.ui.request("open", "light")
@@ -109,7 +109,7 @@ def test_export_dialog_without_a_system_dialog_types_a_path_with_a_default(make_
         app.ui.popup = dialogs.PNG.title
         ctx.yield_(3)
         out["preset"] = (app.ui.dialog_folder, app.ui.dialog_name)
-        ctx.item_click(f"//{dialogs.PNG.title}/Cancel")
+        ctx.item_click(f"//###{dialogs.PNG.title}/Cancel")
         ctx.yield_(2)
 
     run(app, test)
@@ -150,7 +150,7 @@ def test_export_through_the_system_dialog(make_app, tmp_path, monkeypatch):
         app.ui.popup = dialogs.EXPORT.title
         ctx.yield_(1)
         out["pending"] = app.ui.native_dialog is not None
-        out["modal"] = ctx.item_exists(f"//{dialogs.EXPORT.title}/Export")
+        out["modal"] = ctx.item_exists(f"//###{dialogs.EXPORT.title}/Export")
         deadline = time.monotonic() + 20
         while app.ui.native_dialog is not None and time.monotonic() < deadline:
             ctx.yield_(1)

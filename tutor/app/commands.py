@@ -67,19 +67,20 @@ def run(app, command: str, *args) -> bool:
     """Do ``command`` (a key's, or a menu's request); False if it is none of these."""
     doc, ui = app.doc, app.ui
     if command == "reset_opened":
-        ui.status = ("reset to the scene as it was opened (Ctrl+Z undoes it)" if doc.reset()
-                     else "the scene is as it was opened")
+        ui.status = (_("reset to the scene as it was opened (Ctrl+Z undoes it)") if doc.reset()
+                     else _("the scene is as it was opened"))
         ui.error = doc.error
     elif command == "swap_frame":
         index = args[0] if args else selected_light(doc.scene, ui)
         if index is None or index >= len(doc.scene.lights):
-            ui.status = "no light to swap"
+            ui.status = _("no light to swap")
             return True
         ui.selected_light = index
         app.apply([swap_frame_edit(doc.scene, index)])
         light = doc.scene.lights[index]
-        where = "after gluLookAt (fixed in the world)" if light.frame == "world" else "before gluLookAt (moves with the eye)"
-        ui.status = f"GL_LIGHT{light.id}: glLightfv(GL_POSITION) is now {where}"
+        where = (_("after gluLookAt (fixed in the world)") if light.frame == "world"
+                 else _("before gluLookAt (moves with the eye)"))
+        ui.status = _("GL_LIGHT{n}: glLightfv(GL_POSITION) is now {where}").format(n=light.id, where=where)
     elif command == "quit":
         if doc.dirty:
             ui.popup = QUIT
@@ -109,21 +110,21 @@ def dialogs(app) -> None:
     ui = app.ui
     if imgui.begin_popup_modal(f"{_(QUIT)}###{QUIT}", None, imgui.WindowFlags_.always_auto_resize)[0]:
         has_file = bool(app.doc.path) and os.path.isfile(app.doc.path)
-        imgui.text("The scene has unsaved changes. Save them before quitting?")
+        imgui.text(_("The scene has unsaved changes. Save them before quitting?"))
         if not has_file:
-            imgui.text("Save to file:")
+            imgui.text(_("Save to file:"))
             imgui.set_next_item_width(imgui.get_font_size() * 28)
             ui.save_path = imgui.input_text("##quit_path", ui.save_path)[1]
-        if imgui.button("Save and quit##quit"):
+        if imgui.button(_("Save and quit") + "##quit"):
             run(app, "quit_answer", "save", app.doc.path if has_file else ui.save_path.strip())
             imgui.close_current_popup()
         imgui.same_line()
-        if imgui.button("Quit without saving##quit"):
+        if imgui.button(_("Quit without saving") + "##quit"):
             run(app, "quit_answer", "discard")
             imgui.close_current_popup()
         imgui.same_line()
         # the Esc that asked must not also answer: Esc cancels from the next frame on
         escape = imgui.is_key_pressed(imgui.Key.escape, False) and not imgui.is_window_appearing()
-        if imgui.button("Cancel##quit") or escape:
+        if imgui.button(_("Cancel") + "##quit") or escape:
             imgui.close_current_popup()
         imgui.end_popup()

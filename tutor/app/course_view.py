@@ -10,6 +10,7 @@ and comparable; the score and the hint are computed at the scoring size
 
 from __future__ import annotations
 
+from ..i18n import _
 from ..lessons.hints import hint
 from ..lessons.scoring import Painter, score
 from .state import display_scene
@@ -30,9 +31,9 @@ def do(app, cmd: str, *args) -> None:
     elif cmd == "leave_exercise":
         course.leave()
         app.doc.lock = None
-        app.ui.status = "left the exercise: every field can be edited again"
+        app.ui.status = _("left the exercise: every field can be edited again")
     elif cmd == "check":  # the status shows for a frame first: a hint takes a second or two
-        app.ui.status = "checking your match against the target..."
+        app.ui.status = _("checking your match against the target...")
         app.ui.request("check_now")
     elif cmd == "check_now":
         check(app)
@@ -91,7 +92,8 @@ def check(app) -> None:
     finally:
         app.restore_gl()
     r = course.record(m.score, h)
-    app.ui.status = f"{ex.name}: score {r.score:.3f} ({'pass' if r.passed else 'not yet'})"
+    app.ui.status = _("{name}: score {score} ({verdict})").format(
+        name=ex.name, score=f"{r.score:.3f}", verdict=_("pass") if r.passed else _("not yet"))
 
 
 def target_texture(app) -> int | None:

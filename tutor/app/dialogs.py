@@ -19,6 +19,7 @@ from pathlib import Path
 
 from imgui_bundle import imgui
 
+from ..i18n import N_, _
 from .state import UiState
 
 _LINUX_BACKENDS = ("zenity", "matedialog", "qarma", "kdialog")
@@ -26,7 +27,9 @@ _LINUX_BACKENDS = ("zenity", "matedialog", "qarma", "kdialog")
 
 @dataclass(frozen=True)
 class Kind:
-    """One file dialog: its modal's title, the button, the request it makes, the file type."""
+    """One file dialog: its modal's title, the button, the request it makes, the file type (the
+    title, the button and the filters' descriptions in English, marked for the catalog: shown with
+    ``_()``; the title in English is the modal's imgui id)."""
 
     title: str
     button: str
@@ -35,12 +38,17 @@ class Kind:
     filters: tuple[str, ...]
 
 
-OPEN = Kind("Open scene", "Open", "open", "", ("Scene files (.toml)", "*.toml", "GLUT programs (.c)", "*.c",
-                                              "All files", "*"))
-SAVE_AS = Kind("Save scene as", "Save", "save", ".toml", ("Scene files (.toml)", "*.toml"))
-EXPORT = Kind("Export C program", "Export", "export_c", ".c", ("C programs (.c)", "*.c"))
-PNG = Kind("Save screen view as PNG", "Save", "png", ".png", ("PNG images (.png)", "*.png"))
+OPEN = Kind(N_("Open scene"), N_("Open"), "open", "", (N_("Scene files (.toml)"), "*.toml", N_("GLUT programs (.c)"),
+                                                       "*.c", N_("All files"), "*"))
+SAVE_AS = Kind(N_("Save scene as"), N_("Save"), "save", ".toml", (N_("Scene files (.toml)"), "*.toml"))
+EXPORT = Kind(N_("Export C program"), N_("Export"), "export_c", ".c", (N_("C programs (.c)"), "*.c"))
+PNG = Kind(N_("Save screen view as PNG"), N_("Save"), "png", ".png", (N_("PNG images (.png)"), "*.png"))
 KINDS = {k.title: k for k in (OPEN, SAVE_AS, EXPORT, PNG)}
+
+
+def modal_title(kind: Kind) -> str:
+    """The typed-path modal's title in the current language; its imgui id stays the English title."""
+    return f"{_(kind.title)}###{kind.title}"
 
 
 def native_available() -> bool:
@@ -81,15 +89,16 @@ def start(kind: Kind, ui: UiState) -> None:
             from imgui_bundle import portable_file_dialogs as pfd
 
             path = os.path.join(folder, name) if name else folder + os.sep
+            filters = [f if f.startswith("*") else _(f) for f in kind.filters]  # "*.toml" patterns as they are
             if kind is OPEN:
-                ui.native_dialog = (kind, pfd.open_file(kind.title, path, list(kind.filters)))
+                ui.native_dialog = (kind, pfd.open_file(_(kind.title), path, filters))
             else:
-                ui.native_dialog = (kind, pfd.save_file(kind.title, path, list(kind.filters)))
+                ui.native_dialog = (kind, pfd.save_file(_(kind.title), path, filters))
             return
         except Exception as e:  # the dialog program failed to start: type the path instead
-            ui.status = f"no system file dialog ({e}); type the path"
+            ui.status = _("no system file dialog ({error}); type the path").format(error=e)
     ui.dialog_folder, ui.dialog_name = folder, name
-    imgui.open_popup(kind.title)
+    imgui.open_popup(modal_title(kind))
 
 
 def poll(ui: UiState) -> None:
@@ -120,10 +129,10 @@ def _folder_entries(folder: str, ext: str) -> list[str]:
 
 def typed(kind: Kind, ui: UiState) -> None:
     """The typed-path modal: the folder in full, its files to pick from, a name (with a default)."""
-    if not imgui.begin_popup_modal(kind.title, None, imgui.WindowFlags_.always_auto_resize)[0]:
+    if not imgui.begin_popup_modal(modal_title(kind), None, imgui.WindowFlags_.always_auto_resize)[0]:
         return
     em = imgui.get_font_size()
-    imgui.text("Folder:")
+    imgui.text(_("Folder:"))
     imgui.same_line()
     imgui.text_unformatted(ui.dialog_folder)
     if imgui.begin_list_box("##entries", imgui.ImVec2(em * 32, em * 9)):
@@ -136,7 +145,7 @@ def typed(kind: Kind, ui: UiState) -> None:
                 else:
                     ui.dialog_name = entry
         imgui.end_list_box()
-    imgui.text("File (or, to open, a preset name):" if kind is OPEN else "File:")
+    imgui.text(_("File (or, to open, a preset name):") if kind is OPEN else _("File:"))
     imgui.set_next_item_width(em * 32)
     if imgui.is_window_appearing():
         imgui.set_keyboard_focus_here()
@@ -144,11 +153,11 @@ def typed(kind: Kind, ui: UiState) -> None:
     name = ui.dialog_name.strip()
     preset = kind is OPEN and name and os.sep not in name and not os.path.exists(resolve(ui.dialog_folder, name))
     target = name if preset else resolve(ui.dialog_folder, name) if name else ""
-    imgui.text_colored(imgui.ImVec4(0.7, 0.7, 0.7, 1.0), f"-> {target}" if target else "(type a name)")
-    if (imgui.button(kind.button) or enter) and target:
+    imgui.text_colored(imgui.ImVec4(0.7, 0.7, 0.7, 1.0), f"-> {target}" if target else _("(type a name)"))
+    if (imgui.button(_(kind.button)) or enter) and target:
         ui.request(kind.command, target)
         imgui.close_current_popup()
     imgui.same_line()
-    if imgui.button("Cancel") or imgui.is_key_pressed(imgui.Key.escape):
+    if imgui.button(_("Cancel")) or imgui.is_key_pressed(imgui.Key.escape):
         imgui.close_current_popup()
     imgui.end_popup()

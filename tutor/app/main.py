@@ -72,7 +72,8 @@ def _import_c(path: str) -> tuple[Scene | None, list[str]]:
     except CImportError as e:
         return None, [_one_line(e)]
     except Exception as e:  # whatever a hostile program provokes: the window says so and stays open
-        return None, [_one_line(f"{path}: cannot be read ({type(e).__name__}: {e})")]
+        error = f"{type(e).__name__}: {e}"
+        return None, [_one_line(_("{path}: cannot be read ({error})").format(path=path, error=error))]
     return result.scene, [_one_line(w) for w in result.warnings]
 
 
@@ -458,8 +459,9 @@ class App:
         try:
             new, state, text = auto_tessellation(scene, index, self.ctx)
         except Exception as e:  # the ground truth or GL refused: say why
-            self.ui.auto_note = {"index": index, "structure": structure_key(scene), "text": f"auto: {e}", "error": True}
-            self.ui.status = f"auto: {e}"
+            text = _("auto: {error}").format(error=e)
+            self.ui.auto_note = {"index": index, "structure": structure_key(scene), "text": text, "error": True}
+            self.ui.status = text
             return False
         finally:
             self.restore_gl()
@@ -472,8 +474,8 @@ class App:
         self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
                              "text": text if ok else _("auto chose {args}, but {error}").format(args=dict(new.args), error=self.ui.error)}
         shading = state.shading
-        self.ui.status = ("auto: " + shading + ", " + ", ".join(f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape])
-                          if ok else self.ui.error)
+        chosen = ", ".join([_(shading)] + [f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape]])
+        self.ui.status = _("auto: {chosen}").format(chosen=chosen) if ok else self.ui.error
         return ok
 
     # -- per frame -------------------------------------------------------------

@@ -11,6 +11,7 @@ import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from ..i18n import _
 from ..scene import atomic_write
 
 FILE_NAME = "progress.json"
@@ -71,4 +72,5 @@ class Progress:
             atomic_write(self.path, text.encode("utf-8"))
             self.error = ""
         except OSError as e:
-            self.error = f"progress is not saved: {self.path} cannot be written ({e.strerror or e})"
+            self.error = _("progress is not saved: {path} cannot be written ({error})").format(
+                path=self.path, error=e.strerror or e)

@@ -35,6 +35,7 @@ from ..geometry import GeometryError, mesh_for
 from ..lighting import transforms
 from ..lighting.equation import light_eye
 from ..scene import Object, Scene
+from ..scene.fields import N_
 
 
 @dataclass(frozen=True)
@@ -133,15 +134,15 @@ def _circle_basis(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 # name -> what the world view's menu calls it
 GLYPHS: dict[str, str] = {
-    "lights": "lights (marker, incoming ray, spot cone)",
-    "light_lines": "line from each light to the origin",
-    "spot_direction": "spot direction",
-    "eye_vector": "eye vector e",
-    "eye_axes": "eye-frame axes x, y, z",
-    "frustum": "view frustum",
-    "near_plane": "near plane (translucent)",
-    "far_plane": "far plane (solid)",
-    "world_axes": "world axes",
+    "lights": N_("lights (marker, incoming ray, spot cone)"),
+    "light_lines": N_("line from each light to the origin"),
+    "spot_direction": N_("spot direction"),
+    "eye_vector": N_("eye vector e"),
+    "eye_axes": N_("eye-frame axes x, y, z"),
+    "frustum": N_("view frustum"),
+    "near_plane": N_("near plane (translucent)"),
+    "far_plane": N_("far plane (solid)"),
+    "world_axes": N_("world axes"),
 }
 ALL_GLYPHS = frozenset(GLYPHS)
 

@@ -75,15 +75,16 @@ def _start_text(lid: int) -> str:
 
 
 def _add_light(scene: Scene, lid: int, edits: list[Edit]) -> None:
-    imgui.text_colored(DIM, f"GL_LIGHT{lid} is not set up (GL defaults, disabled).")
-    if imgui.button(f"Add GL_LIGHT{lid}"):
+    imgui.text_colored(DIM, _("GL_LIGHT{n} is not set up (GL defaults, disabled).").format(n=lid))
+    if imgui.button(_("Add GL_LIGHT{n}").format(n=lid) + f"###add{lid}"):
         lights = tuple(sorted(scene.lights + (new_light(lid),), key=lambda L: L.id))
         edits.append(Edit("lights", scene.lights, lights))
     start = _start_text(lid)
     if start:
         imgui.push_text_wrap_pos(0.0)
-        imgui.text_colored(DIM, f"Add turns it on with {start}: GL's defaults for GL_LIGHT{lid} are black, "
-                                "so it would add only its ambient. The code panel shows these calls.")
+        text = _("Add turns it on with {calls}: GL's defaults for GL_LIGHT{n} are black, so it would add only "
+                 "its ambient. The code panel shows these calls.")
+        imgui.text_colored(DIM, text.format(calls=start, n=lid))
         imgui.pop_text_wrap_pos()
 
 

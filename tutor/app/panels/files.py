@@ -63,10 +63,10 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
         imgui.separator()
         if imgui.menu_item(_("Reset lighting to GL defaults"), "", False)[0]:
             ui.request("reset_defaults")
-        if imgui.menu_item("Reset to the scene as opened", key_label("reset_opened"), False)[0]:
+        if imgui.menu_item(_("Reset to the scene as opened"), key_label("reset_opened"), False)[0]:
             ui.request("reset_opened")
         imgui.separator()
-        if imgui.menu_item("Quit", key_label("quit"), False)[0]:
+        if imgui.menu_item(_("Quit"), key_label("quit"), False)[0]:
             ui.request("quit")
         imgui.end_menu()
     if imgui.begin_menu(_("Edit")):
@@ -75,7 +75,7 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
         if imgui.menu_item(_("Redo"), "Ctrl+Shift+Z", False, can_redo)[0]:
             ui.request("redo")
         imgui.separator()
-        if imgui.menu_item("Swap the selected light before/after gluLookAt", key_label("swap_frame"), False,
+        if imgui.menu_item(_("Swap the selected light before/after gluLookAt"), key_label("swap_frame"), False,
                            bool(scene.lights))[0]:
             ui.request("swap_frame")
         imgui.end_menu()

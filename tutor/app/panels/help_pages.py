@@ -12,59 +12,63 @@ import os
 
 from imgui_bundle import imgui
 
+from ...i18n import N_, _
 from ...scene import Light, LightModel, Material, Scene, State, fields, load_scene, presets
 from ..state import Edit, UiState
 from .widgets import DIM, NUMBER
 
-KEYS = "Gestures and keys"
-FILES = "Where files are saved"
-ABOUT = "About"
+KEYS = N_("Gestures and keys")
+FILES = N_("Where files are saved")
+ABOUT = N_("About")
+NOT_INSTALLED = N_("(not installed as a package)")
 
+# (what, how): the key names stay as they are; the gestures' names and every explanation are translated.
 GESTURES = (
-    ("Command panel", "press on a number and drag up or down (Nate's way) or left or right: the axis the mouse "
-                      "moves along first wins; up and right raise it. Shift drags finely. The drag stops at the "
-                      "field's GL range; GL_SPOT_CUTOFF steps from 90 to 180 and back; GL_POSITION's w steps "
-                      "between 0 and 1. Ctrl-click or double-click a number to type any value (Enter keeps it, "
-                      "Esc drops it); hover it for what it means, its range and its GL default. A value GL would "
-                      "refuse is refused, with the reason in red. Right-click: reset, sections, quit."),
-    ("Screen-space view", "drag: spin the objects (the lights stay); wheel: zoom; click a point: "
-                          "\"Why this color\" shows the lighting equation there, with N, L and H in the world view; "
-                          "right-click: models and shading."),
-    ("World-space view", "drag: orbit the scene; drag a light's glyph: move the light (or turn a directional "
-                         "light); wheel: distance. N is yellow, L orange, H cyan. Right-click: materials, lights "
-                         "and which glyphs show."),
-    ("R", "reset to the scene as it was opened (Ctrl+Z undoes it)."),
-    ("S", "swap the selected light's frame: its glLightfv(GL_POSITION) line moves before gluLookAt (the "
-          "light moves with the eye) or after it (the light stays in the world)."),
-    ("Esc", "quit (asks first when there are unsaved changes)."),
-    ("Editors", "every light, the light model, the materials, color material, shading and the camera; "
-                "the same fields as the code, with the same help on hover."),
-    ("Ctrl+Z / Ctrl+Shift+Z (Ctrl+Y)", "undo / redo every edit (a whole drag is one step)."),
-    ("Ctrl+O / Ctrl+S", "open a scene / save it (File > Save as... for a new file)."),
-    ("F1", "this help."),
+    (N_("Command panel"), N_("press on a number and drag up or down (Nate's way) or left or right: the axis the "
+                             "mouse moves along first wins; up and right raise it. Shift drags finely. The drag "
+                             "stops at the field's GL range; GL_SPOT_CUTOFF steps from 90 to 180 and back; "
+                             "GL_POSITION's w steps between 0 and 1. Ctrl-click or double-click a number to type "
+                             "any value (Enter keeps it, Esc drops it); hover it for what it means, its range and "
+                             "its GL default. A value GL would refuse is refused, with the reason in red. "
+                             "Right-click: reset, sections, quit.")),
+    (N_("Screen-space view"), N_("drag: spin the objects (the lights stay); wheel: zoom; click a point: \"Why this "
+                                 "color\" shows the lighting equation there, with N, L and H in the world view; "
+                                 "right-click: models and shading.")),
+    (N_("World-space view"), N_("drag: orbit the scene; drag a light's glyph: move the light (or turn a directional "
+                                "light); wheel: distance. N is yellow, L orange, H cyan. Right-click: materials, "
+                                "lights and which glyphs show.")),
+    ("R", N_("reset to the scene as it was opened (Ctrl+Z undoes it).")),
+    ("S", N_("swap the selected light's frame: its glLightfv(GL_POSITION) line moves before gluLookAt (the "
+             "light moves with the eye) or after it (the light stays in the world).")),
+    ("Esc", N_("quit (asks first when there are unsaved changes).")),
+    (N_("Editors"), N_("every light, the light model, the materials, color material, shading and the camera; "
+                       "the same fields as the code, with the same help on hover.")),
+    ("Ctrl+Z / Ctrl+Shift+Z (Ctrl+Y)", N_("undo / redo every edit (a whole drag is one step).")),
+    ("Ctrl+O / Ctrl+S", N_("open a scene / save it (File > Save as... for a new file).")),
+    ("F1", N_("this help.")),
 )
 
 # The lecture's topics: (title, the fields it is about as (class, name), the presets that show it).
 TOPICS = (
-    ("Lights: directional and positional", ((Light, "position"), (Light, "ambient"), (Light, "diffuse"),
-                                             (Light, "specular"), (Light, "frame")),
+    (N_("Lights: directional and positional"), ((Light, "position"), (Light, "ambient"), (Light, "diffuse"),
+                                                 (Light, "specular"), (Light, "frame")),
      ("light", "lightposition")),
-    ("Spot lights and attenuation", ((Light, "spot_direction"), (Light, "spot_cutoff"), (Light, "spot_exponent"),
-                                     (Light, "constant_attenuation"), (Light, "linear_attenuation"),
-                                     (Light, "quadratic_attenuation")),
+    (N_("Spot lights and attenuation"), ((Light, "spot_direction"), (Light, "spot_cutoff"), (Light, "spot_exponent"),
+                                         (Light, "constant_attenuation"), (Light, "linear_attenuation"),
+                                         (Light, "quadratic_attenuation")),
      ("spotlight", "fails-spot", "fails-cutoff", "fails-light-at-vertex")),
-    ("The light model", ((LightModel, "ambient"), (LightModel, "local_viewer"), (LightModel, "two_side"),
-                         (LightModel, "color_control")),
+    (N_("The light model"), ((LightModel, "ambient"), (LightModel, "local_viewer"), (LightModel, "two_side"),
+                             (LightModel, "color_control")),
      ("two-side",)),
-    ("Materials", ((Material, "ambient"), (Material, "diffuse"), (Material, "specular"), (Material, "emission"),
-                   (Material, "shininess")),
+    (N_("Materials"), ((Material, "ambient"), (Material, "diffuse"), (Material, "specular"), (Material, "emission"),
+                       (Material, "shininess")),
      ("material", "teapots", "lightmaterial")),
-    ("The reflection equation", ((Material, "shininess"), (Light, "diffuse"), (Light, "specular")),
+    (N_("The reflection equation"), ((Material, "shininess"), (Light, "diffuse"), (Light, "specular")),
      ("lightmaterial", "fails-shininess0", "fails-grazing", "fails-tiny-highlight")),
-    ("Normals", ((State, "normalize"), (State, "rescale_normal")), ("fails-normalize", "fails-poles")),
-    ("Flat and smooth shading", ((State, "shading"),),
+    (N_("Normals"), ((State, "normalize"), (State, "rescale_normal")), ("fails-normalize", "fails-poles")),
+    (N_("Flat and smooth shading"), ((State, "shading"),),
      ("smooth", "fails-facets", "gouraud-fails", "fails-highlight")),
-    ("The homework: hw5", (), ("hw5",)),
+    (N_("The homework: hw5"), (), ("hw5",)),
 )
 PAGES = (KEYS,) + tuple(t[0] for t in TOPICS) + (FILES, ABOUT)
 
@@ -79,7 +83,7 @@ def about(gl_info: dict, config) -> dict:
         try:
             out[dist] = metadata.version(dist)
         except metadata.PackageNotFoundError:
-            out[dist] = "(not installed as a package)"
+            out[dist] = NOT_INSTALLED
     out["Python"] = platform.python_version()
     for key in ("GL_RENDERER", "GL_VERSION", "GL_VENDOR"):
         out[key] = gl_info.get(key, "?")
@@ -89,9 +93,9 @@ def about(gl_info: dict, config) -> dict:
 
 def menu(ui: UiState) -> None:
     """The Help menu: one item a page."""
-    if imgui.begin_menu("Help"):
+    if imgui.begin_menu(_("Help")):
         for page in PAGES:
-            if imgui.menu_item(page, "F1" if page == KEYS else "", ui.help_page == page)[0]:
+            if imgui.menu_item(_(page), "F1" if page == KEYS else "", ui.help_page == page)[0]:
                 ui.help_page = page
         imgui.end_menu()
 
@@ -109,34 +113,35 @@ def _topic(ui: UiState, title: str, about: tuple, names: tuple[str, ...]) -> Non
     for cls, name in about:
         d = fields.info(cls, name)
         imgui.text_colored(NUMBER, d.gl)
-        _wrapped(d.help + (f" Range: {d.range.describe()}." if d.range is not None else ""))
+        rng = " " + _("Range: {range}.").format(range=_(d.range.describe())) if d.range is not None else ""
+        _wrapped(_(d.help) + rng)
     for name in names:
         imgui.separator()
-        if imgui.button(f"Open {name}##help"):
+        if imgui.button(_("Open {name}").format(name=name) + f"###help-open-{name}"):
             ui.request("open", name)
         imgui.same_line()
-        imgui.text(presets.scene_title(name))
+        imgui.text(_(presets.scene_title(name)))
         _wrapped(_notes(name), DIM)
 
 
 def _notes(name: str) -> str:
     try:
-        return load_scene(name).notes
+        return _(load_scene(name).notes)
     except Exception as e:  # a broken preset: say so, as `tutor presets` does
-        return f"(broken preset: {e})"
+        return _("(broken preset: {error})").format(error=e)
 
 
 def _files(ui: UiState) -> None:
-    _wrapped("Scenes, C programs and PNG pictures go where you choose in the file dialog; it starts in the "
+    _wrapped(_("Scenes, C programs and PNG pictures go where you choose in the file dialog; it starts in the "
              "open scene's folder (the folder the tutor was started from for a preset or a new scene) and shows "
              "the full path. A relative path, on the command line or typed, means the folder the tutor was "
-             "started from.")
-    imgui.text(f"The tutor was started from: {os.getcwd()}")
+             "started from."))
+    imgui.text(_("The tutor was started from: {path}").format(path=os.getcwd()))
     config = ui.about.get("config", "")
-    imgui.text("The tutor's own files:")
-    for name, what in (("autosave.toml", "the scene with unsaved edits, offered back after a crash"),
-                       ("recent.json", "File > Recent"), ("layout.ini", "the window's layout")):
-        imgui.bullet_text(f"{config}/{name}: {what}" if config else f"{name}: {what}")
+    imgui.text(_("The tutor's own files:"))
+    for name, what in (("autosave.toml", N_("the scene with unsaved edits, offered back after a crash")),
+                       ("recent.json", N_("File > Recent")), ("layout.ini", N_("the window's layout"))):
+        imgui.bullet_text(f"{config}/{name}: {_(what)}" if config else f"{name}: {_(what)}")
 
 
 def _about(ui: UiState) -> None:
@@ -144,7 +149,7 @@ def _about(ui: UiState) -> None:
         if key != "config":
             imgui.text_colored(DIM, f"{key}:")
             imgui.same_line()
-            imgui.text_unformatted(str(value))
+            imgui.text_unformatted(_(value) if value == NOT_INSTALLED else str(value))
 
 
 def show(scene: Scene, ui: UiState) -> list[Edit]:
@@ -155,22 +160,22 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
         return []
     em = imgui.get_font_size()
     imgui.set_next_window_size(imgui.ImVec2(em * 50, em * 30), imgui.Cond_.first_use_ever)
-    opened, keep = imgui.begin("Help", True)
+    opened, keep = imgui.begin(_("Help") + "###Help", True)  # its imgui id stays "Help" (main.window_label)
     if opened:
         imgui.begin_child("pages", imgui.ImVec2(em * 15, 0), imgui.ChildFlags_.resize_x)
         for page in PAGES:
-            if imgui.selectable(page, ui.help_page == page)[0]:
+            if imgui.selectable(_(page), ui.help_page == page)[0]:
                 ui.help_page = page
         imgui.end_child()
         imgui.same_line()
         imgui.begin_child("page", imgui.ImVec2(0, 0))
         page = ui.help_page
-        imgui.text(page)
+        imgui.text(_(page))
         imgui.separator()
         if page == KEYS:
             for what, how in GESTURES:
-                imgui.text_colored(NUMBER, what)
-                _wrapped(how)
+                imgui.text_colored(NUMBER, _(what))
+                _wrapped(_(how))
         elif page == FILES:
             _files(ui)
         elif page == ABOUT:

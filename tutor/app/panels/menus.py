@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from ...i18n import _
 from ...render.glyphs import ALL_GLYPHS, GLYPHS
 from ...scene import Scene, WorldView, presets
 from ...scene.fields import info
@@ -29,15 +30,15 @@ def screen_menu(scene: Scene, ui: UiState) -> list[Edit]:
         return edits
     i = _object_index(scene, ui)
     current = scene.objects[i].shape if scene.objects else None
-    imgui.text_disabled(f"objects[{i}]" if scene.objects else "no object yet")
-    if imgui.begin_menu("Models"):
+    imgui.text_disabled(f"objects[{i}]" if scene.objects else _("no object yet"))
+    if imgui.begin_menu(_("Models")):
         for entry in model_entries():
             if imgui.menu_item(entry.label, "", entry.shape == current)[0]:
                 edits.append(model_edit(scene, i, entry))
         imgui.end_menu()
-    if imgui.begin_menu("Shading"):
+    if imgui.begin_menu(_("Shading")):
         for value in info(State, "shading").choice_values:
-            if imgui.menu_item(value, "", scene.state.shading == value)[0]:
+            if imgui.menu_item(_(value), "", scene.state.shading == value)[0]:
                 edits.append(Edit("state.shading", scene.state.shading, value))
         imgui.end_menu()
     imgui.end_popup()
@@ -47,19 +48,20 @@ def screen_menu(scene: Scene, ui: UiState) -> list[Edit]:
 def _lights_menu(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
     selected = selected_light(scene, ui)
     for i, light in enumerate(scene.lights):
-        mark = " (selected)" if i == selected else ""
+        mark = " " + _("(selected)") if i == selected else ""
         if not imgui.begin_menu(f"GL_LIGHT{light.id}{mark}##light{i}"):
             continue
-        if imgui.menu_item("on (glEnable)", "", light.enabled)[0]:
+        if imgui.menu_item(_("on (glEnable)"), "", light.enabled)[0]:
             edits.append(Edit(f"lights[{i}].enabled", light.enabled, not light.enabled))
-        if imgui.menu_item("select (for S)", "", i == selected)[0]:
+        if imgui.menu_item(_("select (for S)"), "", i == selected)[0]:
             ui.selected_light = i
-        where = "after gluLookAt (world)" if light.frame == "world" else "before gluLookAt (eye)"
-        if imgui.menu_item(f"swap: now {where}", key_label("swap_frame") if i == selected else "", False)[0]:
+        where = _("after gluLookAt (world)") if light.frame == "world" else _("before gluLookAt (eye)")
+        key = key_label("swap_frame") if i == selected else ""
+        if imgui.menu_item(_("swap: now {where}").format(where=where), key, False)[0]:
             ui.request("swap_frame", i)
         imgui.end_menu()
     if not scene.lights:
-        imgui.text_disabled("no lights (add one in the editors)")
+        imgui.text_disabled(_("no lights (add one in the editors)"))
 
 
 def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
@@ -68,22 +70,22 @@ def world_menu(scene: Scene, ui: UiState) -> list[Edit]:
     if not imgui.begin_popup_context_item(WORLD):
         return edits
     i = _object_index(scene, ui)
-    if imgui.begin_menu("Materials", bool(scene.objects)):
+    if imgui.begin_menu(_("Materials"), bool(scene.objects)):
         ref = scene.objects[i].material
         for name in presets.material_names():
             if imgui.menu_item(name, "", ref in (name, presets.material(name)))[0]:
                 edits.append(Edit(f"objects[{i}].material", ref, presets.material(name)))
         imgui.end_menu()
-    if imgui.begin_menu("Lights"):
+    if imgui.begin_menu(_("Lights")):
         _lights_menu(scene, ui, edits)
         imgui.end_menu()
     cam = ui.world_camera
-    if imgui.menu_item("Keep this view in the scene ([world_view])", "", False, cam is not None)[0]:
+    if imgui.menu_item(_("Keep this view in the scene ([world_view])"), "", False, cam is not None)[0]:
         edits.append(Edit("world_view", scene.world_view, world_view_of(cam)))
-    if imgui.begin_menu("Show"):
+    if imgui.begin_menu(_("Show")):
         shown = ALL_GLYPHS if ui.world_glyphs is None else ui.world_glyphs
         for name, label in GLYPHS.items():
-            if imgui.menu_item(label, "", name in shown)[0]:
+            if imgui.menu_item(_(label), "", name in shown)[0]:
                 ui.world_glyphs = shown ^ {name}
         imgui.end_menu()
     imgui.end_popup()
@@ -112,15 +114,15 @@ def code_menu(ui: UiState, lines) -> int | None:
     goto = None
     if not imgui.begin_popup_context_window(CODE):
         return goto
-    if imgui.menu_item("Reset to the scene as opened", key_label("reset_opened"), False)[0]:
+    if imgui.menu_item(_("Reset to the scene as opened"), key_label("reset_opened"), False)[0]:
         ui.request("reset_opened")
-    if imgui.begin_menu("Sections"):
+    if imgui.begin_menu(_("Sections")):
         for k, title in sections(lines):
             if imgui.menu_item(f"{title}##section{k}", "", False)[0]:
                 goto = k
         imgui.end_menu()
     imgui.separator()
-    if imgui.menu_item("Quit", key_label("quit"), False)[0]:
+    if imgui.menu_item(_("Quit"), key_label("quit"), False)[0]:
         ui.request("quit")
     imgui.end_popup()
     return goto

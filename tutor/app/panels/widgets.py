@@ -62,7 +62,7 @@ def tooltip_for(scene: Scene, path: str) -> None:
     if default:
         imgui.text_colored(DIM, _("GL default: {value}").format(value=default))
     for message in warned:
-        imgui.text_colored(ERROR, _("Warning: ") + message)
+        imgui.text_colored(ERROR, _("Warning: ") + _(message))  # tutor.scene.undefined's, marked for the catalog
     imgui.text_colored(DIM, _("Drag up or down (or sideways) to change, shift for fine steps; ctrl-click or double-click to type."))
     imgui.pop_text_wrap_pos()
     imgui.end_tooltip()
