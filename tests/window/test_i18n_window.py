@@ -143,3 +143,41 @@ def test_lang_option_and_font_report(xdisplay, tmp_path):
     r = subprocess.run([sys.executable, "-m", "tutor", "--lang", "en", "--frames", "5", "--stats", "light"],
                        env=env, capture_output=True, text=True, timeout=180, cwd=ROOT)
     assert r.returncode == 0 and "window language en" in r.stdout, r.stdout + r.stderr
+
+
+def test_the_help_window_and_the_file_dialog_in_chinese(make_app, xdisplay, monkeypatch):
+    """F1's Help window and a typed-path file dialog show Chinese and keep their English imgui ids."""
+    from imgui_bundle import imgui
+
+    from tutor.app import dialogs
+
+    monkeypatch.setenv("TUTOR_NO_NATIVE_DIALOG", "1")
+    app = make_app(lang="zh_CN")
+    out: dict = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        ctx.key_press(imgui.Key.f1)
+        app.ui.help_page = "Spot lights and attenuation"
+        ctx.yield_(4)
+        w = imgui.internal.find_window_by_name("###Help")
+        out["help"] = w.name if w is not None else None
+        ctx.set_ref("//###Help")
+        out["open_button"] = ctx.item_exists("**/###help-open-spotlight")
+        out["help_shot"] = _grab(xdisplay, "help-zh_CN.png")
+        app.ui.help_page = None
+        app.ui.popup = dialogs.PNG.title
+        ctx.yield_(4)
+        w = imgui.internal.find_window_by_name(f"###{dialogs.PNG.title}")
+        out["dialog"] = w.name if w is not None else None
+        out["dialog_shot"] = _grab(xdisplay, "png-dialog-zh_CN.png")
+        ctx.item_click(f"//###{dialogs.PNG.title}/取消")
+        ctx.yield_(2)
+
+    try:
+        run(app, test)
+    finally:
+        i18n.set_language(i18n.ENGLISH)
+    assert out["help"] == "帮助###Help" and out["open_button"]
+    assert out["dialog"] == f"把屏幕视图保存为 PNG###{dialogs.PNG.title}"
+    assert os.path.getsize(out["help_shot"]) > 10000

@@ -43,7 +43,7 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
             ui.popup = OPEN
         if imgui.begin_menu(_("Open preset")):
             for name in presets.scene_names():
-                if imgui.menu_item(f"{presets.scene_title(name)}##{name}", name, False)[0]:
+                if imgui.menu_item(f"{_(presets.scene_title(name))}##{name}", name, False)[0]:
                     ui.request("open", name)
             imgui.end_menu()
         if imgui.begin_menu(_("Recent"), bool(ui.recent)):
