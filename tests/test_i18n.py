@@ -312,7 +312,7 @@ def test_a_refused_edit_and_an_unknown_message(chinese):
 
 # -- every string a student reads in the window is wrapped --------------------------------------------
 
-# The calls whose text the window shows, with the positions of their shown arguments.
+# The imgui (and implot) calls whose text the window shows, with the positions of their shown arguments.
 _SHOWN_ARGS = {
     "text": (0,), "text_unformatted": (0,), "text_wrapped": (0,), "text_disabled": (0,), "bullet_text": (0,),
     "text_colored": (1,), "label_text": (0, 1), "button": (0,), "small_button": (0,), "radio_button": (0,),
@@ -321,6 +321,7 @@ _SHOWN_ARGS = {
     "set_item_tooltip": (0,), "set_tooltip": (0,), "begin": (0,), "begin_popup_modal": (0,),
     "input_text": (0,), "drag_float": (0,), "drag_int": (0,),
 }
+_SHOWN_PLOT_ARGS = {"begin_plot": (0,), "setup_axes": (0, 1), "plot_line": (0,), "plot_scatter": (0,), "plot_text": (0,)}
 # The tutor's own helpers that show their first argument (widgets.hint, help_pages._wrapped).
 _SHOWN_HELPERS = {"hint": (0,), "_wrapped": (0,)}
 # What the window shows as it is in every language, besides "##ids": GL's and GLUT's names (GL_LIGHT0,
@@ -368,8 +369,8 @@ def unwrapped_literals(source: str, name: str = "<snippet>") -> list[str]:
         if isinstance(func, ast.Name) and func.id == "_" and node.args and isinstance(node.args[0], ast.JoinedStr):
             found.append(f"{name}:{node.lineno}: an f-string inside _() (use _(\"... {{x}}\").format(x=...))")
             continue
-        if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id == "imgui":
-            positions = _SHOWN_ARGS.get(func.attr, ())
+        if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id in ("imgui", "implot"):
+            positions = (_SHOWN_ARGS if func.value.id == "imgui" else _SHOWN_PLOT_ARGS).get(func.attr, ())
         elif isinstance(func, (ast.Name, ast.Attribute)):
             positions = _SHOWN_HELPERS.get(func.id if isinstance(func, ast.Name) else func.attr, ())
         else:
@@ -400,8 +401,9 @@ imgui.text(f"GL_LIGHT{n}: ({v})##x")
 imgui.small_button(f"x##{p}t{j}")
 imgui.text_disabled(f"objects[{i}]")
 imgui.button(label)
+implot.plot_text("current", x, y)
 """
-    found = unwrapped_literals(snippet)
-    assert [f.split(":", 2)[1] for f in found] == ["2", "3", "4", "5", "6"], found
+    found = sorted(unwrapped_literals(snippet), key=lambda f: int(f.split(":", 2)[1]))
+    assert [int(f.split(":", 2)[1]) for f in found] == [2, 3, 4, 5, 6, 12], found
     assert "'Folder:'" in found[0] and "'Open {}##help'" in found[1] and "'Cancel'" in found[2]
-    assert "f-string" in found[4]
+    assert "'swap: now {where}'" in found[3] and "f-string" in found[4] and "'current'" in found[5]
