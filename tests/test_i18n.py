@@ -306,6 +306,8 @@ def test_a_refused_edit_and_an_unknown_message(chinese):
             "objects[0].material.shininess: 'x' is a string; expected a number")
     assert messages.error(text) == ("被拒绝：lights[0].spot_cutoff: 95 超出取值范围 0..90（或 180）; "
                                     "objects[0].material.shininess: 'x' 是字符串；应为一个数")
+    assert messages.error("refused: lights[0].spot_cutoff: an empty entry is not a number (the value is unchanged)") \
+        == "被拒绝：lights[0].spot_cutoff: 空的输入不是数字（值保持不变）"
     assert messages.problem("a.toml: something no template knows") == "a.toml: something no template knows"
     assert messages.problem("/x/none.toml: no such file") == "/x/none.toml: 没有这个文件"
 

@@ -60,6 +60,7 @@ TEMPLATES = (
     N_("{count} given; expected one per vertex ({n})"),
     N_("{value} is not [width, height]"),
     N_("{value} is {kind}; expected {what}"),  # the rest of "expected ...": GL's and the file's own names
+    N_("an empty entry is not a number (the value is unchanged)"),  # widgets: a typed number left empty
 )
 # what _kind() calls a value in "{value} is {kind}; expected ..."
 KINDS = {k: k for k in (N_("a boolean"), N_("a number"), N_("a string"), N_("a list"), N_("a table"))}
