@@ -711,8 +711,8 @@ def test_file_import_model_draws_it_and_undo_restores(make_app, tmp_path):
         ctx.set_ref("##MainMenuBar")
         ctx.menu_click("File/Import model...")
         ctx.yield_(2)
-        out["dialog"] = ctx.item_exists("//Import model/Import")
-        ctx.item_input_value("//Import model/##name", goblet)  # typed, then Enter: Import
+        out["dialog"] = ctx.item_exists("//###Import model/Import")
+        ctx.item_input_value("//###Import model/##name", goblet)  # typed, then Enter: Import
         ctx.yield_(5)
         out["after_scene"], out["after_img"] = app.doc.scene, _snap(app, ctx)
         ctx.key_press(imgui.Key.mod_ctrl | imgui.Key.z)
