@@ -149,7 +149,8 @@ class Replay:
         self.info["compiles_after"] = app.views.renderer.compiles
         self.info["gpu"] = app.views.gpu_objects()
         self.info["gl"] = app.ctx.info.get("GL_RENDERER", "?")
-        self.info["atlas"] = fonts.atlas_size()  # while imgui's context is alive
+        if getattr(app, "font_report", None) is not None:  # read while imgui's context is alive
+            self.info["atlas"] = fonts.atlas_size()
         app.runner_params.app_shall_exit = True
         self.last = None
 
