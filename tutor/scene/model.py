@@ -181,10 +181,6 @@ def default_light_color(light_id: int) -> Color:
     return WHITE if light_id == 0 else BLACK
 
 
-# kept for callers that name the diffuse default
-default_light_diffuse = default_light_color
-
-
 @dataclass(frozen=True)
 class Light:
     """One of GL_LIGHT0..GL_LIGHT7.
