@@ -309,9 +309,58 @@ def test_frames_stats(xdisplay, tmp_path):
     assert re.search(r"ratios to the floor \(p50 / floor p50\): idle frame \d+\.\d\d, drag frame \d+\.\d\d", r.stdout)
     assert re.search(r"rendering the two views \d+%, the UI \d+% \(the panels built in Python \d+%", r.stdout)
     assert "views re-rendered in the 20 drag frames: screen 20, world 20" in r.stdout
+    # hello_imgui's own empty window, for comparison: timed in the same run, never the floor
+    assert re.search(r"hello_imgui's own empty window \(.*\), 10 frames: p50 \d+\.\d\d ms = \d+\.\d\dx the floor; "
+                     r"idle / it \d+\.\d\d, drag / it \d+\.\d\d", r.stdout)
     last = r.stdout.strip().splitlines()[-1]
     m = re.fullmatch(r"ratios: idle/floor=(\d+\.\d\d) drag/floor=(\d+\.\d\d)", last)
     assert m and float(m[1]) > 0 and float(m[2]) > 0, last
+
+
+def _opaque_area(draw_data) -> float:
+    """Pixels covered by the triangles of ``draw_data`` whose color is not transparent (overlaps counted twice)."""
+    total = 0.0
+    for cl in draw_data.cmd_lists:
+        vb, ib = cl.vtx_buffer, cl.idx_buffer
+        for c in cl.cmd_buffer:
+            for t in range(c.idx_offset, c.idx_offset + c.elem_count, 3):
+                v = [vb[c.vtx_offset + ib[t + j]] for j in range(3)]
+                if all((x.col >> 24) == 0 for x in v):
+                    continue
+                (x0, y0), (x1, y1), (x2, y2) = ((x.pos.x, x.pos.y) for x in v)
+                total += abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)) / 2.0
+    return total
+
+
+def test_the_bare_window_fills_itself_as_an_empty_hello_imgui_app_does(make_app):
+    """`--frames --stats`' comparison window: with nothing shown, the floor fills nothing (its backgrounds
+    are transparent, the window is cleared to their color); hello_imgui's own empty window fills the whole
+    window with its default, opaque window background."""
+    from imgui_bundle import imgui
+
+    app = make_app()
+    out = {}
+
+    def look(a):  # before NewFrame: the draw data is the last frame's
+        if a.frame_count > 3 and "kind" in out:
+            dd = imgui.get_draw_data()
+            out.setdefault(out["kind"], _opaque_area(dd) / (dd.display_size.x * dd.display_size.y))
+
+    app.frame_hooks.append(look)
+
+    def test(ctx):
+        ctx.yield_(3)
+        for kind, args in (("whole", (False,)), ("floor", (True,)), ("bare", (True, True)), ("again", (False,))):
+            app.show_nothing(*args)
+            ctx.yield_(2)
+            out["kind"] = kind
+            ctx.yield_(2)
+            out.pop("kind")
+
+    run(app, test)
+    assert out["floor"] < 0.001  # next to nothing (the test engine's own marks): the floor is the cleared window
+    assert out["bare"] >= 1.0  # hello_imgui's empty window: its background over every pixel
+    assert 0.0 < out["whole"] < 1.0 and abs(out["again"] - out["whole"]) < 0.01  # the panels, as before
 
 
 def test_layout_and_autosave_persist(make_app, tmp_path):

@@ -8,6 +8,12 @@ The frames are timed in blocks that take turns, so that whatever else loads
 the machine loads every kind alike:
 
 * ``floor``: the window showing nothing;
+* ``bare``: the window showing nothing in hello_imgui's own default style,
+  whose opaque window background imgui fills over the whole window (the
+  tutor's style makes the backgrounds transparent and clears the window to
+  their color instead).  It is what an empty hello_imgui app costs, the floor
+  issue 18's goals were first measured against; it is printed for comparison,
+  never used as the floor;
 * ``drag``: the scripted drag of one number (N frames);
 * ``idle``: the whole window, nothing changing;
 * ``timed``: the drag again, with a glFinish before and after the views are
@@ -36,7 +42,9 @@ from .state import Edit
 BLOCK = 12  #: frames a block
 SETTLE = 3  #: first frames of a block not counted
 WARMUP = 10  #: frames before the first block (programs, meshes, layout)
-KINDS = ("floor", "drag", "idle", "timed")
+KINDS = ("floor", "drag", "idle", "timed", "bare")
+#: how the window is shown for each kind: (showing nothing, in hello_imgui's default opaque style)
+SHOWN = {"floor": (True, False), "bare": (True, True)}
 
 
 def drag_field(scene: Scene) -> str:
@@ -70,9 +78,9 @@ def script_value(path: str, start: float, frame: int) -> float:
 
 
 def quotas(frames: int) -> dict[str, int]:
-    """Frames counted of each kind: N drag and N floor frames, half as many idle and timed ones."""
+    """Frames counted of each kind: N drag and N floor frames, half as many idle, timed and bare ones."""
     half = max(1, (frames + 1) // 2)
-    return {"floor": frames, "drag": frames, "idle": half, "timed": half}
+    return {"floor": frames, "drag": frames, "idle": half, "timed": half, "bare": half}
 
 
 class Replay:
@@ -130,8 +138,9 @@ class Replay:
             if kind is None:
                 self._finish(app)
                 return
-            if (kind == "floor") != (self.kind == "floor"):
-                app.show_nothing(kind == "floor")
+            shown = SHOWN.get(kind, (False, False))
+            if shown != SHOWN.get(self.kind, (False, False)):
+                app.show_nothing(*shown)
             self.kind, self.in_block = kind, 0
         app.timing = {} if self.kind == "timed" else None
         counted = self.kind != "warmup" and self.in_block >= SETTLE
@@ -173,15 +182,19 @@ def report(r: Replay, name: str, size: tuple[int, int], stats: bool) -> list[str
              f"p50 {p['drag'][0]:.2f} ms, p90 {p['drag'][1]:.2f} ms, p99 {p['drag'][2]:.2f} ms"]
     if stats:
         timed, views, panels, rest = _shares(r)
+        bare = p["bare"][0]
         compiled = r.info.get("compiles_after", 0) - r.info.get("compiles_before", 0)
         lines += [
             f"  the floor, the same window ({w}x{h}, same backend options and style) showing nothing, "
             f"{len(r.ms['floor'])} frames: p50 {floor:.2f} ms, p90 {p['floor'][1]:.2f} ms",
             f"  the whole window idle (nothing changes, nothing re-rendered), {len(r.ms['idle'])} frames: "
             f"p50 {p['idle'][0]:.2f} ms",
-            f"  (frames timed in blocks of {BLOCK} taking turns, floor / drag / idle / timed drag, the first "
+            f"  (frames timed in blocks of {BLOCK} taking turns, floor / drag / idle / timed drag / bare, the first "
             f"{SETTLE} of each block not counted; no vsync; ms on GL renderer {r.info.get('gl', '?')})",
             f"  ratios to the floor (p50 / floor p50): idle frame {idle:.2f}, drag frame {drag:.2f}",
+            f"  hello_imgui's own empty window (its default style: an opaque background imgui fills over the "
+            f"whole window), {len(r.ms['bare'])} frames: p50 {bare:.2f} ms = {bare / floor:.2f}x the floor; "
+            f"idle / it {p['idle'][0] / bare:.2f}, drag / it {p['drag'][0] / bare:.2f}",
             f"  a drag frame with glFinish around the views, {len(r.ms['timed'])} frames (p50 {timed:.2f} ms, "
             f"{timed / floor:.2f}x the floor): rendering the two views {views:.0%}, the UI {1 - views:.0%} "
             f"(the panels built in Python {panels:.0%}, imgui drawing the window and the swap {rest:.0%})",

@@ -126,6 +126,8 @@ class App:
         self._idling = None  # fps idling as it was before a sweep turned it off
         self.frame_count = 0
         self.empty = False  # the floor of `--frames --stats`: the same window showing nothing (show_nothing)
+        self.empty_opaque = False  # and filled with hello_imgui's default window background (show_nothing)
+        self.default_window_bg = None  # hello_imgui's default style's window background (ImVec4)
         self.timing: dict | None = None  # when a dict: this frame's views (glFinish-bracketed) and panels, in seconds
         self.ui.recent = self._load_recent()
         self.ui.save_path = path if path and (os.path.dirname(path) or path.endswith(".toml")) else ""
@@ -619,10 +621,14 @@ class App:
         elif io.key_ctrl and imgui.is_key_pressed(imgui.Key.o, False):
             self.ui.popup = "Open scene"
 
-    def show_nothing(self, on: bool) -> None:
+    def show_nothing(self, on: bool, opaque: bool = False) -> None:
         """Hide (or show again) every panel, the menu bar and the status bar: the window, its
-        size, backend options and style stay, and it draws only its cleared background."""
+        size, backend options and style stay, and it draws only its cleared background.
+        ``opaque``: also fill the window with hello_imgui's default, opaque window background, as
+        the full-screen window of an empty hello_imgui app draws it (the tutor's own backgrounds
+        are transparent, the window cleared to their color instead)."""
         self.empty = on
+        self.empty_opaque = on and opaque
         rp = hello_imgui.get_runner_params()
         for w in rp.docking_params.dockable_windows:
             w.is_visible = not on
@@ -645,6 +651,10 @@ class App:
         from .panels import files, help_pages
 
         if self.empty:
+            if self.empty_opaque and self.default_window_bg is not None:
+                size = imgui.get_io().display_size
+                imgui.get_background_draw_list().add_rect_filled(
+                    imgui.ImVec2(0, 0), size, imgui.get_color_u32(self.default_window_bg))
             return
         self._shortcuts()
         commands.handle_keys(self)
@@ -732,6 +742,7 @@ class App:
             default_style()
             style = imgui.get_style()
             bg = style.color_(imgui.Col_.window_bg)
+            self.default_window_bg = imgui.ImVec4(bg.x, bg.y, bg.z, bg.w)  # a copy: `bg` is the style's own
             for col in (imgui.Col_.window_bg, imgui.Col_.child_bg, imgui.Col_.docking_empty_bg):
                 c = style.color_(col)
                 style.set_color_(col, imgui.ImVec4(c.x, c.y, c.z, 0.0))

@@ -8,7 +8,9 @@ turns, and prints the medians over the runs of: the floor's p50 (the same
 window showing nothing, timed in the same process, see
 :mod:`tutor.app.drag_replay`), the idle and drag frames' p50 over the floor,
 the issue's goal for the drag ratio, and the share of a drag frame spent
-rendering the two views.  Milliseconds are printed beside the GL renderer
+rendering the two views; beside them, the drag over hello_imgui's own empty
+window (its default style, an opaque background over the whole window: what
+the issue's goals were first measured against) and the goal met against it.  Milliseconds are printed beside the GL renderer
 that gave them.  With no display it starts its own Xvfb when one is installed.
 """
 
@@ -31,6 +33,7 @@ _PATTERNS = {
     "floor_ms": r"showing nothing, \d+ frames: p50 ([\d.]+) ms",
     "idle_ms": r"idle \(nothing changes, nothing re-rendered\), \d+ frames: p50 ([\d.]+) ms",
     "views": r"rendering the two views (\d+)%",
+    "bare_ms": r"hello_imgui's own empty window .*?, \d+ frames: p50 ([\d.]+) ms",
     "idle": r"^ratios: idle/floor=([\d.]+) drag/floor=[\d.]+$",
     "drag": r"^ratios: idle/floor=[\d.]+ drag/floor=([\d.]+)$",
 }
@@ -82,13 +85,16 @@ def _one_run(name: str, frames: int, env: dict) -> dict | str:
         return str(e)
 
 
-def _row(name: str, runs: list[dict]) -> tuple[str, bool]:
+def _row(name: str, runs: list[dict]) -> tuple[str, bool, bool]:
+    """The table's line for one scene, whether the goal is met against the floor, and against hello_imgui's empty window."""
     med = {k: statistics.median(r[k] for r in runs) for k in _PATTERNS}
+    bare = statistics.median(r["drag_ms"] / r["bare_ms"] for r in runs)
     g = goal(name)
-    ok = med["drag"] <= g
-    line = (f"{name:22s} {med['floor_ms']:8.2f} {med['idle']:10.2f} {med['drag']:10.2f} {g:6.1f} {'yes' if ok else 'no':>5s} "
+    ok, ok_bare = med["drag"] <= g, bare <= g
+    line = (f"{name:22s} {med['floor_ms']:8.2f} {med['idle']:10.2f} {med['drag']:10.2f} {med['bare_ms']:8.2f} {bare:9.2f} "
+            f"{g:6.1f} {'yes' if ok else 'no':>5s} {'yes' if ok_bare else 'no':>5s} "
             f"{med['views']:7.0f}% {med['drag_ms'] / med['idle_ms']:10.2f}")
-    return line, ok
+    return line, ok, ok_bare
 
 
 def run(names: list[str], frames: int, repeats: int, env: dict) -> int:
@@ -105,17 +111,19 @@ def run(names: list[str], frames: int, repeats: int, env: dict) -> int:
                 results[name].append(got)
     gl = next((r[0]["gl"] for r in results.values() if r), "?")
     print(f"tutor bench window: {frames} drag frames a run, medians of {repeats} run(s); GL renderer {gl}")
-    print(f"{'scene':22s} {'floor ms':>8s} {'idle/floor':>10s} {'drag/floor':>10s} {'goal':>6s} {'met':>5s} "
-          f"{'views':>8s} {'drag/idle':>10s}")
-    met = 0
+    print("floor: the same window showing nothing; bare: hello_imgui's own empty window (its opaque default background)")
+    print(f"{'scene':22s} {'floor ms':>8s} {'idle/floor':>10s} {'drag/floor':>10s} {'bare ms':>8s} {'drag/bare':>9s} "
+          f"{'goal':>6s} {'met':>5s} {'bare':>5s} {'views':>8s} {'drag/idle':>10s}")
+    met = met_bare = 0
     for name in names:
         if name in failed:
             print(f"{name:22s} failed: {failed[name]}")
             continue
-        line, ok = _row(name, results[name])
-        met += ok
+        line, ok, ok_bare = _row(name, results[name])
+        met, met_bare = met + ok, met_bare + ok_bare
         print(line)
-    print(f"goal met on {met} of {len(names)} scenes; load average now {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(f"goal met on {met} of {len(names)} scenes against the floor, on {met_bare} against hello_imgui's empty window; "
+          f"load average now {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 1 if failed else 0
 
 
