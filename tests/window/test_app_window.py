@@ -722,7 +722,16 @@ def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_pa
         out["half_width"] = app.ui.view_sizes["screen"][0]
         light = get_path(app.doc.scene, "lights[0].diffuse[0]")
         out["locked"] = app.apply([Edit("lights[0].diffuse[0]", light, 0.5)]), app.ui.error
-        click(ctx, "exercise:check")
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids["exercise:check"]))
+        out["searching"] = 0  # frames drawn with the score shown and the hint still being looked for
+        for _ in range(2000):
+            ctx.yield_(1)
+            r = app.course.result
+            if r is not None and r.hint is None and app.hint_job is not None and app.course.hint_progress:
+                out["searching"] += 1
+                out["score_first"] = r
+            if r is not None and r.hint is not None:
+                break
         out["first"] = app.course.result
         _reveal(app, ctx, SHINY)
         ctx.item_input_value(imgui.test_engine.TestRef(app.ui.widget_ids[SHINY]), 60.0)
@@ -737,10 +746,45 @@ def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_pa
     assert out["locked"][0] is False and "locked in this exercise" in out["locked"][1]
     first = out["first"]
     assert not first.passed and first.hint.path == SHINY and first.hint.direction == "too low"
+    # the window kept drawing while the hint was looked for: the score showed first, the hint frames later
+    assert out["searching"] >= 1 and out["score_first"].score == first.score
     assert out["typed"] == 60.0
     assert out["second"].passed and out["second"].score == 1.0
     saved = json.loads((tmp_path / "config" / "progress.json").read_text())
     assert saved["shininess"] == {"attempts": 2, "solved": True, "best": 1.0}
+
+
+def test_an_edit_while_a_hint_is_looked_for_drops_the_search(make_app):
+    """The hint is about the scene that was checked: an edit before it is found drops the search, says
+    so, and leaves the score without a hint (check again for one)."""
+    from imgui_bundle import imgui
+
+    from tutor.app.state import Edit
+    from tutor.scene import get_path
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.ui.request("lesson", 8)
+        ctx.yield_(4)
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids["exercise:shininess"]))
+        ctx.yield_(4)
+        app.ui.request("check")
+        ctx.yield_(3)
+        out["searching"] = app.hint_job is not None
+        value = get_path(app.doc.scene, SHINY)
+        app.apply([Edit(SHINY, value, value + 1.0)])
+        ctx.yield_(2)
+        out["job"], out["progress"], out["result"], out["status"] = (
+            app.hint_job, app.course.hint_progress, app.course.result, app.ui.status)
+
+    run(app, test)
+    assert out["searching"]
+    assert out["job"] is None and out["progress"] is None
+    assert not out["result"].passed and out["result"].hint is None
+    assert "check again" in out["status"]
 
 
 def test_file_import_model_draws_it_and_undo_restores(make_app, tmp_path):

@@ -35,6 +35,7 @@ class Course:
         self.step = 0
         self.exercise: Exercise | None = None
         self.result: Result | None = None
+        self.hint_progress: tuple[int, int] | None = None  # (fields tried, fields) while a hint is looked for
         self._names: list[str] | None = None
 
     @property
@@ -69,6 +70,7 @@ class Course:
     def start(self, name: str) -> Exercise:
         self.exercise = load_exercise(name)
         self.result = None
+        self.hint_progress = None
         if self.lesson is None or self.lesson.number != self.exercise.lesson:
             self.open_lesson(self.exercise.lesson)
         return self.exercise
@@ -76,6 +78,7 @@ class Course:
     def leave(self) -> None:
         self.exercise = None
         self.result = None
+        self.hint_progress = None
 
     def lock(self, edit) -> str | None:
         """Why ``edit`` (a tutor.app.state.Edit) is refused (None: allowed); the Document's lock in an exercise."""
@@ -94,7 +97,14 @@ class Course:
         passed = score >= ex.pass_score
         self.progress.attempt(ex.name, score, passed)
         self.result = Result(score, passed, None if passed else hint)
+        self.hint_progress = None
         return self.result
+
+    def set_hint(self, hint) -> None:
+        """The hint for the last check, found after it (None: no single change helps)."""
+        self.hint_progress = None
+        if self.result is not None and not self.result.passed:
+            self.result = Result(self.result.score, False, hint)
 
     def solved_count(self) -> tuple[int, int]:
         names = self.exercise_names()

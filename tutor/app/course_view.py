@@ -10,11 +10,18 @@ and comparable; the score and the hint are computed at the scoring size
 
 from __future__ import annotations
 
+import time
+from dataclasses import dataclass
+
 from ..i18n import _
-from ..lessons.hints import hint
+from ..lessons.hints import hint_steps
 from ..lessons.scoring import Painter, score
+from ..scene import Scene
 from .state import display_scene
 from .view_targets import Target
+
+#: The most time a frame spends looking for a hint: the window keeps drawing (and answering) while it looks.
+HINT_SLICE_S = 0.03
 
 COMMANDS = ("lesson", "lesson_step", "exercise", "leave_exercise", "check", "check_now", "inspect_lesson")
 
@@ -32,7 +39,7 @@ def do(app, cmd: str, *args) -> None:
         course.leave()
         app.doc.lock = None
         app.ui.status = _("left the exercise: every field can be edited again")
-    elif cmd == "check":  # the status shows for a frame first: a hint takes a second or two
+    elif cmd == "check":  # the status shows for a frame first
         app.ui.status = _("checking your match against the target...")
         app.ui.request("check_now")
     elif cmd == "check_now":
@@ -78,8 +85,18 @@ def inspect(app) -> None:
     app.ui.pick = pick(app.display_scene(), item.pick, size)
 
 
+@dataclass
+class HintJob:
+    """A hint being looked for, a slice of each frame (:func:`step_hint`)."""
+
+    steps: object  # the generator of tutor.lessons.hints.hint_steps
+    scene: Scene  # the student's scene it is for: any edit makes it moot
+    exercise: str
+
+
 def check(app) -> None:
-    """Score the student's scene against the target; record it; a hint when it fails."""
+    """Score the student's scene against the target and record it; when it fails, start looking for
+    a hint (found over the next frames, see :func:`step_hint`)."""
     course = app.course
     ex = course.exercise
     if ex is None or app.ctx is None:
@@ -88,12 +105,44 @@ def check(app) -> None:
         app.painter = Painter(app.ctx)
     try:
         m = score(app.painter, app.doc.scene, ex.target)
-        h = None if m.score >= ex.pass_score else hint(app.painter, app.doc.scene, ex.target, ex.scalar_fields())
     finally:
         app.restore_gl()
-    r = course.record(m.score, h)
+    r = course.record(m.score, None)
+    app.hint_job = None
+    if not r.passed:
+        fields = ex.scalar_fields()
+        app.hint_job = HintJob(hint_steps(app.painter, app.doc.scene, ex.target, fields), app.doc.scene, ex.name)
+        course.hint_progress = (0, len(fields))
     app.ui.status = _("{name}: score {score} ({verdict})").format(
         name=ex.name, score=f"{r.score:.3f}", verdict=_("pass") if r.passed else _("not yet"))
+
+
+def step_hint(app, budget: float = HINT_SLICE_S) -> None:
+    """Go on looking for the hint for up to ``budget`` seconds; record it when found.  An edit of the
+    scene, or leaving the exercise, drops the search (its hint would be about another scene)."""
+    job = getattr(app, "hint_job", None)
+    if job is None:
+        return
+    course = app.course
+    if course.exercise is None or course.exercise.name != job.exercise or app.doc.scene is not job.scene:
+        app.hint_job = None
+        course.hint_progress = None
+        if course.exercise is not None and course.exercise.name == job.exercise:
+            app.ui.status = _("the scene changed before a hint was found: check again for one")
+        return
+    end = time.perf_counter() + budget
+    try:
+        while time.perf_counter() < end:
+            course.hint_progress = next(job.steps)
+    except StopIteration as done:
+        app.hint_job = None
+        course.set_hint(done.value)
+    except Exception as e:  # a GL failure while drawing the trials: said, and the search dropped
+        app.hint_job = None
+        course.hint_progress = None
+        app.ui.status = _("no hint: {error}").format(error=f"{type(e).__name__}: {e}")
+    finally:
+        app.restore_gl()
 
 
 def target_texture(app) -> int | None:

@@ -112,6 +112,7 @@ class App:
 
         self.course = self.ui.course = Course(None if problem else self.config)
         self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
+        self.hint_job = None  # a hint being looked for, a slice a frame (course_view.step_hint)
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -541,7 +542,10 @@ class App:
         self.frame_count += 1
         for hook in list(self.frame_hooks):
             hook(self)
+        from . import course_view
+
         self._do_requests()
+        course_view.step_hint(self)  # a slice of the hint's search, if one is under way
         self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
@@ -560,8 +564,6 @@ class App:
         if timing is not None:
             self.ctx.finish()
             timing["views"] = timing.get("views", 0.0) + time.perf_counter() - t0
-        from . import course_view
-
         target = course_view.target_texture(self)
         if target is not None:
             self.ui.textures["target"] = target

@@ -163,13 +163,15 @@ def _dominant_term(student_terms: np.ndarray, target_terms: np.ndarray, where: n
 
 
 def _best_change(scene: Scene, path: str, pics: TermPictures, target_terms: np.ndarray, now: np.ndarray,
-                 k: int, where: np.ndarray) -> Trial:
+                 k: int, where: np.ndarray):
     """How far the best single change of ``path`` brings term ``k`` (and the whole breakdown) to the target:
-    its trial values, then (for a number) bisection toward the best one's neighbours."""
+    its trial values, then (for a number) bisection toward the best one's neighbours.  A generator: it
+    yields after each value tried (one set of term pictures) and returns the :class:`Trial`."""
     trial = Trial(now, target_terms, k, where)
     value = get_path(scene, path)
     for x in trial_values(scene, path):
-        trial.evaluate(pics, scene, path, x)
+        if trial.evaluate(pics, scene, path, x):
+            yield
     if isinstance(value, bool) or isinstance(value, str) or trial.best is None:
         return trial
     for _ in range(REFINE_ROUNDS):
@@ -178,7 +180,8 @@ def _best_change(scene: Scene, path: str, pics: TermPictures, target_terms: np.n
         for j in (i - 1, i + 1):
             if 0 <= j < len(pts):
                 x = (pts[i] + pts[j]) / 2.0
-                trial.evaluate(pics, scene, path, int(round(x)) if isinstance(value, int) else x)
+                if trial.evaluate(pics, scene, path, int(round(x)) if isinstance(value, int) else x):
+                    yield
     return trial
 
 
@@ -196,15 +199,16 @@ class Trial:
         self.toward = -np.inf  # the best cosine between a change and the difference, where they differ
         self.tried: set[float] = set()
 
-    def evaluate(self, pics: TermPictures, scene: Scene, path: str, x) -> None:
+    def evaluate(self, pics: TermPictures, scene: Scene, path: str, x) -> bool:
+        """Try ``path`` = ``x``; whether pictures were drawn for it (not for a value tried before)."""
         if not isinstance(x, (bool, str)):
             if x in self.tried:
-                return
+                return False
             self.tried.add(float(x))
         try:
             terms = pics.of(set_path(scene, path, as_float32(x)))
         except Exception:  # a value the renderer refuses is no candidate
-            return
+            return True
         k = self.k
         moved = (terms[k] - self.now[k])[self.where].ravel()
         self.feeds = self.feeds or bool(np.any(terms[k] != self.now[k]))
@@ -215,6 +219,7 @@ class Trial:
                 self.base_all - float(((terms - self.goal) ** 2).sum()))
         if gain > self.gain:
             self.gain, self.best = gain, x
+        return True
 
 
 def _look(term: str, student: np.ndarray, target: np.ndarray, where: np.ndarray) -> tuple[str, int | None]:
@@ -235,15 +240,31 @@ def _look(term: str, student: np.ndarray, target: np.ndarray, where: np.ndarray)
 def hint(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...]) -> Hint | None:
     """The hint for ``student`` against ``target`` among the editable single-value ``fields``
     (None when the pictures already match, or no field's change brings them closer)."""
+    return finish(hint_steps(painter, student, target, fields))
+
+
+def finish(steps):
+    """Run a generator of :func:`hint_steps` to its end; its return value."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as done:
+            return done.value
+
+
+def hint_steps(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...]):
+    """:func:`hint` in steps, for a window that must not freeze while it looks: a generator that
+    yields ``(fields tried, fields to try)`` after each set of term pictures it draws (a few ms to a
+    few tens) and returns the hint.  Run to its end, it gives exactly what :func:`hint` gives."""
     size = score_size(target, HINT_SIDE)
     where = differs(painter.picture(student, size), painter.picture(target, size))
     if not where.any():
         return None
     # Each term's picture is clamped to 0..1: a change only their sum shows (a negative color, a term
     # above 1) is looked for in the whole picture.
-    found = _culprit(TermPictures(painter, size), student, target, fields, where)
+    found = yield from _culprit(TermPictures(painter, size), student, target, fields, where)
     if found is None:
-        found = _culprit(TermPictures(painter, size, ("all",)), student, target, fields, where)
+        found = yield from _culprit(TermPictures(painter, size, ("all",)), student, target, fields, where)
     if found is None:
         return None
     path, best, term, look, channel = found
@@ -256,10 +277,20 @@ def hint(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...
 
 
 def _culprit(pics: TermPictures, student: Scene, target: Scene, fields: tuple[str, ...], where: np.ndarray):
-    """(field, its best value, the term, its look, its channel) among ``fields``, or None if no change helps."""
+    """(field, its best value, the term, its look, its channel) among ``fields``, or None if no change
+    helps; a generator yielding ``(fields tried, len(fields))`` after each set of pictures."""
     now, goal = pics.of(student), pics.of(target)
     k = _dominant_term(now, goal, where)
-    tried = {p: _best_change(student, p, pics, goal, now, k, where) for p in fields}
+    tried = {}
+    for i, p in enumerate(fields):
+        steps = _best_change(student, p, pics, goal, now, k, where)
+        while True:
+            try:
+                next(steps)
+            except StopIteration as done:
+                tried[p] = done.value
+                break
+            yield i, len(fields)
     helping = [p for p, t in tried.items() if t.feeds and t.best is not None and t.gain[0] > 0.0]
     if helping:
         path = max(helping, key=lambda p: tried[p].gain)

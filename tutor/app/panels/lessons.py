@@ -117,6 +117,10 @@ def _exercise(ui: UiState) -> None:
             imgui.push_text_wrap_pos(0.0)
             imgui.text_unformatted(_("Hint: ") + r.hint.sentence(_))
             imgui.pop_text_wrap_pos()
+        elif course.hint_progress is not None:
+            done, total = course.hint_progress
+            imgui.progress_bar(done / max(total, 1), imgui.ImVec2(imgui.get_font_size() * 12, 0),
+                               _("looking for a hint: field {n} of {total}").format(n=done + 1, total=total))
     if course.progress.error:
         imgui.text_colored(ERROR, course.progress.error)
 
