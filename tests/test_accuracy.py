@@ -127,6 +127,22 @@ def test_auto_chooses_the_fewest_that_pass_and_explains(off):
     assert meas == [] and "fixed" in text
 
 
+def test_the_truth_computed_once_for_both_shadings_is_the_one_each_would_compute(off):
+    """choose_setting and the sweep ray-cast an object's ground truth once (alone_truth) for both
+    shadings; given it, choose_tessellation chooses exactly as when it casts its own."""
+    from tutor.accuracy.tessellation import alone_truth
+
+    # two objects: the truth is of the measured one alone (the cube must not be in it)
+    cube = dc.replace(SHAPES["cube"], transform=(Transform("translate", (1.5, 0.0, 0.0)),))
+    s = scene_of(SPHERE, cube, shininess=40.0, shading="smooth")
+    truth = alone_truth(s, 0)
+    assert truth.object_id.max() == 0  # the sphere alone
+    for method in ("smooth", "per-pixel"):
+        own = choose_tessellation(s, 0, method=method, offscreen=off)
+        given = choose_tessellation(s, 0, method=method, offscreen=off, truth=truth)
+        assert given == own
+
+
 def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, monkeypatch):
     """choose_setting (the app's auto): each shading's own fewest slices, then the faster;
     the times are injected here, so the choice is checked for both outcomes."""

@@ -24,7 +24,7 @@ import numpy as np
 
 from .groundtruth import ground_truth
 from ..scene.model import SHADINGS
-from .tessellation import AUTO_SHARE, CURVED, choose_tessellation, measure, triangle_count, with_level, with_shading
+from .tessellation import AUTO_SHARE, CURVED, alone_truth, choose_tessellation, measure, triangle_count, with_level, with_shading
 
 DEFAULT_LEVELS = (4, 8, 16, 32, 64, 128, 256)
 PARETO_SLACK = 1.10
@@ -112,12 +112,14 @@ def iter_rows(scene, name: str = "scene", levels=DEFAULT_LEVELS, frames: int = 3
             # rows come out; the chosen one is labelled "auto", the other
             # "auto-alone" (that shading's own tessellation, not chosen).
             found = []
+            truths = {i: alone_truth(scene, i, size) for i in curved}  # the same for both shadings
             for k, method in enumerate(("smooth", "per-pixel")):
                 if progress:
                     progress(len(levels) + k, steps, f"auto {method}")
                 objs = list(scene.objects)
                 for i in curved:
-                    args, _, _ = choose_tessellation(scene, i, size=size, method=method, offscreen=b.off)
+                    args, _, _ = choose_tessellation(scene, i, size=size, method=method, offscreen=b.off,
+                                                     truth=truths[i])
                     objs[i] = dataclasses.replace(objs[i], args=args)
                 found.append((method, with_shading(dataclasses.replace(scene, objects=tuple(objs)), method)))
             times = b.time_frames([s for _, s in found], frames)  # the two interleaved: a fair choice

@@ -117,8 +117,18 @@ def _highlight_degrees(shininess: float) -> float | None:
     return math.degrees(math.acos(0.5 ** (1.0 / shininess)))
 
 
+def alone_truth(scene: Scene, object_index: int, size=None):
+    """The ray-cast ground truth of ``scene.objects[object_index]`` drawn alone (the other objects
+    removed), at ``size`` (default the scene's): what :func:`choose_tessellation` measures against.
+    It depends on neither the shading tried nor the levels, so a caller trying both shadings
+    computes it once."""
+    from .groundtruth import ground_truth
+
+    return ground_truth(dataclasses.replace(scene, objects=(scene.objects[object_index],)), tuple(size or scene.size))
+
+
 def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None,
-                        method: str = "smooth", offscreen=None, levels=AUTO_LEVELS):
+                        method: str = "smooth", offscreen=None, levels=AUTO_LEVELS, truth=None):
     """``auto``: the fewest slices and stacks of ``scene.objects[object_index]`` that are good enough.
 
     Returns ``(args, explanation, measurements)``: ``args`` the object's GLUT
@@ -128,9 +138,9 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     ``ok``).  The object is measured alone (the other objects removed), in
     this scene's view, lights and state, with ``method`` ("smooth" by
     default; "per-pixel" or "flat" to choose for those), at ``size`` (default
-    the scene's).  A shape GLUT does not tessellate returns its own arguments.
+    the scene's).  ``truth``: :func:`alone_truth` of the same object and size,
+    when the caller has it.  A shape GLUT does not tessellate returns its own arguments.
     """
-    from .groundtruth import ground_truth
     from ..render.headless import Offscreen
 
     obj = scene.objects[object_index]
@@ -138,7 +148,7 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
         return obj.args, _("{shape}: GLUT draws it with a fixed mesh; nothing to choose.").format(shape=obj.shape), []
     size = tuple(size or scene.size)
     alone = dataclasses.replace(scene, objects=(obj,))
-    truth = ground_truth(alone, size)
+    truth = alone_truth(scene, object_index, size) if truth is None else truth
     own = offscreen is None
     off = offscreen or Offscreen(*size)
     limit = threshold * 255.0
@@ -245,8 +255,9 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     off = offscreen or Offscreen(*size)
     try:
         res = {}
+        truth = alone_truth(scene, object_index, size) if scene.objects[object_index].shape in CURVED else None
         for method in ("smooth", "per-pixel"):
-            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off, levels)
+            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off, levels, truth)
             obj = dataclasses.replace(scene.objects[object_index], args=args)
             alone = with_shading(dataclasses.replace(scene, objects=(obj,)), method)
             ok = bool(meas) and meas[-1]["ok"]
