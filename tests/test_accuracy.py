@@ -13,7 +13,7 @@ import pytest
 
 from tutor.accuracy import sweep
 from tutor.bench import accuracy
-from tutor.accuracy.groundtruth import GroundTruthError, errors, ground_truth
+from tutor.accuracy.groundtruth import GroundTruthError, cannot_trace, errors, ground_truth
 from tutor.scene import Camera, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
 from tutor.accuracy.tessellation import choose_tessellation, level_args, measure, with_level
 
@@ -87,6 +87,19 @@ def test_ground_truth_honors_culling_clip_planes_and_two_sided_lighting(off):
 def test_teapot_has_no_exact_surface():
     with pytest.raises(GroundTruthError, match="teapot"):
         ground_truth(scene_of(Object(shape="teapot")))
+
+
+def test_cannot_trace_names_the_first_object_it_cannot_draw_and_what_it_can():
+    from tutor.scene import load_scene
+
+    assert cannot_trace(scene_of(*SHAPES.values())) is None
+    why = cannot_trace(load_scene("hw5"))  # a table of cubes, a sphere, then the teapot
+    assert why.startswith('objects[5] has shape = "teapot", which the ray-cast ground truth cannot draw (it knows: ')
+    assert "sphere" in why and "triangles" in why and "obj," not in why
+    assert cannot_trace(load_scene("lightposition")).startswith('objects[0] has shape = "obj", ')
+    with pytest.raises(GroundTruthError) as e:
+        ground_truth(load_scene("lightposition"), (8, 8))
+    assert str(e.value) == cannot_trace(load_scene("lightposition"))
 
 
 def test_errors_count_pixels_covered_in_either_image():

@@ -20,7 +20,8 @@ without it the objects in draw order, the last one on top, each object's own
 nearest hit), face culling (the window-space winding, including mirrors in
 the modelview and in the projection, and ``front_face``), user clip planes,
 near and far clipping, the clear color, GL's float -> 8-bit rounding.  What
-is not: the teapot (no exact surface here; :class:`GroundTruthError`),
+is not: the teapot and OBJ models (no exact surface here: :func:`cannot_trace`
+says so, and :func:`ground_truth` raises it as :class:`GroundTruthError`),
 ``triangles`` objects with more than ``MAX_TRIANGLES`` triangles, and the
 order of triangles inside one object without a depth test.
 
@@ -34,16 +35,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..i18n import _
 from ..lighting import shade, transforms
 from ..scene import Scene
 
 MAX_TRIANGLES = 4096
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
+TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES
 
 
 class GroundTruthError(ValueError):
-    """A scene the ray caster cannot trace (the teapot, a huge triangle list)."""
+    """A scene the ray caster cannot trace (the teapot, an OBJ model, a huge triangle list)."""
+
+
+def cannot_trace(scene: Scene) -> str | None:
+    """Why the ray caster cannot draw ``scene``: its first object of a shape with no surface here
+    (the teapot, an OBJ model), in one sentence; None when every shape is one it knows.
+
+    The one check behind the app's Speed vs accuracy tab (which says so and
+    measures nothing) and ``tutor bench accuracy`` (which skips the scene);
+    :func:`ground_truth` raises the same sentence.
+    """
+    for index, obj in enumerate(scene.objects):
+        if obj.shape not in TRACED_SHAPES:
+            return _('objects[{index}] has shape = "{shape}", which the ray-cast ground truth cannot draw '
+                     '(it knows: {known})').format(index=index, shape=obj.shape, known=", ".join(TRACED_SHAPES))
+    return None
 
 
 @dataclass
@@ -296,7 +314,8 @@ def _triangle_hits(o, d, verts):
 
 
 def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.ndarray):
-    """(t, normal_obj, winding_normal_obj, color or None) candidates for one object."""
+    """(t, normal_obj, winding_normal_obj, color or None) candidates for one object (of a shape in
+    :data:`TRACED_SHAPES`: :func:`ground_truth` checks that first)."""
     from ..geometry import mesh_for
 
     obj = scene.objects[index]
@@ -312,14 +331,15 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
         cands = _cone(o_obj, d_obj, float(a["base"]), float(a["height"]))
     elif shape == "torus":
         cands = _torus(o_obj, d_obj, float(a["inner_radius"]), float(a["outer_radius"]))
-    elif shape in FLAT_SHAPES:
+    else:  # FLAT_SHAPES
         if shape == "triangles":
             mesh = mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
         else:
             mesh = mesh_for(shape)
         tri = np.asarray(mesh.indices, dtype=np.int64).reshape(-1, 3)
         if len(tri) > MAX_TRIANGLES:
-            raise GroundTruthError(f"object {index}: {len(tri)} triangles; the ray caster stops at {MAX_TRIANGLES}")
+            raise GroundTruthError(f"objects[{index}] has {len(tri)} triangles; the ray-cast ground truth "
+                                   f"draws at most {MAX_TRIANGLES}")
         pos = np.asarray(mesh.positions, dtype=np.float64)
         nor = np.asarray(mesh.normals, dtype=np.float64)
         col = None if mesh.colors is None else np.asarray(mesh.colors, dtype=np.float64)
@@ -334,9 +354,6 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
                 c = w0 * col[i0] + bu[:, None] * col[i1] + bv[:, None] * col[i2]
             out.append((t, n, np.broadcast_to(cross, n.shape), c))
         return out
-    else:
-        raise GroundTruthError(f"object {index}: no exact surface for {shape!r} (the ray caster knows "
-                               f"{', '.join(EXACT_SHAPES + FLAT_SHAPES)})")
     return [(t, n, n, None) for t, n in cands]
 
 
@@ -345,7 +362,7 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
     obj = scene.objects[index]
     mv = transforms.modelview(scene, obj)
     if abs(np.linalg.det(mv[:3, :3])) < 1e-300:
-        raise GroundTruthError(f"object {index}: singular modelview (a flattening glScale)")
+        raise GroundTruthError(f"objects[{index}]: singular modelview (a flattening glScale)")
     inv = np.linalg.inv(mv)
     o_obj = o_eye @ inv[:3, :3].T + inv[:3, 3]
     d_obj = d_eye @ inv[:3, :3].T
@@ -408,7 +425,14 @@ def _edges(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray) -> n
 
 
 def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTruth:
-    """The reference picture of ``scene`` at ``size`` (default: the scene's size)."""
+    """The reference picture of ``scene`` at ``size`` (default: the scene's size).
+
+    Raises :class:`GroundTruthError` for a scene it cannot trace (:func:`cannot_trace`'s sentence, or
+    a triangle list over ``MAX_TRIANGLES``, or a modelview that flattens an object).
+    """
+    why = cannot_trace(scene)
+    if why:
+        raise GroundTruthError(why)
     width, height = size or scene.size
     o_eye, d_eye = eye_rays(scene, width, height)
     n = len(o_eye)
