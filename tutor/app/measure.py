@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from ..accuracy.groundtruth import cannot_trace
 from ..accuracy.sweep import Bench, iter_rows, make_row
 from ..i18n import _
 from ..render.headless import Offscreen
@@ -62,7 +63,10 @@ class AccuracySweep:
         self.bench = None
         self.rows = None
         state.running = True
-        if first_curved(scene) is None:
+        why = cannot_trace(scene)
+        if why:
+            self._finish(_("cannot measure this scene: {reason}").format(reason=why))
+        elif first_curved(scene) is None:
             self._finish(no_curved_message(scene))
 
     def _finish(self, error: str = "") -> None:
@@ -99,7 +103,7 @@ class AccuracySweep:
             st.done = st.total
             self._finish()
             return False
-        except Exception as e:  # the ground truth refuses a teapot, GL refuses a scene: say why, stop
+        except Exception as e:  # the ground truth refuses a huge triangle list, GL refuses a scene: say why, stop
             msg = str(e) or type(e).__name__
             self._finish(_("cannot measure this scene: {reason}").format(reason=msg))
             return False
