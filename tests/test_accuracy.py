@@ -7,6 +7,10 @@ from __future__ import annotations
 
 import csv
 import dataclasses as dc
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -234,6 +238,59 @@ def test_cli_writes_csv_and_chart(tmp_path, capsys):
     rows = list(csv.DictReader(open(c)))
     assert len(rows) == 8 and rows[0]["scene"] == "fails-highlight"
     assert Image.open(p).size[0] >= 1000
+
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run_cli(tmp_path, *argv: str) -> subprocess.CompletedProcess:
+    """``tutor bench accuracy ARGV`` in a subprocess, tiny: 64 x 48, level 4, one frame, no auto."""
+    return subprocess.run([sys.executable, "-m", "tutor", "bench", "accuracy", "--size", "64x48", "--levels", "4",
+                           "--frames", "1", "--no-auto", "--csv", str(tmp_path / "a.csv"),
+                           "--png", str(tmp_path / "a.png"), *argv],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120, env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+def test_cli_says_in_one_line_each_scene_it_cannot_measure(tmp_path):
+    from tutor.scene import load_scene
+
+    r = run_cli(tmp_path, "lightposition", "teapots")  # GLIBC_TUNABLES re-run included: its child prints
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.splitlines() == [f"tutor bench accuracy: {name}: {cannot_trace(load_scene(name))}"
+                                     for name in ("lightposition", "teapots")]
+    assert r.stdout == "" and not (tmp_path / "a.csv").exists()  # nothing measured, nothing written
+
+
+def test_cli_measures_the_other_scenes_and_exits_1_if_one_was_skipped(tmp_path, off):
+    r = run_cli(tmp_path, "--no-tunables", "lightposition", "light")
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.splitlines()[0].startswith('tutor bench accuracy: lightposition: objects[0] has shape = "obj", ')
+    rows = list(csv.DictReader(open(tmp_path / "a.csv")))
+    assert len(rows) == 3 and {r["scene"] for r in rows} == {"light"}  # light: 3 shadings at level 4
+    r = run_cli(tmp_path, "--no-tunables", "light")
+    assert r.returncode == 0 and r.stderr.count("tutor bench accuracy:") == 0 and "Traceback" not in r.stderr
+
+
+def test_a_scene_that_fails_while_measured_is_one_line_and_the_others_go_on(tmp_path, monkeypatch, capsys):
+    real = accuracy.iter_rows
+
+    def failing(scene, name, *args):
+        if name == "light":
+            raise RuntimeError("GL_OUT_OF_MEMORY")
+        return real(scene, name, *args)
+
+    monkeypatch.setattr(accuracy, "iter_rows", failing)
+    rc = accuracy.run(["light", "fails-highlight"], (4,), 1, (64, 48), tmp_path / "a.csv", tmp_path / "a.png",
+                      auto=False, conv=False)
+    err = capsys.readouterr().err
+    assert rc == 1 and "tutor bench accuracy: light: GL_OUT_OF_MEMORY\n" in err
+    assert {r["scene"] for r in csv.DictReader(open(tmp_path / "a.csv"))} == {"fails-highlight"}
+
+
+def test_cli_help_names_the_three_shadings_as_the_scene_field_does(capsys):
+    with pytest.raises(SystemExit):
+        accuracy.main(["--help"])
+    assert "flat, smooth (Gouraud) and per-pixel shading" in " ".join(capsys.readouterr().out.split())
 
 
 def test_interrupt_keeps_the_rows_measured_so_far(tmp_path, monkeypatch, capsys):

@@ -1,4 +1,4 @@
-"""Benchmark: what flat, Gouraud and per-pixel shading cost and what they get wrong (prints figures).
+"""Benchmark: what flat, smooth (Gouraud) and per-pixel shading cost and what they get wrong (prints figures).
 
     tutor bench accuracy [SCENE ...] [--levels 4,8,...,256] [--frames N] [--size WxH]
                          [--csv OUT.csv] [--png OUT.png] [--no-auto] [--convergence]
@@ -6,7 +6,7 @@
 For each scene (default: ``shiny-sphere``, a built-in 800 x 600 sphere of
 shininess 50 under a directional and a point light) and each tessellation
 level (see :mod:`tutor.accuracy.tessellation`: slices = n, stacks = n / 2) it draws
-the scene flat, Gouraud and per pixel, interleaved frame by frame, and
+the scene flat, smooth (Gouraud) and per pixel, interleaved frame by frame, and
 reports:
 
 * **ms**: the median time of ``--frames`` frames (>= 30 by default), each
@@ -32,6 +32,11 @@ the chart (error against ms per frame, log scales, the Pareto front drawn,
 auto marked) is a PNG.  The measuring is :mod:`tutor.accuracy.sweep`, which
 the app uses too.  A sweep longer than a couple of seconds shows a progress bar on
 stderr; Ctrl+C stops it, keeping what was measured.
+
+A scene the ground truth cannot draw (a teapot, an OBJ model:
+:func:`tutor.accuracy.groundtruth.cannot_trace`, the check the app's tab makes
+too) is one line on stderr, and so is a scene that fails while it is measured;
+the other scenes go on, and the exit status is 1.
 """
 
 from __future__ import annotations
@@ -147,16 +152,46 @@ def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> li
     return res
 
 
+def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows: list) -> None:
+    """One scene: its rows (to the CSV and ``rows`` as they are measured), its table and verdicts."""
+    print(f"\n{name}: {scene.title}" if scene.title and not scene.title.startswith(name) else f"\n{scene.title or name}")
+    prog = Progress()
+    scene_rows = []
+    try:
+        for row in iter_rows(scene, name, levels, frames, size, auto, bench, prog):
+            sink.write(row)
+            rows.append(row)
+            scene_rows.append(row)
+    finally:
+        prog.end()
+    print_table(scene_rows)
+    report_pareto(scene_rows)
+    if conv:
+        convergence(scene, size)
+
+
 def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: Path, auto: bool, conv: bool) -> int:
+    """Measure each scene (see the module).  A scene the ray-cast ground truth cannot draw
+    (:func:`tutor.accuracy.groundtruth.cannot_trace`) or that fails while measured is one line on
+    stderr and the others go on.  0; 1 if a scene was skipped or failed; 130 if interrupted."""
+    from ..accuracy.groundtruth import cannot_trace
     from ..scene import SceneError
 
-    scenes = []
+    scenes, skipped = [], 0
     for name in names or ["shiny-sphere"]:
         try:
-            scenes.append((name, load(name)))
+            scene = load(name)
         except SceneError as e:
             print(f"{name}: {e.problems[0]}", file=sys.stderr)
             return 1
+        why = cannot_trace(scene)
+        if why:
+            print(f"tutor bench accuracy: {name}: {why}", file=sys.stderr)
+            skipped += 1
+        else:
+            scenes.append((name, scene))
+    if not scenes:
+        return 1
     sink = CsvSink(csv_path)
     bench = Bench(size)
     rows: list[dict] = []
@@ -167,20 +202,11 @@ def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: P
     print(f"GL: {bench.ctx.info['GL_RENDERER']}; GLIBC_TUNABLES {'set' if os.environ.get('GLIBC_TUNABLES') else 'not set'}")
     try:
         for name, scene in scenes:
-            print(f"\n{name}: {scene.title}" if scene.title and not scene.title.startswith(name) else f"\n{scene.title or name}")
-            prog = Progress()
-            scene_rows = []
             try:
-                for row in iter_rows(scene, name, levels, frames, size, auto, bench, prog):
-                    sink.write(row)
-                    rows.append(row)
-                    scene_rows.append(row)
-            finally:
-                prog.end()
-            print_table(scene_rows)
-            report_pareto(scene_rows)
-            if conv:
-                convergence(scene, size)
+                _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows)
+            except Exception as e:  # a triangle list too big to trace, a GL error: this scene stops, the others go on
+                print(f"tutor bench accuracy: {name}: {str(e) or type(e).__name__}", file=sys.stderr)
+                skipped += 1
     except KeyboardInterrupt:
         interrupted = True
         print(f"\ninterrupted: {len(rows)} rows kept in {csv_path}", file=sys.stderr)
@@ -192,7 +218,7 @@ def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: P
 
         save_chart(rows, png_path)
         print(f"\nwrote {csv_path} ({len(rows)} rows) and {png_path}")
-    return 130 if interrupted else 0
+    return 130 if interrupted else 1 if skipped else 0
 
 
 def report_pareto(rows: list[dict], out=None) -> list[tuple[dict, bool, dict, float]]:
@@ -255,9 +281,11 @@ def main(argv: list[str] | None = None) -> int:
                 return child.wait()
             except KeyboardInterrupt:
                 continue
+    from ..render import RenderError
+
     try:
         return run(args.scenes, args.levels, args.frames, args.size, args.csv, args.png, not args.no_auto, args.convergence)
-    except OSError as e:
+    except (OSError, RenderError) as e:  # the CSV cannot be written, no GL context
         print(f"tutor bench accuracy: {e}", file=sys.stderr)
         return 1
 
