@@ -9,12 +9,13 @@ import math
 import numpy as np
 import pytest
 
+import _glyphs_reference as reference  # the glyphs' building before it was vectorized, frozen
 from tutor.app.glyph_drag import light_world, project
 from tutor.lighting import transforms
 from tutor.render import world_camera
 from tutor.render.glyphs import (ALL_GLYPHS, AXIS_PX, FAR_COLOR, GLYPHS, LABEL_PX, STAR_PX, PixelScale,
-                                 WorldCamera, frustum_corners, glyph_geometry)
-from tutor.scene import WorldView, dumps_scene, load_scene, parse_scene
+                                 WorldCamera, frustum_corners, glyph_geometry, glyph_inputs, glyph_scene)
+from tutor.scene import Light, WorldView, dumps_scene, load_scene, parse_scene, presets, set_path
 
 SIZE = (400, 300)
 
@@ -185,8 +186,6 @@ def test_world_camera_is_a_dataclass_with_the_side_view_default():
 
 @pytest.mark.parametrize("name", ["lightposition", "hw5", "spotlight", "teapots", "two-side", "light"])
 def test_the_glyphs_drawn_from_their_inputs_alone_are_the_scenes_glyphs(name):
-    from tutor.render.glyphs import glyph_inputs, glyph_scene
-
     scene = load_scene(name)
     cam = world_camera(scene)
     whole = glyph_geometry(scene, cam, SIZE)
@@ -196,8 +195,6 @@ def test_the_glyphs_drawn_from_their_inputs_alone_are_the_scenes_glyphs(name):
 
 def test_an_objects_size_is_a_glyph_input_as_it_moves_the_far_plane():
     from tutor.app.state import Edit, apply_edits
-    from tutor.render.glyphs import glyph_inputs
-
     from tutor.scene import Object
 
     # lightposition with a unit sphere in place of its soccer ball (an OBJ model, always unitized)
@@ -207,3 +204,85 @@ def test_an_objects_size_is_a_glyph_input_as_it_moves_the_far_plane():
     inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
     depth = lambda s: -(np.linalg.inv(inv_view) @ np.append(frustum_corners(s, inv_view)[(1.0, 1.0, 1.0)], 1.0))[2]  # noqa: E731
     assert depth(big) > depth(scene) + 1.5
+
+
+# The glyphs against the frozen copy of their building before it was vectorized and cached
+# (tests/_glyphs_reference.py): the same arrays, bit for bit.
+
+SHOWS = (ALL_GLYPHS, frozenset(), *(frozenset({name}) for name in GLYPHS),
+         frozenset({"lights", "spot_direction"}), frozenset({"eye_vector", "eye_axes", "world_axes"}),
+         frozenset({"frustum", "near_plane", "far_plane"}), ALL_GLYPHS - {"frustum", "light_lines"})
+
+
+def _assert_same_glyphs(new, old, what: str) -> None:
+    assert len(new) == len(old) == 6, what
+    for i, (a, b) in enumerate(zip(new, old)):
+        assert (a.dtype, a.shape) == (b.dtype, b.shape), f"{what}: array {i} is {a.dtype} {a.shape}, not {b.shape}"
+        assert np.array_equal(a, b) and a.tobytes() == b.tobytes(), f"{what}: array {i} differs"
+
+
+def _world_cameras(scene):
+    """The scene's world camera, orbited, nearer and farther."""
+    base = reference.world_camera(scene)
+    return (base, base.orbited(37.0, 25.0),
+            dataclasses.replace(base, distance=base.distance * 3.3).orbited(-120.0, -70.0),
+            dataclasses.replace(base, distance=base.distance * 0.4).orbited(200.0, 10.0))
+
+
+def _assert_reference_glyphs(name, scene, sizes) -> None:
+    assert repr(world_camera(scene)) == repr(reference.world_camera(scene)), name
+    for cam in _world_cameras(scene):
+        for size in sizes:
+            for show in SHOWS:
+                new, old = glyph_geometry(scene, cam, size, show), reference.glyph_geometry(scene, cam, size, show)
+                _assert_same_glyphs(new, old, f"{name} {cam} {size} {sorted(show)}")
+
+
+@pytest.mark.parametrize("name", presets.scene_names())
+def test_the_glyphs_are_the_reference_glyphs_bit_for_bit(name):
+    _assert_reference_glyphs(name, load_scene(name), ((350, 330), (64, 720)))
+
+
+def test_the_glyphs_of_odd_lights_are_the_reference_glyphs():
+    # lights at the edges of the glyphs' cases: colors to clip, a direction of no length, spot directions
+    # along x and of no length, cutoffs at and near 90, lights given in eye space
+    kinds = (
+        dict(diffuse=(0.0, 0.0, 0.0, 1.0), position=(1.0, 2.0, 3.0, 1.0)),  # black: drawn gray
+        dict(diffuse=(-0.0, 1.5, -0.2, 1.0), position=(0.0, 0.0, 0.0, 0.0)),
+        dict(enabled=False, position=(-2.0, 1.0, 0.5, 2.0), spot_cutoff=30.0),
+        dict(position=(0.5, 3.0, 1.0, 1.0), spot_direction=(1.0, 0.05, 0.0), spot_cutoff=89.5),
+        dict(position=(0.5, -1.0, 2.0, 1.0), spot_direction=(0.0, 0.0, 0.0), spot_cutoff=45.0),
+        dict(position=(1.0, 1.0, -4.0, 1.0), spot_direction=(-1.0, 0.0, 0.0), spot_cutoff=90.0),
+        dict(frame="eye", position=(0.3, 0.2, -1.0, 1.0), spot_cutoff=0.5, diffuse=(0.2, 0.9, 2.0, 1.0)),
+        dict(frame="eye", position=(0.0, 1.0, 1.0, 0.0), spot_cutoff=120.0),
+    )
+    lights = tuple(Light(id=i, **kw) for i, kw in enumerate(kinds))
+    for name in ("lightposition", "teapots"):
+        _assert_reference_glyphs(name, dataclasses.replace(load_scene(name), lights=lights), (SIZE,))
+
+
+@pytest.mark.parametrize("name", ["hw5", "spotlight", "teapots", "lightposition"])
+def test_the_glyphs_frame_after_frame_are_the_reference_glyphs(name):
+    # as the renderer builds them, from glyph_inputs: a light dragged frame after frame, and now and then
+    # something else changed (what the glyphs keep from the last frame must be dropped when it changes)
+    scene = load_scene(name)
+    cam = world_camera(scene)
+    for k in range(16):
+        scene = set_path(scene, "lights[0].position[0]", 1.0 + 0.25 * k)
+        show = ALL_GLYPHS
+        if k == 3:
+            cam = cam.orbited(20.0, 5.0)
+        elif k == 5 and scene.camera.look_at is not None:
+            scene = set_path(scene, "camera.look_at.eye[1]", 0.7)
+        elif k == 7:
+            scene = dataclasses.replace(scene, size=(640, 480))
+        elif k == 9:
+            scene = dataclasses.replace(scene, objects=scene.objects[:-1])
+        elif k == 11:
+            show = frozenset({"eye_axes", "frustum"})
+        elif k == 13:
+            cam = dataclasses.replace(cam, distance=cam.distance * 2.0)
+        new, old = glyph_scene(glyph_inputs(scene)), reference.glyph_scene(glyph_inputs(scene))
+        assert new == old
+        _assert_same_glyphs(glyph_geometry(new, cam, SIZE, show), reference.glyph_geometry(old, cam, SIZE, show),
+                            f"{name} frame {k}")
