@@ -138,7 +138,7 @@ def test_the_world_view_picture_shows_each_glyph_where_it_should_be():
     try:
         img = off.render(scene, view="world", world_camera=cam).astype(int)
         inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
-        corners = frustum_corners(scene, inv_view)
+        corners = frustum_corners(scene)
         far_mid = np.mean([corners[(x, y, 1.0)] for x in (-1.0, 1.0) for y in (-1.0, 1.0)], axis=0)
         far = np.round(np.asarray(FAR_COLOR[:3]) * 255)
         on_far = 0
@@ -202,7 +202,7 @@ def test_an_objects_size_is_a_glyph_input_as_it_moves_the_far_plane():
     big = apply_edits(scene, [Edit("objects[0].args", scene.objects[0].args, (("radius", 3.0), ("slices", 20), ("stacks", 16)))])
     assert glyph_inputs(big) != glyph_inputs(scene)
     inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
-    depth = lambda s: -(np.linalg.inv(inv_view) @ np.append(frustum_corners(s, inv_view)[(1.0, 1.0, 1.0)], 1.0))[2]  # noqa: E731
+    depth = lambda s: -(np.linalg.inv(inv_view) @ np.append(frustum_corners(s)[(1.0, 1.0, 1.0)], 1.0))[2]  # noqa: E731
     assert depth(big) > depth(scene) + 1.5
 
 
