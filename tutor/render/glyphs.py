@@ -113,10 +113,11 @@ def _inv_view(camera: Camera) -> np.ndarray:
 @_remember_last
 def _object_points(objects: tuple[Object, ...], camera: Camera) -> tuple[np.ndarray, np.ndarray]:
     """The origin, each object's origin and the eye, (K + 2, 3); the corners of the objects' bounding
-    boxes, (8M, 3)."""
+    boxes, (8M, 3) (cached, read-only)."""
     head = np.array([np.zeros(3), *(transforms.transform_matrix(o.transform)[:3, 3] for o in objects),
                      _inv_view(camera)[:3, 3]])
     boxes = np.concatenate([_object_box(o) for o in objects]) if objects else np.zeros((0, 3))
+    head.flags.writeable = boxes.flags.writeable = False
     return head, boxes
 
 
@@ -129,18 +130,23 @@ def _light_world(scene: Scene, L, inv_view: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def _shown_points(scene: Scene, light_points: list[np.ndarray]) -> np.ndarray:
-    """:func:`scene_points` given the points of the scene's positional lights (see :func:`_light_world`),
-    which :func:`glyph_geometry` has already found."""
+    """:func:`scene_points` given the points of the scene's positional lights (:func:`_light_points`,
+    which :func:`glyph_geometry` has found already)."""
     head, boxes = _object_points(scene.objects, scene.camera)
     return np.concatenate((head, np.reshape(light_points, (-1, 3)), boxes))
+
+
+def _light_points(scene: Scene) -> list[np.ndarray]:
+    """The points of the scene's positional lights in the world (see :func:`_light_world`)."""
+    inv_view = _inv_view(scene.camera)
+    points = [_light_world(scene, L, inv_view)[2] for L in scene.lights]
+    return [p for p in points if p is not None]
 
 
 def scene_points(scene: Scene) -> np.ndarray:
     """World-space points the world view should show, (N, 3): the origin, each object's origin, the eye,
     the positional lights, then the corners of the objects' bounding boxes."""
-    inv_view = _inv_view(scene.camera)
-    lights = [_light_world(scene, L, inv_view)[2] for L in scene.lights]
-    return _shown_points(scene, [p for p in lights if p is not None])
+    return _shown_points(scene, _light_points(scene))
 
 
 def world_camera(scene: Scene) -> WorldCamera:
@@ -447,8 +453,8 @@ def _object_box(obj) -> np.ndarray:
 @_remember_last
 def _whole_frustum(camera: Camera, size: tuple[int, int]) -> tuple[np.ndarray, tuple[float, ...], np.ndarray]:
     """The view frustum as the projection leaves it: its 8 corners in the world, (8, 3), the near ring
-    then the far ring (each as :data:`_RING_NDC`); their depths in front of the eye; and the inverse
-    viewing matrix's z row (a world point's eye-space z is ``back[:3] @ p + back[3]``)."""
+    then the far ring (each as :data:`_RING_NDC`); their depths in front of the eye; and ``back``, the
+    z row of the inverse of :func:`_inv_view` (a world point's eye-space z is ``back[:3] @ p + back[3]``)."""
     inv_view = _inv_view(camera)
     inv = inv_view @ np.linalg.inv(transforms.projection(camera, *size))
     back = np.linalg.inv(inv_view)[2]
@@ -479,9 +485,7 @@ def _frustum(scene: Scene, light_points: list[np.ndarray]) -> np.ndarray:
 def frustum_corners(scene: Scene) -> dict[tuple[float, float, float], np.ndarray]:
     """The view frustum's corners in the world (see :func:`_frustum`) by NDC corner (x, y, z = -1 near,
     1 far)."""
-    inv_view = _inv_view(scene.camera)
-    lights = [_light_world(scene, L, inv_view)[2] for L in scene.lights]
-    corners = _frustum(scene, [p for p in lights if p is not None])
+    corners = _frustum(scene, _light_points(scene))
     return {(xn, yn, zn): corners[4 * (zn > 0) + _RING_NDC.index((xn, yn))]
             for xn in (-1.0, 1.0) for yn in (-1.0, 1.0) for zn in (-1.0, 1.0)}
 
