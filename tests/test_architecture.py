@@ -109,7 +109,7 @@ RULES = {
     "cimport imports only scene and geometry": _only("cimport", {"scene", "geometry"}),
     "render imports only shaders, geometry, lighting and scene": _only("render", {"shaders", "geometry", "lighting", "scene"}),
     # lessons score pictures with the headless renderer: GL only through tutor.render, never imgui
-    "lessons imports only scene, render, lighting and i18n": _only("lessons", {"scene", "render", "lighting", "i18n"}),
+    "lessons imports only scene, render, lighting, i18n and steps": _only("lessons", {"scene", "render", "lighting", "i18n", "steps"}),
     "lessons imports no GL": lambda u: part(u.importer) == "lessons" and u.target.split(".")[0] in GL,
     "nothing below app imports imgui": lambda u: part(u.importer) != "app" and u.target.split(".")[0] in IMGUI,
     "lighting imports no GL": lambda u: part(u.importer) == "lighting" and u.target.split(".")[0] in GL,
@@ -180,7 +180,7 @@ BROKEN = {  # file -> (its text, the rule it breaks)
     "tutor/bench/speed.py": ("from ..cli import main\n", "nothing imports cli"),
     "tutor/app/measure.py": ("from ..bench import speed\n", "only cli imports the benchmarks"),
     "tutor/scene/presets.py": ("from .io import _Reader\n", "no module takes another's private names"),
-    "tutor/lessons/hints.py": ("from ..app import state\n", "lessons imports only scene, render, lighting and i18n"),
+    "tutor/lessons/hints.py": ("from ..app import state\n", "lessons imports only scene, render, lighting, i18n and steps"),
     "tutor/lessons/scoring.py": ("import moderngl\n", "lessons imports no GL"),
     "tutor/app/view_targets.py": ("from ..render import uniforms\nuniforms._mat4\n", "no module takes another's private names"),
 }

@@ -38,8 +38,10 @@ import numpy as np
 from ..i18n import _
 from ..lighting import shade, transforms
 from ..scene import Scene
+from ..steps import finish
 
 MAX_TRIANGLES = 4096
+BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
 TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES
@@ -430,6 +432,13 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
     Raises :class:`GroundTruthError` for a scene it cannot trace (:func:`cannot_trace`'s sentence, or
     a triangle list over ``MAX_TRIANGLES``, or a modelview that flattens an object).
     """
+    return finish(ground_truth_steps(scene, size))
+
+
+def ground_truth_steps(scene: Scene, size: tuple[int, int] | None = None, band_rays: int = BAND_RAYS):
+    """:func:`ground_truth` in steps, for a window that must not freeze while it casts: a generator
+    that yields ``(rows cast, rows)`` after each band of about ``band_rays`` rays (whole rows: a
+    pixel's result does not depend on the band it is cast in) and returns the :class:`GroundTruth`."""
     why = cannot_trace(scene)
     if why:
         raise GroundTruthError(why)
@@ -439,10 +448,42 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
     best_t = np.full(n, np.inf)
     object_id = np.full(n, -1)
     color = np.broadcast_to(np.asarray(scene.clear_color[:3], dtype=np.float64), (n, 3)).copy()
-    depth_test = scene.state.depth_test
+    footprint = np.zeros((height, width))
+    step = max(1, band_rays // max(width, 1))
+    for top in range(0, height, step):
+        rows = slice(top, min(height, top + step))
+        _cast_band(scene, o_eye, d_eye, slice(rows.start * width, rows.stop * width), best_t, object_id, color)
+        if width > 1:
+            footprint[rows] = _footprint(o_eye, d_eye, best_t, object_id, width, rows)
+        yield rows.stop, height
+    hit = object_id >= 0
+    point = np.full((n, 3), np.nan)
+    point[hit] = o_eye[hit] + best_t[hit, None] * d_eye[hit]
+    oid = object_id.reshape(height, width)
+    pt = point.reshape(height, width, 3)
+    edge = _edges(oid, pt, footprint)
+    col = color.reshape(height, width, 3)
+    return GroundTruth(to_uint8(col), col, oid, edge, pt)
+
+
+def _footprint(o_eye, d_eye, best_t, object_id, width: int, rows: slice) -> np.ndarray:
+    """Per pixel of ``rows``: the distance between its ray and the next column's at the hit's t (0: none)."""
+    o2 = o_eye.reshape(-1, width, 3)[rows]
+    d2 = d_eye.reshape(-1, width, 3)[rows]
+    tt = np.where(object_id.reshape(-1, width)[rows] >= 0, best_t.reshape(-1, width)[rows], 0.0)[..., None]
+    do = np.diff(o2, axis=1)
+    dd = np.diff(d2, axis=1)
+    do = np.concatenate([do, do[:, -1:]], axis=1)
+    dd = np.concatenate([dd, dd[:, -1:]], axis=1)
+    return np.linalg.norm(do + tt * dd, axis=-1)
+
+
+def _cast_band(scene: Scene, o_eye, d_eye, band: slice, best_t, object_id, color) -> None:
+    """Cast the rays ``band`` of every object; the nearest hit's t, index and color into the arrays."""
+    o, d = o_eye[band], d_eye[band]
     for index in range(len(scene.objects)):
-        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o_eye, d_eye)
-        win = np.isfinite(t) & ((t < best_t) if depth_test else True)
+        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o, d)
+        win = np.isfinite(t) & ((t < best_t[band]) if scene.state.depth_test else True)
         if not win.any():
             continue
         rows = np.nonzero(win)[0]
@@ -452,28 +493,10 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
         prim = np.where(f[:, None], s.front, s.back)
         sec = np.where(f[:, None], s.front_secondary, s.back_secondary)
         c = np.clip(prim + sec, 0.0, 1.0)[:, :3]
-        color[rows] = c
-        best_t[rows] = t[rows]
-        object_id[rows] = index
-    hit = object_id >= 0
-    point = np.full((n, 3), np.nan)
-    point[hit] = o_eye[hit] + best_t[hit, None] * d_eye[hit]
-    # footprint per pixel: the distance between this pixel's ray and the next column's at the hit's t
-    o2, d2 = o_eye.reshape(height, width, 3), d_eye.reshape(height, width, 3)
-    tt = np.where(hit, best_t, 0.0).reshape(height, width, 1)
-    if width > 1:
-        do = np.diff(o2, axis=1)
-        dd = np.diff(d2, axis=1)
-        do = np.concatenate([do, do[:, -1:]], axis=1)
-        dd = np.concatenate([dd, dd[:, -1:]], axis=1)
-        footprint = np.linalg.norm(do + tt * dd, axis=-1)
-    else:
-        footprint = np.zeros((height, width))
-    oid = object_id.reshape(height, width)
-    pt = point.reshape(height, width, 3)
-    edge = _edges(oid, pt, footprint)
-    col = color.reshape(height, width, 3)
-    return GroundTruth(to_uint8(col), col, oid, edge, pt)
+        at = band.start + rows
+        color[at] = c
+        best_t[at] = t[rows]
+        object_id[at] = index
 
 
 # --- errors -------------------------------------------------------------------

@@ -31,6 +31,7 @@ from ..scene import Scene, get_path, set_path
 from ..scene.fields import resolve
 from ..scene.model import SHAPE_ARG_INFO
 from ..scene.numbers import as_float32
+from ..steps import finish
 from .scoring import Painter, differs, score_size
 
 TERMS = ("emission", "ambient", "diffuse", "specular")
@@ -241,15 +242,6 @@ def hint(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...
     """The hint for ``student`` against ``target`` among the editable single-value ``fields``
     (None when the pictures already match, or no field's change brings them closer)."""
     return finish(hint_steps(painter, student, target, fields))
-
-
-def finish(steps):
-    """Run a generator of :func:`hint_steps` to its end; its return value."""
-    while True:
-        try:
-            next(steps)
-        except StopIteration as done:
-            return done.value
 
 
 def hint_steps(painter: Painter, student: Scene, target: Scene, fields: tuple[str, ...]):
