@@ -189,6 +189,52 @@ def test_auto_setting_takes_the_faster_shading_that_meets_the_threshold(off, mon
     assert method == "per-pixel" and "Smooth shading never got within the threshold" in text
 
 
+def _run(steps) -> tuple[list, object]:
+    """What a generator yields, and what it returns."""
+    seen = []
+    while True:
+        try:
+            seen.append(next(steps))
+        except StopIteration as end:
+            return seen, end.value
+
+
+def test_ground_truth_in_bands_is_the_one_cast_at_once():
+    """ground_truth_steps casts a band of rows a step (the window's auto, a slice a frame): whatever
+    the band, the picture and what each pixel shows are the same, bit for bit."""
+    from tutor.accuracy.groundtruth import ground_truth_steps
+
+    cube = dc.replace(SHAPES["cube"], transform=(Transform("translate", (1.2, 0.0, -0.5)),))
+    s = scene_of(SHAPES["torus"], cube, shininess=40.0)
+    _, whole = _run(ground_truth_steps(s, band_rays=10**9))
+    done, banded = _run(ground_truth_steps(s, band_rays=7 * 160 + 3))  # 7 rows a band
+    assert done == [(min(120, k), 120) for k in range(7, 127, 7)]
+    assert (whole.object_id == 0).any() and (whole.object_id == 1).any()
+    for truth in (banded, ground_truth(s)):
+        for f in ("image", "color", "object_id", "edge", "point_eye"):
+            assert np.array_equal(getattr(truth, f), getattr(whole, f), equal_nan=True), f
+
+
+def test_choose_setting_in_steps_yields_after_each_unit_and_returns_its_choice(off, monkeypatch):
+    """choose_setting_steps (the window's auto, a slice a frame): a Step after each band of the ground
+    truth (cast once), each level measured and each shading's timing, in that order; run to its end,
+    it answers what choose_setting answers (the times injected, so both answer alike)."""
+    from tutor.accuracy import tessellation as tess
+
+    monkeypatch.setattr(tess, "frame_ms", lambda o, scene, **k: 2.0 if scene.state.shading == "per-pixel" else 3.0)
+    s = scene_of(SPHERE, shininess=60.0, shading="smooth")
+    seen, result = _run(tess.choose_setting_steps(s, 0, offscreen=off))
+    assert result == tess.choose_setting(s, 0, offscreen=off)
+    meas = result[3]
+    n = {m: len(meas[m][1]) for m in meas}
+    truth = [st for st in seen if st.stage == "truth"]
+    assert len(truth) > 1 and truth[-1].done == truth[-1].total == 120
+    assert [(st.stage, st.method) for st in seen] == [("truth", None)] * len(truth) + [("level", "smooth")] * n[
+        "smooth"] + [("timing", "smooth")] + [("level", "per-pixel")] * n["per-pixel"] + [("timing", "per-pixel")]
+    assert [st.level for st in seen if st.stage == "level"] == [m["level"] for k in ("smooth", "per-pixel")
+                                                                for m in meas[k][1]]
+
+
 def test_pareto_front_and_verdict():
     rows = [dict(ms=1.0, e=0.5), dict(ms=2.0, e=0.1), dict(ms=1.5, e=0.6), dict(ms=3.0, e=0.1), dict(ms=4.0, e=0.0)]
     front = sweep.pareto_front(rows, "e")

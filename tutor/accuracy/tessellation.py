@@ -30,12 +30,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from ..i18n import _
 from ..scene import Scene, object_materials
 from ..scene.model import MIN_TESSELLATION, SHADINGS
+from ..steps import finish
 
 # The curved solids' (level, half-level) arguments, and GLUT's minimum of the second.
 CURVED: dict[str, tuple[str, str, int]] = {
@@ -117,14 +119,41 @@ def _highlight_degrees(shininess: float) -> float | None:
     return math.degrees(math.acos(0.5 ** (1.0 / shininess)))
 
 
+class Step(NamedTuple):
+    """Where :func:`choose_setting_steps` (or :func:`choose_tessellation_steps`) is, yielded after each unit of work.
+
+    ``stage``: "truth" (``done`` of ``total`` rows of the ground truth cast),
+    "level" (``method`` measured at ``level``, the ``done``-th of ``total``
+    levels) or "timing" (``method``'s frames timed; ``level`` the one chosen).
+    """
+
+    stage: str
+    method: str | None
+    level: int | None
+    done: int
+    total: int
+
+
 def alone_truth(scene: Scene, object_index: int, size=None):
     """The ray-cast ground truth of ``scene.objects[object_index]`` drawn alone (the other objects
     removed), at ``size`` (default the scene's): what :func:`choose_tessellation` measures against.
     It depends on neither the shading tried nor the levels, so a caller trying both shadings
     computes it once."""
-    from .groundtruth import ground_truth
+    return finish(alone_truth_steps(scene, object_index, size))
 
-    return ground_truth(dataclasses.replace(scene, objects=(scene.objects[object_index],)), tuple(size or scene.size))
+
+def alone_truth_steps(scene: Scene, object_index: int, size=None):
+    """:func:`alone_truth` in steps: yields a :class:`Step` ("truth") after each band of rows cast."""
+    from .groundtruth import ground_truth_steps
+
+    alone = dataclasses.replace(scene, objects=(scene.objects[object_index],))
+    steps = ground_truth_steps(alone, tuple(size or scene.size))
+    while True:
+        try:
+            done, total = next(steps)
+        except StopIteration as end:
+            return end.value
+        yield Step("truth", None, None, done, total)
 
 
 def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None,
@@ -140,7 +169,16 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
     default; "per-pixel" or "flat" to choose for those), at ``size`` (default
     the scene's).  ``truth``: :func:`alone_truth` of the same object and size,
     when the caller has it.  A shape GLUT does not tessellate returns its own arguments.
+    :func:`choose_tessellation_steps` run to its end.
     """
+    return finish(choose_tessellation_steps(scene, object_index, threshold, size, method, offscreen, levels, truth))
+
+
+def choose_tessellation_steps(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None,
+                              method: str = "smooth", offscreen=None, levels=AUTO_LEVELS, truth=None):
+    """:func:`choose_tessellation` in steps, for a window that must not freeze: a generator that yields
+    a :class:`Step` after each band of the ground truth (when it casts its own) and after each level
+    measured, and returns what :func:`choose_tessellation` returns."""
     from ..render.headless import Offscreen
 
     obj = scene.objects[object_index]
@@ -148,20 +186,22 @@ def choose_tessellation(scene: Scene, object_index: int, threshold: float = 2 / 
         return obj.args, _("{shape}: GLUT draws it with a fixed mesh; nothing to choose.").format(shape=obj.shape), []
     size = tuple(size or scene.size)
     alone = dataclasses.replace(scene, objects=(obj,))
-    truth = alone_truth(scene, object_index, size) if truth is None else truth
+    if truth is None:
+        truth = yield from alone_truth_steps(scene, object_index, size)
     own = offscreen is None
     off = offscreen or Offscreen(*size)
     limit = threshold * 255.0
     measurements = []
     chosen = None
     try:
-        for level in levels:
+        for k, level in enumerate(levels):
             s = with_shading(with_level(alone, level), method)
             e = measure(off, truth, s)
             share = _share_over(off, truth, s, limit) if abs(limit - 2.0) > 1e-9 else e["over2_interior"]
             ok = share <= AUTO_SHARE
             measurements.append({"level": level, "args": s.objects[0].args, "triangles": triangle_count(s),
                                  "share_over_threshold": share, **e, "ok": ok})
+            yield Step("level", method, level, k + 1, len(levels))
             if ok:
                 chosen = measurements[-1]
                 break
@@ -246,8 +286,17 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     maps each method to (ms per frame, its :func:`choose_tessellation` list).
     On a renderer where per-fragment lighting is cheap next to more vertices
     (every GPU, and llvmpipe for a highlight that needs many slices), this is
-    per-pixel shading at a moderate tessellation.
+    per-pixel shading at a moderate tessellation.  :func:`choose_setting_steps` run to its end.
     """
+    return finish(choose_setting_steps(scene, object_index, threshold, size, offscreen, levels))
+
+
+def choose_setting_steps(scene: Scene, object_index: int, threshold: float = 2 / 255, size=None, offscreen=None,
+                         levels=AUTO_LEVELS):
+    """:func:`choose_setting` in steps, for a window that must not freeze: a generator that yields a
+    :class:`Step` after each band of the ground truth (cast once, for both shadings), after each
+    level measured and after each shading's timing (:func:`frame_ms`, whole: its frames back to back),
+    and returns what :func:`choose_setting` returns."""
     from ..render.headless import Offscreen
 
     size = tuple(size or scene.size)
@@ -255,16 +304,25 @@ def choose_setting(scene: Scene, object_index: int, threshold: float = 2 / 255, 
     off = offscreen or Offscreen(*size)
     try:
         res = {}
-        truth = alone_truth(scene, object_index, size) if scene.objects[object_index].shape in CURVED else None
+        truth = None
+        if scene.objects[object_index].shape in CURVED:
+            truth = yield from alone_truth_steps(scene, object_index, size)
         for method in ("smooth", "per-pixel"):
-            args, text, meas = choose_tessellation(scene, object_index, threshold, size, method, off, levels, truth)
+            args, text, meas = yield from choose_tessellation_steps(scene, object_index, threshold, size, method,
+                                                                    off, levels, truth)
             obj = dataclasses.replace(scene.objects[object_index], args=args)
             alone = with_shading(dataclasses.replace(scene, objects=(obj,)), method)
             ok = bool(meas) and meas[-1]["ok"]
             res[method] = (frame_ms(off, alone), args, text, meas, ok)
+            yield Step("timing", method, meas[-1]["level"] if meas else None, 1, 1)
     finally:
         if own:
             off.release()
+    return _setting(scene, object_index, res)
+
+
+def _setting(scene: Scene, object_index: int, res: dict):
+    """:func:`choose_setting`'s answer from each method's (ms, args, explanation, measurements, ok)."""
     good = [m for m in res if res[m][4]] or list(res)
     best = min(good, key=lambda m: res[m][0])
     other = "per-pixel" if best == "smooth" else "smooth"
