@@ -512,7 +512,7 @@ def test_auto_tessellation_is_one_undoable_edit_with_its_explanation(make_app):
         out["before"] = app.doc.scene
         out["entries0"] = len(app.doc.history.undo_stack)
         ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids["auto:objects[0]"]))
-        ctx.yield_(5)
+        _wait_for_auto(app, ctx)
         out["after"] = app.doc.scene
         out["entries1"] = len(app.doc.history.undo_stack)
         out["note"] = dict(app.ui.auto_note or {})
@@ -553,6 +553,110 @@ def test_auto_tessellation_is_one_undoable_edit_with_its_explanation(make_app):
     assert out["kept"] and out["gone"]
     assert out["mid"] == after
     assert out["undone"] == before
+
+
+def _wait_for_auto(app, ctx, frames: int = 3000) -> int:
+    """Draw frames until auto is done; how many were drawn while it measured, its progress shown."""
+    shown = 0
+    for _ in range(frames):
+        ctx.yield_(1)
+        if app.auto_job is None:
+            return shown
+        shown += app.ui.auto_progress is not None and app.ui.auto_progress[1] is not None
+    raise AssertionError(f"auto still measuring after {frames} frames")
+
+
+@pytest.mark.parametrize("name, index", [("lightmaterial", 0), ("hw5", 6)])
+def test_auto_draws_frames_while_it_measures_and_ends_with_the_synchronous_choice(make_app, name, index):
+    """auto is measured a slice a frame: the window draws (with its progress bar) meanwhile, and the edit it
+    ends with is the synchronous choose_tessellation's tessellation for the shading it took (which of the two
+    shadings is faster is timed, so that is left to the frames of this run)."""
+    import dataclasses
+
+    from imgui_bundle import imgui
+
+    from tutor.accuracy.tessellation import CURVED, choose_tessellation
+    from tutor.render.headless import Offscreen
+
+    app = make_app(name)
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.ui.selected_object = index
+        ctx.yield_(2)
+        _reveal(app, ctx, f"auto:objects[{index}]")
+        out["before"] = app.doc.scene
+        out["entries0"] = len(app.doc.history.undo_stack)
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids[f"auto:objects[{index}]"]))
+        out["frames"] = _wait_for_auto(app, ctx)
+        out["after"], out["note"] = app.doc.scene, dict(app.ui.auto_note or {})
+        out["entries1"] = len(app.doc.history.undo_stack)
+        app.frame_hooks.append(sync)
+        for _ in range(20):
+            ctx.yield_(1)
+            if "sync" in out:
+                break
+
+    def sync(a):  # the synchronous path, in one frame, on the window's GL (the main thread's)
+        a.frame_hooks.remove(sync)
+        off = Offscreen(*out["before"].size, ctx=a.ctx)
+        try:
+            out["sync"] = {m: choose_tessellation(out["before"], index, method=m, offscreen=off)
+                           for m in ("smooth", "per-pixel")}
+        finally:
+            off.release()
+            a.restore_gl()
+
+    run(app, test)
+    before, after, sync = out["before"], out["after"], out["sync"]
+    assert out["frames"] >= 3  # drawn while it measured, the progress bar under the button
+    assert out["entries1"] == out["entries0"] + 1
+    shading = after.state.shading
+    other = "per-pixel" if shading == "smooth" else "smooth"
+    objs = list(before.objects)
+    objs[index] = dataclasses.replace(objs[index], args=tuple(sync[shading][0]))
+    assert after.objects == tuple(objs)
+    assert dataclasses.replace(after.state, shading=before.state.shading) == before.state
+    text = out["note"]["text"]
+    assert not out["note"].get("error") and sync[shading][1] in text  # the synchronous explanation, word for word
+    first, second = CURVED[before.objects[index].shape][:2]
+    oa = dict(sync[other][0])
+    assert f"{first} {oa[first]} x {second} {oa[second]}" in text  # and the other shading's tessellation
+
+
+def test_an_edit_while_auto_measures_drops_it(make_app):
+    """auto measures the scene it was asked for: a second request meanwhile is ignored, and an edit
+    drops it, says so, and leaves the edit the only change."""
+    from tutor.app.state import Edit
+
+    app = make_app()
+    out = {}
+
+    def test(ctx):
+        ctx.yield_(3)
+        app.ui.request("auto_tessellation", 0)
+        ctx.yield_(2)
+        job = app.auto_job
+        out["running"] = job is not None and app.ui.auto_progress is not None
+        app.ui.request("auto_tessellation", 0)
+        ctx.yield_(1)
+        out["same_job"], out["busy"] = app.auto_job is job, app.ui.status
+        out["before"] = app.doc.scene
+        value = app.doc.scene.objects[0].material.shininess
+        app.apply([Edit(SHINY, value, value + 1.0)])
+        out["edited"] = app.doc.scene
+        ctx.yield_(2)
+        out["job"], out["progress"], out["status"] = app.auto_job, app.ui.auto_progress, app.ui.status
+        ctx.yield_(10)
+        out["scene"], out["note"] = app.doc.scene, app.ui.auto_note
+
+    run(app, test)
+    assert out["running"] and out["same_job"] and "still measuring" in out["busy"]
+    assert out["job"] is None and out["progress"] is None
+    assert "scene changed" in out["status"] and "auto again" in out["status"]
+    assert out["scene"] is out["edited"] and out["note"] is None
+    assert out["scene"].objects[0].args == out["before"].objects[0].args
 
 
 def test_drag_a_light_glyph_moves_the_light_as_one_undo_step(make_app):

@@ -20,6 +20,8 @@ from .settings import config_dir
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
 AUTOSAVE_DELAY = 2.0
+#: The most time a frame spends on ``auto`` (each unit of its work whole): the window keeps drawing meanwhile.
+AUTO_SLICE_S = 0.03
 NO_CJK_FONT = ("No CJK font found (Noto Sans CJK or WenQuanYi on Linux, Microsoft YaHei or SimHei on Windows, "
                "PingFang on macOS; on Debian: apt install fonts-wqy-microhei): the window stays in English.")
 
@@ -113,6 +115,7 @@ class App:
         self.course = self.ui.course = Course(None if problem else self.config)
         self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
         self.hint_job = None  # a hint being looked for, a slice a frame (course_view.step_hint)
+        self.auto_job = None  # auto under way, a slice a frame (_step_auto)
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -464,7 +467,7 @@ class App:
             self.restore_gl()
         if not more:
             self.sweep = None
-            self._set_idling(True)
+            self._set_idling(self.auto_job is None)
             acc = self.ui.accuracy
             self.ui.status = acc.error or _("measured {n} settings and the current one").format(n=len(acc.rows))
 
@@ -474,24 +477,61 @@ class App:
         self.ctx.screen.use()
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
 
-    def auto_tessellation(self, index: int) -> bool:
-        """``auto`` for ``objects[index]``: one undoable edit, and the note saying what it chose and why."""
+    def auto_tessellation(self, index: int) -> None:
+        """Start ``auto`` for ``objects[index]``: measured a slice of each frame (:meth:`_step_auto`),
+        then applied as one undoable edit with the note saying what it chose and why.  While one runs,
+        another request is ignored (the status says so; the panel's buttons are disabled)."""
         from ..accuracy.tessellation import CURVED
-        from .measure import auto_tessellation
+        from .measure import AutoJob, auto_steps
 
         scene = self.doc.scene
         if self.ctx is None or not 0 <= index < len(scene.objects) or scene.objects[index].shape not in CURVED:
-            return False
-        obj = scene.objects[index]
+            return
+        if self.auto_job is not None:
+            self.ui.status = _("auto is still measuring objects[{index}]").format(index=self.auto_job.index)
+            return
+        self.auto_job = AutoJob(auto_steps(scene, index, self.ctx), scene, index)
+        self.ui.auto_progress = (index, None)
+        self._set_idling(False)  # frames keep coming while it measures, input or none
+
+    def _step_auto(self, budget: float = AUTO_SLICE_S) -> None:
+        """Go on with ``auto`` for up to ``budget`` seconds (each unit whole); apply it when done.  An edit
+        of the scene meanwhile (or another scene opened) drops it: it measured a scene that is gone."""
+        job = self.auto_job
+        if job is None:
+            return
+        if self.doc.scene is not job.scene:
+            self._end_auto()
+            self.ui.status = _("the scene changed while auto measured objects[{index}]: click auto again").format(
+                index=job.index)
+            return
+        end = time.perf_counter() + budget
         try:
-            new, state, text = auto_tessellation(scene, index, self.ctx)
+            while time.perf_counter() < end:
+                self.ui.auto_progress = (job.index, next(job.steps))
+        except StopIteration as done:
+            self._end_auto()
+            self._apply_auto(job, *done.value)
         except Exception as e:  # the ground truth or GL refused: say why
+            self._end_auto()
             text = _("auto: {error}").format(error=e)
-            self.ui.auto_note = {"index": index, "structure": structure_key(scene), "text": text, "error": True}
+            self.ui.auto_note = {"index": job.index, "structure": structure_key(job.scene), "text": text, "error": True}
             self.ui.status = text
-            return False
         finally:
             self.restore_gl()
+
+    def _end_auto(self) -> None:
+        job, self.auto_job = self.auto_job, None
+        self.ui.auto_progress = None
+        job.steps.close()  # its offscreen framebuffer is released
+        self._set_idling(self.sweep is None)
+
+    def _apply_auto(self, job, new, state, text: str) -> None:
+        """``auto``'s choice for ``objects[job.index]`` as one undoable edit, the note and the status line."""
+        from ..accuracy.tessellation import CURVED
+
+        index, scene = job.index, job.scene
+        obj = scene.objects[index]
         edits = [Edit(f"objects[{index}]", obj, new)]
         if state != scene.state:
             edits.append(Edit("state", scene.state, state))
@@ -503,7 +543,6 @@ class App:
         shading = state.shading
         chosen = ", ".join([_(shading)] + [f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape]])
         self.ui.status = _("auto: {chosen}").format(chosen=chosen) if ok else self.ui.error
-        return ok
 
     # -- per frame -------------------------------------------------------------
     def display_scene(self) -> Scene:
@@ -546,6 +585,7 @@ class App:
 
         self._do_requests()
         course_view.step_hint(self)  # a slice of the hint's search, if one is under way
+        self._step_auto()  # a slice of auto's measuring, if it is under way
         self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
@@ -586,6 +626,8 @@ class App:
         if self.sweep is not None:
             self.sweep.cancel()
             self.sweep = None
+        if self.auto_job is not None:
+            self._end_auto()  # its framebuffer released while the context is there
         if self.views is not None:
             from . import course_view
 

@@ -1,9 +1,10 @@
-"""GL work the app does beside its views, one short step per frame: the speed/accuracy sweep and ``auto``.
+"""GL work the app does beside its views, a short step at a time: the speed/accuracy sweep and ``auto``.
 
 GL must stay on the main thread (the window's context is current there), so
 nothing here runs in a thread: :class:`AccuracySweep` advances
 :func:`tutor.accuracy.sweep.iter_rows` by one row per :meth:`step`, which
-the app calls once per frame, and the UI keeps drawing in between.  Both
+the app calls once per frame, and the UI keeps drawing in between;
+:func:`auto_steps` is a generator the app runs a slice of each frame.  Both
 draw into their own offscreen framebuffer of the context they are given
 (the window's; a standalone EGL one when ``ctx`` is None, for the tests).
 
@@ -19,7 +20,7 @@ from ..accuracy.sweep import Bench, iter_rows, make_row
 from ..i18n import _
 from ..render.headless import Offscreen
 from ..scene.model import SHADINGS
-from ..accuracy.tessellation import CURVED, choose_setting, measure, shading_of, with_shading
+from ..accuracy.tessellation import CURVED, choose_setting_steps, measure, shading_of, with_shading
 from .state import AccuracyState
 
 LEVELS = (4, 8, 16, 32, 64, 128)
@@ -128,19 +129,31 @@ class AccuracySweep:
             self._finish(_("stopped"))
 
 
-def auto_tessellation(scene, index: int, ctx=None):
+@dataclasses.dataclass
+class AutoJob:
+    """``auto`` under way for one object, a slice of each frame (``App._step_auto``)."""
+
+    steps: object  # the generator of auto_steps
+    scene: object  # the scene it measures: any edit makes it moot
+    index: int
+
+
+def auto_steps(scene, index: int, ctx=None):
     """``auto`` for ``scene.objects[index]`` drawn on ``ctx``: the coarsest model that is good enough.
 
-    :func:`tutor.accuracy.tessellation.choose_setting`: Gouraud's and per-pixel
-    shading's fewest slices (each :func:`choose_tessellation`), timed, the
-    faster of those that meet the threshold.  Returns (new object, new state,
-    explanation); the state differs from the scene's only when the shading
-    changes (per-pixel shading is scene-wide, and the explanation says so).
+    :func:`tutor.accuracy.tessellation.choose_setting_steps`: Gouraud's and
+    per-pixel shading's fewest slices (each :func:`choose_tessellation`),
+    timed, the faster of those that meet the threshold.  A generator that
+    yields its :class:`tutor.accuracy.tessellation.Step` after each unit of
+    work (the app runs a slice of it each frame) and returns (new object,
+    new state, explanation); the state differs from the scene's only when the
+    shading changes (per-pixel shading is scene-wide, and the explanation
+    says so).  Its offscreen framebuffer is released when it ends or is closed.
     """
     obj = scene.objects[index]
     off = Offscreen(*scene.size, ctx=ctx)
     try:
-        method, args, text, _measured = choose_setting(scene, index, offscreen=off)
+        method, args, text, _measured = yield from choose_setting_steps(scene, index, offscreen=off)
     finally:
         off.release()
     state = with_shading(scene, method).state
@@ -149,3 +162,4 @@ def auto_tessellation(scene, index: int, ctx=None):
                        if method == "per-pixel" else
                        _("The shading is the whole scene's: the other objects are now Gouraud shaded too."))
     return dataclasses.replace(obj, args=tuple(args)), state, text
+

@@ -392,6 +392,7 @@ class UiState:
     view_rects: dict[str, tuple[float, float, int, int]] = field(default_factory=dict)  # screen x, y, w, h
     accuracy: AccuracyState = field(default_factory=AccuracyState)
     auto_note: dict | None = None  # {"index", "structure", "text", "error"}: what auto chose and why
+    auto_progress: tuple | None = None  # (object index, its last tutor.accuracy.tessellation.Step or None) while auto runs
     light_drag: Any = None  # a tutor.app.glyph_drag.Grab while a light's glyph is dragged
     doc_path: str | None = None  # the open scene's file or preset name (the file dialogs start beside it)
     native_dialog: Any = None  # (dialogs.Kind, the system dialog under way), polled each frame

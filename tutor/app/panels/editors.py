@@ -136,16 +136,38 @@ def _material(scene: Scene, ui: UiState, edits: list[Edit], i: int, which: str) 
     edits += described_widgets(scene, ui, Material, p)
 
 
+def _auto_progress(step) -> tuple[float, str]:
+    """How far ``auto`` is (0..1: the ground truth the first third, each shading's levels a third, of the
+    levels it may try: it stops at the first good enough) and what it did last, from its last Step."""
+    if step is None:
+        return 0.0, _("auto: starting")
+    if step.stage == "truth":
+        return step.done / max(step.total, 1) / 3.0, _("auto: ray-casting the exact picture, row {n} of {total}").format(
+            n=step.done, total=step.total)
+    base = 1.0 / 3.0 if step.method == "smooth" else 2.0 / 3.0
+    if step.stage == "timing":
+        return base + 1.0 / 3.0, _("auto: timing {shading} shading").format(shading=_(step.method))
+    return base + step.done / max(step.total, 1) / 3.0, _("auto: measuring {shading} at level {level}").format(
+        shading=_(step.method), level=step.level)
+
+
 def _auto(scene: Scene, ui: UiState, i: int) -> None:
-    """The "auto (choose slices)" button and, until the next structural change, what it chose and why."""
+    """The "auto (choose slices)" button, its progress while it measures and, until the next structural
+    change, what it chose and why.  The button is disabled while auto measures (any object)."""
     p = f"objects[{i}]"
+    running = ui.auto_progress is not None
+    imgui.begin_disabled(running)
     if imgui.button(_("auto (choose shading and slices)") + f"###auto{p}"):
         ui.request("auto_tessellation", i)
         ui.status = _("auto: measuring {object} ...").format(object=p)
+    imgui.end_disabled()
     ui.widget_ids[f"auto:{p}"] = imgui.get_item_id()
     imgui.set_item_tooltip(_("The coarsest model that is good enough: for Gouraud and for per-pixel shading, the fewest "
                              "slices and stacks whose picture stays within 2/255 of the lighting equation on the exact "
                              "surface, for this view, lights and material; then the faster of the two (one undoable edit)."))
+    if running and ui.auto_progress[0] == i:
+        fraction, label = _auto_progress(ui.auto_progress[1])
+        imgui.progress_bar(fraction, imgui.ImVec2(imgui.get_font_size() * 16, 0), label)
     note = ui.auto_note
     if note is not None and note.get("structure") != structure_key(scene):
         note = ui.auto_note = None  # an object or light added, removed or replaced: the note no longer applies
