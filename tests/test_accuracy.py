@@ -208,7 +208,7 @@ def test_ground_truth_in_bands_is_the_one_cast_at_once():
     s = scene_of(SHAPES["torus"], cube, shininess=40.0)
     _, whole = _run(ground_truth_steps(s, band_rays=10**9))
     done, banded = _run(ground_truth_steps(s, band_rays=7 * 160 + 3))  # 7 rows a band
-    assert done == [(min(120, k), 120) for k in range(7, 127, 7)]
+    assert done == [(min(120, k), 120) for k in range(7, 127, 7)] + [(120, 120)] * 4  # then the silhouettes
     assert (whole.object_id == 0).any() and (whole.object_id == 1).any()
     for truth in (banded, ground_truth(s)):
         for f in ("image", "color", "object_id", "edge", "point_eye"):

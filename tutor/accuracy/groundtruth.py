@@ -97,15 +97,16 @@ def to_uint8(color: np.ndarray) -> np.ndarray:
 # --- rays ---------------------------------------------------------------------
 
 
-def eye_rays(scene: Scene, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
-    """Per pixel (top row first) an eye-space origin on the near plane and the step to the far plane.
+def eye_rays(scene: Scene, width: int, height: int, rows: slice = slice(None)) -> tuple[np.ndarray, np.ndarray]:
+    """Per pixel (top row first; of ``rows`` only) an eye-space origin on the near plane and the step
+    to the far plane.
 
     A point ``o + t d`` with t in [0, 1] lies between the near and far clip planes.
     """
     proj = transforms.projection(scene.camera, width, height)
     inv = np.linalg.inv(proj)
     x = (np.arange(width) + 0.5) / width * 2.0 - 1.0
-    y = (height - np.arange(height) - 0.5) / height * 2.0 - 1.0  # row 0 is the top
+    y = (height - np.arange(height)[rows] - 0.5) / height * 2.0 - 1.0  # row 0 is the top
     xx, yy = np.meshgrid(x, y)
     n = xx.size
     near = np.stack([xx.ravel(), yy.ravel(), -np.ones(n), np.ones(n)], axis=1) @ inv.T
@@ -407,12 +408,16 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
     return best_t, p_obj, best_n, best_front, best_col
 
 
-def _edges(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray) -> np.ndarray:
-    """Pixels within 1 px of a silhouette: an id change, or a depth jump within an object."""
+EDGE_STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))  # each pixel against its right, lower and two diagonal neighbours
+
+
+def _edges_steps(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray):
+    """Pixels within 1 px of a silhouette: an id change, or a depth jump within an object.  A generator
+    that yields after each neighbour of :data:`EDGE_STEPS` is compared, and returns the (H, W) bools."""
     h, w = object_id.shape
     jump = np.zeros((h, w), dtype=bool)
     filled = np.where(np.isnan(point), 0.0, point)
-    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
+    for dy, dx in EDGE_STEPS:
         ys_a = slice(dy, h)
         ys_b = slice(0, h - dy)
         xs_a = slice(max(dx, 0), w + min(dx, 0))
@@ -423,6 +428,7 @@ def _edges(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray) -> n
         e = (ida != idb) | ((ida >= 0) & (dist > 6.0 * fp))
         jump[ys_a, xs_a] |= e
         jump[ys_b, xs_b] |= e
+        yield
     return jump
 
 
@@ -438,13 +444,14 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
 def ground_truth_steps(scene: Scene, size: tuple[int, int] | None = None, band_rays: int = BAND_RAYS):
     """:func:`ground_truth` in steps, for a window that must not freeze while it casts: a generator
     that yields ``(rows cast, rows)`` after each band of about ``band_rays`` rays (whole rows: a
-    pixel's result does not depend on the band it is cast in) and returns the :class:`GroundTruth`."""
+    pixel's result does not depend on the band it is cast in) and after each pass of the
+    silhouettes (``(rows, rows)``), and returns the :class:`GroundTruth`."""
     why = cannot_trace(scene)
     if why:
         raise GroundTruthError(why)
     width, height = size or scene.size
-    o_eye, d_eye = eye_rays(scene, width, height)
-    n = len(o_eye)
+    n = width * height
+    o_eye, d_eye = np.empty((n, 3)), np.empty((n, 3))
     best_t = np.full(n, np.inf)
     object_id = np.full(n, -1)
     color = np.broadcast_to(np.asarray(scene.clear_color[:3], dtype=np.float64), (n, 3)).copy()
@@ -452,7 +459,9 @@ def ground_truth_steps(scene: Scene, size: tuple[int, int] | None = None, band_r
     step = max(1, band_rays // max(width, 1))
     for top in range(0, height, step):
         rows = slice(top, min(height, top + step))
-        _cast_band(scene, o_eye, d_eye, slice(rows.start * width, rows.stop * width), best_t, object_id, color)
+        band = slice(rows.start * width, rows.stop * width)
+        o_eye[band], d_eye[band] = eye_rays(scene, width, height, rows)
+        _cast_band(scene, o_eye, d_eye, band, best_t, object_id, color)
         if width > 1:
             footprint[rows] = _footprint(o_eye, d_eye, best_t, object_id, width, rows)
         yield rows.stop, height
@@ -461,7 +470,14 @@ def ground_truth_steps(scene: Scene, size: tuple[int, int] | None = None, band_r
     point[hit] = o_eye[hit] + best_t[hit, None] * d_eye[hit]
     oid = object_id.reshape(height, width)
     pt = point.reshape(height, width, 3)
-    edge = _edges(oid, pt, footprint)
+    edges = _edges_steps(oid, pt, footprint)
+    while True:
+        try:
+            next(edges)
+        except StopIteration as done:
+            edge = done.value
+            break
+        yield height, height
     col = color.reshape(height, width, 3)
     return GroundTruth(to_uint8(col), col, oid, edge, pt)
 

@@ -143,7 +143,8 @@ def alone_truth(scene: Scene, object_index: int, size=None):
 
 
 def alone_truth_steps(scene: Scene, object_index: int, size=None):
-    """:func:`alone_truth` in steps: yields a :class:`Step` ("truth") after each band of rows cast."""
+    """:func:`alone_truth` in steps: yields a :class:`Step` ("truth") after each band of rows cast
+    (:func:`tutor.accuracy.groundtruth.ground_truth_steps`) and once more when the truth is done."""
     from .groundtruth import ground_truth_steps
 
     alone = dataclasses.replace(scene, objects=(scene.objects[object_index],))
@@ -152,6 +153,7 @@ def alone_truth_steps(scene: Scene, object_index: int, size=None):
         try:
             done, total = next(steps)
         except StopIteration as end:
+            yield Step("truth", None, None, total, total)
             return end.value
         yield Step("truth", None, None, done, total)
 
