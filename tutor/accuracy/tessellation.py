@@ -9,7 +9,10 @@ n / 2``, torus ``rings = n, sides = n / 2`` (never below GLUT's minimum).
 for Gouraud and for per-pixel shading it asks :func:`choose_tessellation`
 for the fewest slices, times both, and takes the faster (on llvmpipe a small
 highlight makes per-pixel shading at a moderate tessellation cheaper than
-Gouraud at a fine one).
+Gouraud at a fine one).  :func:`choose_setting_steps` and
+:func:`choose_tessellation_steps` are the same work as generators that yield
+a :class:`Step` after each unit of it (the window runs them a slice of each
+frame); the two functions run them to their end.
 
 :func:`choose_tessellation` is one shading's part: the fewest slices and stacks whose
 picture (Gouraud by default), for the current view, lights and material, stays within a
