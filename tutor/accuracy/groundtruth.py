@@ -38,8 +38,10 @@ import numpy as np
 from ..i18n import _
 from ..lighting import shade, transforms
 from ..scene import Scene
+from ..steps import finish
 
 MAX_TRIANGLES = 4096
+BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
 TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES
@@ -95,15 +97,16 @@ def to_uint8(color: np.ndarray) -> np.ndarray:
 # --- rays ---------------------------------------------------------------------
 
 
-def eye_rays(scene: Scene, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
-    """Per pixel (top row first) an eye-space origin on the near plane and the step to the far plane.
+def eye_rays(scene: Scene, width: int, height: int, rows: slice = slice(None)) -> tuple[np.ndarray, np.ndarray]:
+    """Per pixel (top row first; of ``rows`` only) an eye-space origin on the near plane and the step
+    to the far plane.
 
     A point ``o + t d`` with t in [0, 1] lies between the near and far clip planes.
     """
     proj = transforms.projection(scene.camera, width, height)
     inv = np.linalg.inv(proj)
     x = (np.arange(width) + 0.5) / width * 2.0 - 1.0
-    y = (height - np.arange(height) - 0.5) / height * 2.0 - 1.0  # row 0 is the top
+    y = (height - np.arange(height)[rows] - 0.5) / height * 2.0 - 1.0  # row 0 is the top
     xx, yy = np.meshgrid(x, y)
     n = xx.size
     near = np.stack([xx.ravel(), yy.ravel(), -np.ones(n), np.ones(n)], axis=1) @ inv.T
@@ -405,12 +408,16 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
     return best_t, p_obj, best_n, best_front, best_col
 
 
-def _edges(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray) -> np.ndarray:
-    """Pixels within 1 px of a silhouette: an id change, or a depth jump within an object."""
+EDGE_STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))  # each pixel against its right, lower and two diagonal neighbours
+
+
+def _edges_steps(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray):
+    """Pixels within 1 px of a silhouette: an id change, or a depth jump within an object.  A generator
+    that yields after each neighbour of :data:`EDGE_STEPS` is compared, and returns the (H, W) bools."""
     h, w = object_id.shape
     jump = np.zeros((h, w), dtype=bool)
     filled = np.where(np.isnan(point), 0.0, point)
-    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
+    for dy, dx in EDGE_STEPS:
         ys_a = slice(dy, h)
         ys_b = slice(0, h - dy)
         xs_a = slice(max(dx, 0), w + min(dx, 0))
@@ -421,6 +428,7 @@ def _edges(object_id: np.ndarray, point: np.ndarray, footprint: np.ndarray) -> n
         e = (ida != idb) | ((ida >= 0) & (dist > 6.0 * fp))
         jump[ys_a, xs_a] |= e
         jump[ys_b, xs_b] |= e
+        yield
     return jump
 
 
@@ -430,19 +438,68 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
     Raises :class:`GroundTruthError` for a scene it cannot trace (:func:`cannot_trace`'s sentence, or
     a triangle list over ``MAX_TRIANGLES``, or a modelview that flattens an object).
     """
+    return finish(ground_truth_steps(scene, size))
+
+
+def ground_truth_steps(scene: Scene, size: tuple[int, int] | None = None, band_rays: int = BAND_RAYS):
+    """:func:`ground_truth` in steps, for a window that must not freeze while it casts: a generator
+    that yields ``(rows cast, rows)`` after each band of about ``band_rays`` rays (whole rows: a
+    pixel's result does not depend on the band it is cast in) and after each pass of the
+    silhouettes (``(rows, rows)``), and returns the :class:`GroundTruth`."""
     why = cannot_trace(scene)
     if why:
         raise GroundTruthError(why)
     width, height = size or scene.size
-    o_eye, d_eye = eye_rays(scene, width, height)
-    n = len(o_eye)
+    n = width * height
+    o_eye, d_eye = np.empty((n, 3)), np.empty((n, 3))
     best_t = np.full(n, np.inf)
     object_id = np.full(n, -1)
     color = np.broadcast_to(np.asarray(scene.clear_color[:3], dtype=np.float64), (n, 3)).copy()
-    depth_test = scene.state.depth_test
+    footprint = np.zeros((height, width))
+    step = max(1, band_rays // max(width, 1))
+    for top in range(0, height, step):
+        rows = slice(top, min(height, top + step))
+        band = slice(rows.start * width, rows.stop * width)
+        o_eye[band], d_eye[band] = eye_rays(scene, width, height, rows)
+        _cast_band(scene, o_eye, d_eye, band, best_t, object_id, color)
+        if width > 1:
+            footprint[rows] = _footprint(o_eye, d_eye, best_t, object_id, width, rows)
+        yield rows.stop, height
+    hit = object_id >= 0
+    point = np.full((n, 3), np.nan)
+    point[hit] = o_eye[hit] + best_t[hit, None] * d_eye[hit]
+    oid = object_id.reshape(height, width)
+    pt = point.reshape(height, width, 3)
+    edges = _edges_steps(oid, pt, footprint)
+    while True:
+        try:
+            next(edges)
+        except StopIteration as done:
+            edge = done.value
+            break
+        yield height, height
+    col = color.reshape(height, width, 3)
+    return GroundTruth(to_uint8(col), col, oid, edge, pt)
+
+
+def _footprint(o_eye, d_eye, best_t, object_id, width: int, rows: slice) -> np.ndarray:
+    """Per pixel of ``rows``: the distance between its ray and the next column's at the hit's t (0: none)."""
+    o2 = o_eye.reshape(-1, width, 3)[rows]
+    d2 = d_eye.reshape(-1, width, 3)[rows]
+    tt = np.where(object_id.reshape(-1, width)[rows] >= 0, best_t.reshape(-1, width)[rows], 0.0)[..., None]
+    do = np.diff(o2, axis=1)
+    dd = np.diff(d2, axis=1)
+    do = np.concatenate([do, do[:, -1:]], axis=1)
+    dd = np.concatenate([dd, dd[:, -1:]], axis=1)
+    return np.linalg.norm(do + tt * dd, axis=-1)
+
+
+def _cast_band(scene: Scene, o_eye, d_eye, band: slice, best_t, object_id, color) -> None:
+    """Cast the rays ``band`` of every object; the nearest hit's t, index and color into the arrays."""
+    o, d = o_eye[band], d_eye[band]
     for index in range(len(scene.objects)):
-        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o_eye, d_eye)
-        win = np.isfinite(t) & ((t < best_t) if depth_test else True)
+        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o, d)
+        win = np.isfinite(t) & ((t < best_t[band]) if scene.state.depth_test else True)
         if not win.any():
             continue
         rows = np.nonzero(win)[0]
@@ -452,28 +509,10 @@ def ground_truth(scene: Scene, size: tuple[int, int] | None = None) -> GroundTru
         prim = np.where(f[:, None], s.front, s.back)
         sec = np.where(f[:, None], s.front_secondary, s.back_secondary)
         c = np.clip(prim + sec, 0.0, 1.0)[:, :3]
-        color[rows] = c
-        best_t[rows] = t[rows]
-        object_id[rows] = index
-    hit = object_id >= 0
-    point = np.full((n, 3), np.nan)
-    point[hit] = o_eye[hit] + best_t[hit, None] * d_eye[hit]
-    # footprint per pixel: the distance between this pixel's ray and the next column's at the hit's t
-    o2, d2 = o_eye.reshape(height, width, 3), d_eye.reshape(height, width, 3)
-    tt = np.where(hit, best_t, 0.0).reshape(height, width, 1)
-    if width > 1:
-        do = np.diff(o2, axis=1)
-        dd = np.diff(d2, axis=1)
-        do = np.concatenate([do, do[:, -1:]], axis=1)
-        dd = np.concatenate([dd, dd[:, -1:]], axis=1)
-        footprint = np.linalg.norm(do + tt * dd, axis=-1)
-    else:
-        footprint = np.zeros((height, width))
-    oid = object_id.reshape(height, width)
-    pt = point.reshape(height, width, 3)
-    edge = _edges(oid, pt, footprint)
-    col = color.reshape(height, width, 3)
-    return GroundTruth(to_uint8(col), col, oid, edge, pt)
+        at = band.start + rows
+        color[at] = c
+        best_t[at] = t[rows]
+        object_id[at] = index
 
 
 # --- errors -------------------------------------------------------------------
