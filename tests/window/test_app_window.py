@@ -803,7 +803,7 @@ def test_config_dir_that_is_a_file_warns_that_autosave_is_off(make_app, tmp_path
 def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_path):
     """Lesson 8, its shininess exercise: the target beside the view, a locked field refused, a failing check
     with its hint, the number typed in the command panel, a passing check, the progress saved."""
-    from imgui_bundle import imgui
+    from imgui_bundle import hello_imgui, imgui
 
     from tutor.app.state import Edit
     from tutor.scene import get_path
@@ -834,8 +834,11 @@ def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_pa
             if r is not None and r.hint is None and app.hint_job is not None and app.course.hint_progress:
                 out["searching"] += 1
                 out["score_first"] = r
+                out["idling_while"] = hello_imgui.get_runner_params().fps_idling.enable_idling
             if r is not None and r.hint is not None:
                 break
+        ctx.yield_(1)
+        out["idling_after"] = hello_imgui.get_runner_params().fps_idling.enable_idling
         out["first"] = app.course.result
         _reveal(app, ctx, SHINY)
         ctx.item_input_value(imgui.test_engine.TestRef(app.ui.widget_ids[SHINY]), 60.0)
@@ -852,6 +855,8 @@ def test_lessons_panel_completes_an_exercise_from_start_to_pass(make_app, tmp_pa
     assert not first.passed and first.hint.path == SHINY and first.hint.direction == "too low"
     # the window kept drawing while the hint was looked for: the score showed first, the hint frames later
     assert out["searching"] >= 1 and out["score_first"].score == first.score
+    # no idling (one frame a second) while it searches, however still the mouse; as before once found
+    assert out["idling_while"] is False and out["idling_after"] is True
     assert out["typed"] == 60.0
     assert out["second"].passed and out["second"].score == 1.0
     saved = json.loads((tmp_path / "config" / "progress.json").read_text())

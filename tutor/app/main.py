@@ -442,9 +442,10 @@ class App:
             self.sweep.cancel()
         self.sweep = measure.AccuracySweep(self.doc.scene, self.ui.accuracy, self.ctx, size or measure.SIZE,
                                            levels or measure.LEVELS, frames or measure.FRAMES)
-        self._set_idling(False)
 
     def _set_idling(self, on: bool) -> None:
+        """hello_imgui's idling (one frame a second after a few idle seconds) off while work runs a
+        slice a frame (the sweep, auto, a hint), as the user had it otherwise; set once a frame."""
         try:
             fps = hello_imgui.get_runner_params().fps_idling
         except Exception:  # no runner yet
@@ -467,7 +468,6 @@ class App:
             self.restore_gl()
         if not more:
             self.sweep = None
-            self._set_idling(self.auto_job is None)
             acc = self.ui.accuracy
             self.ui.status = acc.error or _("measured {n} settings and the current one").format(n=len(acc.rows))
 
@@ -492,7 +492,6 @@ class App:
             return
         self.auto_job = AutoJob(auto_steps(scene, index, self.ctx), scene, index)
         self.ui.auto_progress = (index, None)
-        self._set_idling(False)  # frames keep coming while it measures, input or none
 
     def _step_auto(self, budget: float = AUTO_SLICE_S) -> None:
         """Go on with ``auto`` for up to ``budget`` seconds (each unit whole); apply it when done.  An edit
@@ -524,7 +523,6 @@ class App:
         job, self.auto_job = self.auto_job, None
         self.ui.auto_progress = None
         job.steps.close()  # its offscreen framebuffer is released
-        self._set_idling(self.sweep is None)
 
     def _apply_auto(self, job, new, state, text: str) -> None:
         """``auto``'s choice for ``objects[job.index]`` as one undoable edit, the note and the status line."""
@@ -586,6 +584,8 @@ class App:
         self._do_requests()
         course_view.step_hint(self)  # a slice of the hint's search, if one is under way
         self._step_auto()  # a slice of auto's measuring, if it is under way
+        # frames keep coming while work goes on a slice a frame, input or none
+        self._set_idling(self.sweep is None and self.auto_job is None and self.hint_job is None)
         self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
