@@ -6,11 +6,11 @@
 For each exercise (default: shininess, gold-teapot, hw5-lights), the real window
 opens it, checks the start scene (which fails) and times every frame until the
 hint is found, twice, taking turns: with the search spread over the frames, a
-slice of at most ``course_view.HINT_SLICE_S`` each (what the window does), and
+slice of at most ``tutor.steps.SLICE_S`` each (what the window does), and
 with the whole search in one frame (what it did before: the window froze).
 With ``--auto``, for each scene (default: lightmaterial's torus and hw5's
 sphere, objects[6]) the window asks for ``auto`` and times every frame until
-its edit is made, the same two ways (slices of ``main.AUTO_SLICE_S``).
+its edit is made, the same two ways (the same slices).
 Prints, per exercise or scene, the medians over the rounds of the frames the
 work took, the longest frame, and the time from the click to the result.  Every
 absolute time is this machine's; the ratios of the two ways, measured in one
@@ -113,18 +113,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--auto", action="store_true", help="time auto (the editors' button) instead of the hint")
     p.add_argument("--rounds", type=int, default=3)
     args = p.parse_args(argv)
-    from tutor.app import course_view, main as app_main
+    from tutor.steps import SLICE_S
 
     names = args.names or list(DEFAULT_AUTO if args.auto else DEFAULT)
-    run_one, slice_s = (one_auto, app_main.AUTO_SLICE_S) if args.auto else (one_search, course_view.HINT_SLICE_S)
-    ways = {"sliced": slice_s, "one frame": math.inf}
+    run_one = one_auto if args.auto else one_search
+    ways = {"sliced": SLICE_S, "one frame": math.inf}
     runs: dict[tuple[str, str], list[dict]] = {}
     for _ in range(args.rounds):
         for name in names:
             for way, budget in ways.items():
                 runs.setdefault((name, way), []).append(run_one(name, budget))
     what, until = ("auto measures", "to edit s") if args.auto else ("a hint is looked for", "to hint s")
-    print(f"the window while {what}: medians of {args.rounds} rounds; slice {slice_s * 1000:.0f} ms")
+    print(f"the window while {what}: medians of {args.rounds} rounds; slice {SLICE_S * 1000:.0f} ms")
     print(f"{'scene' if args.auto else 'exercise':16s} {'way':10s} {'frames':>7s} {'longest ms':>11s} {until:>10s}")
     for name in names:
         for way in ways:

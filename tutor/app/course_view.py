@@ -10,18 +10,15 @@ and comparable; the score and the hint are computed at the scoring size
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 from ..i18n import _
 from ..lessons.hints import hint_steps
 from ..lessons.scoring import Painter, score
 from ..scene import Scene
+from ..steps import SLICE_S, run_for
 from .state import display_scene
 from .view_targets import Target
-
-#: The most time a frame spends looking for a hint: the window keeps drawing (and answering) while it looks.
-HINT_SLICE_S = 0.03
 
 COMMANDS = ("lesson", "lesson_step", "exercise", "leave_exercise", "check", "check_now", "inspect_lesson")
 
@@ -117,7 +114,7 @@ def check(app) -> None:
         name=ex.name, score=f"{r.score:.3f}", verdict=_("pass") if r.passed else _("not yet"))
 
 
-def step_hint(app, budget: float = HINT_SLICE_S) -> None:
+def step_hint(app, budget: float = SLICE_S) -> None:
     """Go on looking for the hint for up to ``budget`` seconds; record it when found.  An edit of the
     scene, or leaving the exercise, drops the search (its hint would be about another scene)."""
     job = getattr(app, "hint_job", None)
@@ -130,19 +127,20 @@ def step_hint(app, budget: float = HINT_SLICE_S) -> None:
         if course.exercise is not None and course.exercise.name == job.exercise:
             app.ui.status = _("the scene changed before a hint was found: check again for one")
         return
-    end = time.perf_counter() + budget
     try:
-        while time.perf_counter() < end:
-            course.hint_progress = next(job.steps)
-    except StopIteration as done:
-        app.hint_job = None
-        course.set_hint(done.value)
+        done, value = run_for(job.steps, budget)
     except Exception as e:  # a GL failure while drawing the trials: said, and the search dropped
         app.hint_job = None
         course.hint_progress = None
         app.ui.status = _("no hint: {error}").format(error=f"{type(e).__name__}: {e}")
+        return
     finally:
         app.restore_gl()
+    if done:
+        app.hint_job = None
+        course.set_hint(value)
+    elif value is not None:
+        course.hint_progress = value
 
 
 def target_texture(app) -> int | None:

@@ -17,11 +17,10 @@ from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomi
 from . import commands, fonts, messages, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
+from ..steps import SLICE_S, run_for
 from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
 
 AUTOSAVE_DELAY = 2.0
-#: The most time a frame spends on ``auto`` (each unit of its work whole): the window keeps drawing meanwhile.
-AUTO_SLICE_S = 0.03
 NO_CJK_FONT = ("No CJK font found (Noto Sans CJK or WenQuanYi on Linux, Microsoft YaHei or SimHei on Windows, "
                "PingFang on macOS; on Debian: apt install fonts-wqy-microhei): the window stays in English.")
 
@@ -493,7 +492,7 @@ class App:
         self.auto_job = AutoJob(auto_steps(scene, index, self.ctx), scene, index)
         self.ui.auto_progress = (index, None)
 
-    def _step_auto(self, budget: float = AUTO_SLICE_S) -> None:
+    def _step_auto(self, budget: float = SLICE_S) -> None:
         """Go on with ``auto`` for up to ``budget`` seconds (each unit whole); apply it when done.  An edit
         of the scene meanwhile (or another scene opened) drops it: it measured a scene that is gone."""
         job = self.auto_job
@@ -504,20 +503,21 @@ class App:
             self.ui.status = _("the scene changed while auto measured objects[{index}]: click auto again").format(
                 index=job.index)
             return
-        end = time.perf_counter() + budget
         try:
-            while time.perf_counter() < end:
-                self.ui.auto_progress = (job.index, next(job.steps))
-        except StopIteration as done:
-            self._end_auto()
-            self._apply_auto(job, *done.value)
+            done, value = run_for(job.steps, budget)
         except Exception as e:  # the ground truth or GL refused: say why
             self._end_auto()
             text = _("auto: {error}").format(error=e)
             self.ui.auto_note = {"index": job.index, "structure": structure_key(job.scene), "text": text, "error": True}
             self.ui.status = text
+            return
         finally:
             self.restore_gl()
+        if done:
+            self._end_auto()
+            self._apply_auto(job, *value)
+        elif value is not None:
+            self.ui.auto_progress = (job.index, value)
 
     def _end_auto(self) -> None:
         job, self.auto_job = self.auto_job, None
