@@ -162,4 +162,3 @@ def auto_steps(scene, index: int, ctx=None):
                        if method == "per-pixel" else
                        _("The shading is the whole scene's: the other objects are now Gouraud shaded too."))
     return dataclasses.replace(obj, args=tuple(args)), state, text
-
