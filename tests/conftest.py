@@ -8,9 +8,34 @@ tests/test_app_window_process.py does for its subprocess.
 """
 
 import os
+import re
 import sys
 from pathlib import Path
+
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helper modules (gl_oracle, ...)
 
 collect_ignore_glob = [] if os.environ.get("TUTOR_WINDOW_TESTS") else ["window/*"]
+
+#: A skip whose reason names one of these is a missing piece of the real pipeline (gcc + freeglut +
+#: Mesa under Xvfb), which the project's claims rest on. Under CI=true such a skip is a failure: CI
+#: installs all of them (scripts/setup.sh), so a skip there means a test silently stopped checking.
+ORACLE_TOOLS = re.compile(r"\b(gcc|g\+\+|freeglut|glut|xvfb(-run)?|GL headers|headless GL|GL oracle|"
+                          r"GL context|EGL|image oracle)\b", re.IGNORECASE)
+
+
+def oracle_skip_is_failure(reason: str, environ=os.environ) -> bool:
+    """True where CI is set and ``reason`` names a tool of the real pipeline."""
+    return bool(environ.get("CI")) and bool(ORACLE_TOOLS.search(reason))
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if report.skipped and isinstance(report.longrepr, tuple):
+        reason = str(report.longrepr[2])
+        if oracle_skip_is_failure(reason):
+            report.outcome = "failed"
+            report.longrepr = f"skipped under CI=true, where the real pipeline must run: {reason}"

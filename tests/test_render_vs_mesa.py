@@ -54,7 +54,7 @@ def compare(ref: np.ndarray, ours: np.ndarray, name: str) -> dict:
     assert ref.shape == ours.shape, (ref.shape, ours.shape)
     diff = np.abs(ref.astype(np.int16) - ours.astype(np.int16)).max(axis=2)
     n = diff.size
-    edge = silhouette_mask(ref) | silhouette_mask(ours)
+    edge = silhouette_mask(ref)  # Mesa's edges only: an edge only ours has must not exempt itself
     stats = {
         "within_1": float((diff <= 1).sum() / n),
         "max": int(diff.max()),
