@@ -21,6 +21,7 @@ import io
 import re
 import sys
 from pathlib import Path
+from typing import NamedTuple
 
 ROOT = Path(__file__).resolve().parent.parent
 LOCALE = ROOT / "tutor" / "locale"
@@ -115,43 +116,84 @@ def catalog_problems(template, catalog, lang: str) -> list[str]:
     return out
 
 
-def read_glossary(path: Path = GLOSSARY) -> list[tuple[str, tuple[str, ...], tuple[str, ...]]]:
-    """The glossary's rows: (GL concept, the lecture's terms, the English words the UI uses for it).
+class GlossaryRow(NamedTuple):
+    """One row of docs/glossary.zh_CN.md: the concept, the UI's terms for it, the English words the UI
+    uses for it, the words it must not be called (a trailing ``*``: only where the English says it),
+    and whether the terms are the lecture's own (its first table) or the tutor's (the second)."""
 
-    A row of the markdown table is ``| GL_AMBIENT | 环境光 | ambient |``; several terms or words
-    are separated by `` / ``.
+    gl: str
+    terms: tuple[str, ...]
+    words: tuple[str, ...]
+    rejected: tuple[str, ...]
+    lecture: bool
+
+
+def read_glossary(path: Path = GLOSSARY) -> list[GlossaryRow]:
+    """The glossary's rows, from both of its tables.
+
+    A row of the markdown table is ``| GL_AMBIENT | 环境光 | ambient | 不用 |``; several terms or words
+    are separated by `` / ``. The rows after the heading ``## 本程序用语`` are the tutor's own terms.
     """
     rows = []
+    lecture = True
+    split = lambda cell: tuple(w.strip().strip("`") for w in cell.split(" / ") if w.strip())  # noqa: E731
     for line in path.read_text(encoding="utf-8").splitlines():
+        if line.startswith("## 本程序用语"):
+            lecture = False
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) != 3 or not line.startswith("|") or set(cells[0]) <= set("-: ") or cells[0] == "GL":
+        if not line.startswith("|") or len(cells) not in (3, 4) or set(cells[0]) <= set("-: ") \
+                or cells[0] in ("GL", "concept"):
             continue
-        split = lambda cell: tuple(w.strip().strip("`") for w in cell.split(" / ") if w.strip())  # noqa: E731
-        rows.append((cells[0].strip("`"), split(cells[1]), split(cells[2])))
+        rows.append(GlossaryRow(cells[0].strip("`"), split(cells[1]), split(cells[2]),
+                                split(cells[3]) if len(cells) == 4 else (), lecture))
     return rows
 
 
+def _word_pattern(word: str) -> re.Pattern:
+    """A whole English word or phrase (plural s allowed); ``switch … on``: "switch", up to four words, "on"."""
+    parts = [re.escape(p.strip().lower()) for p in word.split("…")]
+    body = r"s?(?:\s+[^\s.;:,]+){0,4}?\s+".join(parts)
+    return re.compile(r"(?<![\w-])" + body + r"s?(?![\w-])")
+
+
 def glossary_problems(catalog, glossary) -> list[str]:
-    """Where a translation does not use the lecture's term for an English word of the glossary.
+    """Where a translation does not use the glossary's term for an English word of it, or uses a
+    word the glossary rejects.
 
     Each English word (a whole word; longer phrases first, so "global ambient" is checked as
     全局环境光 before "ambient" as 环境光) found in a message must have one of the row's terms in the
     translation. GL names (GL_AMBIENT, ambient_and_diffuse) are words of their own and are not checked.
+    A rejected word is looked for once every accepted term of every row is taken out of the
+    translation (聚光灯因子 holds 聚光, a rejected name); one marked ``*`` only in a message whose
+    English has a word of its row.
     """
-    words = sorted(((w, terms) for _, terms, ws in glossary for w in ws), key=lambda x: -len(x[0]))
+    words = sorted(((w, row) for row in glossary for w in row.words), key=lambda x: -len(x[0]))
+    accepted = sorted({t for row in glossary for t in row.terms}, key=len, reverse=True)
     out = []
     for m in catalog:
         if not m.id or not m.string:
             continue
         # placeholders and C file names (light.c) are no words of the text
         text = re.sub(r"\{[a-z_]*\}|\b\w+\.c\b", " ", " ".join(m.id.lower().split()))
-        for word, terms in words:
-            pattern = re.compile(r"(?<![\w-])" + re.escape(word.lower()) + r"s?(?![\w-])")
+        said = set()
+        for word, row in words:
+            pattern = _word_pattern(word)
             if pattern.search(text):
-                if not any(t in m.string for t in terms):
-                    out.append(f"glossary: {word!r} is {' / '.join(terms)} in the lecture, but "
+                said.add(row.gl)
+                if not any(t in m.string for t in row.terms):
+                    out.append(f"glossary: {word!r} is {' / '.join(row.terms)} here, but "
                                f"{' '.join(m.id.split())[:60]!r} -> {m.string[:60]!r}")
                 text = pattern.sub(" ", text)
+        rest = m.string
+        for t in accepted:
+            rest = rest.replace(t, "\0")
+        for row in glossary:
+            for r in row.rejected:
+                only_here = r.endswith("*")
+                r = r.rstrip("*")
+                if r in rest and (not only_here or row.gl in said):
+                    out.append(f"glossary: {r!r} is no name of {row.gl} (say {' / '.join(row.terms)}): "
+                               f"{' '.join(m.id.split())[:60]!r} -> {m.string[:60]!r}")
     return out
 
 

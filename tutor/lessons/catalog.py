@@ -176,7 +176,7 @@ LESSONS: tuple[Lesson, ...] = (
          Step(N_("Drag the spot light's GL_SPOT_CUTOFF: its pool on the table grows (shading per-pixel shows it best)."),
               "lights[2].spot_cutoff"),
          Step(N_("Drag the camera's eye y: look from higher up."), "camera.look_at.eye[1]"),
-         Step(N_("Drag GL_LIGHT_MODEL_AMBIENT: the shadows' darkness."), "light_model.ambient[0]")),
+         Step(N_("Drag GL_LIGHT_MODEL_AMBIENT: the unlit side's darkness."), "light_model.ambient[0]")),
         N_("Pick the teapot: gold from teapots.c, lit by three lights, each its own row in the inspector."),
         (0.45, 0.45)),
 )
