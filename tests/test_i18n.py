@@ -199,12 +199,13 @@ def test_lang_option():
 
 # -- what stays English -----------------------------------------------------------------------
 
-def test_the_command_line_stays_english(tmp_path):
+def test_the_command_line_in_english_is_ascii(tmp_path):
+    """--lang en (or an English locale) keeps the command line all ASCII; tests/test_cli_lang.py has Chinese."""
     bad = tmp_path / "bad.toml"
     bad.write_text("format = 1\n[[lights]]\nid = 0\nspot_cutoff = 95\n")
     env = dict(os.environ, LANG="zh_CN.UTF-8", LC_ALL="zh_CN.UTF-8")
-    r = subprocess.run([sys.executable, "-m", "tutor", "check", str(bad)], capture_output=True, text=True, cwd=ROOT,
-                       env=env, timeout=60)
+    r = subprocess.run([sys.executable, "-m", "tutor", "check", str(bad), "--lang", "en"], capture_output=True,
+                       text=True, cwd=ROOT, env=env, timeout=60)
     assert r.returncode == 1 and "is outside 0..90 (or 180)" in r.stdout + r.stderr
     assert all(ord(c) < 128 for c in (r.stdout + r.stderr).replace(str(bad), ""))
 

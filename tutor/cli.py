@@ -2,6 +2,12 @@
 
 Every failure a user can cause (a bad file, a bad argument) ends in one clear
 line on stderr and exit status 1, never a traceback.
+
+Its messages are in the language of ``--lang`` (zh_CN or en), else of the locale
+(LANGUAGE, LC_ALL, LC_MESSAGES, LANG), through the window's catalog; each line's
+start stays ASCII for scripts (``FILE: FIELD_PATH:``, ``hint: FIELD_PATH:``,
+``SCENE: score``, ``tutor COMMAND:``). A console that cannot show Chinese gets
+English (see :func:`console_language`). The benchmarks' figures stay English.
 """
 
 from __future__ import annotations
@@ -10,6 +16,7 @@ import argparse
 import sys
 
 from .cliargs import Parser, parse_size
+from .i18n import N_, _
 
 
 #: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
@@ -36,11 +43,18 @@ MAX_PROBLEM_LINES = 100
 
 def _problem_lines(name: str, e) -> list[str]:
     """``FILE: problem`` lines for a SceneError: the first MAX_PROBLEM_LINES, then how many more."""
-    lines = [f"{_shown(name)}: {p}" for p in e.problems[:MAX_PROBLEM_LINES]]
+    lines = [_problem(f"{_shown(name)}: {p}") for p in e.problems[:MAX_PROBLEM_LINES]]
     more = len(e.problems) - MAX_PROBLEM_LINES
     if more > 0:
-        lines.append(f"{_shown(name)}: ... and {more:,} more problems")
+        lines.append(f"{_shown(name)}: " + _("... and {more} more problems").format(more=f"{more:,}"))
     return lines
+
+
+def _problem(line: str) -> str:
+    """A loader's ``FILE: FIELD_PATH: problem`` line with the problem in the current language."""
+    from .app.messages import problem
+
+    return problem(line)
 
 
 def _shown(path: str) -> str:
@@ -61,7 +75,8 @@ def _write_output(command: str, path: str, data: bytes) -> bool:
     try:
         atomic_write(path, data)
     except OSError as e:
-        print(f"tutor {command}: cannot write {_shown(path)}: {e.strerror or e}", file=sys.stderr)
+        print(f"tutor {command}: " + _("cannot write {path}: {error}").format(path=_shown(path), error=e.strerror or e),
+              file=sys.stderr)
         return False
     return True
 
@@ -76,7 +91,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
         try:
             scene = load_scene(name)
             for w in model_warnings(scene):  # the OBJ models are read too
-                print(f"{name}: warning: {w}")
+                print(f"{name}: warning: {_problem(w)}")
         except SceneError as e:
             bad += 1
             for line in _problem_lines(name, e):
@@ -87,7 +102,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
             print(f"{name}: {e}")
             continue
         for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
-            print(f"{name}: warning: {w}")
+            print(f"{name}: warning: {_problem(w)}")
         lights = sum(1 for L in scene.lights if L.enabled)
         summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
     if bad:
@@ -234,10 +249,10 @@ def _cmd_open(args: argparse.Namespace) -> int:
     from .app import run
 
     if args.stats and args.frames is None:
-        print("tutor: --stats needs --frames N", file=sys.stderr)
+        print("tutor: " + _("--stats needs --frames N"), file=sys.stderr)
         return 1
     if args.frames is not None and args.frames < 1:
-        print("tutor: --frames must be at least 1", file=sys.stderr)
+        print("tutor: " + _("--frames must be at least 1"), file=sys.stderr)
         return 1
     return run(args.scene, frames=args.frames, stats=args.stats, lang=args.lang)
 
@@ -250,11 +265,12 @@ def _cmd_lesson(args: argparse.Namespace) -> int:
     from .lessons.catalog import LESSONS
 
     if not args.what.isdigit() or not 1 <= int(args.what) <= len(LESSONS):
-        print(f"tutor lesson: {args.what!r} is not 'list' or a lesson number 1..{len(LESSONS)}", file=sys.stderr)
+        print("tutor lesson: " + _("{what} is not 'list' or a lesson number 1..{n}").format(
+            what=repr(args.what), n=len(LESSONS)), file=sys.stderr)
         return 1
     from .app import run
 
-    return run(lesson=int(args.what))
+    return run(lesson=int(args.what), lang=args.lang)
 
 
 def _cmd_exercise(args: argparse.Namespace) -> int:
@@ -265,9 +281,9 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
     if args.what == "measure":
         return commands.measure(args.per_field, args.seed)
     if len(args.args) < 2:
-        print("tutor exercise check: give the exercise's NAME and at least one SCENE file", file=sys.stderr)
+        print("tutor exercise check: " + _("give the exercise's NAME and at least one SCENE file"), file=sys.stderr)
         return 1
-    return commands.check(args.args[0], args.args[1:])
+    return commands.check(args.args[0], args.args[1:], _problem)
 
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
@@ -276,9 +292,17 @@ def _add_window_options(c: argparse.ArgumentParser) -> None:
                         "ratios to the same window showing nothing (the floor), then exit")
     c.add_argument("--stats", action="store_true",
                    help="with --frames: also print the floor, the views' and the UI's shares, compiles and re-renders")
-    c.add_argument("--lang", choices=["zh_CN", "en"], default=None,
-                   help="the window's language (default: the one chosen in View > Language, else the system "
-                        "locale's); this command line's own messages stay English")
+    c.add_argument("--lang", choices=LANG_CHOICES, default=None,
+                   help="the window's and these messages' language (default: the one chosen in View > Language, "
+                        "else the system locale's)")
+
+
+LANG_CHOICES = ["zh_CN", "en"]
+
+
+def _add_lang_option(c: argparse.ArgumentParser) -> None:
+    c.add_argument("--lang", choices=LANG_CHOICES, default=None,
+                   help="the language of what this command prints (default: the locale's: LC_ALL, LANG)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -287,6 +311,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("check", help="validate scene files (or preset names); one line per problem")
     c.add_argument("files", nargs="+", metavar="FILE")
+    _add_lang_option(c)
     c.set_defaults(func=_cmd_check)
 
     c = sub.add_parser("presets", help="list the shipped scenes and materials")
@@ -322,6 +347,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("lesson", help="list the lessons, or open the window at lesson N")
     c.add_argument("what", metavar="list|N")
+    _add_lang_option(c)
     c.set_defaults(func=_cmd_lesson)
 
     c = sub.add_parser("exercise", help="list the exercises; check NAME SCENE...: grade saved scenes (exit 1 on a fail)")
@@ -329,6 +355,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("args", nargs="*", metavar="NAME SCENE")
     c.add_argument("--per-field", type=int, default=2, help="measure: perturbations of each editable value")
     c.add_argument("--seed", type=int, default=16, help="measure: the random seed")
+    _add_lang_option(c)
     c.set_defaults(func=_cmd_exercise)
     return p
 
@@ -345,24 +372,70 @@ def _window_argv(argv: list[str]) -> list[str]:
     return argv
 
 
+def _lang_first(argv: list[str]) -> list[str]:
+    """``--lang X`` anywhere after a command moved to just after it: argparse gives a command's
+    ``nargs="*"`` positionals nothing once an option comes between them (``exercise check --lang zh_CN
+    NAME SCENE``)."""
+    if len(argv) < 2 or argv[0] in ("bench", "open"):
+        return argv
+    for i in range(1, len(argv)):
+        if argv[i] == "--":
+            break
+        if argv[i] == "--lang" and i + 1 < len(argv):
+            return [argv[0], *argv[i:i + 2], *argv[1:i], *argv[i + 2:]]
+        if argv[i].startswith("--lang="):
+            return [argv[0], argv[i], *argv[1:i], *argv[i + 1:]]
+    return argv
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))
+    args = parser.parse_args(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv)))))
     if args.command is None:
         parser.print_help()
         return 0
+    console_language(getattr(args, "lang", None))
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
-        print("tutor: interrupted", file=sys.stderr)
+        print("tutor: " + _("interrupted"), file=sys.stderr)
         return 130
     except BrokenPipeError:  # `tutor export-c x | head`: the reader has what it wanted
         _drop_stdout()
         return 0
     except OSError as e:  # stdout itself failed: a full disk (/dev/full), a closed descriptor
         _drop_stdout()
-        print(f"tutor: cannot write the output: {e.strerror or e}", file=sys.stderr)
+        print("tutor: " + _("cannot write the output: {error}").format(error=e.strerror or e), file=sys.stderr)
         return 1
+
+
+#: A text every stream must encode to be shown Chinese (CJK and the full-width marks the catalog uses).
+_CHINESE_PROBE = "中文：，（）“”……"
+
+
+def console_language(lang: str | None, streams=None, environ=None) -> str:
+    """Set the language of what the command line prints and return it: ``lang`` (``--lang``), else the
+    locale's (tutor.i18n.system_language). Where stdout or stderr cannot encode Chinese (a Windows
+    console in cp1252, ``PYTHONIOENCODING=cp1252``) it is English, and characters such a stream cannot
+    encode (a lesson's slide heading is Chinese in every language) are written as ``?``, never a
+    UnicodeEncodeError. The one place the command line decides its language and its console."""
+    from . import i18n
+
+    streams = (sys.stdout, sys.stderr) if streams is None else streams
+    wanted = i18n.normalize(lang) if lang else i18n.system_language(environ)
+    chinese_ok = True
+    for stream in streams:
+        try:
+            _CHINESE_PROBE.encode(getattr(stream, "encoding", None) or "ascii")
+        except (UnicodeEncodeError, LookupError):
+            chinese_ok = False
+            if hasattr(stream, "reconfigure"):
+                stream.reconfigure(errors="replace")
+    if wanted != i18n.ENGLISH and not chinese_ok:
+        wanted = i18n.ENGLISH
+    if not i18n.set_language(wanted):
+        i18n.set_language(i18n.ENGLISH)
+    return i18n.language()
 
 
 def _drop_stdout() -> None:

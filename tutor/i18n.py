@@ -103,3 +103,61 @@ def extract_toml(fileobj, keywords, comment_tags, options):
             if isinstance(text, str) and text:
                 line = next((n for n, s in enumerate(lines, 1) if s.startswith(f"{key} =")), 1)
                 yield line, "_", text, [f"{what or 'scene '}{key}"]
+
+
+# -- scene field paths in sentences -------------------------------------------------------------------
+
+_OWNERS = {"lights": N_("light {n}"), "objects": N_("object {n}")}
+_PARTS = {"material": N_("material"), "back_material": N_("back material")}
+_COLOR_NAMES = (N_("red"), N_("green"), N_("blue"), N_("alpha"))
+OF = N_("{whole}'s {part}")  # TRANSLATORS: how a field's owner and the field join: 光源 0 的漫反射
+COLOR_PART = N_("{field}'s {color} component")
+AXIS_PART = N_("{field}'s {axis}")
+LIST_SEPARATOR = N_(", ")  # TRANSLATORS: between the items of a list of fields (、 in Chinese)
+
+
+def field_label(path: str) -> str:
+    """A scene field path's name in the current language, from the field's own description (its
+    ``label``): ``lights[0].diffuse`` is 光源 0 的漫反射 in Chinese; the path itself for one that
+    names no described field."""
+    import re
+
+    from .scene import fields
+    from .scene.model import SHAPE_ARG_INFO, Scene
+
+    try:
+        _cls, name, info, comp = fields.resolve(Scene, path, SHAPE_ARG_INFO)
+    except KeyError:
+        return path
+    if info is None or not info.label:
+        return path
+    words = []
+    for seg in path.split(".")[:-1]:
+        m = re.fullmatch(r"(\w+)\[(\d+)\]", seg)
+        if m and m.group(1) in _OWNERS:
+            words.append(_(_OWNERS[m.group(1)]).format(n=m.group(2)))
+        elif seg in _PARTS:
+            words.append(_(_PARTS[seg]))
+    words.append(_(info.label))
+    label = words[0]
+    for w in words[1:]:
+        label = _(OF).format(whole=label, part=w)
+    if comp is not None and info.kind == "color" and comp < 4:
+        label = _(COLOR_PART).format(field=label, color=_(_COLOR_NAMES[comp]))
+    elif comp is not None and info.kind in ("vec3", "vec4") and comp < 4:
+        label = _(AXIS_PART).format(field=label, axis="xyzw"[comp])
+    return label
+
+
+def field_text(path: str) -> str:
+    """A field path as a sentence in the current language shows it: the path itself in English; its
+    label with the path kept after it in another language: 光源 0 的漫反射 (lights[0].diffuse)."""
+    if language() == ENGLISH:
+        return path
+    label = field_label(path)
+    return path if label == path else f"{label} ({path})"
+
+
+def field_list(paths) -> str:
+    """:func:`field_text` of each path, joined as the current language joins a list."""
+    return _(LIST_SEPARATOR).join(field_text(p) for p in paths)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..i18n import _
+from ..i18n import _, field_list
 from ..lessons.catalog import LESSONS, Lesson, lesson
 from ..lessons.exercises import Exercise, exercise_names, load_exercise
 from ..lessons.progress import Progress
@@ -87,9 +87,9 @@ class Course:
         locked = self.exercise.locked(edit.path, edit.old, edit.new)
         if not locked:
             return None
-        shown = ", ".join(locked[:3]) + (", ..." if len(locked) > 3 else "")
+        shown = field_list(locked[:3]) + (", ..." if len(locked) > 3 else "")
         return _("{path}: locked in this exercise; you may change: {fields}").format(
-            path=shown, fields=", ".join(self.exercise.editable))
+            path=shown, fields=field_list(self.exercise.editable))
 
     def record(self, score: float, hint) -> Result:
         ex = self.exercise

@@ -830,9 +830,9 @@ def no_display_message(argv: list[str] | None = None) -> str | None:
 
     args = sys.argv[1:] if argv is None else argv
     cmd = shlex.join(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m", "tutor", *args])
-    return ("tutor: no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); render headless with "
-            f"`{shlex.join([sys.executable, '-m', 'tutor', 'render', 'SCENE', '-o', 'out.png'])}`, or run the "
-            f"window on a virtual display: `{cmd}`")
+    return "tutor: " + _("no display found (neither DISPLAY nor WAYLAND_DISPLAY is set); render headless with "
+                         "`{render}`, or run the window on a virtual display: `{window}`").format(
+        render=shlex.join([sys.executable, "-m", "tutor", "render", "SCENE", "-o", "out.png"]), window=cmd)
 
 
 def window_language(lang: str | None, config: Path) -> str:

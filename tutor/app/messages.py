@@ -61,6 +61,10 @@ TEMPLATES = (
     N_("{value} is not [width, height]"),
     N_("{value} is {kind}; expected {what}"),  # the rest of "expected ...": GL's and the file's own names
     N_("an empty entry is not a number (the value is unchanged)"),  # widgets: a typed number left empty
+    # tutor.lessons: `tutor exercise check`'s problems with an exercise or a student's scene
+    N_("no such exercise (exercises: {choices})"),
+    N_("file is more than {n} bytes"),
+    N_("not a scene file (TOML): {error}"),
 )
 # what _kind() calls a value in "{value} is {kind}; expected ..."
 KINDS = {k: k for k in (N_("a boolean"), N_("a number"), N_("a string"), N_("a list"), N_("a table"))}

@@ -2,8 +2,10 @@
 
 ``check NAME SCENE...`` grades students' saved scenes: for each, one line with
 the score, then one ``hint: FIELD_PATH: what is wrong`` line when it fails;
-exit status 0 when every scene passes, 1 otherwise.  Command-line output
-stays English (it is for scripts).
+exit status 0 when every scene passes, 1 otherwise.  What they print is in the
+current language (``tutor.i18n``, set by the CLI from ``--lang`` or the locale),
+but each line's start stays ASCII for scripts and graders: ``SCENE: score N``,
+``hint: FIELD_PATH:``, ``FILE: FIELD_PATH:``, ``SCENE: warning:``.
 """
 
 from __future__ import annotations
@@ -12,23 +14,34 @@ import dataclasses
 import sys
 import tomllib
 
+from ..i18n import N_, _, field_list, field_text
 from ..scene import Scene, SceneError, get_path, scene_from_dict
+from ..scene.fields import fmt_number
 from ..scene.io import Problem
 from .catalog import LESSONS
-from .exercises import MAX_EXERCISE_BYTES, Exercise, exercise_names, load_exercise
+from .exercises import MAX_EXERCISE_BYTES, Exercise, changed_values, exercise_names, load_exercise
+
+LESSON_LINE = N_("{number}  {title}  [{slide}]  scene: {scene}")
+EXERCISE_LINE = N_("{name} lesson {lesson}  pass {score}  {title}  (editable: {fields})")
+NOT_THIS_EXERCISE = N_("{path}: {field}: no such field here; this is not a scene of exercise {name}")
+VERDICT = {True: N_("pass"), False: N_("fail")}
+LOCKED = N_("{field} is {value}, but this exercise locks it at {locked}")
+MORE_LOCKED = N_("... and {n} more locked fields changed")
+MAX_LOCKED_LINES = 10
 
 
 def list_lessons() -> int:
     for item in LESSONS:
-        print(f"{item.number:2d}  {item.title}  [{item.slide}]  scene: {item.scene}")
+        print(_(LESSON_LINE).format(number=f"{item.number:2d}", title=_(item.title), slide=item.slide,
+                                    scene=item.scene))
     return 0
 
 
 def list_exercises() -> int:
     for name in exercise_names():
         ex = load_exercise(name)
-        print(f"{name:16s} lesson {ex.lesson:2d}  pass {ex.pass_score:.2f}  {ex.title}  "
-              f"(editable: {', '.join(ex.editable)})")
+        print(_(EXERCISE_LINE).format(name=f"{name:16s}", lesson=f"{ex.lesson:2d}", score=f"{ex.pass_score:.2f}",
+                                      title=_(ex.title), fields=field_list(ex.editable)))
     return 0
 
 
@@ -61,20 +74,52 @@ def _missing_fields(ex: Exercise, scene: Scene) -> str:
     return ""
 
 
-def _locked_changed(ex: Exercise, scene: Scene) -> bool:
+def locked_changes(ex: Exercise, scene: Scene) -> list[tuple[str, object, object]]:
+    """(field path, the scene's value, the locked value) for each field outside the exercise's editable
+    ones that ``scene`` changed from its start; a vector (a color, a position) is one field."""
     kept = dataclasses.replace(ex.with_editable_from(scene), title=scene.title, notes=scene.notes)
-    return kept != scene
+    out: dict[str, tuple[object, object]] = {}
+    for p in changed_values("", kept, scene):
+        whole = p.rsplit("[", 1)[0] if p.endswith("]") else p
+        try:
+            vector = get_path(scene, whole) if whole != p else None
+        except (KeyError, IndexError, TypeError):
+            vector = None
+        if isinstance(vector, tuple) and all(isinstance(v, (int, float)) for v in vector):
+            p = whole
+        if p not in out:
+            out[p] = (get_path(scene, p), get_path(kept, p))
+    return [(p, new, old) for p, (new, old) in out.items()]
 
 
-def check(name: str, files: list[str]) -> int:
+def _value_text(value) -> str:
+    """A field's value as the file writes it, cut at 60 characters (a whole light or object can be long)."""
+    if isinstance(value, bool):
+        text = "true" if value else "false"
+    elif isinstance(value, (int, float)):
+        text = fmt_number(value)
+    elif isinstance(value, tuple) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        text = "(" + ", ".join(fmt_number(v) for v in value) + ")"
+    else:
+        text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _print_problems(source: str, problems, problem, file=None) -> None:
+    for p in problems:
+        print(problem(f"{source}: {p}"), file=file)
+
+
+def check(name: str, files: list[str], problem=lambda line: line) -> int:
+    """Grade ``files`` against exercise ``name``; ``problem`` words a ``FILE: problem`` line of the
+    loader in the current language (the CLI passes tutor.app.messages.problem)."""
     from .hints import hint
     from .scoring import Painter, score
 
     try:
         ex = load_exercise(name)
     except SceneError as e:
-        for p in e.problems:
-            print(f"{e.source}: {p}", file=sys.stderr)
+        _print_problems(e.source, e.problems, problem, sys.stderr)
         return 1
     painter = Painter()
     failed = 0
@@ -83,25 +128,27 @@ def check(name: str, files: list[str]) -> int:
             scene = read_student_scene(path)
         except SceneError as e:
             failed += 1
-            for p in e.problems:
-                print(f"{path}: {p}", file=sys.stderr)
+            _print_problems(path, e.problems, problem, sys.stderr)
             continue
         missing = _missing_fields(ex, scene)
         if missing:
             failed += 1
-            print(f"{path}: {missing}: no such field here; this is not a scene of exercise {ex.name}", file=sys.stderr)
+            print(_(NOT_THIS_EXERCISE).format(path=path, field=missing, name=ex.name), file=sys.stderr)
             continue
         m = score(painter, scene, ex.target)
         ok = m.score >= ex.pass_score
-        print(f"{path}: score {m.score:.4f} (pass {ex.pass_score:.2f}): {'pass' if ok else 'fail'}")
-        if _locked_changed(ex, scene):
-            print(f"{path}: warning: fields outside the exercise's editable ones ({', '.join(ex.editable)}) "
-                  "differ from its start")
+        print(f"{path}: score {m.score:.4f} (pass {ex.pass_score:.2f}): {_(VERDICT[ok])}")
+        changes = locked_changes(ex, scene)
+        for p, value, locked in changes[:MAX_LOCKED_LINES]:
+            print(f"{path}: warning: " + _(LOCKED).format(field=field_text(p), value=_value_text(value),
+                                                         locked=_value_text(locked)))
+        if len(changes) > MAX_LOCKED_LINES:
+            print(f"{path}: warning: " + _(MORE_LOCKED).format(n=len(changes) - MAX_LOCKED_LINES))
         if not ok:
             failed += 1
             h = hint(painter, scene, ex.target, ex.scalar_fields())
             if h is not None:
-                print(h.line())
+                print(h.line(_))
     return 1 if failed else 0
 
 

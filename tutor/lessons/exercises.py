@@ -132,7 +132,7 @@ def load_exercise(name: str) -> Exercise:
         data = path.read_bytes()[: MAX_EXERCISE_BYTES + 1]
         doc = tomllib.loads(data.decode("utf-8"))
     except FileNotFoundError:
-        known = ", ".join(p.stem for p in exercises_dir().glob("*.toml") if not p.name.endswith(TARGET_SUFFIX))
+        known = ", ".join(sorted(p.stem for p in exercises_dir().glob("*.toml") if not p.name.endswith(TARGET_SUFFIX)))
         raise SceneError(name, [Problem("", f"no such exercise (exercises: {known})")]) from None
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
         raise SceneError(source, [Problem("", f"cannot be read: {e}")]) from None

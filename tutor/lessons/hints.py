@@ -61,6 +61,7 @@ CHANNELS = (N_("red"), N_("green"), N_("blue"))
 MOSTLY_IN = N_("{what}, mostly in {channel}")
 DIRECTIONS = {"too low": N_("too low"), "too high": N_("too high"), "wrong": N_("wrong")}
 SAYS = N_("{gl} is {direction}: {observation}")
+HINT_SAYS = N_("{direction}; {observation}")  # after "hint: FIELD_PATH: " in `tutor exercise check`
 
 
 @dataclass(frozen=True)
@@ -80,9 +81,16 @@ class Hint:
         text = OBSERVATIONS[(self.term, self.look)]
         return text if self.channel is None else MOSTLY_IN.format(what=text, channel=CHANNELS[self.channel])
 
-    def line(self) -> str:
-        """The line ``tutor exercise check`` prints: ``hint: FIELD_PATH: what is wrong``."""
-        return f"hint: {self.path}: {self.direction}; {self.observation}"
+    def line(self, tr=None) -> str:
+        """The line ``tutor exercise check`` prints: ``hint: FIELD_PATH: what is wrong``; with ``tr``
+        (``_``) what is wrong is in the current language, and ``hint: FIELD_PATH:`` stays as it is (scripts
+        read it): ``hint: objects[0].material.shininess: 太低；高光比目标的宽``."""
+        if tr is None:
+            return f"hint: {self.path}: {self.direction}; {self.observation}"
+        what = tr(OBSERVATIONS[(self.term, self.look)])
+        if self.channel is not None:
+            what = tr(MOSTLY_IN).format(what=what, channel=tr(CHANNELS[self.channel]))
+        return f"hint: {self.path}: " + tr(HINT_SAYS).format(direction=tr(DIRECTIONS[self.direction]), observation=what)
 
     def sentence(self, tr=lambda s: s) -> str:
         """"GL_SHININESS is too low: the highlight is wider than the target's", through ``tr`` (``_``)."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from ...i18n import _
+from ...i18n import _, field_list
 from ...scene import Scene
 from ..state import Edit, UiState
 from .widgets import DIM, ERROR, NUMBER
@@ -98,7 +98,7 @@ def _exercise(ui: UiState) -> None:
     imgui.push_text_wrap_pos(0.0)
     imgui.text_unformatted(_(ex.task))
     imgui.text_colored(DIM, _("You may change: {fields}. The target is drawn beside your screen view.").format(
-        fields=", ".join(ex.editable)))
+        fields=field_list(ex.editable)))
     imgui.pop_text_wrap_pos()
     if imgui.button(_("Check my match")):
         ui.request("check")
