@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..i18n import _
+from ..i18n import N_, _
 from ..scene import Scene, object_materials
 from ..scene.model import MIN_TESSELLATION, SHADINGS
 from ..steps import finish
@@ -326,6 +326,12 @@ def choose_setting_steps(scene: Scene, object_index: int, threshold: float = 2 /
     return _setting(scene, object_index, res)
 
 
+#: The shading values as a sentence names them (the editor's choices: "smooth" is smooth（Gouraud 着色）),
+#: and capitalised, first in a sentence (before "shading": Gouraud, 逐像素).
+SHADING_NAMES = {"flat": N_("flat"), "smooth": N_("smooth"), "per-pixel": N_("per-pixel")}
+SHADING_FIRST = {"flat": N_("Flat"), "smooth": N_("Smooth"), "per-pixel": N_("Per-pixel")}
+
+
 def _setting(scene: Scene, object_index: int, res: dict):
     """:func:`choose_setting`'s answer from each method's (ms, args, explanation, measurements, ok)."""
     good = [m for m in res if res[m][4]] or list(res)
@@ -337,6 +343,7 @@ def _setting(scene: Scene, object_index: int, res: dict):
                   "{best} shading draws in {best_ms} ms, so auto takes it.") if res[other][4] else
                 _("{Best} shading. {why} {Other} shading never got within the threshold, even at {a} {na} x {b} {nb} "
                   "and draws in {ms} ms a frame; {best} shading draws in {best_ms} ms, so auto takes it."))
-    text = template.format(Best=best.capitalize(), why=res[best][2], Other=other.capitalize(), a=first, na=oa[first],
-                           b=second, nb=oa[second], ms=f"{res[other][0]:.2f}", best=best, best_ms=f"{res[best][0]:.2f}")
+    text = template.format(Best=_(SHADING_FIRST[best]), why=res[best][2], Other=_(SHADING_FIRST[other]), a=first,
+                           na=oa[first], b=second, nb=oa[second], ms=f"{res[other][0]:.2f}", best=_(SHADING_NAMES[best]),
+                           best_ms=f"{res[best][0]:.2f}")
     return best, res[best][1], text, {m: (v[0], v[3]) for m, v in res.items()}
