@@ -274,3 +274,20 @@ def test_locked_changes_name_each_field_its_value_and_the_locked_value():
     edited = set_path(edited, "light_model.two_side", True)
     assert locked_changes(ex, edited) == [("light_model.two_side", True, False),  # in the scene's field order
                                           ("lights[0].diffuse", (1.0, 0.5, 0.25, 1.0), (1.0, 1.0, 1.0, 1.0))]
+
+
+def test_the_windows_lock_names_the_fields_with_their_labels(chinese):
+    """The window's refusal of a locked field (tutor.app.course), as the status line shows it."""
+    from tutor.app import messages
+    from tutor.app.course import Course
+    from tutor.app.state import Document, Edit
+    from tutor.scene import get_path
+
+    course = Course(None)
+    ex = course.start("shininess")
+    doc = Document(ex.start)
+    doc.lock = course.lock
+    assert not doc.apply([Edit("lights[0].diffuse[0]", get_path(doc.scene, "lights[0].diffuse[0]"), 0.5)])
+    shown = messages.error(doc.error)
+    assert shown.startswith("被拒绝：0 号光源的漫反射的红色分量 (lights[0].diffuse[0])：")
+    assert shown.endswith("0 号物体的材质的镜面指数 (objects[0].material.shininess)")

@@ -11,8 +11,9 @@ display time:
   nothing of the tutor); the extractor knows both by name.
 
 The catalogs live in ``tutor/locale/LANG/LC_MESSAGES/tutor.mo`` (compiled from
-``.po`` files kept in the repository).  The command line's own messages stay
-English: they are for scripts.
+``.po`` files kept in the repository).  The command line speaks the same
+language (``tutor.cli.console_language``), but keeps each line's start ASCII
+for scripts.  :func:`field_text` names a scene field in a sentence.
 """
 
 from __future__ import annotations

@@ -1,9 +1,10 @@
 """The scene loader's problems (and an edit's refusal) in the window's language.
 
-``tutor.scene.io`` words its problems in English, for ``tutor check`` and the
-other commands (their messages stay English: they are for scripts).  The
-window shows the same problems translated: each message form the loader
-makes is an English template here, marked for the catalog; a problem line
+``tutor.scene.io`` words its problems in English (the scene layer imports no
+catalog).  The window and the command line (``tutor check``, ``tutor exercise
+check``, in the language of ``--lang`` or the locale) show them translated:
+each message form the loader makes is an English template here, marked for
+the catalog; a problem line
 whose message matches a template is shown translated with its values
 (numbers, names, ranges) as they are, and any other line is shown as it is.
 The lines themselves stay English in the UI state, so switching the language
