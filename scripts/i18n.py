@@ -11,8 +11,9 @@
 - compile: each ``.po`` into the ``.mo`` beside it (committed: the window reads it from the checkout
   and from the installed package alike);
 - check: every string of the template has its translation (not empty, not fuzzy) with the same
-  ``{placeholders}``, the ``.mo`` is the compiled ``.po``, and the glossary's terms are the ones the
-  translations use (``docs/glossary.zh_CN.md``). Prints one line per problem and exits 1 if any.
+  ``{placeholders}``, the ``.mo`` is the compiled ``.po``, the glossary's terms are the ones the
+  translations use and none uses a word the glossary rejects (``docs/glossary.zh_CN.md``: one name
+  per concept). Prints one line per problem and exits 1 if any.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ import argparse
 import sys
 
 from .cliargs import Parser, parse_size
-from .i18n import N_, _
+from .i18n import _
 
 
 #: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
