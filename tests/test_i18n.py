@@ -310,3 +310,156 @@ def test_the_review_is_answered_entry_by_entry(zh):
     assert len(kept) == len(set(kept))
     unchanged = {n for n, en, was in entries if zh.get(en) is not None and zh.get(en).string == was}
     assert unchanged == set(kept)
+
+
+# -- the loader's problems, as the window shows them ------------------------------------------------
+
+BAD_SCENES = {
+    "range": "format = 1\n[[lights]]\nid = 0\nspot_cutoff = 95\n",
+    "below": "format = 1\n[[lights]]\nid = 0\nconstant_attenuation = -1\n",
+    "kind": "format = 1\n[light_model]\nambient = 'grey'\n",
+    "number": "format = 1\n[[objects]]\nshape = 'sphere'\nmaterial = { shininess = 'high' }\n",
+    "key": "format = 1\n[light_model]\nambiant = [0.1, 0.1, 0.1, 1]\n",
+    "choice": "format = 1\n[state]\nshading = 'phong'\n",
+    "count": "format = 1\n[light_model]\nambient = [0.1, 0.1]\n",
+    "toml": "format = 1\n[state\n",
+    "shape": "format = 1\n[[objects]]\nshape = 'pyramid'\n",
+    "bool": "format = 1\n[state]\nlighting = 1\n",
+    "material": "format = 1\n[[objects]]\nshape = 'sphere'\nmaterial = 'no-such-material'\n",
+    "format": "format = 99\n",
+    "lookat": "format = 1\n[camera.look_at]\neye = [1, 1, 1]\ncenter = [1, 1, 1]\n",
+    "id": "format = 1\n[[lights]]\nid = 1\n[[lights]]\nid = 1\n",
+    "lights": "format = 1\nlights = 3\n",
+    "vertices": "format = 1\n[[objects]]\nshape = 'triangles'\nvertices = [[0, 0, 0], [1, 0, 0]]\n",
+    "transform": "format = 1\n[[objects]]\nshape = 'cube'\ntransform = [{ translate = [1, 0, 0], scale = [1, 1, 1] }]\n",
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_SCENES))
+def test_the_loaders_problems_are_shown_translated(case, tmp_path, chinese):
+    from tutor.app import messages
+    from tutor.scene import SceneError, load_scene
+
+    path = tmp_path / f"{case}.toml"
+    path.write_text(BAD_SCENES[case])
+    with pytest.raises(SceneError) as err:
+        load_scene(str(path))
+    for p in err.value.problems:
+        line = f"{path}: {p}"
+        shown = messages.problem(line)
+        assert shown.startswith(f"{path}: ") and any("\u4e00" <= c <= "\u9fff" for c in shown[len(str(path)):]), shown
+        i18n.set_language(i18n.ENGLISH)
+        assert messages.problem(line) == line  # English: as the loader words it
+        i18n.set_language("zh_CN")
+
+
+def test_a_refused_edit_and_an_unknown_message(chinese):
+    from tutor.app import messages
+
+    text = ("refused: lights[0].spot_cutoff: 95 is outside 0..90 (or 180); "
+            "objects[0].material.shininess: 'x' is a string; expected a number")
+    assert messages.error(text) == ("被拒绝：lights[0].spot_cutoff: 95 超出取值范围 0..90（或 180）; "
+                                    "objects[0].material.shininess: 'x' 是字符串；应为一个数")
+    assert messages.error("refused: lights[0].spot_cutoff: an empty entry is not a number (the value is unchanged)") \
+        == "被拒绝：lights[0].spot_cutoff: 空的输入不是数字（值保持不变）"
+    assert messages.problem("a.toml: something no template knows") == "a.toml: something no template knows"
+    assert messages.problem("/x/none.toml: no such file") == "/x/none.toml: 没有这个文件"
+
+
+# -- every string a student reads in the window is wrapped --------------------------------------------
+
+# The imgui (and implot) calls whose text the window shows, with the positions of their shown arguments.
+_SHOWN_ARGS = {
+    "text": (0,), "text_unformatted": (0,), "text_wrapped": (0,), "text_disabled": (0,), "bullet_text": (0,),
+    "text_colored": (1,), "label_text": (0, 1), "button": (0,), "small_button": (0,), "radio_button": (0,),
+    "menu_item": (0,), "begin_menu": (0,), "selectable": (0,), "checkbox": (0,), "combo": (0, 2),
+    "begin_combo": (0, 1), "collapsing_header": (0,), "tree_node": (0,), "begin_tab_item": (0,),
+    "set_item_tooltip": (0,), "set_tooltip": (0,), "begin": (0,), "begin_popup_modal": (0,),
+    "input_text": (0,), "drag_float": (0,), "drag_int": (0,),
+}
+_SHOWN_PLOT_ARGS = {"begin_plot": (0,), "setup_axes": (0, 1), "plot_line": (0,), "plot_scatter": (0,), "plot_text": (0,)}
+# The tutor's own helpers that show their first argument (widgets.hint, help_pages._wrapped).
+_SHOWN_HELPERS = {"hint": (0,), "_wrapped": (0,)}
+# What the window shows as it is in every language, besides "##ids": GL's and GLUT's names (GL_LIGHT0,
+# glLightfv, gluLookAt, glutSolidTeapot), scene field paths (objects[0], lights[{i}].frame) and these:
+_ALLOWED = {
+    "x",  # the editors' remove-this-transform button
+    "View##kdsflmkdflm",  # hello_imgui's own View menu (English there): the tutor appends to it by its label
+}
+_AS_IS = r"\b(?:GL_[A-Z0-9_]*|glu?[A-Z]\w*|GLUT\w*|glut[A-Z]\w*)|\b[a-z_]+\[[^\]]*\]"
+
+
+def _reads_as_words(text: str) -> bool:
+    """Whether a literal has words a student reads (not only an "##id", GL names, paths, digits or marks)."""
+    import re
+
+    shown = re.sub(_AS_IS, "", text.split("##", 1)[0])
+    return not {text, shown.strip()} & _ALLOWED and any(c.isalpha() for c in shown)
+
+
+def _unwrapped(node) -> list[str]:
+    """The literal texts in an argument expression that reach the window without _()."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return [node.value] if _reads_as_words(node.value) else []
+    if isinstance(node, ast.JoinedStr):
+        parts = "".join(v.value if isinstance(v, ast.Constant) else "{}" for v in node.values)
+        return [parts] if _reads_as_words(parts.replace("{}", "")) else []
+    if isinstance(node, ast.BinOp):
+        return _unwrapped(node.left) + _unwrapped(node.right)
+    if isinstance(node, ast.IfExp):
+        return _unwrapped(node.body) + _unwrapped(node.orelse)
+    if isinstance(node, (ast.List, ast.Tuple)):
+        return [t for e in node.elts for t in _unwrapped(e)]
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr == "format":
+        return _unwrapped(node.func.value)  # "text {x}".format(...) shown as it is
+    return []  # a name, _("..."), a call: not a literal here
+
+
+def unwrapped_literals(source: str, name: str = "<snippet>") -> list[str]:
+    """``file:line: text`` for each literal passed straight to a call that shows it, and each f-string in _()."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.Call):
+            continue
+        func = node.func
+        if isinstance(func, ast.Name) and func.id == "_" and node.args and isinstance(node.args[0], ast.JoinedStr):
+            found.append(f"{name}:{node.lineno}: an f-string inside _() (use _(\"... {{x}}\").format(x=...))")
+            continue
+        if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id in ("imgui", "implot"):
+            positions = (_SHOWN_ARGS if func.value.id == "imgui" else _SHOWN_PLOT_ARGS).get(func.attr, ())
+        elif isinstance(func, (ast.Name, ast.Attribute)):
+            positions = _SHOWN_HELPERS.get(func.id if isinstance(func, ast.Name) else func.attr, ())
+        else:
+            positions = ()
+        for i in positions:
+            if i < len(node.args):
+                found += [f"{name}:{node.lineno}: {text!r}" for text in _unwrapped(node.args[i])]
+    return found
+
+
+def test_every_string_the_window_shows_is_wrapped():
+    """No literal with words reaches an imgui text/button/menu/label call (or the tutor's hint) unwrapped."""
+    found = []
+    for path in sorted((ROOT / "tutor" / "app").rglob("*.py")):
+        found += unwrapped_literals(path.read_text(encoding="utf-8"), str(path.relative_to(ROOT)))
+    assert found == [], "wrap these in _() (then run python scripts/i18n.py):\n" + "\n".join(found)
+
+
+def test_the_wrapped_check_catches_what_it_is_for():
+    snippet = """
+imgui.text("Folder:")
+imgui.text_colored(DIM, f"Open {name}##help")
+imgui.button("Cancel" if a else _("OK"))
+imgui.menu_item("swap: now {where}".format(where=w), "S", False)
+hint(_(f"drag {x}"))
+imgui.begin_menu(_("Lights"))
+imgui.text(f"GL_LIGHT{n}: ({v})##x")
+imgui.small_button(f"x##{p}t{j}")
+imgui.text_disabled(f"objects[{i}]")
+imgui.button(label)
+implot.plot_text("current", x, y)
+"""
+    found = sorted(unwrapped_literals(snippet), key=lambda f: int(f.split(":", 2)[1]))
+    assert [int(f.split(":", 2)[1]) for f in found] == [2, 3, 4, 5, 6, 12], found
+    assert "'Folder:'" in found[0] and "'Open {}##help'" in found[1] and "'Cancel'" in found[2]
+    assert "'swap: now {where}'" in found[3] and "f-string" in found[4] and "'current'" in found[5]
