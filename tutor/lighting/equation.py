@@ -30,6 +30,11 @@ its own normal (L = n) at distance 0; an attenuation denominator below 1e-12
 infinite; a half vector of zero length (L = -E) gives n . H = 0.  No NaN or
 infinity ever comes out.
 
+The scene's ``state.specular_model = "phong"`` (a teaching option, not GL
+state) replaces ``max(n . H_i, 0)`` by the lecture's ``max(R_i . E, 0)``,
+``R_i = 2 (n . L_i) n - L_i``; everything else stays GL's.  Both factors are
+kept for the inspector (:attr:`LightTerms.blinn_factor`, ``phong_factor``).
+
 Nothing here imports GL.
 """
 
@@ -99,11 +104,28 @@ class LightTerms:
     material: dict
     _geometry: _LightGeometry
     shininess: float = 0.0
+    n_dot_e: np.ndarray | None = None  # (N,) n . E, E the unit direction to the eye (negated with n)
+    specular_model: str = "blinn"  # the scene's state.specular_model: which of the two below the color uses
 
     @property
     def specular_factor(self) -> np.ndarray:
-        """(N,) f * max(n . H, 0) ** shininess: 0 where n . L <= 0, and 0^0 = 1."""
+        """(N,) the specular factor the color uses: :attr:`blinn_factor` (GL's) or :attr:`phong_factor`."""
+        return self.phong_factor if self.specular_model == "phong" else self.blinn_factor
+
+    @property
+    def blinn_factor(self) -> np.ndarray:
+        """(N,) GL's f * max(n . H, 0) ** shininess: 0 where n . L <= 0, and 0^0 = 1."""
         return _specular_factor(self.n_dot_l, self.n_dot_h, self.shininess)
+
+    @property
+    def r_dot_e(self) -> np.ndarray:
+        """(N,) R . E, R = 2 (n . L) n - L the light's direction reflected about n (the lecture's V . R)."""
+        return _r_dot_e(self.n_dot_l, self.n_dot_e, self._geometry.l_dot_e)
+
+    @property
+    def phong_factor(self) -> np.ndarray:
+        """(N,) the lecture's f * max(R . E, 0) ** shininess, with GL's f and 0^0 = 1."""
+        return _specular_factor(self.n_dot_l, self.r_dot_e, self.shininess)
 
     @property
     def l_eye(self) -> np.ndarray:
@@ -194,6 +216,15 @@ def _specular_factor(n_dot_l: np.ndarray, n_dot_h: np.ndarray, shininess: float,
     with np.errstate(over="ignore"):
         np.power(base, shininess, out=out, where=lit)
     np.minimum(out, MAX_SPECULAR_FACTOR, out=out)
+    return out
+
+
+def _r_dot_e(n_dot_l: np.ndarray, n_dot_e: np.ndarray, l_dot_e: np.ndarray) -> np.ndarray:
+    """R . E for R = 2 (n . L) n - L (the reflection of L about n, with n as the equation uses it:
+    unit under GL_NORMALIZE), from the dot products the equation has anyway."""
+    out = n_dot_l * n_dot_e
+    out *= 2.0
+    out -= l_dot_e
     return out
 
 
@@ -442,6 +473,7 @@ def _face(
     """One face's color: ``sign`` -1 for the back face (the negated normal)."""
     n = n_eye.shape[0]
     k = len(lights)
+    phong = scene.state.specular_model == "phong"
     emission = np.broadcast_to(mat["emission"], (n, 4))
     scene_ambient = np.broadcast_to(mat["ambient"] * np.asarray(scene.light_model.ambient, dtype=np.float64), (n, 4))
     terms = FaceTerms(n_eye=n_eye if sign > 0 else -n_eye, emission=emission, scene_ambient=scene_ambient)
@@ -460,15 +492,18 @@ def _face(
         n_dot_h = n_dot_l + n_dot_e
         np.divide(n_dot_h, half_len, out=n_dot_h, where=half_len > 0.0)
         n_dot_h[half_len == 0.0] = 0.0
-        # the specular power only where it counts: lit, and inside the light's reach
-        spec_factor = _specular_factor(n_dot_l, n_dot_h, shininess, where=scale != 0.0)
+        # the specular power only where it counts: lit, and inside the light's reach; of
+        # n . H (GL's Blinn), or of R . E (the lecture's Phong, a teaching option)
+        base = _r_dot_e(n_dot_l, n_dot_e, geom.l_dot_e) if phong else n_dot_h
+        spec_factor = _specular_factor(n_dot_l, base, shininess, where=scale != 0.0)
         w_amb[i] = scale
         np.multiply(scale, np.maximum(n_dot_l, 0.0), out=w_diff[i])
         np.multiply(scale, spec_factor, out=w_spec[i])
         colors["ambient"][i] = light.ambient
         colors["diffuse"][i] = light.diffuse
         colors["specular"][i] = light.specular
-        terms.lights.append(LightTerms(light.id, att, spot, n_dot_l, n_dot_h, light, mat, geom, shininess))
+        terms.lights.append(LightTerms(light.id, att, spot, n_dot_l, n_dot_h, light, mat, geom, shininess, n_dot_e,
+                                       scene.state.specular_model))
     # Sum over lights: sum_i w_i (m * l_i) = m * (W @ L); one matrix product per term.
     primary = mat["ambient"] * (w_amb.T @ colors["ambient"])
     primary += emission

@@ -124,6 +124,14 @@ class State:
         help=N_("glShadeModel: flat gives each triangle its last vertex's color; smooth (Gouraud) "
              "interpolates the vertices' colors. per-pixel evaluates the same equation at every pixel "
              "(Phong shading), which GL 1.x cannot: the exported C draws it smooth."))
+    specular_model: str = gl_field(
+        "blinn", kind="choice", gl="the tutor's specular model", label=N_("specular model"),
+        choices=((N_("blinn"), "(N.H)^shininess"), (N_("phong"), "(V.R)^shininess")),
+        default_note=N_("GL's own"),
+        help=N_("The highlight's formula, a teaching option (not GL state): blinn is what OpenGL computes, "
+             "max(N.H, 0)^shininess with H = normalize(L + V); phong is the lecture's max(V.R, 0)^shininess "
+             "with R = 2 (N.L) N - L, the light reflected about the normal. For the same exponent Phong's "
+             "highlight is wider. The exported C always draws GL's (blinn)."))
     normalize: bool = gl_field(
         False, kind="bool", gl="GL_NORMALIZE", call="glEnable", label="GL_NORMALIZE",
         help=N_("glEnable(GL_NORMALIZE): rescale every normal to length 1 after the modelview matrix, "

@@ -1,6 +1,7 @@
 // light.glsl: the fixed-function lighting equation (OpenGL 2.1, 2.14.1) for one face.
 // Needs: uniforms.glsl, material.glsl; MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
-// (tutor.lighting.equation's constants, put here by variants.py).
+// (tutor.lighting.equation's constants, put here by variants.py); SPECULAR_PHONG (1: the
+// lecture's max(R.E, 0)^s instead of GL's max(n.H, 0)^s, a teaching option).
 // Matches tutor.lighting.shade: attenuation for positional lights only, the spot
 // cone for every light, specular only where n.L > 0, and 0^0 = 1.
 
@@ -53,6 +54,9 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
     vec4 diffuse = m.tracks_diffuse ? m.diffuse * u_light_diffuse[i] : u_diffuse_product(j);
     vec4 specular = m.tracks_specular ? m.specular * u_light_specular[i] : u_specular_product(j);
     float n_dot_l = dot(n, l);
+#if SPECULAR_PHONG
+    float spec_base = 2.0 * n_dot_l * dot(n, e) - dot(l, e);  // R.E, R = 2 (n.L) n - L (the lecture's V.R)
+#else
     float n_dot_h;
 #if !LOCAL_VIEWER
     if (directional) {
@@ -64,8 +68,10 @@ void add_light(int i, int f, bool directional, bool spot, bool attenuated,
         float h2 = dot(h, h);
         n_dot_h = h2 > 0.0 ? dot(n, h) * inversesqrt(h2) : 0.0;
     }
+    float spec_base = n_dot_h;  // GL's Blinn
+#endif
     // capped as tutor.lighting caps it: a zero channel times it stays 0
-    float spec = n_dot_l > 0.0 ? min(pow0(max(n_dot_h, 0.0), m.shininess), MAX_SPECULAR_FACTOR) : 0.0;
+    float spec = n_dot_l > 0.0 ? min(pow0(max(spec_base, 0.0), m.shininess), MAX_SPECULAR_FACTOR) : 0.0;
     sums.ambient += att * ambient;
     sums.diffuse += att * max(n_dot_l, 0.0) * diffuse;
     sums.specular += att * spec * specular;

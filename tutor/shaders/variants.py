@@ -2,7 +2,8 @@
 
 As in Mesa's fixed-function emulation, a program is keyed only by structural
 facts (which lights are on and of what kind, local viewer, two-sided, separate
-specular, color material, shading, normal handling, clip planes); every color
+specular, color material, shading, normal handling, clip planes, and the
+tutor's specular model, GL's Blinn or the lecture's Phong); every color
 and number travels as a uniform.  Dragging a number never changes the key, so
 it never compiles a program.
 
@@ -52,6 +53,7 @@ class ProgramKey:
     cm_specular: int = 0
     cm_emission: int = 0
     shading: str = "smooth"  # "smooth" | "flat" | "per-pixel"
+    specular_model: str = "blinn"  # "blinn" (GL's (n.H)^s) | "phong" (the lecture's (R.E)^s, a teaching option)
     normalize: bool = False
     rescale_normal: bool = False
     vertex_colors: bool = False
@@ -73,6 +75,7 @@ class ProgramKey:
             "CM_EMISSION": self.cm_emission,
             "PER_PIXEL": int(self.shading == "per-pixel"),
             "SHADE": "flat" if self.shading == "flat" else "smooth",
+            "SPECULAR_PHONG": int(self.specular_model == "phong"),
             "NORMALIZE": int(self.normalize),
             "RESCALE_NORMAL": int(self.rescale_normal),
             "VERTEX_COLORS": int(self.vertex_colors),
@@ -138,6 +141,7 @@ def key_for(scene: Scene, vertex_colors: bool = False, term: str = "all", term_l
         lights=lights,
         local_viewer=lm.local_viewer,
         two_side=lm.two_side,
+        specular_model=st.specular_model,
         separate_specular=lm.color_control == "separate_specular_color",
         cm_ambient=cm["ambient"],
         cm_diffuse=cm["diffuse"],
