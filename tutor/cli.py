@@ -190,6 +190,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import window
 
         return window.main(args.rest)
+    if args.what == "highlight":
+        from .bench import highlight
+
+        return highlight.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
@@ -299,8 +303,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits)")
-    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits"])
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits, "
+                                     "highlight)")
+    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "highlight"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 

@@ -111,6 +111,14 @@ def pick(scene: Scene, uv: tuple[float, float], size: tuple[int, int]) -> Pick |
     return None if best is None else best[1]
 
 
+def _specular_both(lt) -> str:
+    """One light's two specular factors at the picked point: GL's Blinn and the lecture's Phong."""
+    s = f"{lt.shininess:.4g}"
+    return _("GL (N.H)^{s} = {blinn}   lecture (V.R)^{s} = {phong}   (V.R = {vr}; drawn: {model})").format(
+        s=s, blinn=f"{lt.blinn_factor[0]:.4g}", phong=f"{lt.phong_factor[0]:.4g}", vr=f"{lt.r_dot_e[0]:.4g}",
+        model=_(lt.specular_model))
+
+
 def breakdown(scene: Scene, p: Pick):
     """``shade()`` at the picked point: (Shading, the face's terms, the rows for the panel, the color).
 
@@ -141,5 +149,8 @@ def breakdown(scene: Scene, p: Pick):
                          nh=f"{lt.n_dot_h[0]:.4g}")))
         rows.append((N_("  ambient"), tuple(lt.ambient[0]), "att * spot * a_cm * a_cl"))
         rows.append((N_("  diffuse"), tuple(lt.diffuse[0]), "att * spot * max(N.L,0) * d_cm * d_cl"))
-        rows.append((N_("  specular"), tuple(lt.specular[0]), "att * spot * max(N.H,0)^s * s_cm * s_cl"))
+        phong = lt.specular_model == "phong"
+        rows.append((N_("  specular"), tuple(lt.specular[0]),
+                     "att * spot * max(V.R,0)^s * s_cm * s_cl" if phong else "att * spot * max(N.H,0)^s * s_cm * s_cl"))
+        rows.append((N_("  GL vs lecture"), None, _specular_both(lt)))
     return shading, terms, rows, tuple(total)

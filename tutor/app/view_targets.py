@@ -138,7 +138,8 @@ class Views:
 
 
 def arrow_lines(scene, pick, shading, scale: float) -> np.ndarray:
-    """Line segments (world coordinates, 7 floats a vertex) for N, L, H at the picked point."""
+    """Line segments (world coordinates, 7 floats a vertex) for N, L, H (R with the lecture's Phong
+    specular model) at the picked point."""
     inv_view = np.linalg.inv(transforms.view_matrix(scene.camera))
     p_eye = np.append(shading.p_eye[0], 1.0)
     p = (inv_view @ p_eye)[:3]
@@ -167,7 +168,11 @@ def arrow_lines(scene, pick, shading, scale: float) -> np.ndarray:
         seg(terms.n_eye[0], (1.0, 1.0, 0.2, 1.0))
         for lt in terms.lights:
             seg(lt.l_eye[0], (1.0, 0.55, 0.1, 1.0), 1.2)
-            seg(lt.h_eye[0], (0.3, 0.9, 1.0, 1.0), 0.8)
+            if lt.specular_model == "phong":  # the lecture's R = 2 (N.L) N - L instead of GL's H
+                n, l_eye = terms.n_eye[0], lt.l_eye[0]
+                seg(2.0 * float(n @ l_eye) * n - l_eye, (1.0, 0.4, 1.0, 1.0), 0.8)
+            else:
+                seg(lt.h_eye[0], (0.3, 0.9, 1.0, 1.0), 0.8)
     else:
         seg(shading.n_eye[0], (1.0, 1.0, 0.2, 1.0))
     return np.array(rows, dtype="f4").reshape(-1, 7)

@@ -536,6 +536,13 @@ class _Gen:
                     "this program lights per vertex (Gouraud), the per-vertex equivalent"
                 )
             )
+        if s.specular_model == "phong":
+            lines.append(
+                _comment(
+                    'specular_model = "phong" in the scene: the lecture\'s (V.R)^n is a teaching option; '
+                    "OpenGL computes Blinn's (N.H)^shininess, and so does this program"
+                )
+            )
         lines += [_enable(gl, getattr(s, name)) for name, gl in _ENABLES]
         cull = info(State, "cull_face")
         if s.cull_face == "none":
@@ -625,6 +632,12 @@ def _header(scene: Scene) -> list:
             [_t(" *")],
             [_t(' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:')],
             [_t(" * this program lights per vertex instead (the fixed-function equivalent).")],
+        ]
+    if scene.state.specular_model == "phong":
+        lines += [
+            [_t(" *")],
+            [_t(' * The scene shows the lecture\'s Phong highlight (specular_model = "phong"), (V.R)^n,')],
+            [_t(" * a teaching option: OpenGL computes Blinn's (N.H)^shininess, and so does this program.")],
         ]
     lines.append([_t(" */")])
     return lines
