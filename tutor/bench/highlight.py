@@ -7,7 +7,8 @@ Blinn exponent whose highlight is nearest Phong's over the sphere's pixels
 (least squares), its ratio to n, the largest difference of the two specular
 factors left with it, with 4 n and with n itself (1 is a highlight's peak),
 and the best ratio along the plane of L, N, V and across it, beside
-4 cos^2(theta), the narrow-highlight limit across it.  See
+4 cos^2(theta), the narrow-highlight limit across it; and the area of Phong's
+highlight over Blinn's with the same exponent (where the factor is >= 1/2).  See
 :mod:`tutor.lighting.highlight` for the method; numpy only, no GL.
 """
 
@@ -18,14 +19,14 @@ import time
 from ..lighting import highlight as hl
 
 HEADER = ("n_Phong", "L to V", "best n_Blinn", "ratio", "err best", "err 4n", "err n", "ratio along", "ratio across",
-          "4cos^2")
+          "4cos^2", "area P/B")
 
 
 def rows(matches) -> list[tuple[str, ...]]:
     """The table's rows, as text."""
     return [(f"{m.n_phong:g}", f"{m.light_angle:g} deg", f"{m.n_blinn:.1f}", f"{m.ratio:.2f}", f"{m.error_best:.3f}",
              f"{m.error_4n:.3f}", f"{m.error_same:.3f}", f"{m.ratio_in_plane:.2f}", f"{m.ratio_across:.2f}",
-             f"{m.ratio_across_theory:.2f}") for m in matches]
+             f"{m.ratio_across_theory:.2f}", f"{m.area_same:.2f}") for m in matches]
 
 
 def format_table(matches) -> str:

@@ -160,7 +160,9 @@ LESSONS: tuple[Lesson, ...] = (
         N_("The inspector's material colors follow glColor for the mode chosen."), (0.5, 0.45)),
     Lesson(12, N_("Two-sided lighting"), "双面光照", N_(
         "OpenGL lights front faces only unless GL_LIGHT_MODEL_TWO_SIDE is true; then back faces use the back "
-        "material and the reversed normal, as inside a cut-open sphere."),
+        "material and the reversed normal, as inside a cut-open sphere. Note the lecture's slide: it turns two-sided "
+        "lighting on with glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE), a typo; the call is "
+        "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE), the property the slide before it names."),
         "two-side",
         (Step(N_("Switch two-sided off in the editors: the inside is lit as if it were the outside."),
               "light_model.two_side"),
@@ -179,6 +181,32 @@ LESSONS: tuple[Lesson, ...] = (
          Step(N_("Drag GL_LIGHT_MODEL_AMBIENT: the shadows' darkness."), "light_model.ambient[0]")),
         N_("Pick the teapot: gold from teapots.c, lit by three lights, each its own row in the inspector."),
         (0.45, 0.45)),
+    # The figures are tutor.lighting.highlight's for this scene's light (30 degrees from the eye) and
+    # exponent (10), and at 90 and 150 degrees (`tutor bench highlight`); tests/test_phong_blinn.py
+    # measures them again.
+    Lesson(14, N_("Phong and Blinn: the lecture's highlight and GL's"), "观察点的位置设定", N_(
+        "The local-viewer slide writes Phong's specular term I_s = I_p K_s (V.R)^n, R the direction to the light "
+        "reflected about the normal. OpenGL computes Blinn's (N.H)^shininess instead, H halfway between L and V, "
+        "so a highlight worked out by hand from the slide is not the one GL draws. The angle between V and R is "
+        "about twice the angle between N and H, so for the same exponent GL's highlight is the wider one (here "
+        "Phong's covers 0.27 of its area), and n_Blinn = 4 n_Phong gives about the same highlight. Measured on "
+        "this sphere (tutor bench highlight), n = 10: with the light 30 degrees from the eye the best Blinn "
+        "exponent is 40 (4.0 n), and 4n leaves at most 0.02 between the two specular factors. With the light 90 "
+        "degrees from the eye the best is 29 (2.9 n) and none fits well (the best leaves 0.14, 4n leaves 0.25): "
+        "along the plane of L, N and V the ratio is still 4, across it only 4 cos^2(45 degrees) = 2. At 150 "
+        "degrees, near grazing, the best is 0.43 n and Phong's highlight is the wider. The specular model is the "
+        "tutor's teaching option: GL and the exported C always compute Blinn's."),
+        "phong-blinn",
+        (Step(N_("Switch the specular model to phong in the editors: with the same exponent, 10, the lecture's "
+                 "highlight is smaller."), "state.specular_model"),
+         Step(N_("Switch back to blinn and drag GL_SHININESS to 40: GL's highlight now looks like Phong's at 10."),
+              "objects[0].material.shininess"),
+         Step(N_("Drag the light position's z to 0 (the light 90 degrees from the eye) and switch between the two: "
+                 "Phong's highlight stretches across, and no shininess makes Blinn's match it."),
+              "lights[0].position[2]")),
+        N_("The inspector shows GL's (N.H)^shininess and the lecture's (V.R)^n at the picked point: both 1 at the "
+           "highlight's center, apart around it."),
+        (0.62, 0.45)),
 )
 
 

@@ -2,8 +2,10 @@
 
 The lecture's local-viewer slide writes Phong's specular term ``(V . R)^n``,
 ``R = 2 (N . L) N - L``; OpenGL computes Blinn's ``(N . H)^shininess``,
-``H = normalize(L + V)``.  For the same exponent Phong's highlight is wider,
-and the textbook rule is that ``n_Blinn = 4 n_Phong`` gives about the same
+``H = normalize(L + V)``.  The angle between V and R is (up to) twice the
+angle between N and H, so for the same exponent Blinn's highlight is the
+wider one (Phong's is a quarter to a half of its area: ``area_same``), and
+the textbook rule is that ``n_Blinn = 4 n_Phong`` gives about the same
 highlight.  This module measures that rule on the picture a student sees: a
 unit sphere seen from +z (V = (0, 0, 1) everywhere, GL's default infinite
 viewer), a directional light at an angle from the eye in the x-z plane, each
@@ -108,6 +110,11 @@ def best_blinn_exponent(normals: np.ndarray, l_dir: np.ndarray, n_phong: float) 
     return math.exp((lo + hi) / 2.0)
 
 
+def highlight_area(factor: np.ndarray) -> int:
+    """A highlight's size on the picture: the pixels where its specular factor is at least half the peak's 1."""
+    return int(np.count_nonzero(factor >= 0.5))
+
+
 def max_difference(normals: np.ndarray, l_dir: np.ndarray, n_phong: float, n_blinn: float) -> float:
     """The largest |Phong - Blinn| specular factor over ``normals`` (1 is a highlight's peak)."""
     return float(np.max(np.abs(phong(normals, l_dir, n_phong) - blinn(normals, l_dir, n_blinn))))
@@ -125,6 +132,7 @@ class Match:
     error_same: float  # ... with n_phong itself (the student's mistake)
     ratio_in_plane: float  # best n_Blinn / n_Phong along the plane of L, N, V
     ratio_across: float  # ... across it
+    area_same: float  # Phong's highlight's area on the picture / Blinn's, both with exponent n_phong
 
     @property
     def ratio(self) -> float:
@@ -143,9 +151,10 @@ def match(n_phong: float, light_angle: float, normals: np.ndarray | None = None)
     m = best_blinn_exponent(nrm, l_dir, n_phong)
     along = best_blinn_exponent(cut_normals(l_dir, across=False), l_dir, n_phong)
     across = best_blinn_exponent(cut_normals(l_dir, across=True), l_dir, n_phong)
+    area = highlight_area(phong(nrm, l_dir, n_phong)) / max(highlight_area(blinn(nrm, l_dir, n_phong)), 1)
     return Match(n_phong, light_angle, m, max_difference(nrm, l_dir, n_phong, m),
                  max_difference(nrm, l_dir, n_phong, 4.0 * n_phong), max_difference(nrm, l_dir, n_phong, n_phong),
-                 along / n_phong, across / n_phong)
+                 along / n_phong, across / n_phong, area)
 
 
 def table(exponents=EXPONENTS, angles=LIGHT_ANGLES) -> list[Match]:
