@@ -194,7 +194,7 @@ LESSONS: tuple[Lesson, ...] = (
         "exponent is 40 (4.0 n), and 4n leaves at most 0.02 between the two specular factors. With the light 90 "
         "degrees from the eye the best is 29 (2.9 n) and none fits well (the best leaves 0.14, 4n leaves 0.25): "
         "along the plane of L, N and V the ratio is still 4, across it only 4 cos^2(45 degrees) = 2. At 150 "
-        "degrees, near grazing, the best is 0.43 n and Phong's highlight is the wider. The specular model is the "
+        "degrees, near grazing, the best is 0.4 n and Phong's highlight is the wider. The specular model is the "
         "tutor's teaching option: GL and the exported C always compute Blinn's."),
         "phong-blinn",
         (Step(N_("Switch the specular model to phong in the editors: with the same exponent, 10, the lecture's "

@@ -130,8 +130,9 @@ class State:
         default_note=N_("GL's own"),
         help=N_("The highlight's formula, a teaching option (not GL state): blinn is what OpenGL computes, "
              "max(N.H, 0)^shininess with H = normalize(L + V); phong is the lecture's max(V.R, 0)^shininess "
-             "with R = 2 (N.L) N - L, the light reflected about the normal. For the same exponent Phong's "
-             "highlight is wider. The exported C always draws GL's (blinn)."))
+             "with R = 2 (N.L) N - L, the light reflected about the normal. For the same exponent Blinn's "
+             "highlight is the wider one (with the light near the eye, n_Blinn = 4 n_Phong gives about the same). "
+             "The exported C always draws GL's (blinn)."))
     normalize: bool = gl_field(
         False, kind="bool", gl="GL_NORMALIZE", call="glEnable", label="GL_NORMALIZE",
         help=N_("glEnable(GL_NORMALIZE): rescale every normal to length 1 after the modelview matrix, "
