@@ -1,5 +1,6 @@
 """Lesson 14 in the real window (Xvfb, imgui's test engine): the specular model switched in the editors
-changes the picture, and the inspector shows GL's (N.H)^shininess and the lecture's (V.R)^n."""
+changes the picture, the inspector shows GL's (N.H)^shininess and the lecture's (V.R)^n, and the screen view's
+right-click menu switches it back."""
 
 from __future__ import annotations
 
@@ -54,6 +55,14 @@ def test_lesson_14_switches_the_highlight_and_the_inspector_shows_both(make_app)
         out["pick"] = app.ui.pick
         out["rows"] = list(app.ui.inspector_rows)
         out["scene"] = app.display_scene()
+        # the screen view's right-click menu switches it back
+        ctx.item_click(imgui.test_engine.TestRef(app.ui.widget_ids["view:screen"]), imgui.MouseButton_.right)
+        ctx.yield_(2)
+        ctx.set_ref("//$FOCUSED")
+        ctx.menu_click("specular model/blinn")
+        ctx.yield_(3)
+        out["menu"] = get_path(app.doc.scene, "state.specular_model")
+        out["blinn_again"] = snap(ctx)
 
     run(app, test)
     assert out["lesson"] == 14 and out["widget"] and out["model"] == "phong"
@@ -63,3 +72,4 @@ def test_lesson_14_switches_the_highlight_and_the_inspector_shows_both(make_app)
     text = {r[0].strip(): r[2] for r in out["rows"]}["GL vs lecture"]
     assert f"GL (N.H)^10 = {lt.blinn_factor[0]:.4g}" in text and f"lecture (V.R)^10 = {lt.phong_factor[0]:.4g}" in text
     assert abs(lt.blinn_factor[0] - lt.phong_factor[0]) > 0.05
+    assert out["menu"] == "blinn" and np.array_equal(out["blinn_again"], out["blinn"])

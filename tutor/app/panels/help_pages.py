@@ -33,7 +33,8 @@ GESTURES = (
                              "Right-click: reset, sections, quit.")),
     (N_("Screen-space view"), N_("drag: spin the objects (the lights stay); wheel: zoom; click a point: \"Why this "
                                  "color\" shows the lighting equation there, with N, L and H in the world view; "
-                                 "right-click: models and shading.")),
+                                 "right-click: models, shading and the specular model (GL's Blinn or the "
+                                 "lecture's Phong, then R in magenta).")),
     (N_("World-space view"), N_("drag: orbit the scene; drag a light's glyph: move the light (or turn a directional "
                                 "light); wheel: distance. N is yellow, L orange, H cyan. Right-click: materials, "
                                 "lights and which glyphs show.")),

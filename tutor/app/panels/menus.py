@@ -24,7 +24,7 @@ def _object_index(scene: Scene, ui: UiState) -> int:
 
 
 def screen_menu(scene: Scene, ui: UiState) -> list[Edit]:
-    """Models (for the selected object) and shading; call right after the view's item."""
+    """Models (for the selected object), shading and the specular model; call right after the view's item."""
     edits: list[Edit] = []
     if not imgui.begin_popup_context_item(SCREEN):
         return edits
@@ -40,6 +40,11 @@ def screen_menu(scene: Scene, ui: UiState) -> list[Edit]:
         for value in info(State, "shading").choice_values:
             if imgui.menu_item(_(value), "", scene.state.shading == value)[0]:
                 edits.append(Edit("state.shading", scene.state.shading, value))
+        imgui.end_menu()
+    if imgui.begin_menu(_("specular model")):
+        for value in info(State, "specular_model").choice_values:
+            if imgui.menu_item(_(value), "", scene.state.specular_model == value)[0]:
+                edits.append(Edit("state.specular_model", scene.state.specular_model, value))
         imgui.end_menu()
     imgui.end_popup()
     return edits
