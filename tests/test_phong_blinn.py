@@ -286,3 +286,23 @@ def test_bench_highlight_prints_the_table():
     bad = subprocess.run([sys.executable, "-m", "tutor", "bench", "highlight", "--grid", "5"], capture_output=True,
                          text=True, timeout=120, cwd=ROOT)
     assert bad.returncode == 1 and "--grid 5 is outside 16..2000" in bad.stderr and len(bad.stderr.splitlines()) == 1
+
+
+def test_the_world_view_draws_r_instead_of_h_under_phong():
+    from tutor.app.course import Course
+    from tutor.app.picking import breakdown, pick
+    from tutor.app.view_targets import arrow_lines
+    from tutor.lessons.catalog import lesson
+
+    scene, _ = Course(None).lesson_scene(14)
+    for model, color in (("blinn", (0.3, 0.9, 1.0)), ("phong", (1.0, 0.4, 1.0))):
+        s = set_path(scene, "state.specular_model", model)
+        p = pick(s, lesson(14).pick, s.size)
+        shading, terms, _, _ = breakdown(s, p)
+        lines = arrow_lines(s, p, shading, 1.0)
+        mine = lines[np.all(np.isclose(lines[:, 3:6], color), axis=1)]
+        assert len(mine) == 6, model  # the shaft and the arrowhead's two strokes
+        n, l_dir = terms.n_eye[0], terms.lights[0].l_eye[0]
+        want = 2 * float(n @ l_dir) * n - l_dir if model == "phong" else terms.lights[0].h_eye[0]
+        shaft = mine[1, :3] - mine[0, :3]  # the view is the identity (no gluLookAt): world = eye
+        assert np.allclose(shaft / np.linalg.norm(shaft), want / np.linalg.norm(want), atol=1e-6), model
