@@ -67,8 +67,10 @@ def test_lesson_list_speaks_the_chosen_language(args, env, chinese_out):
 
 
 def test_lesson_errors_in_both_languages():
+    from tutor.lessons.catalog import LESSONS
+
     r = _tutor("lesson", "99")
-    assert r.returncode == 1 and r.stderr.strip() == "tutor lesson: '99' is not 'list' or a lesson number 1..13"
+    assert r.returncode == 1 and r.stderr.strip() == f"tutor lesson: '99' is not 'list' or a lesson number 1..{len(LESSONS)}"
     r = _tutor("lesson", "99", **ZH)
     assert r.returncode == 1 and r.stderr.startswith("tutor lesson: '99' ") and "课号" in r.stderr
     # lesson N opens the window: without a display, the window's own one line, in the language asked for
