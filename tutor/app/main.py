@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import stat
 import sys
 import time
 from pathlib import Path
@@ -13,6 +12,7 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 
 from .. import i18n
 from ..i18n import N_, _
+from ..geometry.mesh import GeometryError
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
 from . import commands, fonts, messages, settings
 from .panels.files import UNSAVED
@@ -38,26 +38,37 @@ def _one_line(text: str, limit: int = 300) -> str:
 def read_scene(path: str) -> tuple[Scene | None, list[str]]:
     """A scene file or preset read for the window: the scene, or one line per problem, each naming the file.
 
-    Only a regular file is read (a FIFO with no writer would block the window
-    for ever); whatever a hostile file provokes in the loader is reported, so
-    the window keeps the scene it has.  Never raises.
+    The problems are worded as the CLI words them (``tutor render``, ``tutor
+    import-c``): the loaders refuse a FIFO, a device or a folder without
+    blocking; whatever a hostile file provokes in a loader is reported, so the
+    window keeps the scene it has.  Never raises (but for a Cancel,
+    :class:`tutor.scene.progress.Cancelled`, in the worker of :mod:`.loading`).
     """
     try:
-        st = os.stat(path)
-    except (OSError, ValueError):  # a preset name, a missing file (the loader says which), a NUL in the name
-        st = None
-    if st is not None and not stat.S_ISREG(st.st_mode):
-        return None, [_("{path}: not a regular file").format(path=_one_line(path))]
-    if st is not None and is_c_program(path):
-        return _import_c(path)
+        exists = os.path.exists(path)
+    except (OSError, ValueError):  # a NUL in the name (the loader says so)
+        exists = False
+    if exists and is_c_program(path):
+        return _import_c(path)  # a FIFO or a folder: import-c's own "not a regular file"
     try:
-        return load_scene(path), []
+        scene = load_scene(path)
+        return scene, _model_warnings(scene)
     except SceneError as e:
         return None, [_one_line(f"{path}: {p}") for p in e.problems] or [_one_line(e)]
+    except GeometryError as e:  # an OBJ model of the scene: its FILE:LINE: what, as `tutor render` says it
+        return None, [_one_line(e)]
     except OSError as e:
         return None, [_one_line(f"{path}: {e.strerror or e}")]
     except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
         return None, [_one_line(_("{path}: cannot be read ({error})").format(path=path, error=f"{type(e).__name__}: {e}"))]
+
+
+def _model_warnings(scene: Scene) -> list[str]:
+    """The scene's OBJ models read (and cached for the views), as `tutor render` reads them: their
+    warnings, one line each; GeometryError if one cannot be read."""
+    from ..geometry import model_warnings
+
+    return [_one_line(w) for w in model_warnings(scene)]
 
 
 def is_c_program(path: str) -> bool:
@@ -115,6 +126,7 @@ class App:
         self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
         self.hint_job = None  # a hint being looked for, a slice a frame (course_view.step_hint)
         self.auto_job = None  # auto under way, a slice a frame (_step_auto)
+        self.load_job = None  # a File > Open being read by a worker thread (tutor.app.loading)
         self.views = None
         self.ctx = None
         self.mono_font = None
@@ -211,7 +223,48 @@ class App:
 
     def open(self, path: str) -> bool:
         """Open a file or preset: a bad one shows its problems and changes nothing; over unsaved edits, ask first."""
-        scene, problems = read_scene(path)
+        return self._opened(path, *read_scene(path))
+
+    def start_open(self, path: str) -> None:
+        """File > Open: ``path`` read by a worker (:mod:`.loading`) while the window draws; a quick
+        one opens now, a slow one shows its progress and Cancel.  Another Open cancels this one."""
+        from .loading import QUICK_S, LoadJob
+
+        self.cancel_open(quiet=True)
+        job = LoadJob.start(path, read_scene)
+        if job.wait(QUICK_S):
+            self._end_open(job)
+        else:
+            self.load_job = job
+
+    def cancel_open(self, quiet: bool = False) -> None:
+        """Stop the Open under way (its worker stops at its next check); the scene stays as it is."""
+        job, self.load_job = self.load_job, None
+        self.ui.loading = None
+        if job is not None:
+            job.cancel()
+            if not quiet:
+                self.ui.status = _("open of {path} cancelled; the scene is unchanged").format(path=job.path)
+
+    def _step_open(self) -> None:
+        """Once a frame: the Open under way, shown (after a moment) or, once done, opened or refused."""
+        job = self.load_job
+        if job is None:
+            return
+        if job.done:
+            self.load_job = None
+            self.ui.loading = None
+            self._end_open(job)
+        else:
+            self.ui.loading = job.shown()
+
+    def _end_open(self, job) -> None:
+        if job.cancelled or job.result is None:
+            self.ui.status = _("open of {path} cancelled; the scene is unchanged").format(path=job.path)
+            return
+        self._opened(job.path, *job.result)
+
+    def _opened(self, path: str, scene: Scene | None, problems: list[str]) -> bool:
         if scene is None:
             self.ui.file_problems = problems
             self.ui.popup = "Cannot open"
@@ -384,7 +437,9 @@ class App:
             if commands.run(self, cmd, *args):
                 continue
             if cmd == "open":
-                self.open(args[0])
+                self.start_open(args[0])
+            elif cmd == "open_cancel":
+                self.cancel_open()
             elif cmd == "save":
                 self.save(args[0])
             elif cmd == "export_c":
@@ -584,8 +639,10 @@ class App:
         self._do_requests()
         course_view.step_hint(self)  # a slice of the hint's search, if one is under way
         self._step_auto()  # a slice of auto's measuring, if it is under way
-        # frames keep coming while work goes on a slice a frame, input or none
-        self._set_idling(self.sweep is None and self.auto_job is None and self.hint_job is None)
+        self._step_open()  # a file being read by the worker, if one is
+        # frames keep coming while work goes on a slice a frame (or in the worker), input or none
+        self._set_idling(self.sweep is None and self.auto_job is None and self.hint_job is None
+                         and self.load_job is None)
         self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
@@ -623,6 +680,7 @@ class App:
 
     def _before_exit(self) -> None:
         self._autosave(time.monotonic(), flush=True)  # a pending autosave is written now
+        self.cancel_open(quiet=True)
         if self.sweep is not None:
             self.sweep.cancel()
             self.sweep = None

@@ -405,6 +405,7 @@ class UiState:
     course: Any = None  # a tutor.app.course.Course: the lesson, its step, the exercise and its result
     highlight: tuple[str, ...] = ()  # field paths whose widgets are outlined (a lesson's step)
     scroll_to: str | None = None  # a field the command panel scrolls into view once
+    loading: tuple | None = None  # (path, stage, fraction or None) while a slow File > Open runs (tutor.app.loading)
 
     def request(self, *cmd) -> None:
         self.requests.append(cmd)

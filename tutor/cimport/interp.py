@@ -18,6 +18,7 @@ import re
 
 from pycparser import c_ast
 
+from ..scene import progress
 from .errors import CImportError
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
@@ -70,6 +71,8 @@ class Evaluator:
         if node.coord is not None:
             self.line = node.coord.line
         self.steps += 1
+        if self.steps & 4095 == 0:
+            progress.check("following the program", self.steps, MAX_STEPS)
         if self.steps > MAX_STEPS:
             raise self.fail(f"stopped after {MAX_STEPS:,} evaluation steps: a loop that does not end at "
                             "start-up (or one bounded by something known only at run time)")

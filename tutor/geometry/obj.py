@@ -52,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..scene import Material, presets
+from ..scene import Material, presets, progress
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh
 
 #: Largest .obj or .mtl file read, in bytes.
@@ -210,7 +210,10 @@ def parse_obj(text: str, source: str) -> _Parsed:
     p = _Parsed([], [], [], [], [], [], [], [], {}, totals)
     material: str | None = None
     group, group_material = "default", {"default": None}  # glm's groups, each with its own material
+    stage = f"reading {Path(source).name}"
     for number, raw in enumerate(lines, 1):
+        if number & 4095 == 0:
+            progress.check(stage, number, len(lines))
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -262,6 +265,8 @@ def parse_mtl(text: str, source: str) -> dict[str, Material]:
             out[name] = _material(values)
 
     for number, raw in enumerate(text.splitlines(), 1):
+        if number & 4095 == 0:
+            progress.check(f"reading {Path(source).name}")
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -368,6 +373,7 @@ def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Mat
         whole = " ".join(words)
         names += [(whole, line)] if (path.parent / whole).is_file() else [(w, line) for w in words]
     for name, line in names:
+        progress.check(f"reading the materials of {path.name}")
         mtl = path.parent / name
         if not mtl.is_file():
             warnings.append(f"{path}:{line}: mtllib {name}: no such file beside the model; "
@@ -419,7 +425,9 @@ def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle:
     if unitize_model:
         positions = unitize(positions)
     warnings: list[str] = []
+    progress.check(f"preparing {path.name}")
     corner_normals = _normals(p, positions, normals, smoothing_angle, source, warnings)
+    progress.check(f"preparing {path.name}")
     mats = _mtl_materials(p, path, warnings) if materials == "mtl" else None
     order, groups = _groups(p, mats)
     vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)[order]

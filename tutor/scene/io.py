@@ -19,7 +19,7 @@ from typing import Any
 
 import tomli_w
 
-from . import budget, fields, numbers, presets
+from . import budget, fields, numbers, presets, progress
 from .files import atomic_write, read_limited, shown_name
 from .model import (
     FORMAT_VERSION,
@@ -608,6 +608,7 @@ def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) 
     listed = 0  # vertices of all triangle lists
     steps = 0  # transform steps of all objects
     for i, item in enumerate(objs):
+        progress.check("checking the objects", i, len(objs))
         o = _read_object(r, item, f"objects[{i}]", scene_materials)
         if o is None:
             continue
@@ -698,6 +699,22 @@ def scene_from_dict(doc: Any, require_format: bool = False,
     return (None, problems) if problems else (scene, [])
 
 
+def _float_checked():
+    """tomllib's ``parse_float`` that also checks for a Cancel (:mod:`.progress`) every 4,096
+    numbers: the one hook into tomllib's reading of a file (of up to :data:`MAX_FILE_BYTES`)."""
+    count = 0
+
+    def parse(s: str) -> float:
+        nonlocal count
+        count += 1
+        if count & 4095 == 0:
+            progress.check("reading the scene file")
+        return float(s)
+
+    progress.check("reading the scene file")
+    return parse
+
+
 def parse_scene(text: str | bytes, source: str = "<scene>", base_dir: str | os.PathLike | None = None) -> Scene:
     """Parse TOML text into a scene, or raise :class:`SceneError` (``base_dir``: see
     :func:`scene_from_dict`)."""
@@ -709,7 +726,7 @@ def parse_scene(text: str | bytes, source: str = "<scene>", base_dir: str | os.P
         except UnicodeDecodeError as e:
             raise SceneError(source, [Problem("", f"not UTF-8 text (byte {e.start}): scene files are TOML")]) from None
     try:
-        doc = tomllib.loads(text)
+        doc = tomllib.loads(text, parse_float=_float_checked())
     except tomllib.TOMLDecodeError as e:
         raise SceneError(source, [Problem("", f"not valid TOML: {e}")]) from None
     except ValueError:  # not a TOMLDecodeError: an integer literal too long for int()

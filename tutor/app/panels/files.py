@@ -20,6 +20,7 @@ OPEN, SAVE_AS, EXPORT, PNG = (k.title for k in (file_dialogs.OPEN, file_dialogs.
 PROBLEMS, AUTOSAVE = N_("Cannot open"), N_("Restore autosave?")
 IMPORT = file_dialogs.IMPORT.title
 UNSAVED, NOTICE = N_("Unsaved changes"), N_("Notice")
+LOADING = N_("Opening")
 
 
 def title(name: str) -> str:
@@ -130,6 +131,31 @@ def _notice_dialog(ui: UiState) -> None:
         imgui.end_popup()
 
 
+def _loading_dialog(ui: UiState) -> None:
+    """A slow Open (tutor.app.loading): what it reads, how far it is, and Cancel; closed when it ends."""
+    if ui.loading is not None and not imgui.is_popup_open(title(LOADING)):
+        imgui.open_popup(title(LOADING))
+    if not imgui.begin_popup_modal(title(LOADING), None, imgui.WindowFlags_.always_auto_resize)[0]:
+        return
+    if ui.loading is None:  # done (opened, refused or cancelled)
+        imgui.close_current_popup()
+        imgui.end_popup()
+        return
+    from ..loading import stage_text
+
+    path, stage, fraction = ui.loading
+    imgui.text(_("Opening {path}").format(path=path))
+    imgui.text(stage_text(stage) if stage else _("starting"))
+    size = imgui.ImVec2(imgui.get_font_size() * 28, 0)
+    if fraction is None:  # how far is not known: imgui's moving bar
+        imgui.progress_bar(-1.0 * imgui.get_time(), size, _("working"))
+    else:
+        imgui.progress_bar(fraction, size)
+    if imgui.button(_("Cancel") + "##loading") or imgui.is_key_pressed(imgui.Key.escape):
+        ui.request("open_cancel")
+    imgui.end_popup()
+
+
 def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
     if ui.popup:
         if ui.popup in file_dialogs.KINDS:
@@ -138,6 +164,7 @@ def dialogs(scene: Scene, ui: UiState) -> list[Edit]:
             imgui.open_popup(title(ui.popup))
         ui.popup = ""
     _unsaved_dialog(ui)
+    _loading_dialog(ui)
     file_dialogs.poll(ui)
     for kind in file_dialogs.KINDS.values():
         file_dialogs.typed(kind, ui)
