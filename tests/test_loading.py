@@ -20,35 +20,7 @@ from tutor.app.main import App, read_scene
 from tutor.scene import load_scene, progress
 from tutor.scene.progress import Cancelled, Progress
 
-FACES = 400_000
-
-
-def slow_scene(folder) -> str:
-    """A scene with one OBJ model of FACES triangles on a grid: a second or more to read here."""
-    n = int(FACES ** 0.5 / 1.4) + 2
-    lines = [f"v {i % n} {i // n} {(i * 7) % 5}" for i in range(n * n)]
-    faces = []
-    for r in range(n - 1):
-        for c in range(n - 1):
-            a = r * n + c + 1
-            faces += [f"f {a} {a + 1} {a + n}", f"f {a + 1} {a + n + 1} {a + n}"]
-    (folder / "grid.obj").write_text("\n".join(lines + faces[:FACES]) + "\n")
-    scene = folder / "grid.toml"
-    scene.write_text('format = 1\n[[objects]]\nshape = "obj"\npath = "grid.obj"\n')
-    return str(scene)
-
-
-LOOPING_C = r"""#include <GL/glut.h>
-static void display(void) { for (;;) glRotatef(1.0f, 0.0f, 0.0f, 1.0f); }
-int main(int argc, char **argv) {
-    glutInit(&argc, argv);
-    glutCreateWindow("loop");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 0;
-}
-"""
-
+from slow_files import LOOPING_C, slow_scene
 
 def app_on(tmp_path):
     return App(load_scene("lightmaterial"), "lightmaterial", config=tmp_path / "config", use_ini=False,
@@ -244,3 +216,21 @@ def test_a_fifo_is_refused_at_once_by_the_worker(tmp_path):
     app.start_open(str(c_fifo))
     assert _frames_until(app, lambda: app.load_job is None, 10.0)
     assert app.ui.file_problems == _cli_lines("import-c", str(c_fifo))
+
+
+def test_the_obj_reader_splits_and_counts_a_chunk_at_a_time_as_it_did_at_once(monkeypatch):
+    """The OBJ text is split and counted in chunks (so a worker lets the window draw between them);
+    the lines and glm's first-pass counts are those of the whole text at once."""
+    import random
+    import re
+
+    from tutor.geometry import obj
+
+    monkeypatch.setattr(obj, "_CHUNK", 7)
+    rng = random.Random(1)
+    pieces = ["v 1 2 3\n", "vn 0 0 1\r\n", " vt 1\n", "\tv\t1\n", "\r", "\n", "f 1 2 3", "vx 1\n", "\x0c", "\u2028", "v"]
+    for _ in range(2000):
+        text = "".join(rng.choice(pieces) for _ in range(rng.randint(0, 30)))
+        lines, totals = obj._lines_and_totals(text, "reading x.obj")
+        assert lines == text.splitlines(), repr(text)
+        assert totals == {k: len(re.findall(rf"^[ \t]*{k}[ \t]", text, re.M)) for k in ("v", "vn", "vt")}, repr(text)

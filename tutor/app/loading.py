@@ -23,7 +23,7 @@ from ..scene import Scene, progress
 from ..scene.progress import Cancelled, Progress
 
 #: A load done within this is opened in the frame that asked (seconds the window waits for it).
-QUICK_S = 0.1
+QUICK_S = 0.2
 #: A load still going after this shows its progress and Cancel (seconds).
 SHOW_AFTER_S = 0.5
 #: The worker's stack: the C interpreter and the TOML reader recurse as deep as they allow.

@@ -203,10 +203,33 @@ def _face(words: list[str], p: _Parsed, material: str | None, group: str, source
     p.tri_line += [line] * count
 
 
+_STATEMENT = re.compile(r"^[ \t]*(vn|vt|v)[ \t]", re.M)
+#: Characters split or counted at a time: a whole 10 MB file at once held the interpreter's lock
+#: for half a second, and the window that waits on a worker reading it stopped drawing as long.
+_CHUNK = 1 << 18
+
+
+def _lines_and_totals(text: str, stage: str) -> tuple[list[str], dict[str, int]]:
+    """``text.splitlines()``, and how many ``v``, ``vn`` and ``vt`` lines the text has (glm's first
+    pass), a chunk at a time (each cut after a newline, so the result is the same)."""
+    lines: list[str] = []
+    totals = {"v": 0, "vn": 0, "vt": 0}
+    start = 0
+    while start < len(text):
+        cut = text.find("\n", start + _CHUNK)
+        end = len(text) if cut < 0 else cut + 1
+        chunk = text[start:end]
+        lines += chunk.splitlines()
+        for key in _STATEMENT.findall(chunk):
+            totals[key] += 1
+        progress.check(stage, 0, 0)
+        start = end
+    return lines, totals
+
+
 def parse_obj(text: str, source: str) -> _Parsed:
     """The statements of an OBJ file (``source`` names it in messages)."""
-    lines = text.splitlines()
-    totals = {key: len(re.findall(rf"^[ \t]*{key}[ \t]", text, re.M)) for key in ("v", "vn", "vt")}
+    lines, totals = _lines_and_totals(text, f"reading {Path(source).name}")
     p = _Parsed([], [], [], [], [], [], [], [], {}, totals)
     material: str | None = None
     group, group_material = "default", {"default": None}  # glm's groups, each with its own material
