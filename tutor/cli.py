@@ -190,6 +190,13 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import window
 
         return window.main(args.rest)
+    if args.what == "fuzz":
+        try:
+            from .bench import fuzz
+        except ImportError as e:  # hypothesis is in the test extra
+            print(f"tutor bench fuzz: needs hypothesis (pip install 'gl-lighting-tutor[test]'): {e}", file=sys.stderr)
+            return 1
+        return fuzz.main(args.rest)
     print(f"tutor bench: unknown benchmark {args.what!r}", file=sys.stderr)
     return 1
 
@@ -299,8 +306,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--view", choices=["screen", "world"], default="screen")
     c.set_defaults(func=_cmd_render)
 
-    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits)")
-    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits"])
+    c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits, "
+                                     "fuzz)")
+    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "fuzz"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 
