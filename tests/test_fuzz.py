@@ -47,7 +47,7 @@ def offscreen():
     off.release()
 
 
-@profile(120)
+@profile(100)
 @given(case=GRAMMARS["toml"])
 def test_hostile_scene_files_keep_the_budget_and_render(offscreen, case):
     out = fuzz.check_case("toml", case)
@@ -76,7 +76,7 @@ def test_damaged_bytes_give_the_scene_or_one_line_problems(base, edits):
     program_text(scene)
 
 
-@profile(80)
+@profile(70)
 @given(case=GRAMMARS["obj"])
 def test_hostile_obj_and_mtl_files_keep_the_budget(case):
     event(fuzz.check_case("obj", case).result)
@@ -108,4 +108,4 @@ def test_the_check_fails_a_case_over_the_budget_or_with_a_foreign_exception(tmp_
 def test_the_ci_profile_is_fixed_and_leaves_out_only_the_known_gaps():
     ci = settings.get_profile("ci")
     assert ci.derandomize and ci.database is None
-    assert set(fuzz.KNOWN_GAPS) == {"c_endless", "obj_beyond_float32"}
+    assert set(fuzz.KNOWN_GAPS) == {"c_endless", "c_macro_bomb", "obj_beyond_float32"}

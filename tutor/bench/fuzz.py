@@ -46,8 +46,11 @@ PROFILES = ("ci", "long")
 #: Cases the ``ci`` profile does not generate, and why (the long profile does): remove an entry
 #: once the branch that bounds it is merged.
 KNOWN_GAPS = {
-    "c_endless": "an endless loop in import-c runs up to 4,000,000 steps (about a minute); "
+    "c_endless": "an endless loop (or a 2e9-step one) in import-c runs up to 4,000,000 steps (`for (;;) "
+                 "glRotatef(...)` ran over 5 minutes here); "
                  "the interpreter's limits branch bounds it",
+    "c_macro_bomb": "a chain of more than 14 doubling macros makes cpp's output (and pycparser's reading of it) "
+                    "take over 10 s; the interpreter's limits branch bounds the expansion",
     "obj_beyond_float32": "an OBJ number beyond float32 (1e39) becomes inf in the model; "
                           "the OBJ limits branch refuses it",
 }
@@ -178,32 +181,43 @@ OBJ_NUMBERS = ["0", "1", "-1", "0.5", "-0", "1e-45", "1e-320", "3.4028234e38", "
 BEYOND_FLOAT32 = ["1e39", "-1e39", "3.5e38", "1e300"]
 
 
-def _obj_number(beyond: bool) -> st.SearchStrategy:
-    plain = st.one_of(st.sampled_from(OBJ_NUMBERS), st.floats(-1e3, 1e3, allow_nan=False).map(repr))
+def _obj_number(beyond: bool, hostile: bool) -> st.SearchStrategy:
+    fine = st.one_of(st.floats(-1e3, 1e3, allow_nan=False).map(repr), st.integers(-5, 5).map(str),
+                     st.sampled_from(["-0", "1e-45", "1e-320", "3.4028234e38", "+2", ".5", "5.", "1e-7"]))
+    if not hostile:  # a model that should load: numbers at float32's edges, none wrong
+        return fine
+    plain = st.one_of(fine, fine, fine, st.sampled_from(OBJ_NUMBERS))
     return st.one_of(plain, st.sampled_from(BEYOND_FLOAT32)) if beyond else plain
 
 
-def _index(nv: int) -> st.SearchStrategy:
+def _index(nv: int, hostile: bool) -> st.SearchStrategy:
     valid = st.integers(1, max(1, nv)).map(str)
     back = st.integers(-max(1, nv), -1).map(str)
-    bad = st.sampled_from(["0", str(nv + 1), str(10**30), "a", "1/", "/1", "1/1/1/1", "1//1", "1/1", "1/1/1", "1.5"])
-    return st.one_of(valid, valid, valid, back, bad)
+    forms = st.sampled_from(["1//1", "1/1", "1/1/1", "-1/-1/-1"]) if nv else valid
+    if not hostile:
+        return st.one_of(valid, valid, back, forms)
+    bad = st.sampled_from(["0", str(nv + 1), str(10**30), "a", "1/", "/1", "1/1/1/1", "1.5", "1/2/99"])
+    return st.one_of(valid, valid, valid, valid, back, forms, bad)
 
 
 @st.composite
 def obj_models(draw, beyond_float32: bool = False, max_faces: int = 3000, max_mtllibs: int = 60) -> dict:
     """An OBJ model, its MTL file and a scene that draws it: ``{"scene.toml", "m.obj", "m.mtl"}``;
     ``"faces"`` holds the fan triangles its f lines make, for the check."""
-    number = _obj_number(beyond_float32)
-    nv = draw(st.integers(0, 12))
+    hostile = draw(st.booleans())  # half the models hostile in their numbers and indices, half at their edges
+    number = _obj_number(beyond_float32, hostile)
+    nv = draw(st.integers(0 if hostile else 3, 12))
     lines = [f"v {draw(number)} {draw(number)} {draw(number)}" + (f" {draw(number)}" if draw(st.booleans()) else "")
              for _ in range(nv)]
-    lines += [f"vn {draw(number)} {draw(number)} {draw(number)}" for _ in range(draw(st.integers(0, 3)))]
-    lines += [f"vt {draw(number)}" for _ in range(draw(st.integers(0, 2)))]
+    lines += [f"vn {draw(number)} {draw(number)} {draw(number)}" for _ in range(draw(st.integers(0 if hostile else 1, 3)))]
+    lines += [f"vt {draw(number)}" for _ in range(draw(st.integers(0 if hostile else 1, 2)))]
+    if not hostile:
+        lines.append("f 1 2 3")
     for _ in range(draw(st.integers(0, 12))):
         kind = draw(st.sampled_from(["f", "f", "f", "usemtl", "g", "mtllib", "#", "long", "many", "strip", "junk"]))
         if kind == "f":
-            lines.append("f " + " ".join(draw(st.lists(_index(nv), min_size=0, max_size=7))))
+            lines.append("f " + " ".join(draw(st.lists(_index(nv, hostile), max_size=7,
+                                                       min_size=3 if not hostile or draw(st.integers(0, 5)) else 0))))
         elif kind == "usemtl":
             lines.append("usemtl " + draw(st.sampled_from(["a", "b", "missing", "", "a b"])))
         elif kind == "g":
@@ -214,21 +228,26 @@ def obj_models(draw, beyond_float32: bool = False, max_faces: int = 3000, max_mt
         elif kind == "#":
             lines.append("# " + "x" * draw(st.integers(0, 100_000)))
         elif kind == "long":
-            lines.append("v " + " ".join(["1"] * draw(st.integers(4, 20_000))))
+            count = draw(st.integers(4, 20_000))
+            lines.append("v " + " ".join(["1"] * count) if hostile else "f " + " ".join(["1", "2", "3"] * (count // 3)))
         elif kind == "many" and nv >= 3:
             lines += ["f 1 2 3"] * draw(st.integers(1, max_faces))
         elif kind == "strip" and nv >= 3:
             lines.append("f " + " ".join(str(1 + k % nv) for k in range(draw(st.integers(3, max_faces)))))
-        else:
+        elif hostile:
             lines.append(draw(st.sampled_from(["vx 1 2 3", "f", "v", "\x00", "s off", "o name", "f 1 2 3 \\"])))
+        else:
+            lines.append(draw(st.sampled_from(["vx 1 2 3", "s off", "o name", "\t", "l 1 2", "p 1"])))
     mtl = []
     for name in draw(st.lists(st.sampled_from(["a", "b", "a", ""]), max_size=4)):
         mtl.append(f"newmtl {name}")
         for key in draw(st.lists(st.sampled_from(["Ka", "Kd", "Ks", "Ke", "Ns", "d", "Tr", "illum"]), max_size=5)):
-            mtl.append(f"{key} " + " ".join(draw(number) for _ in range(draw(st.integers(0, 4)))))
-    options = draw(st.sampled_from([
-        "", 'normals = "facet"\n', 'normals = "file"\n', 'smoothing_angle = 1e39\n', 'smoothing_angle = -5\n',
-        'unitize = false\n', 'materials = "object"\n', 'normals = "flat"\n']))
+            count = draw(st.integers(0, 4)) if hostile else 3 if key[0] == "K" else 1
+            mtl.append(f"{key} " + " ".join(draw(number) for _ in range(count)))
+    options = ["", 'normals = "facet"\n', 'normals = "file"\n', 'unitize = false\n', 'materials = "object"\n',
+               'smoothing_angle = 0\n']
+    options += ['smoothing_angle = 1e39\n', 'smoothing_angle = -5\n', 'normals = "flat"\n'] if hostile else []
+    options = draw(st.sampled_from(options))
     scene = f'format = 1\n[[objects]]\nshape = "obj"\npath = "m.obj"\n{options}'
     return {"scene.toml": scene, "m.obj": "\n".join(lines) + "\n", "m.mtl": "\n".join(mtl) + "\n"}
 
@@ -246,11 +265,12 @@ PARAMS = ["GL_POSITION", "GL_DIFFUSE", "GL_AMBIENT", "GL_SPECULAR", "GL_SPOT_DIR
 
 def _c_statement(draw, depth: int, endless: bool) -> str:
     n = lambda: draw(st.sampled_from(C_NUMBERS))  # noqa: E731
-    k = lambda: draw(st.sampled_from(C_COUNTS[:6] if depth else C_COUNTS[:7]))  # noqa: E731
+    # loop counts: in ci, nested loops stay small (a nest of big ones is an endless loop in effect)
+    k = lambda: draw(st.sampled_from(C_COUNTS if endless else C_COUNTS[:5] if depth else C_COUNTS[:7]))  # noqa: E731
     choices = ["rotate", "translate", "scale", "light", "lightv", "material", "materialv", "enable", "sphere",
                "torus", "teapot", "cube", "push", "attrib", "list", "for", "call", "expr", "paren", "block",
                "div", "index", "pop"]
-    if endless:
+    if endless:  # KNOWN_GAPS["c_endless"]
         choices += ["forever", "while"]
     kind = draw(st.sampled_from(choices))
     inner = (lambda: _c_statement(draw, depth + 1, endless)) if depth < 3 else (lambda: "glRotatef(1, 0, 0, 1);")
@@ -314,7 +334,7 @@ def c_programs(draw, endless: bool = False) -> dict:
     body = " ".join(_c_statement(draw, 0, endless) for _ in range(draw(st.integers(0, 6))))
     macros = ""
     if draw(st.integers(0, 4)) == 0:  # a macro chain: each level doubles the one below
-        levels = draw(st.integers(1, 40 if endless else 14))
+        levels = draw(st.integers(1, 40 if endless else 14))  # over 14: KNOWN_GAPS["c_macro_bomb"]
         macros = "#define a0 x\n" + "".join(f"#define a{i} a{i - 1} + a{i - 1}\n" for i in range(1, levels + 1))
         body += f" x = a{levels};"
     header = draw(st.sampled_from(["#include <GL/glut.h>\n", "#include <GL/glut.h>\n#include <math.h>\n",
@@ -463,8 +483,10 @@ def _batch(kind: str, strategy, stats: dict) -> str | None:
 
 def _summary(case: dict) -> str:
     sizes = ", ".join(f"{name} {len(text):,} chars" for name, text in sorted(case.items()))
-    first = next(iter(case.values()))
-    return f"{sizes}; starts {first[:120]!r}"
+    text = case.get("prog.c") or case.get("m.obj") or case.get("scene.toml", "")
+    lines = [line for line in text.splitlines() if line.startswith(("static void display", "#define", "f ", "v "))]
+    shown = " | ".join(lines)[:300] if lines else text[:160]
+    return f"{sizes}: {shown!r}"
 
 
 def main(argv: list[str] | None = None) -> int:
