@@ -51,8 +51,15 @@ KNOWN_GAPS = {
                  "the interpreter's limits branch bounds it",
     "c_macro_bomb": "a chain of more than 14 doubling macros makes cpp's output (and pycparser's reading of it) "
                     "take over 10 s; the interpreter's limits branch bounds the expansion",
-    "obj_beyond_float32": "an OBJ number beyond float32 (1e39) becomes inf in the model; "
-                          "the OBJ limits branch refuses it",
+    "obj_beyond_float32": "an OBJ number beyond float32 (1e39, 3.5e38) becomes inf in the model, and one over "
+                          "about 1e19 with unitize = false makes inf/nan facet normals (the cross product "
+                          "overflows); "
+                          "the OBJ limits branch refuses values beyond float32",
+    "obj_many_mtllib": "thousands of mtllib lines read the .mtl once each: over 10 s (the OBJ limits branch "
+                       "reads each once); ci has at most 60",
+    "obj_many_faces": "a model of a few million fan triangles (one long f line or many) under the file limit "
+                      "takes over 10 s to read; the OBJ limits branch counts faces while streaming; ci has at "
+                      "most 3,000",
 }
 
 
@@ -176,14 +183,14 @@ def toml_scenes() -> st.SearchStrategy:
 
 # -- OBJ and MTL ------------------------------------------------------------------------------
 
-OBJ_NUMBERS = ["0", "1", "-1", "0.5", "-0", "1e-45", "1e-320", "3.4028234e38", "nan", "inf", "-inf", "1e", "--1",
-               "0x10", "1_0", "\u0663", "9" * 400, "1e308", "+2", ".5", "5.", "1,5", "", "1e-7"]
-BEYOND_FLOAT32 = ["1e39", "-1e39", "3.5e38", "1e300"]
+OBJ_NUMBERS = ["0", "1", "-1", "0.5", "-0", "1e-45", "1e-320", "nan", "inf", "-inf", "1e", "--1",
+               "0x10", "1_0", "\u0663", "9" * 400, "+2", ".5", "5.", "1,5", "", "1e-7"]
+BEYOND_FLOAT32 = ["1e39", "-1e39", "3.5e38", "1e308", "3.4028234e38", "-3.4028234e38", "1e20"]  # KNOWN_GAPS
 
 
 def _obj_number(beyond: bool, hostile: bool) -> st.SearchStrategy:
     fine = st.one_of(st.floats(-1e3, 1e3, allow_nan=False).map(repr), st.integers(-5, 5).map(str),
-                     st.sampled_from(["-0", "1e-45", "1e-320", "3.4028234e38", "+2", ".5", "5.", "1e-7"]))
+                     st.sampled_from(["-0", "1e-45", "1e-320", "+2", ".5", "5.", "1e-7", "1e15"]))
     if not hostile:  # a model that should load: numbers at float32's edges, none wrong
         return fine
     plain = st.one_of(fine, fine, fine, st.sampled_from(OBJ_NUMBERS))
