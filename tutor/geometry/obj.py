@@ -52,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..scene import Material, presets
+from ..scene import Material, presets, progress
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh
 
 #: Largest .obj or .mtl file read, in bytes.
@@ -203,14 +203,40 @@ def _face(words: list[str], p: _Parsed, material: str | None, group: str, source
     p.tri_line += [line] * count
 
 
+_STATEMENT = re.compile(r"^[ \t]*(vn|vt|v)[ \t]", re.M)
+#: Characters split or counted at a time: a whole 10 MB file at once held the interpreter's lock
+#: for half a second, and the window that waits on a worker reading it stopped drawing as long.
+_CHUNK = 1 << 18
+
+
+def _lines_and_totals(text: str, stage: str) -> tuple[list[str], dict[str, int]]:
+    """``text.splitlines()``, and how many ``v``, ``vn`` and ``vt`` lines the text has (glm's first
+    pass), a chunk at a time (each cut after a newline, so the result is the same)."""
+    lines: list[str] = []
+    totals = {"v": 0, "vn": 0, "vt": 0}
+    start = 0
+    while start < len(text):
+        cut = text.find("\n", start + _CHUNK)
+        end = len(text) if cut < 0 else cut + 1
+        chunk = text[start:end]
+        lines += chunk.splitlines()
+        for key in _STATEMENT.findall(chunk):
+            totals[key] += 1
+        progress.check(stage, 0, 0)
+        start = end
+    return lines, totals
+
+
 def parse_obj(text: str, source: str) -> _Parsed:
     """The statements of an OBJ file (``source`` names it in messages)."""
-    lines = text.splitlines()
-    totals = {key: len(re.findall(rf"^[ \t]*{key}[ \t]", text, re.M)) for key in ("v", "vn", "vt")}
+    lines, totals = _lines_and_totals(text, f"reading {Path(source).name}")
     p = _Parsed([], [], [], [], [], [], [], [], {}, totals)
     material: str | None = None
     group, group_material = "default", {"default": None}  # glm's groups, each with its own material
+    stage = f"reading {Path(source).name}"
     for number, raw in enumerate(lines, 1):
+        if number & 4095 == 0:
+            progress.check(stage, number, len(lines))
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -262,6 +288,8 @@ def parse_mtl(text: str, source: str) -> dict[str, Material]:
             out[name] = _material(values)
 
     for number, raw in enumerate(text.splitlines(), 1):
+        if number & 4095 == 0:
+            progress.check(f"reading {Path(source).name}")
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -368,6 +396,7 @@ def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Mat
         whole = " ".join(words)
         names += [(whole, line)] if (path.parent / whole).is_file() else [(w, line) for w in words]
     for name, line in names:
+        progress.check(f"reading the materials of {path.name}")
         mtl = path.parent / name
         if not mtl.is_file():
             warnings.append(f"{path}:{line}: mtllib {name}: no such file beside the model; "
@@ -419,7 +448,9 @@ def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle:
     if unitize_model:
         positions = unitize(positions)
     warnings: list[str] = []
+    progress.check(f"preparing {path.name}")
     corner_normals = _normals(p, positions, normals, smoothing_angle, source, warnings)
+    progress.check(f"preparing {path.name}")
     mats = _mtl_materials(p, path, warnings) if materials == "mtl" else None
     order, groups = _groups(p, mats)
     vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)[order]
