@@ -549,10 +549,10 @@ def test_gluLookAt_on_the_projection_matrix_warns_and_becomes_the_camera(tmp_pat
 def test_a_path_that_is_no_regular_file_is_refused_at_once(tmp_path):
     import os
 
-    cases = [(tmp_path, "not a regular file"), (tmp_path / "no.c", "no such file")]
+    cases = [(tmp_path, "not a regular file (a directory)"), (tmp_path / "no.c", "no such file")]
     if hasattr(os, "mkfifo"):
         os.mkfifo(tmp_path / "fifo.c")
-        cases.append((tmp_path / "fifo.c", "not a regular file"))
+        cases.append((tmp_path / "fifo.c", "not a regular file (a FIFO)"))
     for path, what in cases:
         with pytest.raises(CImportError) as caught:
             import_c(path, shown="p.c")

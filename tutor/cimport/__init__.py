@@ -28,13 +28,18 @@ from .build import build
 from .errors import CImportError
 from .gl import GL, MainLoop, library
 from .interp import Evaluator
+from . import bounds
 from .preprocess import preprocess
+from .sourcefile import read_source
 from .values import CArray, FuncRef, Ptr
 
 __all__ = ["CImportError", "Imported", "import_c"]
 
-#: The largest program file read (an exported scene with 100,000 triangles is about 10 MB).
-MAX_PROGRAM_BYTES = 20_000_000
+#: The largest program file read: 4 MB (an exported scene with 30,000 triangle-list vertices is 3.2 MB,
+#: and its 870,000 tokens are over :data:`.bounds.MAX_TOKENS`; comments make up the rest).
+MAX_PROGRAM_BYTES = 4_000_000
+#: Warnings kept (a loop that warns with a new value each pass would print without end).
+MAX_WARNINGS = 50
 #: Python frames the evaluator may nest (C calls, nested expressions); its own limits stop C first.
 _RECURSION = 20_000
 
@@ -51,20 +56,15 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     ``shown`` names the program in messages (default: ``path`` as given)."""
     path = Path(path)
     shown = str(path) if shown is None else shown
-    try:
-        if not path.is_file():  # a FIFO would block the reader for ever
-            raise CImportError(shown, 0, "not a regular file" if path.exists() else "no such file")
-        if path.stat().st_size > MAX_PROGRAM_BYTES:
-            raise CImportError(shown, 0, f"over {MAX_PROGRAM_BYTES // 1_000_000} MB: not a program to read")
-        raw = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as e:
-        raise CImportError(shown, 0, f"cannot read it: {e.strerror or e}") from None
+    raw = read_source(path, shown, limit=MAX_PROGRAM_BYTES)  # a FIFO, a device or a directory is refused
     text = preprocess(path, shown)
-    ast = _parse(text, shown, raw)
+    bounds.check_tokens(text, shown)
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:
-        return _evaluate(ast, shown, raw)
+        ast = _parse(text, shown, raw)
+        depths = bounds.nesting(ast, shown)
+        return _evaluate(ast, shown, raw, depths)
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
@@ -86,7 +86,8 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
             f"syntax error: {what[0].lower() + what[1:]}"
         raise CImportError(shown, line, what) from None
     except RecursionError:
-        raise CImportError(shown, 0, "nested too deeply to parse") from None
+        raise CImportError(shown, _parse_position(parser, raw), f"nested too deeply to parse (over {_RECURSION:,} "
+                                                                "Python frames, the limit)") from None
 
 
 def _parse_position(parser: c_parser.CParser, raw: str) -> int:
@@ -99,20 +100,23 @@ def _parse_position(parser: c_parser.CParser, raw: str) -> int:
     return token.lineno if token is not None else max(1, raw.count("\n"))
 
 
-def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
-    warnings: list[str] = []
+def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int]) -> Imported:
+    warnings: dict[str, None] = {}  # in order, each once
 
     def warn(line: int, what: str) -> None:
         text = f"{shown}:{line}: warning: {what}" if line else f"{shown}: warning: {what}"
-        if text not in warnings:
-            warnings.append(text)
+        if len(warnings) < MAX_WARNINGS:
+            warnings.setdefault(text)
+        elif text not in warnings:
+            warnings.setdefault(f"{shown}: warning: more warnings left out ({MAX_WARNINGS} shown, the limit)")
 
     names: dict[int, str] = {}
     gl = GL(warn, lambda p: names.get(id(p.arr)) if isinstance(p, Ptr) and p.idx == 0 else None)
     functions = {**libc.library()}
     gl_functions = library(gl)
-    ev = Evaluator(ast, shown, _Both(functions, gl_functions, gl))
+    ev = Evaluator(ast, shown, _Both(functions, gl_functions, gl), depths)
     ev.array_names = names
+    gl.charge = ev.charge
     ev.load()
     if "main" not in ev.functions:
         raise CImportError(shown, 0, "no main(): not a GLUT program")
@@ -126,8 +130,9 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str) -> Imported:
         _callbacks(ev, gl, shown)
     except libc.Exit:
         raise CImportError(shown, ev.line, "the program exits before glutMainLoop: its window never draws") from None
-    except RecursionError:
-        raise CImportError(shown, ev.line, "nested too deeply to follow") from None
+    except RecursionError:  # the limits of the evaluator stop a program first; this is the last guard
+        raise CImportError(shown, ev.line, f"nested too deeply to follow (over {_RECURSION:,} Python frames, "
+                                           "the limit)") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
     return Imported(_checked(build(gl, shown, raw, warn), gl, shown), tuple(warnings))

@@ -7,6 +7,14 @@ field a call sets is found through the scene's field descriptions
 GL_SPOT_CUTOFF, v)`` sets the Light field whose ``gl`` is ``GL_SPOT_CUTOFF``.
 Every glutSolid* and every glBegin/glEnd records a :class:`Draw`: the shape and
 everything GL would use to light it, copied at that moment.
+
+GL's own limits are the importer's (a program over one stops the import,
+naming it): the matrix stacks' and the attribute stack's depths, display lists
+calling each other.  The scene's limits (objects, triangle-list vertices,
+transform steps) stop it as soon as the program crosses them, before it builds
+more than a scene can hold.  Work done in bulk (a display list replayed, the
+state copied by glPushAttrib) is charged to the evaluator's steps
+(:attr:`GL.charge`).
 """
 
 from __future__ import annotations
@@ -18,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..scene.fields import described, info
+from ..scene.io import MAX_OBJECTS, MAX_TRANSFORM_STEPS, MAX_TRIANGLE_VERTICES
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
@@ -63,6 +72,17 @@ _CALLBACKS = re.compile(r"glut(Keyboard|KeyboardUp|Mouse|Motion|PassiveMotion|Sp
                         r"Visibility|Entry|Menu\w*|WindowStatus|Close|Wheel|MouseWheel)Func$")
 
 
+#: GL's limits, as Mesa sets them (src/mesa/main/config.h: MAX_MODELVIEW_STACK_DEPTH,
+#: MAX_PROJECTION_STACK_DEPTH, MAX_ATTRIB_STACK_DEPTH, MAX_LIST_NESTING).
+MAX_MATRIX_STACK_DEPTH = 32
+MAX_ATTRIB_STACK_DEPTH = 16
+MAX_LIST_NESTING = 64
+#: Operations one matrix may hold since its glLoadIdentity: the scene's transform steps and the view.
+MAX_MATRIX_OPS = MAX_TRANSFORM_STEPS + 1
+#: Steps charged for one glPushAttrib or glPopAttrib (it copies all the state it saves).
+ATTRIB_COST = 50
+
+
 class MainLoop(Exception):
     """glutMainLoop: main() hands over to GLUT here."""
 
@@ -76,6 +96,9 @@ class Frame:
         self.ops, self.m = ops, np.eye(4) if m is None else m
 
     def then(self, op: tuple) -> "Frame":
+        if len(self.ops) >= MAX_MATRIX_OPS:
+            raise EvalError(f"the matrix holds {MAX_MATRIX_OPS - 1:,} transforms since its glLoadIdentity (the "
+                            "limit, the scene's transform steps): a loop of transforms that does not end?")
         return Frame(self.ops + (op,), self.m @ matrices.of_op(op))
 
 
@@ -154,6 +177,8 @@ class GL:
         self.draws: list[Draw] = []
         self.window = {"size": None, "title": None, "mode": None, "display": None, "reshape": None}
         self.line = 0
+        self.charge = lambda n: None  # the evaluator's: work of n steps (display lists, copies)
+        self.triangle_vertices = 0  # of all glBegin/glEnd objects drawn
 
     # -- applying or recording -------------------------------------------------------------
     def do(self, fn, *values) -> None:
@@ -206,9 +231,9 @@ class GL:
 
     def _push(self):
         stack = self.stacks[self.mode]
-        if len(stack) >= 32:
-            self.warn(self.line, "glPushMatrix: the matrix stack overflows (GL_STACK_OVERFLOW); ignored")
-            return
+        if len(stack) >= MAX_MATRIX_STACK_DEPTH:
+            raise EvalError(f"the {self.mode} matrix stack is {MAX_MATRIX_STACK_DEPTH} deep (GL's limit, "
+                            "GL_STACK_OVERFLOW): a glPushMatrix without its glPopMatrix?")
         stack.append(stack[-1])
 
     def c_glPopMatrix(self, line):
@@ -225,7 +250,12 @@ class GL:
         values = [self.number(v, what) for v in values]
         if len(values) != n:
             raise EvalError(f"takes {n} arguments")
-        self.do(lambda: self.set_top(self.top().then((kind, tuple(values)))))
+        self.do(self._then, (kind, tuple(values)))
+
+    def _then(self, op: tuple):
+        top = self.top()
+        self.charge(len(top.ops) // 32)  # the tuple of operations is copied
+        self.set_top(top.then(op))
 
     def matrix_call(self, name: str, args: list, line: int):
         kind, suffix = name[2:-1].lower(), name[-1]
@@ -258,7 +288,7 @@ class GL:
         if name.startswith("glLoad"):
             self.do(lambda: self.set_top(Frame().then(("matrix", values))))
         else:
-            self.do(lambda: self.set_top(self.top().then(("matrix", values))))
+            self.do(self._then, ("matrix", values))
 
     def c_glViewport(self, x, y, w, h, line):
         self.do(lambda: setattr(self, "viewport", (x, y, w, h)))
@@ -278,6 +308,10 @@ class GL:
         self.do(self._push_attrib, int(self.number(mask, "glPushAttrib")))
 
     def _push_attrib(self, mask):
+        if len(self.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
+            raise EvalError(f"the attribute stack is {MAX_ATTRIB_STACK_DEPTH} deep (GL's limit, GL_STACK_OVERFLOW): "
+                            "a glPushAttrib without its glPopAttrib?")
+        self.charge(ATTRIB_COST)
         saved = {k: copy.deepcopy(getattr(self, k)) for k in ("color", "normal", "lights", "light_model", "material",
                                                                "sources", "cm", "state", "enabled", "cull_mode",
                                                                "front_face", "mode", "clip")}
@@ -291,6 +325,7 @@ class GL:
             self.warn(line, "glPopAttrib with nothing pushed (GL_STACK_UNDERFLOW); ignored")
             return
         mask, saved = self.attrib_stack.pop()
+        self.charge(ATTRIB_COST)
         for bit, parts in self._ATTRIB_GROUPS.items():
             if mask & ENUMS[bit]:
                 for part in parts:
@@ -517,7 +552,13 @@ class GL:
         if self.begin is None:
             self.warn(line, "glVertex outside glBegin/glEnd; ignored")
             return
-        self.begin[1].append((xyz, self.normal, self.color))
+        if triangulate(NAMES.get(self.begin[0], set()), 0) is None:
+            return  # points and lines are not drawn: their vertices are not kept
+        verts = self.begin[1]
+        if len(verts) >= MAX_TRIANGLE_VERTICES:
+            raise EvalError(f"a glBegin of over {MAX_TRIANGLE_VERTICES:,} vertices (the limit of a scene's "
+                            "triangle lists)")
+        verts.append((xyz, self.normal, self.color))
 
     # -- geometry -----------------------------------------------------------------------------
     def c_glBegin(self, mode, line):
@@ -544,6 +585,11 @@ class GL:
             return
         if not tris:
             return
+        self.triangle_vertices += 3 * len(tris)
+        if self.triangle_vertices > MAX_TRIANGLE_VERTICES:
+            raise EvalError(f"the triangle lists drawn have {self.triangle_vertices:,} vertices, over the scene's "
+                            f"limit of {MAX_TRIANGLE_VERTICES:,}")
+        self.charge(3 * len(tris))
         chosen = [verts[k] for t in tris for k in t]
         self.draw(start, "triangles", (), tuple(v[0] for v in chosen), tuple(v[1] for v in chosen),
                   tuple(v[2] for v in chosen), color)
@@ -563,6 +609,8 @@ class GL:
         self.do(self.draw, line, shape, tuple(values))
 
     def draw(self, line, shape, args, vertices=(), normals=(), colors=(), color=None):
+        if len(self.draws) >= MAX_OBJECTS:
+            raise EvalError(f"over {MAX_OBJECTS:,} objects drawn (the limit of a scene's objects)")
         self.draws.append(Draw(
             line=line, shape=shape, args=args, frame=self.stacks["modelview"][-1],
             material=copy.deepcopy(self.material), sources=copy.deepcopy(self.sources),
@@ -597,10 +645,11 @@ class GL:
         self.do(self._call_list, n, 0)
 
     def _call_list(self, n, depth):
-        if depth > 64:
-            self.warn(self.line, "display lists call each other more than 64 deep (GL stops there)")
-            return
+        if depth >= MAX_LIST_NESTING:
+            raise EvalError(f"display lists call each other {MAX_LIST_NESTING} deep (GL's limit, "
+                            "GL_MAX_LIST_NESTING): a list that calls itself?")
         for fn, values, line in self.lists.get(n, []):
+            self.charge(1)
             self.line = line
             if fn == self._call_list:
                 self._call_list(values[0], depth + 1)
@@ -611,7 +660,9 @@ class GL:
         return int(n in self.lists)
 
     def c_glDeleteLists(self, n, count, line):
-        for k in range(int(n), int(n) + int(count)):
+        first = int(self.number(n, "glDeleteLists"))
+        last = first + int(self.number(count, "glDeleteLists"))
+        for k in [k for k in self.lists if isinstance(k, int) and first <= k < last]:  # not range(count): 10^9
             self.lists.pop(k, None)
 
     # -- GLUT ---------------------------------------------------------------------------------

@@ -5,10 +5,15 @@ arguments, local and global variables and arrays, arithmetic and casts,
 ``if``/``else``, ``switch``, loops, ``#define``d constants (the preprocessor's
 work).  Calls it does not define itself go to ``library`` (a dict of name ->
 function(args, line)), where the GL state machine and a few C library functions
-live.  Every statement and expression costs one step; past :data:`MAX_STEPS`,
-or past :data:`MAX_DEPTH` nested calls, or an array over :data:`MAX_ELEMENTS`,
-or all arrays allocated past :data:`MAX_ALLOCATED`, it stops with
-:class:`~.errors.CImportError` naming the line.
+live.  Every statement and expression costs one step, and work done in bulk
+(copying a structure, replaying a display list, ``sizeof`` of an array) a step
+an element (:meth:`Evaluator.charge`); past :data:`MAX_STEPS`, or past
+:data:`MAX_DEPTH` nested calls, or past :data:`MAX_CALL_NESTING` levels of
+statements and expressions in a chain of calls (each function's depth from
+:func:`.bounds.nesting`), or an array over :data:`MAX_ELEMENTS`, or all arrays
+allocated past :data:`MAX_ALLOCATED` elements or :data:`MAX_STRUCTS`
+structures, it stops with :class:`~.errors.CImportError` naming the line and
+the limit.
 """
 
 from __future__ import annotations
@@ -21,11 +26,22 @@ from pycparser import c_ast
 from .errors import CImportError
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
-MAX_STEPS = 4_000_000  # an exported triangle list costs about 25 steps a vertex
+#: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
+#: lets in, about 7,000 vertices, 240,000 steps); a 64 x 64 grid of quads computed with sin and cos,
+#: about 650,000.  A loop that does nothing reaches the limit in about 1 s on an idle 2-core machine
+#: (3.5 s with 8 other processes on it).
+MAX_STEPS = 1_000_000
 MAX_DEPTH = 100
+#: Statements and expressions nested in a chain of calls, all together (the evaluator recurses
+#: through them: about 3 Python frames a level, under the 20,000 it sets).
+MAX_CALL_NESTING = 4_000
 MAX_ELEMENTS = 1_000_000
-#: Array elements all declarations together may allocate (a big local array in a loop).
-MAX_ALLOCATED = 20_000_000
+#: Array elements all declarations together may allocate (a big local array in a loop): 8 bytes each.
+MAX_ALLOCATED = 10_000_000
+#: Structures all declarations together may allocate (about 400 bytes each, their fields apart).
+MAX_STRUCTS = 200_000
+#: Characters of one string constant (a title; the C library's string functions read them whole).
+MAX_STRING = 65_536
 
 
 class _Break(Exception):
@@ -42,12 +58,15 @@ class _Return(Exception):
 
 
 _FLOAT_NAMES = {"float": "float", "double": "double"}
+_UNSET = object()
 
 
 class Evaluator:
-    def __init__(self, ast: c_ast.FileAST, program: str, library: dict):
+    def __init__(self, ast: c_ast.FileAST, program: str, library: dict, depths: dict[str, int] | None = None):
         self.program, self.library = program, library
-        self.steps, self.depth, self.elements = 0, 0, 0
+        self.steps, self.depth, self.elements, self.struct_count = 0, 0, 0, 0
+        self.depths = depths or {}  # function -> its nesting depth (bounds.nesting)
+        self.nesting = 0  # the depths of the functions being called, all together
         self.typedefs: dict[str, c_ast.Node] = {}
         self.functions: dict[str, c_ast.FuncDef] = {}
         self.globals: dict[str, CArray] = {}
@@ -56,6 +75,7 @@ class Evaluator:
         self.line = 0
         self._statements: dict[type, object] = {}
         self._expressions: dict[type, object] = {}
+        self._constants: dict[int, object] = {}  # id(Constant node) -> its value (the tree outlives the run)
         self._ast = ast
         self.array_names: dict[int, str] = {}  # id(array) -> the variable it was declared as
         self.structs: dict[str, list] = {}  # struct tag -> its field declarations
@@ -71,8 +91,17 @@ class Evaluator:
             self.line = node.coord.line
         self.steps += 1
         if self.steps > MAX_STEPS:
-            raise self.fail(f"stopped after {MAX_STEPS:,} evaluation steps: a loop that does not end at "
-                            "start-up (or one bounded by something known only at run time)")
+            self._out_of_steps()
+
+    def charge(self, n: int) -> None:
+        """Work of ``n`` steps done at once (a copy, a display list replayed), at the current line."""
+        self.steps += n
+        if self.steps > MAX_STEPS:
+            self._out_of_steps()
+
+    def _out_of_steps(self):
+        raise self.fail(f"stopped after {MAX_STEPS:,} evaluation steps (the limit): a loop that does not end "
+                        "at start-up (or one bounded by something known only at run time)?")
 
     # -- the program --------------------------------------------------------------------
     def load(self) -> None:
@@ -103,7 +132,12 @@ class Evaluator:
             except EvalError as e:
                 raise self.fail(f"{name}: {e}", node) from None
         if self.depth >= MAX_DEPTH:
-            raise self.fail(f"recursion deeper than {MAX_DEPTH} calls (in {name})", node)
+            raise self.fail(f"recursion deeper than {MAX_DEPTH} calls (the limit), in {name}: a recursion that "
+                            "does not end?", node)
+        nesting = self.depths.get(name, 0)
+        if self.nesting + nesting > MAX_CALL_NESTING:
+            raise self.fail(f"calls nested too deeply: {self.depth + 1} calls whose statements and expressions "
+                            f"nest over {MAX_CALL_NESTING:,} levels in all (the limit), in {name}", node)
         params = self._params(fn)
         if len(params) != len(args) and not (fn.decl.type.args is None and not args):
             raise self.fail(f"{name}() takes {len(params)} arguments, called with {len(args)}", node)
@@ -112,6 +146,7 @@ class Evaluator:
             scope[pname] = CArray(kind, [self._store(value, kind)], scalar=True)
         saved, self.scopes = self.scopes, [scope]
         self.depth += 1
+        self.nesting += nesting
         try:
             self.run(fn.body)
             result = None
@@ -119,6 +154,7 @@ class Evaluator:
             result = r.value
         finally:
             self.depth -= 1
+            self.nesting -= nesting
             self.scopes = saved
         kind = self.kind_of(fn.decl.type.type)
         return None if kind == "void" or result is None else self._store(result, kind)
@@ -158,6 +194,8 @@ class Evaluator:
     def _store(self, value, kind: str):
         if isinstance(value, CArray):
             value = Ptr(value, 0)
+        if kind == "struct" and isinstance(value, CStruct):
+            self.charge(struct_size(value))  # the copy C makes
         try:
             return convert(value, kind)
         except EvalError as e:
@@ -214,6 +252,9 @@ class Evaluator:
         return self.structs[t.name]
 
     def new_struct(self, t: c_ast.Node) -> CStruct:
+        self.struct_count += 1
+        if self.struct_count > MAX_STRUCTS:
+            raise self.fail(f"the program allocates over {MAX_STRUCTS:,} structures at start-up (the limit)", t)
         fields: dict[str, CArray] = {}
         for d in self.struct_fields(t):
             plain = c_ast.Decl(d.name, [], [], [], [], d.type, None, None, coord=d.coord)
@@ -225,6 +266,7 @@ class Evaluator:
             value = self.eval(init)
             if not isinstance(value, CStruct):
                 raise self.fail("a structure needs a brace initializer", init)
+            self.charge(struct_size(value))
             st.fields.update(value.copy().fields)
             return
         names = list(st.fields)
@@ -291,9 +333,11 @@ class Evaluator:
             total *= d
         self.elements += total
         if total > MAX_ELEMENTS:
-            raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows", node)
+            raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows "
+                            "(the limit)", node)
         if self.elements > MAX_ALLOCATED:
-            raise self.fail(f"the program allocates over {MAX_ALLOCATED:,} array elements at start-up", node)
+            raise self.fail(f"the program allocates over {MAX_ALLOCATED:,} array elements at start-up (the limit)",
+                            node)
 
         element = self._element_type
 
@@ -353,8 +397,9 @@ class Evaluator:
             return
         if not isinstance(init, c_ast.InitList):
             raise self.fail("an array needs a brace initializer", init)
-        flat = _leaves(arr)
         if all(not isinstance(e, c_ast.InitList) for e in init.exprs) and arr.kind == "array":
+            flat = _leaves(arr)
+            self.charge(len(flat))
             if len(init.exprs) > len(flat):
                 raise self.fail("too many initializers", init)
             for (row, k), e in zip(flat, init.exprs):
@@ -510,7 +555,12 @@ class Evaluator:
         return cell.items[0] if cell.scalar else Ptr(cell, 0)
 
     def e_Constant(self, node: c_ast.Constant):
-        return constant(node.type, node.value, lambda what: self.fail(what, node))
+        value = self._constants.get(id(node), _UNSET)
+        if value is _UNSET:
+            if node.type == "string" and len(node.value) > MAX_STRING:
+                raise self.fail(f"a string constant of over {MAX_STRING:,} characters (the limit)", node)
+            value = self._constants[id(node)] = constant(node.type, node.value, lambda what: self.fail(what, node))
+        return value
 
     def e_Cast(self, node: c_ast.Cast):
         value = self.eval(node.expr)
@@ -625,13 +675,18 @@ class Evaluator:
                 cell = self.lookup(expr.name, expr)
             except KeyError:
                 raise self.fail(f"{expr.name} is not declared", expr) from None
-            return SIZEOF.get(cell.kind, 8) if cell.scalar else _bytes(cell)
+            return SIZEOF.get(cell.kind, 8) if cell.scalar else self._bytes(cell)
         value = self.eval(expr)
         if isinstance(value, Ptr) and isinstance(expr, c_ast.ArrayRef):
-            return _bytes(value.arr)
+            return self._bytes(value.arr)
         if isinstance(value, F32):
             return 4
         return 8 if isinstance(value, (float, Ptr)) or value is None else 4
+
+    def _bytes(self, arr: CArray) -> int:
+        rows = _rows(arr)
+        self.charge(rows)
+        return _bytes(arr)
 
     def e_FuncCall(self, node: c_ast.FuncCall):
         if not isinstance(node.name, c_ast.ID):
@@ -664,6 +719,27 @@ def _leaves(arr: CArray) -> list[tuple[CArray, int]]:
     return [leaf for row in arr.items for leaf in _leaves(row)]
 
 
+def _rows(arr: CArray) -> int:
+    """The rows (1-D arrays) an array holds: the work of walking it row by row."""
+    return sum(_rows(row) for row in arr.items) if arr.kind == "array" else 1
+
+
+def struct_size(st: CStruct) -> int:
+    """Elements a structure holds (its copy copies them all), its rows counted once each."""
+    n = 0
+    for arr in st.fields.values():
+        n += _cells(arr)
+    return n
+
+
+def _cells(arr: CArray) -> int:
+    if arr.kind == "array":
+        return 1 + sum(_cells(row) for row in arr.items)
+    if arr.kind == "struct":
+        return 1 + sum(struct_size(x) for x in arr.items)
+    return len(arr.items)
+
+
 def _bytes(arr: CArray) -> int:
     if arr.kind == "array":
         return sum(_bytes(row) for row in arr.items)
@@ -684,8 +760,13 @@ def constant(ctype: str, text: str, fail):
     if ctype in ("int", "unsigned int", "long int", "unsigned long int", "long long int", "unsigned long long int"):
         m = _INT.fullmatch(text)
         if m is None:
-            raise fail(f"the constant {text} is not followed")
-        return int(m.group(1), 0) if not re.fullmatch(r"0[0-7]+", m.group(1)) else int(m.group(1), 8)
+            raise fail(f"the constant {text[:40]} is not followed")
+        if len(m.group(1)) > 24:  # over 64 bits in any base; int() of it would be slow or refused
+            raise fail(f"the integer constant {text[:24]}... does not fit 64 bits (C's widest integer, the limit)")
+        value = int(m.group(1), 0) if not re.fullmatch(r"0[0-7]+", m.group(1)) else int(m.group(1), 8)
+        if value >= 1 << 64:
+            raise fail(f"the integer constant {text} does not fit 64 bits (C's widest integer, the limit)")
+        return value
     t = text.rstrip("fFlL")
     try:
         value = float.fromhex(t) if t.lower().startswith("0x") else float(t)

@@ -92,8 +92,8 @@ def convert(value, kind: str):
         if isinstance(value, float):
             if not math.isfinite(value):
                 raise EvalError(f"{value} does not fit an integer")
-            return int(value)
-        return int(_number(value))
+            return fits_64(int(value))
+        return fits_64(int(_number(value)))
     return None if value == 0 and isinstance(value, int) else value
 
 
@@ -130,6 +130,17 @@ _COMPARE = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, "<=": lambda a, b:
             ">=": lambda a, b: a >= b, "==": lambda a, b: a == b, "!=": lambda a, b: a != b}
 
 
+#: C's widest integers: what a signed or unsigned 64-bit integer holds.  The evaluator's integers are
+#: Python's, which grow without end (x = x * x in a loop would fill the memory): past these it stops.
+INT_MIN, INT_LIMIT = -(1 << 63), 1 << 64
+
+
+def fits_64(v: int) -> int:
+    if not INT_MIN <= v < INT_LIMIT:
+        raise EvalError(f"an integer of {v.bit_length()} bits, beyond C's 64 (the limit): C would overflow here")
+    return v
+
+
 def _int_op(op: str, a: int, b: int) -> int:
     if op in ("/", "%") and b == 0:
         raise EvalError("division by zero")
@@ -142,7 +153,7 @@ def _int_op(op: str, a: int, b: int) -> int:
              ">>": a >> b if 0 <= b < 64 else 0, "&": a & b, "|": a | b, "^": a ^ b}
     if op not in table:
         raise EvalError(f"operator {op} is not followed")
-    return table[op]
+    return fits_64(table[op])
 
 
 def binary(op: str, a, b):
