@@ -38,6 +38,8 @@ __all__ = ["CImportError", "Imported", "import_c"]
 #: The largest program file read: 4 MB (an exported scene with 30,000 triangle-list vertices is 3.2 MB,
 #: and its 870,000 tokens are over :data:`.bounds.MAX_TOKENS`; comments make up the rest).
 MAX_PROGRAM_BYTES = 4_000_000
+#: Evaluation steps one GL call costs (decoding its arguments and applying it: about 5 steps' time).
+GL_CALL_COST = 4
 #: Warnings kept (a loop that warns with a new value each pass would print without end).
 MAX_WARNINGS = 50
 #: Python frames the evaluator may nest (C calls, nested expressions); its own limits stop C first.
@@ -174,17 +176,26 @@ class _Both(dict):
     def __init__(self, functions: dict, gl_functions, gl: GL):
         super().__init__(functions)
         self.gl_functions, self.gl = gl_functions, gl
+        self._resolved: dict[str, object] = {}  # name -> the GL call (a GL name is matched once, not each call)
 
     def get(self, name: str, default=None):
         fn = super().get(name)
         if fn is not None:
             return fn
+        if name not in self._resolved:
+            self._resolved[name] = self._gl_call(name)
+        fn = self._resolved[name]
+        return default if fn is None else fn
+
+    def _gl_call(self, name: str):
         gl_fn = self.gl_functions.get(name)
         if gl_fn is None:
-            return default
+            return None
+        gl = self.gl
 
         def call(args, line):
-            self.gl.line = line
+            gl.line = line
+            gl.charge(GL_CALL_COST)
             return gl_fn(args, line)
 
         return call

@@ -23,7 +23,7 @@ from .errors import CImportError
 #: Tokens of the preprocessed program.  pycparser parses about 25,000 tokens a second on a busy
 #: 2-core machine (4 times that on an idle one); 200,000 tokens is an exported triangle list of
 #: about 7,000 vertices.
-MAX_TOKENS = 200_000
+MAX_TOKENS = 100_000
 #: Syntax-tree levels below a function or a file-scope declaration (C99 asks a compiler for 127
 #: nested blocks and 63 nested parentheses).
 MAX_NESTING = 256

@@ -20,6 +20,7 @@ state copied by glPushAttrib) is charged to the evaluator's steps
 from __future__ import annotations
 
 import copy
+import functools
 import re
 from dataclasses import dataclass, field
 
@@ -79,8 +80,9 @@ MAX_ATTRIB_STACK_DEPTH = 16
 MAX_LIST_NESTING = 64
 #: Operations one matrix may hold since its glLoadIdentity: the scene's transform steps and the view.
 MAX_MATRIX_OPS = MAX_TRANSFORM_STEPS + 1
-#: Steps charged for one glPushAttrib or glPopAttrib (it copies all the state it saves).
-ATTRIB_COST = 50
+#: Steps charged for one glPushAttrib or glPopAttrib: it deep-copies all the state it saves (a pair with
+#: 8 lights took 4.6 ms on a busy machine where a step took 6 us).
+ATTRIB_COST = 500
 
 
 class MainLoop(Exception):
@@ -254,7 +256,7 @@ class GL:
 
     def _then(self, op: tuple):
         top = self.top()
-        self.charge(len(top.ops) // 32)  # the tuple of operations is copied
+        self.charge(len(top.ops) // 512)  # the tuple of operations is copied (10,000 of them: about 20 steps)
         self.set_top(top.then(op))
 
     def matrix_call(self, name: str, args: list, line: int):
@@ -533,8 +535,7 @@ class GL:
 
     # -- current color and normal ------------------------------------------------------------
     def vertex_attribute(self, name: str, args: list, line: int):
-        m = re.fullmatch(r"gl(Color|Normal|Vertex)([234])(b|s|i|f|d|ub|us|ui)(v?)", name)
-        what, n, t, v = m.group(1), int(m.group(2)), m.group(3), m.group(4)
+        what, n, t, v = _attribute_form(name)
         values = self.vector(args[0], n, name) if v else [self.number(a, name) for a in args]
         if len(values) != n:
             raise EvalError(f"takes {n} arguments")
@@ -711,6 +712,13 @@ class GL:
 
     def c_glutFullScreen(self, line):
         self.warn(line, "glutFullScreen: the scene keeps the glutInitWindowSize size")
+
+
+@functools.lru_cache(maxsize=None)
+def _attribute_form(name: str) -> tuple[str, int, str, str]:
+    """glColor3f -> ("Color", 3, "f", ""); glVertex3fv -> ("Vertex", 3, "f", "v")."""
+    m = re.fullmatch(r"gl(Color|Normal|Vertex)([234])(b|s|i|f|d|ub|us|ui)(v?)", name)
+    return m.group(1), int(m.group(2)), m.group(3), m.group(4)
 
 
 def triangulate(names: set[str], n: int) -> list[tuple[int, ...]] | None:

@@ -38,8 +38,9 @@ MAX_CALL_NESTING = 4_000
 MAX_ELEMENTS = 1_000_000
 #: Array elements all declarations together may allocate (a big local array in a loop): 8 bytes each.
 MAX_ALLOCATED = 10_000_000
-#: Structures all declarations together may allocate (about 400 bytes each, their fields apart).
-MAX_STRUCTS = 200_000
+#: Structures all declarations together may allocate (each costs about 20 steps' time and 400 bytes
+#: to make, its fields apart).
+MAX_STRUCTS = 20_000
 #: Characters of one string constant (a title; the C library's string functions read them whole).
 MAX_STRING = 65_536
 
@@ -256,7 +257,9 @@ class Evaluator:
         if self.struct_count > MAX_STRUCTS:
             raise self.fail(f"the program allocates over {MAX_STRUCTS:,} structures at start-up (the limit)", t)
         fields: dict[str, CArray] = {}
+        self.charge(10)
         for d in self.struct_fields(t):
+            self.charge(1)
             plain = c_ast.Decl(d.name, [], [], [], [], d.type, None, None, coord=d.coord)
             self.declare_storage(plain, fields)
         return CStruct(fields)
