@@ -71,8 +71,8 @@ CASES = {
     "sum-of-10^4-terms": (program(main="{ int x = " + "+".join(["1"] * 10_000) + "; }"), MAIN,
                           "statements and expressions nested over 256 deep (the limit)"),
     "sum-of-10^5-terms": (program(main="{ int x = " + "+".join(["1"] * 100_000) + "; }"), MAIN,
-                          "the program is over 100,000 tokens (the limit"),
-    "parens-10^5": (program(main=f"{{ int x = {parens(100_000)}; }}"), MAIN, "the program is over 100,000 tokens (the limit"),
+                          "the program is over 60,000 tokens (the limit"),
+    "parens-10^5": (program(main=f"{{ int x = {parens(100_000)}; }}"), MAIN, "the program is over 60,000 tokens (the limit"),
     "minus-30000": (program(main="{ int x = " + "- " * 30_000 + "1; }"), MAIN,
                     "nested too deeply to parse (over 20,000 Python frames, the limit)"),
     # more of the same kind
@@ -223,7 +223,7 @@ def test_deleting_10_9_display_lists_is_quick(tmp_path):
 
 
 def test_the_largest_program_the_token_limit_lets_in_imports_within_the_budget(tmp_path):
-    """An exported triangle list of 3,300 vertices with normals and colors, just under 100,000 tokens."""
+    """An exported triangle list of 1,950 vertices with normals and colors, just under 60,000 tokens."""
     import numpy as np
 
     from tutor.cimport import bounds
@@ -231,7 +231,7 @@ def test_the_largest_program_the_token_limit_lets_in_imports_within_the_budget(t
     from tutor.codegen import program_text
     from tutor.scene import parse_scene
 
-    n = 3_300
+    n = 1_950
     rng = np.random.default_rng(13)
 
     def rows(a) -> str:
