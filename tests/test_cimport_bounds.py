@@ -103,6 +103,8 @@ CASES = {
     "local-array-initialized-in-a-loop": (
         program(main="{ int i; for (i = 0; i < 1000000; i++) { int a[1000][1000] = { 1 }; } }"), MAIN,
         "evaluation steps (the limit)"),
+    "empty-rows-in-a-loop": (program(main="{ int i; for (i = 0; i < 1000000; i++) { int a[1000][1000][0]; } }"),
+                             MAIN, "evaluation steps (the limit)"),
     "array-of-structures": (program(top="struct P { float x, y, z; }; struct P ps[300000];"), TOP,
                             "20,000 structures at start-up (the limit)"),
     "sizeof-in-a-loop": (program(top="float big[1000][1000];",
@@ -251,3 +253,14 @@ def test_the_largest_program_the_token_limit_lets_in_imports_within_the_budget(t
     assert "vertices" in out
     assert wall <= BUDGET_S, f"{wall:.1f} s, over the budget of {BUDGET_S} s"
     assert peak is None or peak <= BUDGET_BYTES, peak
+
+
+if __name__ == "__main__":  # python tests/test_cimport_bounds.py: each case's time, peak memory and message
+    with tempfile.TemporaryDirectory() as folder:
+        for case, (text, _, _) in CASES.items():
+            source = Path(folder) / f"{case}.c"
+            source.write_text(text, encoding="utf-8")
+            status, _, message, seconds, rss = run_import(source)
+            first = message.splitlines()[0].split(": ", 1)[-1] if message else ""
+            mb = "?" if rss is None else f"{rss / 2**20:.0f} MB"
+            print(f"{case:36} rc {status}  {seconds:5.1f} s  {mb:>7}  {first[:110]}")

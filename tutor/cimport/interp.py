@@ -317,7 +317,9 @@ class Evaluator:
             if t.dim is None:
                 n = len(init.exprs) if isinstance(init, c_ast.InitList) else (
                     len(init.value) if isinstance(init, c_ast.Constant) and init.type == "string" else 0)
-                dims.append(-1 if dims else n)  # an inner unknown size is not C
+                if dims:
+                    raise self.fail("an inner array size must be given (C needs it)", t)
+                dims.append(n)
             else:
                 n = self.eval(t.dim)
                 if not isinstance(n, int) or n < 0:
@@ -331,10 +333,12 @@ class Evaluator:
         return dims, kind
 
     def _new_array(self, dims: list[int], kind: str, node) -> CArray:
-        total = 1
+        total, cells = 1, 0
         for d in dims:
             total *= d
-        self.elements += total
+            cells += total  # each row is made too: int a[1000][1000][0] holds no element but 10^6 rows
+        self.charge(cells - total)  # a row costs about a step's time to make
+        self.elements += cells
         if total > MAX_ELEMENTS:
             raise self.fail(f"arrays of over {MAX_ELEMENTS:,} elements are larger than the importer follows "
                             "(the limit)", node)
