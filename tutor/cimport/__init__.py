@@ -7,7 +7,10 @@ pycparser, and evaluates what it does to GL's state as it starts
 reshape callback with the window's size, then the display callback once.
 :mod:`.build` turns the state it leaves into a scene.  A program it cannot
 follow raises :class:`CImportError` (``PROGRAM.c:LINE: what``); state the tutor
-does not model is a warning, and the import goes on.
+does not model is a warning, and the import goes on.  Every import is bounded
+(docs/import-c.md lists the limits): the file is a regular one
+(:mod:`.sourcefile`), its size and shape are checked before it is evaluated
+(:mod:`.bounds`), and the evaluator counts its steps, calls and allocations.
 
 Imports only the scene and geometry packages.
 """
