@@ -95,6 +95,11 @@ CASES = {
                                 "beyond C's 64 (the limit)"),
     "integer-constant-of-30-digits": (program(main="{ long x = 123456789012345678901234567890; }"), MAIN,
                                       "does not fit 64 bits"),
+    "integer-incremented-past-64-bits": (program(main="{ long x = 9223372036854775807; x++; x++; x = x * 4; }"), MAIN,
+                                         "beyond C's 64 (the limit)"),
+    "string-incremented": (program(main='{ char *s = "abc"; s++; }'), MAIN, "++: a number was expected, not a string"),
+    "translate-past-float64": (program(main="{ glTranslated(1e308, 1e308, 1e308); glTranslated(1e308, 1e308, 1e308); }"),
+                               DISPLAY + 1, "is outside float32's range"),
     "structure-copied-in-a-loop": (program(top="struct Big { float a[900000]; }; struct Big b, c;",
                                            main="{ int i; for (i = 0; i < 1000000; i++) c = b; }"), MAIN,
                                    "evaluation steps (the limit)"),
@@ -152,7 +157,7 @@ def assert_refused(path: Path, line: int | None, what: str) -> str:
     assert rc == 1, (rc, err[-2000:])
     assert out == ""
     lines = err.splitlines()
-    assert 1 <= len(lines) <= 6, err[-2000:]
+    assert len(lines) == 1, err[-2000:]  # the budget allows 6; the importer says one line (no stray warning)
     where = f"{path}:{line}: " if line else f"{path}: "
     assert lines[0].startswith(where) and what in lines[0], lines[0][:500]
     assert wall <= BUDGET_S, f"{wall:.1f} s, over the budget of {BUDGET_S} s"

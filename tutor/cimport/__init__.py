@@ -34,7 +34,7 @@ from .interp import Evaluator
 from . import bounds
 from .preprocess import preprocess
 from .sourcefile import read_source
-from .values import CArray, FuncRef, Ptr
+from .values import CArray, EvalError, FuncRef, Ptr
 
 __all__ = ["CImportError", "Imported", "import_c"]
 
@@ -70,7 +70,7 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
         ast = _parse(text, shown, raw)
         depths = bounds.nesting(ast, shown)
         return _evaluate(ast, shown, raw, depths)
-    except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError) as e:
+    except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError, EvalError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
     finally:

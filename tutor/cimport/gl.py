@@ -101,7 +101,8 @@ class Frame:
         if len(self.ops) >= MAX_MATRIX_OPS:
             raise EvalError(f"the matrix holds {MAX_MATRIX_OPS - 1:,} transforms since its glLoadIdentity (the "
                             "limit, the scene's transform steps): a loop of transforms that does not end?")
-        return Frame(self.ops + (op,), self.m @ matrices.of_op(op))
+        with np.errstate(all="ignore"):  # a product past float64 is the program's; the scene's check names it
+            return Frame(self.ops + (op,), self.m @ matrices.of_op(op))
 
 
 @dataclass

@@ -655,7 +655,11 @@ class Evaluator:
         if op in ("++", "--", "p++", "p--"):
             arr, k = self.lvalue(node.expr)
             old = arr.items[k]
-            arr.items[k] = self._store(binary("+" if "+" in op else "-", old, 1), arr.kind)
+            try:
+                new = binary("+" if "+" in op else "-", old, 1)
+            except EvalError as e:
+                raise self.fail(f"{op.lstrip('p')}: {e}", node) from None
+            arr.items[k] = self._store(new, arr.kind)
             return old if op.startswith("p") else arr.items[k]
         value = self.eval(node.expr)
         if op == "*":
