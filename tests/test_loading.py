@@ -93,8 +93,9 @@ def test_cancel_stops_a_c_program_that_never_ends(tmp_path):
     program = tmp_path / "loop.c"
     program.write_text(LOOPING_C)
     job = LoadJob.start(str(program), read_scene)
-    assert not job.wait(0.5)
-    latency, checks = _cancel_after(job, 0.5)
+    # import-c's own step limit (interp.MAX_STEPS) stops it within seconds: cancel while it still runs
+    assert not job.wait(0.3), "the program ended too soon to be cancelled"
+    latency, checks = _cancel_after(job, 0.0)
     assert checks > 0 and job.progress.stage == "following the program"
     assert job.cancelled and job.result is None and latency < 5.0
 
