@@ -412,17 +412,17 @@ def test_cli_writes_the_scene_and_reports_errors_in_one_line(tmp_path):
 
 
 def test_never_compiles_or_runs(tmp_path, monkeypatch):
-    """The only program the importer starts is the preprocessor."""
+    """The importer starts no program at all: the preprocessor is Python's (pcpp)."""
     started = []
-    real = subprocess.run
+    real = subprocess.Popen.__init__
 
-    def spy(cmd, *a, **kw):
-        started.append(Path(cmd[0]).name)
-        return real(cmd, *a, **kw)
+    def spy(self, cmd, *a, **kw):
+        started.append(str(cmd))
+        return real(self, cmd, *a, **kw)
 
-    monkeypatch.setattr(subprocess, "run", spy)
+    monkeypatch.setattr(subprocess.Popen, "__init__", spy)
     import_c(ROOT / "tests" / "c_programs" / "teapots_style.c")
-    assert started == ["cpp"]
+    assert started == []
 
 
 def test_camera_kinds(tmp_path):

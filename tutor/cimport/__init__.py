@@ -1,7 +1,7 @@
 """``tutor import-c``: read a GLUT C program into a scene, without compiling or running it.
 
-:func:`import_c` preprocesses the program (:mod:`.preprocess`: only its own
-folder and the importer's GL/GLU/GLUT declarations), parses it with
+:func:`import_c` preprocesses the program (:mod:`.preprocess`, in Python: only
+its own folder and the importer's GL/GLU/GLUT declarations), parses it with
 pycparser, and evaluates what it does to GL's state as it starts
 (:mod:`.interp`, :mod:`.gl`): ``main()`` up to ``glutMainLoop``, then the
 reshape callback with the window's size, then the display callback once.
@@ -33,8 +33,6 @@ from .values import CArray, FuncRef, Ptr
 
 __all__ = ["CImportError", "Imported", "import_c"]
 
-#: The largest program file read (an exported scene with 100,000 triangles is about 10 MB).
-MAX_PROGRAM_BYTES = 20_000_000
 #: Python frames the evaluator may nest (C calls, nested expressions); its own limits stop C first.
 _RECURSION = 20_000
 
@@ -51,20 +49,14 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     ``shown`` names the program in messages (default: ``path`` as given)."""
     path = Path(path)
     shown = str(path) if shown is None else shown
-    try:
-        if not path.is_file():  # a FIFO would block the reader for ever
-            raise CImportError(shown, 0, "not a regular file" if path.exists() else "no such file")
-        if path.stat().st_size > MAX_PROGRAM_BYTES:
-            raise CImportError(shown, 0, f"over {MAX_PROGRAM_BYTES // 1_000_000} MB: not a program to read")
-        raw = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as e:
-        raise CImportError(shown, 0, f"cannot read it: {e.strerror or e}") from None
-    text = preprocess(path, shown)
-    ast = _parse(text, shown, raw)
+    pre = preprocess(path, shown)  # reads the program: a FIFO, device or folder is refused before it is opened
+    raw = pre.source
+    ast = _parse(pre.text, shown, raw)
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:
-        return _evaluate(ast, shown, raw)
+        done = _evaluate(ast, shown, raw)
+        return Imported(done.scene, pre.warnings + done.warnings)
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None

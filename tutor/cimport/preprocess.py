@@ -1,36 +1,141 @@
-"""Preprocess a program with the system's ``cpp``, reading only what it may read.
+"""Preprocess a program in Python (pcpp), reading only what it may read.
 
-A classmate's file is data, not code: before ``cpp`` sees it, every
-``#include`` of the program (and of the headers of its own folder that it
-includes) is checked here.  ``<GL/gl.h>``, ``<GL/glu.h>``, ``<GL/glut.h>``,
-freeglut's headers and a few C library headers come from the importer's own
-declarations (``include/``); ``"name.h"`` must be a file inside the program's
-folder; anything else (an absolute path, ``..``, a header the importer does not
-have, an include named by a macro) is refused with ``PROGRAM.c:LINE: what``.
-``cpp`` runs with ``-nostdinc``, so it finds nothing else either.
+A classmate's file is data, not code, and no system compiler or ``cpp`` is
+needed: pcpp, a C preprocessor written in Python, expands the program the same
+way on Linux, Windows and macOS.  The target is always Linux with freeglut:
+``__linux__`` and ``__unix__`` are defined, ``_WIN32``, ``_MSC_VER``,
+``__APPLE__`` and ``__cplusplus`` are not, whatever system the tutor runs on, so
+``#ifdef __APPLE__`` takes its ``#else`` branch everywhere.
+
+Every ``#include`` the program reaches is resolved here, never by pcpp's search:
+
+- ``<GL/gl.h>``, ``<GL/glu.h>``, ``<GL/glut.h>``, freeglut's and GLEW's headers,
+  their macOS names, ``<windows.h>`` and a few C library headers are the
+  importer's own small stand-ins (``include/``), found in any letter case, with
+  ``\\`` or ``/`` and with spaces inside the brackets (``# include < GL\\glut.h >``,
+  as Visual Studio takes it);
+- ``"stdafx.h"`` and ``"pch.h"`` (Visual Studio's precompiled headers) are read
+  as empty, with a notice;
+- ``"name.h"`` must be a regular file inside the program's folder;
+- anything else (an absolute path, ``..``, a header the importer does not have,
+  ``#include_next``) is refused with ``FILE:LINE: what``.  An include named by a
+  macro is resolved, after expansion, by the same rules.
+
+Files are read as bytes after a check of their type (a FIFO, device or folder is
+refused before it is opened) and decoded as UTF-8 (a BOM is dropped), else
+UTF-16 with a BOM, else GBK; CRLF and CR line ends are read as LF.  The
+expansion is bounded in our own code: macro expansion produces at most
+:data:`MAX_EXPANSION` tokens, the output at most :data:`MAX_OUTPUT`
+characters, and at most :data:`MAX_INCLUDES` files are opened.
 """
 
 from __future__ import annotations
 
+import io
+import os
 import re
-import shutil
-import subprocess
+import stat
+from dataclasses import dataclass, field
 from pathlib import Path
+
+from pcpp import Preprocessor
 
 from .errors import CImportError
 
 INCLUDE_DIR = Path(__file__).resolve().parent / "include"
-#: Bytes of preprocessed text the importer reads at most (a macro bomb stops here).
+#: Characters of preprocessed text the importer writes at most.
 MAX_OUTPUT = 20_000_000
-CPP_TIMEOUT_S = 20
+#: Tokens that macro expansion may produce in one program, counted over every expansion (a macro bomb
+#: such as ``#define a1 a0 a0`` ... ``#define a39 a38 a38`` stops here, within a second and a few MB).
+MAX_EXPANSION = 1_000_000
+#: Files that may be opened, the program included (a header that includes itself stops here).
+MAX_INCLUDES = 200
+#: The largest file read (an exported scene with 100,000 triangles is about 10 MB).
+MAX_FILE_BYTES = 20_000_000
 
-_DIRECTIVE = re.compile(r"^[ \t]*(?:#|%:)[ \t]*(\w+)[ \t]*(.*)$")
+#: The target the program is read for, whatever system the tutor runs on: Linux, freeglut, C99.
+PREDEFINED = {
+    "__STDC__": "1", "__STDC_VERSION__": "199901L", "__STDC_HOSTED__": "1",
+    "__linux__": "1", "__linux": "1", "__gnu_linux__": "1", "__unix__": "1", "__unix": "1",
+    "__DATE__": '"Jan  1 1970"', "__TIME__": '"00:00:00"',  # the program's first frame is t = 0
+}
+#: Headers read as empty, with a notice: Visual Studio's precompiled headers.
+EMPTY_WITH_NOTICE = ("stdafx.h", "pch.h")
+_CPP_HEADERS = {"iostream", "cmath", "cstdlib", "cstdio", "cstring", "string", "vector", "fstream", "sstream",
+                "iomanip", "algorithm", "ctime", "climits", "cassert", "cfloat", "map", "list", "memory"}
+_DROPPED_DIRECTIVES = ("pragma", "ident", "sccs")
+_REFUSED_DIRECTIVES = ("include_next", "import", "embed")
+
+
+@dataclass(frozen=True)
+class Preprocessed:
+    text: str  #: the program after preprocessing, with ``#line`` markers
+    source: str  #: the program itself, decoded, line ends as LF
+    warnings: tuple[str, ...] = ()
+
+
+def read_source(path: Path, shown: str, line: int = 0, what: str = "") -> str:
+    """The text of a regular file, decoded (see the module's docstring); refused with one line otherwise.
+
+    ``shown``/``line`` name where the file was asked for (the program itself: line 0); ``what``
+    (``#include "x.h"``) starts the message of an include."""
+    lead = f"{what}: " if what else ""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        raise CImportError(shown, line, f"{lead}no such file") from None
+    except OSError as e:
+        raise CImportError(shown, line, f"{lead}cannot read it: {e.strerror or e}") from None
+    if not stat.S_ISREG(st.st_mode):  # a FIFO would block the reader for ever, a device never end
+        raise CImportError(shown, line, f"{lead}not a regular file")
+    if st.st_size > MAX_FILE_BYTES:
+        raise CImportError(shown, line, f"{lead}over {MAX_FILE_BYTES // 1_000_000} MB: not a program to read")
+    try:
+        # non-blocking: a file swapped for a FIFO after the stat still cannot block; checked again after open
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
+        with os.fdopen(fd, "rb") as f:
+            if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+                raise CImportError(shown, line, f"{lead}not a regular file")
+            data = f.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise CImportError(shown, line, f"{lead}cannot read it: {e.strerror or e}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise CImportError(shown, line, f"{lead}over {MAX_FILE_BYTES // 1_000_000} MB: not a program to read")
+    return decode(data, shown if not what else _include_name(what))
+
+
+def decode(data: bytes, shown: str) -> str:
+    """UTF-8 (its BOM dropped), UTF-16 with a BOM, else GBK (Chinese Windows' code page 936); LF line ends."""
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        encodings = ("utf-16",)
+    elif data.startswith(b"\xef\xbb\xbf"):
+        data, encodings = data[3:], ("utf-8",)
+    else:
+        encodings = ("utf-8", "gbk")
+    first_error = None
+    for encoding in encodings:
+        try:
+            text = data.decode(encoding)
+            break
+        except UnicodeDecodeError as e:
+            first_error = first_error or e
+    else:
+        at = first_error.start
+        line = data.count(b"\n", 0, at) + 1
+        names = " nor ".join({"utf-8": "UTF-8", "gbk": "GBK", "utf-16": "UTF-16"}[e] for e in encodings)
+        raise CImportError(shown, line, f"the file is neither {names} text (byte 0x{data[at]:02X}); "
+                                        "save it as UTF-8" if len(encodings) > 1 else
+                           f"the file is not {names} text as its byte-order mark says (byte 0x{data[at]:02X})")
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
+def _include_name(what: str) -> str:
+    return what.split(" ", 1)[1].strip('"<> ') if " " in what else what
 
 
 def strip_comments(text: str) -> str:
     """C and C++ comments replaced by a space (newlines kept, so line numbers stay),
-    string and character literals left alone, backslash-newlines joined with a newline
-    kept after the joined line."""
+    string and character literals left alone."""
     out: list[str] = []
     i, n = 0, len(text)
     while i < n:
@@ -56,95 +161,209 @@ def strip_comments(text: str) -> str:
     return "".join(out)
 
 
-def _logical_lines(text: str) -> list[tuple[int, str]]:
-    """(first line number, text) of each line with its backslash continuations joined."""
-    out: list[tuple[int, str]] = []
-    lines = text.split("\n")
-    k = 0
-    while k < len(lines):
-        start, buf = k + 1, lines[k]
-        while buf.endswith("\\") and k + 1 < len(lines):
-            k += 1
-            buf = buf[:-1] + lines[k]
-        out.append((start, buf))
-        k += 1
-    return out
+_DIGRAPH_DIRECTIVE = re.compile(r"^([ \t]*)%:", re.M)
+
+
+def _prepared(text: str) -> str:
+    """Comments out, and a digraph ``%:`` that starts a directive read as ``#``."""
+    return _DIGRAPH_DIRECTIVE.sub(r"\1#", strip_comments(text))
+
+
+def _standins() -> dict[str, str]:
+    """The importer's headers: lower-case name with ``/`` -> the name in ``include/``."""
+    return {p.relative_to(INCLUDE_DIR).as_posix().lower(): p.relative_to(INCLUDE_DIR).as_posix()
+            for p in INCLUDE_DIR.rglob("*.h")}
+
+
+def _header_key(name: str) -> str:
+    """A header's name as the importer looks it up: any case, ``\\`` as ``/``, no spaces round it."""
+    return re.sub(r"/+", "/", name.strip().replace("\\", "/")).lower()
 
 
 def known_headers() -> set[str]:
-    return {p.relative_to(INCLUDE_DIR).as_posix() for p in INCLUDE_DIR.rglob("*.h")}
+    return set(_standins().values())
 
 
-def check_includes(source: Path, shown: str, folder: Path, seen: set[Path] | None = None) -> None:
-    """Refuse any #include that would read outside the program's folder and the importer's headers."""
-    seen = set() if seen is None else seen
-    seen.add(source.resolve())
-    text = strip_comments(source.read_text(encoding="utf-8", errors="replace"))
-    headers = known_headers()
-    for line, logical in _logical_lines(text):
-        m = _DIRECTIVE.match(logical)
-        if m is None:
-            continue
-        word, rest = m.group(1), m.group(2).strip()
-        if word in ("include_next", "import", "embed"):
-            raise CImportError(shown, line, f"#{word} is not followed (only #include of GL/GLU/GLUT and the program's folder)")
-        if word != "include":
-            continue
-        angle = re.fullmatch(r"<([^<>]+)>", rest)
-        quoted = re.fullmatch(r'"([^"]+)"', rest)
-        if angle and angle.group(1) in headers:
-            continue
-        if quoted and quoted.group(1) in headers:
-            continue
-        name = (angle or quoted).group(1) if (angle or quoted) else rest
-        local = _local_file(folder, name) if quoted else None
-        if local is None:
-            raise CImportError(
-                shown, line,
-                f"#include {rest}: refused; the importer reads only GL/GLU/GLUT, a few C library headers "
-                "and files of the program's own folder")
-        if local.resolve() not in seen:
-            check_includes(local, name, folder, seen)
+@dataclass
+class _Include:
+    path: Path
+    shown: str
+    notice: str = ""
 
 
-def _local_file(folder: Path, name: str) -> Path | None:
-    if name.startswith("/") or "\\" in name or ".." in Path(name).parts or ":" in name:
-        return None
-    path = folder / name
-    try:
-        if not path.resolve().is_relative_to(folder.resolve()) or not path.is_file():
+@dataclass
+class _Reader:
+    """Where each #include may lead: the importer's stand-ins and the program's own folder."""
+
+    folder: Path
+    standins: dict[str, str] = field(default_factory=_standins)
+
+    def resolve(self, spelled: str, angle: bool, here: Path, shown: str, line: int) -> _Include:
+        what = f"#include {'<' if angle else chr(34)}{spelled.strip()}{'>' if angle else chr(34)}"
+        key = _header_key(spelled)
+        if key in EMPTY_WITH_NOTICE:
+            return _Include(INCLUDE_DIR / "tutor_empty.h", key,
+                            f"{shown}:{line}: warning: {what}: Visual Studio's precompiled header, read as empty")
+        if key in self.standins:
+            name = self.standins[key]
+            return _Include(INCLUDE_DIR / name, name)
+        if not angle:
+            local = self._local(spelled, here)
+            if local is not None:
+                return _Include(local, spelled.strip())
+        if key in _CPP_HEADERS:
+            why = "a C++ header: import-c reads C"
+        elif angle:
+            why = "the importer has no such header"
+        else:
+            why = "no such file in the program's folder"
+        raise CImportError(shown, line, f"{what}: refused ({why}); the importer reads only GL/GLU/GLUT, a few C "
+                                        "library headers and files of the program's own folder")
+
+    def _local(self, spelled: str, here: Path) -> Path | None:
+        name = spelled.strip().replace("\\", "/")
+        parts = [p for p in name.split("/") if p not in ("", ".")]
+        if not parts or name.startswith("/") or ":" in name or ".." in parts:
             return None
-    except OSError:
+        for base in (here, self.folder):
+            path = _case_insensitive(base, parts)
+            try:
+                if path is not None and path.resolve().is_relative_to(self.folder.resolve()):
+                    return path
+            except OSError:
+                return None
         return None
+
+
+def _case_insensitive(base: Path, parts: list[str]) -> Path | None:
+    """``base/parts``, each part matched exactly or else by its one case-insensitive match (a program
+    written on Windows names ``"Model.h"`` for ``model.h``); None when there is none."""
+    path = base
+    for part in parts:
+        exact = path / part
+        if os.path.lexists(exact):
+            path = exact
+            continue
+        try:
+            matches = [e for e in os.listdir(path) if e.lower() == part.lower()]
+        except OSError:
+            return None
+        if len(matches) != 1:
+            return None
+        path = path / matches[0]
     return path
 
 
-def preprocess(path: Path, shown: str) -> str:
-    """The program after ``cpp`` (line markers kept, named ``shown``), its includes checked first."""
-    cpp = shutil.which("cpp")
-    if cpp is None:
-        raise CImportError(shown, 0, "no C preprocessor: import-c needs `cpp` (gcc's) on the PATH")
-    folder = path.resolve().parent
-    check_includes(path, shown, folder)
-    text = strip_comments(path.read_text(encoding="utf-8", errors="replace"))
+class _Sink:
+    """A text stream that refuses to hold more than MAX_OUTPUT characters."""
+
+    def __init__(self, shown: str):
+        self.parts: list[str] = []
+        self.size = 0
+        self.shown = shown
+
+    def write(self, s: str) -> None:
+        self.size += len(s)
+        if self.size > MAX_OUTPUT:
+            raise CImportError(self.shown, 0, f"the preprocessed program is over {MAX_OUTPUT:,} characters "
+                                              "(the preprocessor's output limit)")
+        self.parts.append(s)
+
+
+class _Preprocessor(Preprocessor):
+    """pcpp with the importer's includes, directives, errors and limits."""
+
+    def __init__(self, reader: _Reader, shown: str):
+        super().__init__()
+        self.reader, self.shown = reader, shown
+        self.notices: list[str] = []
+        self.expanded = 0
+        self.opened = 1
+        self.paths: dict[str, Path] = {}  # shown name of each file read -> its path
+        self.line_directive = "#line"
+        for name in ("__DATE__", "__TIME__", "__PCPP__"):
+            self.macros.pop(name, None)
+        for name, value in PREDEFINED.items():
+            self.define(f"{name} {value}")
+
+    # -- errors and directives ------------------------------------------------------------------
+
+    def on_error(self, file, line, msg):
+        raise CImportError(file or self.shown, line or 0, msg[0].lower() + msg[1:] if msg else "preprocessor error")
+
+    def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
+        name, rest = directive.value, "".join(t.value for t in toks).strip()
+        where = (directive.source or self.shown, directive.lineno)
+        if name in _DROPPED_DIRECTIVES:
+            return True
+        if name == "line":
+            return None  # passed on: pycparser reads it
+        if name == "error":
+            raise CImportError(*where, f"#error {rest}")
+        if name == "warning":
+            self.notices.append(f"{where[0]}:{where[1]}: warning: #warning {rest}")
+            return True
+        if name in _REFUSED_DIRECTIVES:
+            raise CImportError(*where, f"#{name} {rest}: refused (only #include of GL/GLU/GLUT, a few C library "
+                                       "headers and the program's folder)")
+        raise CImportError(*where, f"#{name}: not a preprocessing directive")
+
+    # -- limits -----------------------------------------------------------------------------------
+
+    def expand_macros(self, tokens, expanding_from=[]):  # noqa: B006 - pcpp's own signature
+        out = super().expand_macros(tokens, expanding_from)
+        if expanding_from:
+            self.expanded += len(out)
+            if self.expanded > MAX_EXPANSION:
+                source = getattr(tokens[0], "source", None) if tokens else None
+                raise CImportError(source or self.shown, self.linemacro,
+                                   f"macro {expanding_from[0]} expands to over {MAX_EXPANSION:,} tokens "
+                                   "(the preprocessor's expansion-size limit)")
+        return out
+
+    # -- includes -----------------------------------------------------------------------------------
+
+    def include(self, tokens, original_line):
+        directive = self.lastdirective
+        shown, line = directive.source or self.shown, directive.lineno
+        tokens = self.tokenstrip(list(tokens))
+        if tokens and tokens[0].value == "<" and tokens[-1].value == ">":
+            spelled, angle = "".join(t.value for t in tokens[1:-1]), True
+        elif len(tokens) == 1 and tokens[0].type == self.t_STRING and tokens[0].value.startswith('"'):
+            spelled, angle = tokens[0].value[1:-1], False
+        else:
+            text = "".join(t.value for t in tokens).strip()
+            raise CImportError(shown, line, f"#include {text}: refused (not <name> or \"name\")")
+        here = self.paths.get(shown, self.reader.folder / "x").parent
+        target = self.reader.resolve(spelled, angle, here, shown, line)
+        key = str(target.path.resolve())
+        if key in self.include_once:
+            return
+        self.opened += 1
+        if self.opened > MAX_INCLUDES:
+            raise CImportError(shown, line, f"over {MAX_INCLUDES} files included (the preprocessor's include limit)")
+        if target.notice and target.notice not in self.notices:
+            self.notices.append(target.notice)
+        what = f"#include {'<' if angle else chr(34)}{spelled.strip()}{'>' if angle else chr(34)}"
+        text = _prepared(read_source(target.path, shown, line, what))
+        self.paths[target.shown] = target.path
+        yield from self.parsegen(text, target.shown, key)
+
+
+def preprocess(path: Path, shown: str) -> Preprocessed:
+    """The program after preprocessing (``#line`` markers name ``shown``), read only as the module says."""
+    path = Path(path)
+    source = read_source(path, shown)
     marker = shown.replace("\\", "/").replace('"', "")
-    text = f'#line 1 "{marker}"\n' + text
-    cmd = [cpp, "-nostdinc", "-undef", "-w", "-std=gnu99", "-I", str(INCLUDE_DIR), "-iquote", str(folder), "-"]
+    pp = _Preprocessor(_Reader(path.resolve().parent), marker)
+    pp.paths[marker] = path
+    sink = _Sink(shown)
     try:
-        done = subprocess.run(cmd, input=text.encode("utf-8"), capture_output=True, timeout=CPP_TIMEOUT_S, cwd=folder)
-    except subprocess.TimeoutExpired:
-        raise CImportError(shown, 0, f"the preprocessor ran over {CPP_TIMEOUT_S} s (a macro that never ends?)") from None
-    if done.returncode != 0:
-        raise CImportError(shown, *_cpp_error(done.stderr.decode("utf-8", "replace"), marker))
-    if len(done.stdout) > MAX_OUTPUT:
-        raise CImportError(shown, 0, f"the preprocessed program is over {MAX_OUTPUT // 1_000_000} MB")
-    return done.stdout.decode("utf-8", "replace")
-
-
-def _cpp_error(stderr: str, marker: str) -> tuple[int, str]:
-    for line in stderr.splitlines():
-        m = re.match(r"(?:.*?):(\d+):(?:\d+:)?\s*(?:fatal )?error:\s*(.*)", line)
-        if m:
-            return int(m.group(1)), m.group(2).strip()
-    first = stderr.strip().splitlines()
-    return 0, "the preprocessor failed: " + (first[0] if first else "no message")
+        pp.parse(_prepared(source), marker)
+        pp.write(sink)
+    except CImportError as e:
+        # errors inside the program are named as the caller names it
+        raise CImportError(shown if e.program == marker else e.program, e.line, e.what) from None
+    except RecursionError:
+        raise CImportError(shown, pp.linemacro, "nested too deeply to preprocess") from None
+    return Preprocessed("".join(sink.parts), source, tuple(pp.notices))

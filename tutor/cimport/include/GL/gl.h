@@ -3,6 +3,13 @@
  * are Mesa's <GL/gl.h>).  Functions need no prototypes: the importer knows them. */
 #ifndef TUTOR_GL_H
 #define TUTOR_GL_H
+/* The versions this GL has (Mesa's <GL/gl.h> defines GL_VERSION_1_1 .. 1_3 and its <GL/glext.h> the
+ * later ones): a program's `#ifdef GL_VERSION_1_1` body is read.  The tutor draws GL 1.x, so 1.5 is the last. */
+#define GL_VERSION_1_1 1
+#define GL_VERSION_1_2 1
+#define GL_VERSION_1_3 1
+#define GL_VERSION_1_4 1
+#define GL_VERSION_1_5 1
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
 typedef unsigned int GLbitfield;

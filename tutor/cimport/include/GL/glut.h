@@ -1,6 +1,10 @@
 /* GLUT (freeglut 3's values) for `tutor import-c`: the display mode bits and glutGet's queries. */
 #ifndef TUTOR_GLUT_H
 #define TUTOR_GLUT_H
+/* The program is read as built with freeglut on Linux (freeglut_std.h: FREEGLUT 1, GLUT_API_VERSION 4). */
+#define FREEGLUT 1
+#define GLUT_API_VERSION 4
+#define FREEGLUT_VERSION_2_0 1
 #include <GL/gl.h>
 #include <GL/glu.h>
 #define GLUT_RGB 0
