@@ -45,9 +45,10 @@ from .errors import CImportError
 INCLUDE_DIR = Path(__file__).resolve().parent / "include"
 #: Characters of preprocessed text the importer writes at most.
 MAX_OUTPUT = 20_000_000
-#: Tokens that macro expansion may produce in one program, counted over every expansion (a macro bomb
-#: such as ``#define a1 a0 a0`` ... ``#define a39 a38 a38`` stops here, within a second and a few MB).
-MAX_EXPANSION = 1_000_000
+#: Tokens that macro expansion may produce in one program, counted over every expansion, nested ones
+#: included.  The largest of 46 real programs (tests/c_programs, tests/c_corpus) produce 1,366; a macro
+#: bomb (``#define a1 a0 a0`` ... ``#define a39 a38 a38``) stops here in about a second and a few MB.
+MAX_EXPANSION = 200_000
 #: Files that may be opened, the program included (a header that includes itself stops here).
 MAX_INCLUDES = 200
 #: The largest file read (an exported scene with 100,000 triangles is about 10 MB).
@@ -207,32 +208,39 @@ class _Reader:
         if key in self.standins:
             name = self.standins[key]
             return _Include(INCLUDE_DIR / name, name)
+        outside = False
         if not angle:
-            local = self._local(spelled, here)
+            local, outside = self._local(spelled, here)
             if local is not None:
-                return _Include(local, spelled.strip())
+                return _Include(local, local.relative_to(self.folder).as_posix())
         if key in _CPP_HEADERS:
             why = "a C++ header: import-c reads C"
         elif angle:
             why = "the importer has no such header"
+        elif outside:
+            why = "outside the program's folder"
         else:
             why = "no such file in the program's folder"
         raise CImportError(shown, line, f"{what}: refused ({why}); the importer reads only GL/GLU/GLUT, a few C "
                                         "library headers and files of the program's own folder")
 
-    def _local(self, spelled: str, here: Path) -> Path | None:
+    def _local(self, spelled: str, here: Path) -> tuple[Path | None, bool]:
+        """(the file of the program's folder that ``"spelled"`` names, or None; whether it points outside)."""
         name = spelled.strip().replace("\\", "/")
         parts = [p for p in name.split("/") if p not in ("", ".")]
         if not parts or name.startswith("/") or ":" in name or ".." in parts:
-            return None
+            return None, True
+        outside = False
         for base in (here, self.folder):
             path = _case_insensitive(base, parts)
             try:
-                if path is not None and path.resolve().is_relative_to(self.folder.resolve()):
-                    return path
+                if path is not None:
+                    if path.resolve().is_relative_to(self.folder):
+                        return path.resolve(), False
+                    outside = True  # a link that leads out of the folder
             except OSError:
-                return None
-        return None
+                return None, False
+        return None, outside
 
 
 def _case_insensitive(base: Path, parts: list[str]) -> Path | None:
@@ -281,6 +289,7 @@ class _Preprocessor(Preprocessor):
         self.opened = 1
         self.paths: dict[str, Path] = {}  # shown name of each file read -> its path
         self.line_directive = "#line"
+        self.rewrite_paths = []  # files are named as the importer names them, never by the working folder
         for name in ("__DATE__", "__TIME__", "__PCPP__"):
             self.macros.pop(name, None)
         for name, value in PREDEFINED.items():
@@ -336,8 +345,7 @@ class _Preprocessor(Preprocessor):
             raise CImportError(shown, line, f"#include {text}: refused (not <name> or \"name\")")
         here = self.paths.get(shown, self.reader.folder / "x").parent
         target = self.reader.resolve(spelled, angle, here, shown, line)
-        key = str(target.path.resolve())
-        if key in self.include_once:
+        if target.shown in self.include_once:
             return
         self.opened += 1
         if self.opened > MAX_INCLUDES:
@@ -347,7 +355,7 @@ class _Preprocessor(Preprocessor):
         what = f"#include {'<' if angle else chr(34)}{spelled.strip()}{'>' if angle else chr(34)}"
         text = _prepared(read_source(target.path, shown, line, what))
         self.paths[target.shown] = target.path
-        yield from self.parsegen(text, target.shown, key)
+        yield from self.parsegen(text, target.shown, target.shown)
 
 
 def preprocess(path: Path, shown: str) -> Preprocessed:
@@ -356,10 +364,11 @@ def preprocess(path: Path, shown: str) -> Preprocessed:
     source = read_source(path, shown)
     marker = shown.replace("\\", "/").replace('"', "")
     pp = _Preprocessor(_Reader(path.resolve().parent), marker)
-    pp.paths[marker] = path
+    pp.paths[marker] = path.resolve()
     sink = _Sink(shown)
     try:
-        pp.parse(_prepared(source), marker)
+        pp.ignore = {}
+        pp.parser = pp.parsegen(_prepared(source), marker, marker)  # pcpp's parse() would name it by its absolute path
         pp.write(sink)
     except CImportError as e:
         # errors inside the program are named as the caller names it
