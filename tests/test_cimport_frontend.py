@@ -210,6 +210,27 @@ def test_anything_else_is_refused_in_one_line(name, tmp_path):
     assert "\n" not in message and message.startswith(f"hw5.c:{line}: ") and what in message, message
 
 
+PREPROCESSOR_ERRORS = {
+    "unterminated-if": ("int main(void) { return 0; }\n#if 1\nint x;\n", 2, "unterminated #if 1"),
+    "stray-else": ("#else\nint main(void) { return 0; }\n", 1, "misplaced #else"),
+    "macro-arguments": ("#define F(a, b) a\nint x = F(1);\nint main(void) { return 0; }\n", 2,
+                        "macro F requires 2 arguments but was passed 1"),
+    "empty-define": ("#define\nint main(void) { return 0; }\n", 1, "#define without a macro name"),
+    "bad-if": ("#if 1 +\n#endif\nint main(void) { return 0; }\n", 1, "could not evaluate expression"),
+    "spliced-include": ("#include \\\n  junk \\\n  more\nint main(void) { return 0; }\n", 1,
+                        "#include junk more: refused"),
+}
+
+
+@pytest.mark.parametrize("name", list(PREPROCESSOR_ERRORS))
+def test_a_preprocessor_error_is_one_line(name, tmp_path):
+    source, line, what = PREPROCESSOR_ERRORS[name]
+    with pytest.raises(CImportError) as caught:
+        import_c(_write(tmp_path, name, source.encode()), shown="p.c")
+    message = str(caught.value)
+    assert "\n" not in message and message.startswith(f"p.c:{line}: ") and what in message, message
+
+
 def test_a_header_that_refuses_names_itself(tmp_path):
     folder = tmp_path / "p"
     folder.mkdir()

@@ -200,7 +200,7 @@ class _Reader:
     standins: dict[str, str] = field(default_factory=_standins)
 
     def resolve(self, spelled: str, angle: bool, here: Path, shown: str, line: int) -> _Include:
-        what = f"#include {'<' if angle else chr(34)}{spelled.strip()}{'>' if angle else chr(34)}"
+        what = _spelling(spelled, angle)
         key = _header_key(spelled)
         if key in EMPTY_WITH_NOTICE:
             return _Include(INCLUDE_DIR / "tutor_empty.h", key,
@@ -262,6 +262,18 @@ def _case_insensitive(base: Path, parts: list[str]) -> Path | None:
     return path
 
 
+def _spelling(spelled: str, angle: bool) -> str:
+    """``#include <name>`` or ``#include "name"`` as the program wrote it, for a message."""
+    name = _one_line(spelled)
+    return f"#include <{name}>" if angle else f'#include "{name}"'
+
+
+def _one_line(text: str, most: int = 120) -> str:
+    """``text`` for a one-line message: its whitespace (line splices too) as single spaces, cut at ``most``."""
+    text = " ".join(text.replace("\\\n", " ").split())
+    return text if len(text) <= most else text[: most - 3] + "..."
+
+
 class _Sink:
     """A text stream that refuses to hold more than MAX_OUTPUT characters."""
 
@@ -298,10 +310,17 @@ class _Preprocessor(Preprocessor):
     # -- errors and directives ------------------------------------------------------------------
 
     def on_error(self, file, line, msg):
-        raise CImportError(file or self.shown, line or 0, msg[0].lower() + msg[1:] if msg else "preprocessor error")
+        msg = _one_line(str(msg), 200) or "preprocessor error"  # pcpp's messages may hold newlines
+        raise CImportError(file or self.shown, line or 0, msg[0].lower() + msg[1:])
+
+    def define(self, tokens):
+        if not isinstance(tokens, str) and not self.tokenstrip(list(tokens)):
+            d = self.lastdirective
+            raise CImportError(d.source or self.shown, d.lineno, "#define without a macro name")
+        return super().define(tokens)
 
     def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
-        name, rest = directive.value, "".join(t.value for t in toks).strip()
+        name, rest = directive.value, _one_line("".join(t.value for t in toks))
         where = (directive.source or self.shown, directive.lineno)
         if name in _DROPPED_DIRECTIVES:
             return True
@@ -341,7 +360,7 @@ class _Preprocessor(Preprocessor):
         elif len(tokens) == 1 and tokens[0].type == self.t_STRING and tokens[0].value.startswith('"'):
             spelled, angle = tokens[0].value[1:-1], False
         else:
-            text = "".join(t.value for t in tokens).strip()
+            text = _one_line("".join(t.value for t in tokens))
             raise CImportError(shown, line, f"#include {text}: refused (not <name> or \"name\")")
         here = self.paths.get(shown, self.reader.folder / "x").parent
         target = self.reader.resolve(spelled, angle, here, shown, line)
@@ -352,7 +371,7 @@ class _Preprocessor(Preprocessor):
             raise CImportError(shown, line, f"over {MAX_INCLUDES} files included (the preprocessor's include limit)")
         if target.notice and target.notice not in self.notices:
             self.notices.append(target.notice)
-        what = f"#include {'<' if angle else chr(34)}{spelled.strip()}{'>' if angle else chr(34)}"
+        what = _spelling(spelled, angle)
         text = _prepared(read_source(target.path, shown, line, what))
         self.paths[target.shown] = target.path
         yield from self.parsegen(text, target.shown, target.shown)
@@ -375,4 +394,9 @@ def preprocess(path: Path, shown: str) -> Preprocessed:
         raise CImportError(shown if e.program == marker else e.program, e.line, e.what) from None
     except RecursionError:
         raise CImportError(shown, pp.linemacro, "nested too deeply to preprocess") from None
+    except Exception as e:  # noqa: BLE001 - a case pcpp itself does not handle: still one line, never a traceback
+        d = pp.lastdirective
+        where = (d.source or marker, d.lineno) if d is not None else (marker, 0)
+        raise CImportError(shown if where[0] == marker else where[0], where[1],
+                           f"the preprocessor cannot read this ({type(e).__name__}: {e})") from None
     return Preprocessed("".join(sink.parts), source, tuple(pp.notices))
