@@ -231,6 +231,17 @@ def test_a_preprocessor_error_is_one_line(name, tmp_path):
     assert "\n" not in message and message.startswith(f"p.c:{line}: ") and what in message, message
 
 
+def test_a_syntax_error_in_a_header_names_the_header_and_cpp_says_so(tmp_path):
+    folder = tmp_path / "p"
+    folder.mkdir()
+    (folder / "shape.h").write_text("#pragma once\nclass Shape {\npublic:\n  void draw();\n};\n", encoding="utf-8")
+    (folder / "hw5.cpp").write_text(LINUX.replace(INCLUDE, INCLUDE + '#include "shape.h"\n'), encoding="utf-8")
+    with pytest.raises(CImportError) as caught:
+        import_c(folder / "hw5.cpp", shown="hw5.cpp")
+    assert str(caught.value).startswith("shape.h:2: syntax error"), str(caught.value)
+    assert str(caught.value).endswith(" (the program is C++: import-c reads C)")
+
+
 def test_a_header_that_refuses_names_itself(tmp_path):
     folder = tmp_path / "p"
     folder.mkdir()
@@ -297,7 +308,7 @@ def test_a_macro_bomb_ends_in_budget_with_one_line(name, tmp_path):
     rss_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # Linux: KB
     assert done.returncode == 1 and done.stdout == ""
     assert done.stderr.count("\n") == 1 and done.stderr.startswith(f"{path}:{line}: macro "), done.stderr
-    assert "200,000 tokens (the preprocessor's expansion-size limit)" in done.stderr
+    assert "100,000 tokens (the preprocessor's expansion-size limit)" in done.stderr
     assert wall < 10 and rss_mb < 500, (wall, rss_mb)
 
 

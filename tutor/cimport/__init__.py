@@ -69,16 +69,28 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
     try:
         return parser.parse(text, filename=shown)
     except c_parser.ParseError as e:
-        parts = str(e).split(":", 3)
+        where, parts = _error_file(str(e), shown)
         if len(parts) == 4 and parts[1].isdigit():
             line, what = int(parts[1]), parts[3].strip()
         else:
             line, what = _parse_position(parser, raw), str(e).rsplit(": ", 1)[-1]
         what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
             f"syntax error: {what[0].lower() + what[1:]}"
-        raise CImportError(shown, line, what) from None
+        if shown.lower().endswith((".cpp", ".cc", ".cxx")):
+            what += " (the program is C++: import-c reads C)"
+        raise CImportError(where, line, what) from None
     except RecursionError:
         raise CImportError(shown, 0, "nested too deeply to parse") from None
+
+
+def _error_file(message: str, shown: str) -> tuple[str, list[str]]:
+    """(the file pycparser's message names: the program as ``shown`` names it, or a header of its folder as
+    it was included; the message split at its first three colons after that file's name)."""
+    marker = shown.replace("\\", "/").replace('"', "")  # the program's name in the preprocessor's #line markers
+    if message.startswith(marker + ":"):
+        return shown, ["", *message[len(marker) + 1:].split(":", 2)]
+    parts = message.split(":", 3)
+    return (parts[0] if len(parts) == 4 and parts[1].isdigit() and parts[0] else shown), parts
 
 
 def _parse_position(parser: c_parser.CParser, raw: str) -> int:

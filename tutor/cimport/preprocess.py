@@ -31,7 +31,7 @@ characters, and at most :data:`MAX_INCLUDES` files are opened.
 
 from __future__ import annotations
 
-import io
+import gc
 import os
 import re
 import stat
@@ -46,9 +46,9 @@ INCLUDE_DIR = Path(__file__).resolve().parent / "include"
 #: Characters of preprocessed text the importer writes at most.
 MAX_OUTPUT = 20_000_000
 #: Tokens that macro expansion may produce in one program, counted over every expansion, nested ones
-#: included.  The largest of 46 real programs (tests/c_programs, tests/c_corpus) produce 1,366; a macro
-#: bomb (``#define a1 a0 a0`` ... ``#define a39 a38 a38``) stops here in about a second and a few MB.
-MAX_EXPANSION = 200_000
+#: included.  The largest of 45 real programs (tests/c_programs, tests/c_corpus) produces 1,366; a macro
+#: bomb (``#define a1 a0 a0`` ... ``#define a39 a38 a38``) stops here in under a second and a few MB.
+MAX_EXPANSION = 100_000
 #: Files that may be opened, the program included (a header that includes itself stops here).
 MAX_INCLUDES = 200
 #: The largest file read (an exported scene with 100,000 triangles is about 10 MB).
@@ -385,6 +385,8 @@ def preprocess(path: Path, shown: str) -> Preprocessed:
     pp = _Preprocessor(_Reader(path.resolve().parent), marker)
     pp.paths[marker] = path.resolve()
     sink = _Sink(shown)
+    collecting = gc.isenabled()
+    gc.disable()  # pcpp makes many small objects and few cycles: the collector's passes cost a third of its time
     try:
         pp.ignore = {}
         pp.parser = pp.parsegen(_prepared(source), marker, marker)  # pcpp's parse() would name it by its absolute path
@@ -399,4 +401,7 @@ def preprocess(path: Path, shown: str) -> Preprocessed:
         where = (d.source or marker, d.lineno) if d is not None else (marker, 0)
         raise CImportError(shown if where[0] == marker else where[0], where[1],
                            f"the preprocessor cannot read this ({type(e).__name__}: {e})") from None
+    finally:
+        if collecting:
+            gc.enable()
     return Preprocessed("".join(sink.parts), source, tuple(pp.notices))
