@@ -108,6 +108,10 @@ SPELLINGS = {
     "GL-upper": _spelled("#include <GL/GLUT.H>\n"),
     "quoted-backslash": _spelled('#include "GL\\glut.h"\n'),
     "GLUT-macos": _spelled("#include <GLUT/glut.h>\n"),
+    "bare-glut": _spelled("#include <glut.h>\n"),
+    "project-copy": _spelled('#include "Dependencies\\freeglut\\include\\GL\\freeglut.h"\n'),
+    "glew-copy": _spelled('#include "glew.h"\n#include "freeglut_std.h"\n'),
+    "drive-glut": _spelled('#include "C:\\glut\\glut.h"\n'),
     "visual-studio-spaces": _spelled("# include < GL/glut.h >\n"),
     "glew": LINUX.replace(INCLUDE, "#include <GL/glew.h>\n" + INCLUDE)
     .replace("    glutCreateWindow(\"hw5\");", "    glutCreateWindow(\"hw5\");\n    glewExperimental = GL_TRUE;\n"
@@ -190,7 +194,7 @@ REFUSED = {
     "unknown-system": ("#include <sys/socket.h>\n", 2, "#include <sys/socket.h>: refused (the importer has no such header)"),
     "missing-local": ('#include "model.h"\n', 2, '#include "model.h": refused (no such file in the program\'s folder)'),
     "parent": ('#include "..\\secret.h"\n', 2, "refused (outside the program's folder)"),
-    "drive": ('#include "C:\\glut\\glut.h"\n', 2, "refused (outside the program's folder)"),
+    "drive": ('#include "C:\\Users\\me\\model.h"\n', 2, "refused (outside the program's folder)"),
     "absolute": ('#include "/etc/passwd"\n', 2, "refused (outside the program's folder)"),
     "include-next": ("#include_next <GL/glut.h>\n", 2, "#include_next <GL/glut.h>: refused"),
     "malformed": ("#include GL/glut.h\n", 2, "#include GL/glut.h: refused (not <name> or \"name\")"),

@@ -13,7 +13,9 @@ Every ``#include`` the program reaches is resolved here, never by pcpp's search:
   their macOS names, ``<windows.h>`` and a few C library headers are the
   importer's own small stand-ins (``include/``), found in any letter case, with
   ``\\`` or ``/`` and with spaces inside the brackets (``# include < GL\\glut.h >``,
-  as Visual Studio takes it);
+  as Visual Studio takes it); GL's, GLUT's and GLEW's headers also by file name
+  in any folder (``<glut.h>``, ``"Dependencies/glew/glew.h"``): a program's own
+  copy of them is never read;
 - ``"stdafx.h"`` and ``"pch.h"`` (Visual Studio's precompiled headers) are read
   as empty, with a notice;
 - ``"name.h"`` must be a regular file inside the program's folder;
@@ -60,6 +62,10 @@ PREDEFINED = {
     "__linux__": "1", "__linux": "1", "__gnu_linux__": "1", "__unix__": "1", "__unix": "1",
     "__DATE__": '"Jan  1 1970"', "__TIME__": '"00:00:00"',  # the program's first frame is t = 0
 }
+#: GL's, GLU's, GLUT's and GLEW's headers by file name: found in whatever folder a program names them
+#: (``<glut.h>``, ``"Dependencies\\glew\\glew.h"``, a copy beside the program); the importer's own answer them.
+GL_HEADER_NAMES = {"gl.h": "GL/gl.h", "glu.h": "GL/glu.h", "glut.h": "GL/glut.h", "freeglut.h": "GL/freeglut.h",
+                   "freeglut_std.h": "GL/freeglut_std.h", "freeglut_ext.h": "GL/freeglut_ext.h", "glew.h": "GL/glew.h"}
 #: Headers read as empty, with a notice: Visual Studio's precompiled headers.
 EMPTY_WITH_NOTICE = ("stdafx.h", "pch.h")
 _CPP_HEADERS = {"iostream", "cmath", "cstdlib", "cstdio", "cstring", "string", "vector", "fstream", "sstream",
@@ -205,8 +211,8 @@ class _Reader:
         if key in EMPTY_WITH_NOTICE:
             return _Include(INCLUDE_DIR / "tutor_empty.h", key,
                             f"{shown}:{line}: warning: {what}: Visual Studio's precompiled header, read as empty")
-        if key in self.standins:
-            name = self.standins[key]
+        name = self.standins.get(key) or GL_HEADER_NAMES.get(key.rsplit("/", 1)[-1])
+        if name is not None:
             return _Include(INCLUDE_DIR / name, name)
         outside = False
         if not angle:
