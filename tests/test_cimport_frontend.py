@@ -246,6 +246,19 @@ def test_a_syntax_error_in_a_header_names_the_header_and_cpp_says_so(tmp_path):
     assert str(caught.value).endswith(" (the program is C++: import-c reads C)")
 
 
+def test_a_windows_path_with_chinese_names_the_program_in_every_message(tmp_path):
+    shown = "C:\\Users\\张三\\作业\\hw5.c"
+    cases = {"refused": LINUX.replace(INCLUDE, INCLUDE + "#include <iostream>\n"),
+             "syntax": LINUX.replace("    glFlush();", "    glFlush(;"),
+             "preprocessor": LINUX.replace(INCLUDE, INCLUDE + "#if 1\n")}
+    for name, source in cases.items():
+        with pytest.raises(CImportError) as caught:
+            import_c(_write(tmp_path, name, source.encode("utf-8")), shown=shown)
+        assert str(caught.value).startswith(shown + ":"), str(caught.value)
+    result = import_c(_write(tmp_path, "ok", LINUX.encode("gbk")), shown=shown)
+    assert result.scene.notes.endswith("hw5.c by tutor import-c.") and result.warnings == ()
+
+
 def test_a_header_that_refuses_names_itself(tmp_path):
     folder = tmp_path / "p"
     folder.mkdir()
