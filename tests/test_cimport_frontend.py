@@ -307,6 +307,8 @@ BOMBS = {
     "doubling-39": "#define a0 x\n" + "".join(f"#define a{i} a{i - 1} a{i - 1}\n" for i in range(1, 40)) + "int y = a39;\n",
     "tenfold-9": "#define b0 x\n" + "".join(f"#define b{i} " + " ".join([f"b{i - 1}"] * 10) + "\n" for i in range(1, 10))
     + "int y = b9;\n",
+    "doubling-39-late": "#define a0 x\n" + "".join(f"#define a{i} a{i - 1} a{i - 1}\n" for i in range(1, 40))
+    + "int z;\n" * 300 + "int y = a39;\n",
     "function-like-39": "#define f0(x) x\n" + "".join(f"#define f{i}(x) f{i - 1}(x) f{i - 1}(x)\n" for i in range(1, 40))
     + "int y = f39(1);\n",
 }
@@ -327,6 +329,62 @@ def test_a_macro_bomb_ends_in_budget_with_one_line(name, tmp_path):
     assert done.stderr.count("\n") == 1 and done.stderr.startswith(f"{path}:{line}: macro "), done.stderr
     assert "100,000 tokens (the preprocessor's expansion-size limit)" in done.stderr
     assert wall < 10 and rss_mb < 500, (wall, rss_mb)
+
+
+# -- pcpp's work saved after the last directive --------------------------------------------------------
+
+
+def _ast_lines(text: str, name: str) -> str:
+    """pycparser's tree of ``text`` with each node's file and line (columns move with whitespace)."""
+    import io
+    import re
+
+    from pycparser import c_parser
+
+    out = io.StringIO()
+    c_parser.CParser().parse(text, filename=name).show(buf=out, showcoord=True)
+    return re.sub(r"(\(at [^)]*:\d+):\d+\)", r"\1)", out.getvalue())
+
+
+CORPUS = PROGRAMS + sorted(p for p in (ROOT / "tests" / "c_corpus").rglob("*.c*") if p.suffix in (".c", ".cpp"))
+
+
+@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_the_lines_after_the_last_directive_read_as_pcpp_reads_them(path):
+    from tutor.cimport.preprocess import preprocess
+
+    try:
+        slow = preprocess(path, path.name, fast=False).text
+    except CImportError as e:
+        with pytest.raises(CImportError) as caught:
+            preprocess(path, path.name)
+        assert str(caught.value) == str(e)
+        return
+    fast = preprocess(path, path.name).text
+    try:
+        want = _ast_lines(slow, path.name)
+    except Exception:  # noqa: BLE001 - a C++ program pycparser cannot parse: the texts must then be the same tokens
+        def tokens(text):
+            return [t for line in text.splitlines() if not line.startswith("#line") for t in line.split()]
+
+        assert tokens(fast) == tokens(slow)
+        return
+    assert _ast_lines(fast, path.name) == want
+
+
+def test_an_exported_scene_and_a_function_like_macro_read_the_same_either_way(tmp_path):
+    from tutor.cimport.preprocess import preprocess
+    from tutor.codegen import program_text
+
+    exported = tmp_path / "lightposition.c"
+    exported.write_text(program_text(load_scene("lightposition")), encoding="utf-8")
+    spanning = tmp_path / "spanning.c"
+    spanning.write_text(LINUX.replace(INCLUDE, INCLUDE + "#define TEAPOT(size) \\\n  glutSolidTeapot(size)\n")
+                        .replace("glutSolidTeapot(SIZE);", "TEAPOT(\n        SIZE);"), encoding="utf-8")
+    for path in (exported, spanning):
+        fast, slow = preprocess(path, path.name), preprocess(path, path.name, fast=False)
+        assert _ast_lines(fast.text, path.name) == _ast_lines(slow.text, path.name)
+    assert import_c(spanning).scene.objects[0].shape == "teapot"
 
 
 # -- no system preprocessor ----------------------------------------------------------------------------

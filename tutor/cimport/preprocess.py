@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pcpp import Preprocessor
+from pcpp.parser import trigraph
 
 from .errors import CImportError
 
@@ -383,8 +384,49 @@ class _Preprocessor(Preprocessor):
         yield from self.parsegen(text, target.shown, target.shown)
 
 
-def preprocess(path: Path, shown: str) -> Preprocessed:
-    """The program after preprocessing (``#line`` markers name ``shown``), read only as the module says."""
+_IDENTIFIER = re.compile(r"\b[A-Za-z_]\w*")
+_LINE_MACROS = {"__LINE__", "__COUNTER__"}
+
+
+def _split_tail(text: str) -> tuple[str, list[str], int]:
+    """(the program up to the end of its last directive; the lines after it, trigraphs replaced as pcpp
+    replaces them; the line number of the first of those)."""
+    lines = text.split("\n")
+    last, continued = -1, False
+    for k, line in enumerate(lines):
+        if continued or line.lstrip().startswith("#"):
+            last, continued = k, line.endswith("\\")
+    return "\n".join(lines[: last + 1]) + "\n", trigraph("\n".join(lines[last + 1 :])).split("\n"), last + 2
+
+
+def _plain_tail(pp: "_Preprocessor", tail: list[str], first_line: int, marker: str) -> str | None:
+    """The lines after the last directive as pcpp would write them, without pcpp's per-token work: a
+    line that names no macro is itself, a line that does has its object-like macros expanded.  None
+    (pcpp must read them) when that is not exact: a function-like macro is defined (its call may span
+    lines), a line is spliced, or __LINE__ is used."""
+    if any(m.arglist is not None for m in pp.macros.values()):
+        return None
+    out = [f'#line {first_line} "{marker}"']
+    for n, line in enumerate(tail, first_line):
+        names = set(_IDENTIFIER.findall(line))
+        if line.endswith("\\") or names & _LINE_MACROS:
+            return None
+        if not names.isdisjoint(pp.macros):
+            tokens = pp.tokenize(line)
+            for t in tokens:
+                t.lineno, t.source = n, marker
+            pp.linemacro = n
+            line = "".join(t.value for t in pp.expand_macros(tokens))
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def preprocess(path: Path, shown: str, *, fast: bool = True) -> Preprocessed:
+    """The program after preprocessing (``#line`` markers name ``shown``), read only as the module says.
+
+    pcpp reads the program up to its last directive; after it, the lines pcpp would give back as they are
+    (most of a generated program's arrays) are passed on by :func:`_plain_tail` (pcpp costs about 8 us a
+    token).  ``fast=False`` has pcpp read all of it (the tests compare the two)."""
     path = Path(path)
     source = read_source(path, shown)
     marker = shown.replace("\\", "/").replace('"', "")
@@ -395,8 +437,17 @@ def preprocess(path: Path, shown: str) -> Preprocessed:
     gc.disable()  # pcpp makes many small objects and few cycles: the collector's passes cost a third of its time
     try:
         pp.ignore = {}
-        pp.parser = pp.parsegen(_prepared(source), marker, marker)  # pcpp's parse() would name it by its absolute path
+        text = _prepared(source)
+        head, tail, first_line = _split_tail(text) if fast else (text, [], 0)
+        pp.parser = pp.parsegen(head, marker, marker)  # pcpp's parse() would name it by its absolute path
         pp.write(sink)
+        if tail:
+            plain = _plain_tail(pp, tail, first_line, marker)
+            if plain is not None:
+                sink.write(plain)
+            else:  # the same macros go on to the rest: the lines before it stand in as empty lines
+                pp.parser = pp.parsegen("\n" * (first_line - 1) + "\n".join(tail), marker, marker)
+                pp.write(sink)
     except CImportError as e:
         # errors inside the program are named as the caller names it
         raise CImportError(shown if e.program == marker else e.program, e.line, e.what) from None
