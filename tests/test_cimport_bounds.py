@@ -251,7 +251,7 @@ def test_the_largest_program_the_token_limit_lets_in_imports_within_the_budget(t
         f"colors = [{rows(rng.uniform(0, 1, (n, 4)).round(3))}]\n")
     path = tmp_path / "soup.c"
     path.write_text(program_text(scene), encoding="utf-8")
-    tokens = sum(1 for _ in bounds._TOKEN.finditer(preprocess(path, "soup.c")))
+    tokens = sum(1 for _ in bounds._TOKEN.finditer(preprocess(path, "soup.c").text))
     assert 0.9 * bounds.MAX_TOKENS < tokens <= bounds.MAX_TOKENS
     rc, out, err, wall, peak = run_import(path)
     assert rc == 0, err[-2000:]

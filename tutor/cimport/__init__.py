@@ -1,7 +1,7 @@
 """``tutor import-c``: read a GLUT C program into a scene, without compiling or running it.
 
-:func:`import_c` preprocesses the program (:mod:`.preprocess`: only its own
-folder and the importer's GL/GLU/GLUT declarations), parses it with
+:func:`import_c` preprocesses the program (:mod:`.preprocess`, in Python: only
+its own folder and the importer's GL/GLU/GLUT declarations), parses it with
 pycparser, and evaluates what it does to GL's state as it starts
 (:mod:`.interp`, :mod:`.gl`): ``main()`` up to ``glutMainLoop``, then the
 reshape callback with the window's size, then the display callback once.
@@ -33,14 +33,10 @@ from .gl import GL, MainLoop, library
 from .interp import Evaluator
 from . import bounds
 from .preprocess import preprocess
-from .sourcefile import read_source
 from .values import CArray, EvalError, FuncRef, Ptr
 
 __all__ = ["CImportError", "Imported", "import_c"]
 
-#: The largest program file read: 4 MB (an exported scene with 30,000 triangle-list vertices is 3.2 MB,
-#: and its 870,000 tokens are over :data:`.bounds.MAX_TOKENS`; comments make up the rest).
-MAX_PROGRAM_BYTES = 4_000_000
 #: Evaluation steps one GL call costs (decoding its arguments and applying it: about 5 steps' time).
 GL_CALL_COST = 4
 #: Warnings kept (a loop that warns with a new value each pass would print without end).
@@ -61,15 +57,16 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     ``shown`` names the program in messages (default: ``path`` as given)."""
     path = Path(path)
     shown = str(path) if shown is None else shown
-    raw = read_source(path, shown, limit=MAX_PROGRAM_BYTES)  # a FIFO, a device or a directory is refused
-    text = preprocess(path, shown)
-    bounds.check_tokens(text, shown)
+    pre = preprocess(path, shown)  # reads the program: a FIFO, device or folder is refused before it is opened
+    raw = pre.source
+    bounds.check_tokens(pre.text, shown)
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:
-        ast = _parse(text, shown, raw)
+        ast = _parse(pre.text, shown, raw)
         depths = bounds.nesting(ast, shown)
-        return _evaluate(ast, shown, raw, depths)
+        done = _evaluate(ast, shown, raw, depths)
+        return Imported(done.scene, pre.warnings + done.warnings)
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError, EvalError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
@@ -82,17 +79,29 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
     try:
         return parser.parse(text, filename=shown)
     except c_parser.ParseError as e:
-        parts = str(e).split(":", 3)
+        where, parts = _error_file(str(e), shown)
         if len(parts) == 4 and parts[1].isdigit():
             line, what = int(parts[1]), parts[3].strip()
         else:
             line, what = _parse_position(parser, raw), str(e).rsplit(": ", 1)[-1]
         what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
             f"syntax error: {what[0].lower() + what[1:]}"
-        raise CImportError(shown, line, what) from None
+        if shown.lower().endswith((".cpp", ".cc", ".cxx")):
+            what += " (the program is C++: import-c reads C)"
+        raise CImportError(where, line, what) from None
     except RecursionError:
         raise CImportError(shown, _parse_position(parser, raw), f"nested too deeply to parse (over {_RECURSION:,} "
                                                                 "Python frames, the limit)") from None
+
+
+def _error_file(message: str, shown: str) -> tuple[str, list[str]]:
+    """(the file pycparser's message names: the program as ``shown`` names it, or a header of its folder as
+    it was included; the message split at its first three colons after that file's name)."""
+    marker = shown.replace("\\", "/").replace('"', "")  # the program's name in the preprocessor's #line markers
+    if message.startswith(marker + ":"):
+        return shown, ["", *message[len(marker) + 1:].split(":", 2)]
+    parts = message.split(":", 3)
+    return (parts[0] if len(parts) == 4 and parts[1].isdigit() and parts[0] else shown), parts
 
 
 def _parse_position(parser: c_parser.CParser, raw: str) -> int:

@@ -17,8 +17,9 @@ from pathlib import Path
 
 from .errors import CImportError
 
-#: The largest source or header read (an exported scene with 30,000 vertices is about 3 MB).
-MAX_SOURCE_BYTES = 20_000_000
+#: The largest program or header read: 4 MB (an exported scene with 30,000 triangle-list vertices is 3.2 MB,
+#: and its 870,000 tokens are already over :data:`.bounds.MAX_TOKENS`; comments make up the rest).
+MAX_SOURCE_BYTES = 4_000_000
 
 
 def _kind(mode: int) -> str:
@@ -33,39 +34,35 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def _refuse_unless_regular(mode: int, size: int, shown: str, line: int, limit: int) -> None:
-    if not stat.S_ISREG(mode):
-        kind = _kind(mode)
-        raise CImportError(shown, line, kind if kind == "not a regular file" else f"not a regular file ({kind})")
-    if size > limit:
-        raise CImportError(shown, line, f"{size:,} bytes, over the limit of {limit:,} bytes for a program or header")
+def read_bytes(path: str | Path, shown: str, line: int = 0, limit: int = MAX_SOURCE_BYTES, lead: str = "") -> bytes:
+    """The bytes of ``path``, if it is a regular file of at most ``limit`` bytes; otherwise
+    :class:`CImportError` ``SHOWN[:LINE]: LEAD what`` (``line``: where an include names it; ``lead``, e.g.
+    ``#include "x.h": ``, starts the message of an include)."""
+    def refuse(what: str):
+        return CImportError(shown, line, f"{lead}{what}")
 
+    def check(st) -> None:
+        if not stat.S_ISREG(st.st_mode):
+            kind = _kind(st.st_mode)
+            raise refuse(kind if kind == "not a regular file" else f"not a regular file ({kind})")
+        if st.st_size > limit:
+            raise refuse(f"{st.st_size:,} bytes, over the limit of {limit:,} bytes for a program or header")
 
-def read_source(path: str | Path, shown: str, line: int = 0, limit: int = MAX_SOURCE_BYTES) -> str:
-    """The text of ``path`` (UTF-8, bad bytes replaced), if it is a regular file of at most ``limit``
-    bytes; otherwise :class:`CImportError` ``SHOWN[:LINE]: what`` (``line``: where an include names it)."""
     try:
-        st = os.stat(path)
+        check(os.stat(path))
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
     except FileNotFoundError:
-        raise CImportError(shown, line, "no such file") from None
+        raise refuse("no such file") from None
     except OSError as e:
-        raise CImportError(shown, line, f"cannot read it: {e.strerror or e}") from None
-    _refuse_unless_regular(st.st_mode, st.st_size, shown, line, limit)
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
+        raise refuse(f"cannot read it: {e.strerror or e}") from None
     try:
-        fd = os.open(path, flags)
-    except OSError as e:
-        raise CImportError(shown, line, f"cannot read it: {e.strerror or e}") from None
-    try:
-        st = os.fstat(fd)
-        _refuse_unless_regular(st.st_mode, st.st_size, shown, line, limit)
+        check(os.fstat(fd))
         with os.fdopen(fd, "rb", closefd=False) as f:
             data = f.read(limit + 1)  # a file that grew since the check is still read only this far
     except OSError as e:
-        raise CImportError(shown, line, f"cannot read it: {e.strerror or e}") from None
+        raise refuse(f"cannot read it: {e.strerror or e}") from None
     finally:
         os.close(fd)
     if len(data) > limit:
-        raise CImportError(shown, line, f"over the limit of {limit:,} bytes for a program or header")
-    text = data.decode("utf-8", errors="replace")
-    return text.replace("\r\n", "\n").replace("\r", "\n")  # as text mode reads it (universal newlines)
+        raise refuse(f"over the limit of {limit:,} bytes for a program or header")
+    return data
