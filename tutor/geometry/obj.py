@@ -45,18 +45,28 @@ from __future__ import annotations
 
 import math
 import os
-import re
+from array import array
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
-from ..scene import Material, presets
+from ..scene import Material, budget, numtext, presets
+from ..scene.files import TextError, describe, shown_name, text_lines
+from ..scene.numbers import FLOAT32_MAX, FLOAT32_RANGE, to_float32
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh
 
-#: Largest .obj or .mtl file read, in bytes.
-MAX_OBJ_BYTES = 256 * 1024 * 1024
+#: Largest .obj or .mtl file read, in bytes, and its longest line (tutor.scene.budget says them).
+MAX_OBJ_BYTES = budget.MAX_OBJ_BYTES
+MAX_LINE_BYTES = budget.MAX_OBJ_LINE_BYTES
+#: Most materials one .mtl file defines, distinct ``usemtl`` names and groups one .obj names, and
+#: distinct ``mtllib`` files it reads.
+MAX_MATERIALS = 1_000
+MAX_GROUPS = 10_000
+MAX_MTLLIBS = 100
+#: Warnings of one model shown; the rest are counted in one more line.
+MAX_WARNINGS = 4
 
 NORMALS = ("file", "facet", "smooth")
 MATERIALS = ("mtl", "object")
@@ -105,44 +115,62 @@ class ObjModel:
 
 @dataclass
 class _Parsed:
-    positions: list
-    normals: list
-    tri_v: list  # 3 per triangle: the corners' vertex indices, 0-based
-    tri_n: list  # 3 per triangle: the corners' normal indices, 0-based, -1 if none
-    tri_material: list  # per triangle: material name or None
-    tri_group: list  # per triangle: its group's name
-    tri_line: list
+    """An OBJ file's statements in flat arrays (never a Python object per number): filled as
+    ``array.array`` while reading, numpy arrays once :func:`parse_obj` returns them."""
+
+    positions: array  # "d", 3 per v line; then (N, 3) float64
+    normals: array  # "d", 3 per vn line; then (N, 3) float64
+    tri_v: array  # "q", 3 per triangle: the corners' vertex indices, 0-based
+    tri_n: array  # "q", 3 per triangle: the corners' normal indices, 0-based, -1 if none
+    tri_material: array  # "i" per triangle: an index into material_names, -1 for none
+    tri_group: array  # "i" per triangle: an index into group_names
+    tri_line: array  # "i" per triangle
+    material_names: list  # the usemtl names, in the order first used
+    group_names: list
     mtllibs: list  # (the words after mtllib, line)
     usemtl: dict  # material name -> the line of its first usemtl
-    totals: dict  # "v", "vn", "vt" -> how many the whole file has
+    totals: budget.ObjCounts  # how many v, vn, vt the whole file has
     texcoords: int = 0
 
+    def material_of(self) -> list:
+        """Each triangle's material name (None for none); for tests and small models."""
+        return [None if k < 0 else self.material_names[k] for k in self.tri_material.tolist()]
 
-def _decode(data: bytes, source: str) -> str:
-    if len(data) > MAX_OBJ_BYTES:
-        raise ObjError(f"{source}: the file is more than {MAX_OBJ_BYTES:,} bytes, the limit")
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
-        raise ObjError(f"{source}:{line}: not UTF-8 text (byte {e.start}); OBJ files are text") from None
+
+def _where(source: str, line: int) -> str:
+    return f"{shown_name(source)}:{line}" if line else shown_name(source)
 
 
 def _numbers(words: list[str], count: tuple[int, int], source: str, line: int, what: str) -> list[float]:
+    """The numbers of a ``v``/``vn``/``Kd``... line, each a finite float32 (GL's GLfloat)."""
     lo, hi = count
     if not lo <= len(words) <= hi:
         want = f"{lo}" if lo == hi else f"{lo} to {hi}"
-        raise ObjError(f"{source}:{line}: {what} needs {want} numbers, got {len(words)}")
+        raise ObjError(f"{_where(source, line)}: {what} needs {want} numbers, got {len(words)}")
     out = []
     for w in words:
         try:
-            x = float(w)
-        except ValueError:
-            raise ObjError(f"{source}:{line}: {w!r} is not a number") from None
+            x = numtext.fast_float(w)
+        except numtext.NumberTextError:
+            raise ObjError(f"{_where(source, line)}: {numtext.shown(w)} is not a number") from None
         if not math.isfinite(x):
-            raise ObjError(f"{source}:{line}: {w} is not a finite number")
+            raise ObjError(f"{_where(source, line)}: {_word(w)} is not a finite number (GL stores {what} as float32)")
+        if not -FLOAT32_MAX <= _f32_exact(x) <= FLOAT32_MAX:
+            raise ObjError(f"{_where(source, line)}: {what} {_word(w)} is outside float32's range "
+                           f"{FLOAT32_RANGE} (GL stores it as a GLfloat)")
         out.append(x)
     return out
+
+
+def _word(w: str) -> str:
+    """A number's word as written (a long one shortened)."""
+    return w if len(w) <= 24 else numtext.shown(w)
+
+
+def _f32_exact(x: float) -> float:
+    """``x`` rounded to float32 (infinity when it rounds beyond float32's range)."""
+    y = to_float32(x)
+    return math.copysign(math.inf, x) if y is None else y
 
 
 _PLURAL = {"vertex": "vertices", "normal": "normals", "texture coordinate": "texture coordinates"}
@@ -153,107 +181,156 @@ def _index(text: str, counts: tuple[int, int], source: str, line: int, what: str
     pass) or a negative one (counted back from the ``counts[0]`` read so far) -> 0-based."""
     so_far, total = counts
     try:
-        k = int(text)
-    except ValueError:
-        raise ObjError(f"{source}:{line}: {what} index {text!r} is not an integer") from None
+        k = numtext.parse_int(text)
+    except numtext.NumberTextError:
+        raise ObjError(f"{_where(source, line)}: {what} index {numtext.shown(text)} is not an integer") from None
     i = k - 1 if k > 0 else so_far + k
     if k == 0 or not 0 <= i < (total if k > 0 else so_far):
-        raise ObjError(f"{source}:{line}: {what} index {k} is out of range (1..{total}, or -1..-{so_far} "
+        raise ObjError(f"{_where(source, line)}: {what} index {k} is out of range (1..{total}, or -1..-{so_far} "
                        f"counted back: the file has {total} {_PLURAL[what]}, {so_far} before this line)")
     return i
 
 
 def _fast_indices(words: list[str], so_far: int, total: int) -> list[int] | None:
-    """Plain vertex indices (``f 1 2 3``), 0-based, when every one is a valid integer; else None
+    """Plain vertex indices (``f 1 2 3``), 0-based, when every one is a valid index; else None
     (the careful path then says what is wrong)."""
-    try:
-        ks = [int(w) for w in words]
-    except ValueError:
+    ks = numtext.plain_ints(words)
+    if ks is None:
         return None
-    out = [k - 1 if k > 0 else so_far + k for k in ks]
-    if min(ks) < 0 and any(k < 0 and not 0 <= i < so_far for k, i in zip(ks, out)):
-        return None
+    out = [k - 1 for k in ks]
     return out if 0 not in ks and max(out) < total else None
 
 
-def _face(words: list[str], p: _Parsed, material: str | None, group: str, source: str, line: int) -> None:
+def _face(words: list[str], p: _Parsed, material: int, group: int, source: str, line: int) -> None:
     if len(words) < 3:
-        raise ObjError(f"{source}:{line}: a face needs at least 3 vertices, got {len(words)}")
-    vs = _fast_indices(words, len(p.positions), p.totals["v"])
+        raise ObjError(f"{_where(source, line)}: a face needs at least 3 vertices, got {len(words)}")
+    n_positions = len(p.positions) // 3
+    vs = _fast_indices(words, n_positions, p.totals.v)
     ns = [-1] * len(words)
     if vs is None:
         vs = []
         for k, w in enumerate(words):
             parts = w.split("/")
             if len(parts) > 3 or parts[0] == "":
-                raise ObjError(f"{source}:{line}: {w!r} is not v, v/t, v//n or v/t/n")
-            vs.append(_index(parts[0], (len(p.positions), p.totals["v"]), source, line, "vertex"))
+                raise ObjError(f"{_where(source, line)}: {numtext.shown(w)} is not v, v/t, v//n or v/t/n")
+            vs.append(_index(parts[0], (n_positions, p.totals.v), source, line, "vertex"))
             if len(parts) > 1 and parts[1] != "":
-                _index(parts[1], (p.texcoords, p.totals["vt"]), source, line, "texture coordinate")
+                _index(parts[1], (p.texcoords, p.totals.vt), source, line, "texture coordinate")
             if len(parts) == 3 and parts[2] != "":
-                ns[k] = _index(parts[2], (len(p.normals), p.totals["vn"]), source, line, "normal")
+                ns[k] = _index(parts[2], (len(p.normals) // 3, p.totals.vn), source, line, "normal")
     count = len(words) - 2
-    if len(p.tri_line) + count > MAX_TRIANGLES:
-        raise ObjError(f"{source}:{line}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
+    if len(p.tri_line) + count > MAX_TRIANGLES:  # the first pass stops sooner; the file may have changed since
+        raise ObjError(f"{_where(source, line)}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
     for k in range(1, len(words) - 1):  # glm's fan
-        p.tri_v += (vs[0], vs[k], vs[k + 1])
-        p.tri_n += (ns[0], ns[k], ns[k + 1])
-    p.tri_material += [material] * count
-    p.tri_group += [group] * count
-    p.tri_line += [line] * count
+        p.tri_v.extend((vs[0], vs[k], vs[k + 1]))
+        p.tri_n.extend((ns[0], ns[k], ns[k + 1]))
+    p.tri_material.extend([material] * count)
+    p.tri_group.extend([group] * count)
+    p.tri_line.extend([line] * count)
 
 
-def parse_obj(text: str, source: str) -> _Parsed:
-    """The statements of an OBJ file (``source`` names it in messages)."""
-    lines = text.splitlines()
-    totals = {key: len(re.findall(rf"^[ \t]*{key}[ \t]", text, re.M)) for key in ("v", "vn", "vt")}
-    p = _Parsed([], [], [], [], [], [], [], [], {}, totals)
-    material: str | None = None
-    group, group_material = "default", {"default": None}  # glm's groups, each with its own material
-    for number, raw in enumerate(lines, 1):
+def _name_index(names: list, index: dict, name: str, limit: int, what: str, source: str, line: int) -> int:
+    k = index.get(name)
+    if k is None:
+        if len(names) >= limit:
+            raise ObjError(f"{_where(source, line)}: more than {limit:,} {what}, the limit for one model")
+        k = index[name] = len(names)
+        names.append(name)
+    return k
+
+
+def _text_lines(lines):
+    """``(number, line)`` pairs of a text (its lines as ``str.splitlines`` cuts them)."""
+    return enumerate(lines.splitlines(), 1) if isinstance(lines, str) else lines
+
+
+def _totals(counts: budget.ObjCounts, source: str) -> budget.ObjCounts:
+    if counts.over == "triangles":
+        raise ObjError(f"{_where(source, counts.line)}: more than {MAX_TRIANGLES:,} triangles by this line, "
+                       "the limit for one mesh")
+    if counts.over:
+        raise ObjError(f"{_where(source, counts.line)}: more than {budget.MAX_OBJ_VERTICES:,} {counts.over} lines "
+                       "by this line, the limit for one model")
+    return counts
+
+
+def parse_obj(text, source: str, totals: budget.ObjCounts | None = None) -> _Parsed:
+    """The statements of an OBJ file (``source`` names it in messages).
+
+    ``text``: the file's text, or its ``(number, line)`` pairs streamed (then ``totals``, the
+    first pass's counts of the same lines, must be given: a face may name a vertex written after it).
+    """
+    if totals is None:
+        totals = budget.count_obj_lines(_text_lines(text), MAX_TRIANGLES)
+    p = _Parsed(array("d"), array("d"), array("q"), array("q"), array("i"), array("i"), array("i"),
+                [], [], [], {}, _totals(totals, source))
+    material_index: dict[str, int] = {}
+    group_index: dict[str, int] = {"default": 0}
+    p.group_names.append("default")
+    mtllibs: set[tuple[str, ...]] = set()
+    material = -1
+    group, group_material = 0, [-1]  # glm's groups, each with its own material
+    for number, raw in _text_lines(text):
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
         key, rest = words[0], words[1:]
         if key == "v":
-            p.positions.append(_numbers(rest, (3, 7), source, number, "v")[:3])
+            p.positions.extend(_numbers(rest, (3, 7), source, number, "v")[:3])
         elif key == "vn":
-            p.normals.append(_numbers(rest, (3, 3), source, number, "vn"))
+            p.normals.extend(_numbers(rest, (3, 3), source, number, "vn"))
         elif key == "vt":
             _numbers(rest, (1, 3), source, number, "vt")
             p.texcoords += 1
         elif key == "f":
             _face(rest, p, material, group, source, number)
         elif key == "usemtl":
-            material = group_material[group] = " ".join(rest) or None
-            p.usemtl.setdefault(material, number)
-        elif key in ("g", "group"):  # glm: the group takes the material current now, until a usemtl in it
-            group = " ".join(rest)
+            name = " ".join(rest)
+            material = -1 if not name else _name_index(p.material_names, material_index, name, MAX_MATERIALS,
+                                                       "material names (usemtl)", source, number)
             group_material[group] = material
-        elif key == "mtllib" and rest:
+            if name:
+                p.usemtl.setdefault(name, number)
+        elif key in ("g", "group"):  # glm: the group takes the material current now, until a usemtl in it
+            group = _name_index(p.group_names, group_index, " ".join(rest), MAX_GROUPS, "groups", source, number)
+            if group == len(group_material):
+                group_material.append(material)
+            else:
+                group_material[group] = material
+        elif key == "mtllib" and rest and tuple(rest) not in mtllibs:  # each file read once
+            if len(mtllibs) >= MAX_MTLLIBS:
+                raise ObjError(f"{_where(source, number)}: more than {MAX_MTLLIBS} different mtllib lines, "
+                               "the limit for one model")
+            mtllibs.add(tuple(rest))
             p.mtllibs.append((tuple(rest), number))
     if not p.tri_line:
-        raise ObjError(f"{source}: no faces (f lines); nothing to draw")
+        raise ObjError(f"{shown_name(source)}: no faces (f lines); nothing to draw")
     # a face read before any usemtl takes its group's last material, as glm gives a whole group
     # the material of its last usemtl (files such as Nate's al.obj name them after the faces)
-    p.tri_material = [m if m is not None else group_material[g] for m, g in zip(p.tri_material, p.tri_group)]
+    p.positions = np.frombuffer(p.positions, dtype=np.float64).reshape(-1, 3)
+    p.normals = np.frombuffer(p.normals, dtype=np.float64).reshape(-1, 3)
+    p.tri_v, p.tri_n = np.frombuffer(p.tri_v, dtype=np.int64), np.frombuffer(p.tri_n, dtype=np.int64)
+    p.tri_group, p.tri_line = np.frombuffer(p.tri_group, dtype=np.int32), np.frombuffer(p.tri_line, dtype=np.int32)
+    mats = np.frombuffer(p.tri_material, dtype=np.int32)
+    fill = np.asarray(group_material, dtype=np.int32)[p.tri_group]
+    p.tri_material = np.where(mats < 0, fill, mats).astype(np.int32)
     return p
 
 
-def _read_text(path: Path) -> str:
+def _read_obj(path: Path) -> _Parsed:
+    """Two passes over the streamed file: count (stopping at the limits), then parse."""
     try:
-        size = path.stat().st_size
-        if size > MAX_OBJ_BYTES:
-            raise ObjError(f"{path}: the file is {size:,} bytes; the limit is {MAX_OBJ_BYTES:,}")
-        with open(path, "rb") as f:  # bounded: a pipe or a device has no size to check first
-            data = f.read(MAX_OBJ_BYTES + 1)
+        totals = budget.count_obj_lines(text_lines(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), MAX_TRIANGLES)
+        return parse_obj(text_lines(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), str(path), _totals(totals, str(path)))
+    except TextError as e:
+        raise ObjError(f"{_where(str(path), e.line)}: {e}") from None
     except OSError as e:
-        raise ObjError(f"{path}: cannot be read: {e.strerror or e}") from None
-    return _decode(data, str(path))
+        raise ObjError(f"{shown_name(path)}: cannot be read: {e.strerror or e}") from None
 
 
-def parse_mtl(text: str, source: str) -> dict[str, Material]:
-    """The materials of an MTL file, mapped as glm maps them (see the module's docstring)."""
+def parse_mtl(text, source: str) -> dict[str, Material]:
+    """The materials of an MTL file, mapped as glm maps them (see the module's docstring);
+    ``text`` as :func:`parse_obj` takes it."""
     out: dict[str, Material] = {}
     name, values = None, {}
 
@@ -261,7 +338,7 @@ def parse_mtl(text: str, source: str) -> dict[str, Material]:
         if name is not None:
             out[name] = _material(values)
 
-    for number, raw in enumerate(text.splitlines(), 1):
+    for number, raw in _text_lines(text):
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -269,12 +346,23 @@ def parse_mtl(text: str, source: str) -> dict[str, Material]:
         if key == "newmtl":
             finish()
             name, values = " ".join(rest), {}
+            if name not in out and len(out) >= MAX_MATERIALS:
+                raise ObjError(f"{_where(source, number)}: more than {MAX_MATERIALS:,} materials, the limit for one .mtl file")
         elif key in ("Ka", "Kd", "Ks", "Ke"):
             values[key] = _numbers(rest[:3], (3, 3), source, number, key)
         elif key in ("Ns", "d", "Tr"):
             values[key] = _numbers(rest[-1:] if key == "d" else rest, (1, 1), source, number, key)[0]
     finish()
     return out
+
+
+def _read_mtl(path: Path) -> dict[str, Material]:
+    try:
+        return parse_mtl(text_lines(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), str(path))
+    except TextError as e:
+        raise ObjError(f"{_where(str(path), e.line)}: {e}") from None
+    except OSError as e:
+        raise ObjError(f"{shown_name(path)}: cannot be read: {e.strerror or e}") from None
 
 
 def _material(values: dict) -> Material:
@@ -341,23 +429,33 @@ def _normals(p: _Parsed, positions: np.ndarray, mode: str, angle: float, source:
              warnings: list[str]) -> np.ndarray:
     """Each corner's normal, (M, 3, 3) float32: the file's (a face without them takes its
     facet normal, with a warning), the facet normals, or glm's smooth normals."""
-    vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)
+    vids = p.tri_v.reshape(-1, 3)
     facets = facet_normals(positions[vids])
     if mode == "file":
-        nids = np.array(p.tri_n, dtype=np.int64).reshape(-1, 3)
+        nids = p.tri_n.reshape(-1, 3)
         missing = (nids < 0).any(axis=1)
         out = np.repeat(facets[:, None, :], 3, axis=1)
-        if p.normals:
-            table = np.asarray(p.normals, dtype=_f32)
+        if len(p.normals):
+            table = p.normals.astype(_f32)
             out[~missing] = table[nids[~missing]]
         if missing.any():
-            line = p.tri_line[int(np.flatnonzero(missing)[0])]
-            warnings.append(f"{source}:{line}: {int(missing.sum())} triangles have no normals (v//n) although "
-                            "normals = \"file\"; they take their facet normals")
+            line = int(p.tri_line[int(np.flatnonzero(missing)[0])])
+            warnings.append(f"{shown_name(source)}:{line}: {int(missing.sum())} triangles have no normals (v//n) "
+                            "although normals = \"file\"; they take their facet normals")
         return out
     if mode == "facet":
         return np.repeat(facets[:, None, :], 3, axis=1)
     return vertex_normals(vids, facets, angle)
+
+
+def _mtl_file(folder: Path, name: str) -> tuple[Path, str | None]:
+    """The .mtl ``name`` beside the model, and why it is not read (None: it is a regular file)."""
+    mtl = folder / name
+    try:
+        what = describe(mtl)
+    except (OSError, ValueError):
+        return mtl, "no such file beside the model"
+    return mtl, None if what is None else f"is {what}, not a regular file"
 
 
 def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Material]:
@@ -366,34 +464,53 @@ def _mtl_materials(p: _Parsed, path: Path, warnings: list[str]) -> dict[str, Mat
     names = []
     for words, line in p.mtllibs:  # file names separated by spaces, or one name with spaces in it
         whole = " ".join(words)
-        names += [(whole, line)] if (path.parent / whole).is_file() else [(w, line) for w in words]
+        names += [(whole, line)] if _mtl_file(path.parent, whole)[1] is None else [(w, line) for w in words]
+    seen = set()
     for name, line in names:
-        mtl = path.parent / name
-        if not mtl.is_file():
-            warnings.append(f"{path}:{line}: mtllib {name}: no such file beside the model; "
+        if name in seen:  # each file read once
+            continue
+        seen.add(name)
+        mtl, why = _mtl_file(path.parent, name)
+        if why is not None:
+            warnings.append(f"{shown_name(path)}:{line}: mtllib {shown_name(name)}: {why}; "
                             "its faces take the object's material")
             continue
-        out.update(parse_mtl(_read_text(mtl), str(mtl)))
+        out.update(_read_mtl(mtl))
+        if len(out) > MAX_MATERIALS:
+            raise ObjError(f"{shown_name(path)}:{line}: the .mtl files define more than {MAX_MATERIALS:,} materials, "
+                           "the limit for one model")
         read = True
     if read:
-        for name in sorted({m for m in p.tri_material if m is not None} - set(out)):
+        used = {p.material_names[k] for k in np.unique(p.tri_material).tolist() if k >= 0}
+        for name in sorted(used - set(out)):
             line = p.usemtl[name]
-            warnings.append(f"{path}:{line}: usemtl {name}: no such material in the .mtl files; "
-                            "its faces take the object's material")
+            warnings.append(f"{shown_name(path)}:{line}: usemtl {shown_name(name)}: no such material in the .mtl "
+                            "files; its faces take the object's material")
     return out
+
+
+def _few(warnings: list[str]) -> tuple[str, ...]:
+    """The first :data:`MAX_WARNINGS` warnings, and how many more there are."""
+    if len(warnings) <= MAX_WARNINGS:
+        return tuple(warnings)
+    return (*warnings[:MAX_WARNINGS - 1], f"... and {len(warnings) - MAX_WARNINGS + 1:,} more warnings like these")
 
 
 def _groups(p: _Parsed, materials: dict[str, Material] | None) -> tuple[np.ndarray, tuple[ObjGroup, ...]]:
     """The draw order (triangles grouped by material, first use first) and the runs."""
-    names = [m if materials is not None and m in materials else None for m in p.tri_material]
-    first_use: dict[str | None, int] = {}
-    for name in names:
-        first_use.setdefault(name, len(first_use))
-    rank = np.array([first_use[n] for n in names])
+    known = np.array([materials is not None and name in materials for name in p.material_names] + [False])
+    ids = p.tri_material.astype(np.int64)
+    ids = np.where(known[ids], ids, -1)  # -1 (also known[-1], False): the object's own material
+    uniq, first = np.unique(ids, return_index=True)
+    by_use = uniq[np.argsort(first, kind="stable")]  # the material ids, in the order first used
+    rank_of = np.empty(len(p.material_names) + 1, dtype=np.int64)
+    rank_of[by_use] = np.arange(len(by_use))  # index -1 is the last slot
+    rank = rank_of[ids]
     order = np.argsort(rank, kind="stable")
+    counts = np.bincount(rank, minlength=len(by_use))
     groups, start = [], 0
-    for name, _ in sorted(first_use.items(), key=lambda kv: kv[1]):
-        count = int((rank == first_use[name]).sum())
+    for k, count in zip(by_use.tolist(), counts.tolist()):
+        name = None if k < 0 else p.material_names[k]
         groups.append(ObjGroup(name or "", None if name is None else materials[name], start, count))
         start += count
     return order, tuple(groups)
@@ -403,10 +520,14 @@ def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle:
               unitize_model: bool = True, materials: str = "mtl") -> ObjModel:
     """Read ``path`` and prepare it as glm does (see the module's docstring).
 
+    The file is streamed twice: once to count its lines and triangles (refused at the limits
+    before anything is built), once to read them into flat arrays.
+
     Raises
     ------
     ObjError
-        The file cannot be read, or a line is bad (``FILE:LINE: what``).
+        The file cannot be read (not a regular file, too large), or a line is bad
+        (``FILE:LINE: what``).
     """
     if normals not in NORMALS:
         raise GeometryError(f"normals must be one of {', '.join(NORMALS)}, not {normals!r}")
@@ -414,19 +535,19 @@ def build_obj(path: str | os.PathLike, normals: str = "smooth", smoothing_angle:
         raise GeometryError(f"materials must be one of {', '.join(MATERIALS)}, not {materials!r}")
     path = Path(path)
     source = str(path)
-    p = parse_obj(_read_text(path), source)
-    positions = np.asarray(p.positions, dtype=_f32)
+    p = _read_obj(path)
+    positions = p.positions.astype(_f32)
     if unitize_model:
         positions = unitize(positions)
     warnings: list[str] = []
     corner_normals = _normals(p, positions, normals, smoothing_angle, source, warnings)
     mats = _mtl_materials(p, path, warnings) if materials == "mtl" else None
     order, groups = _groups(p, mats)
-    vids = np.array(p.tri_v, dtype=np.int64).reshape(-1, 3)[order]
+    vids = p.tri_v.reshape(-1, 3)[order]
     pos = positions[vids].reshape(-1, 3)
     nrm = corner_normals[order].reshape(-1, 3)
     indices = np.arange(len(pos), dtype=np.uint32).reshape(-1, 3)
-    return ObjModel(Mesh(pos, nrm, indices, "ccw"), groups, tuple(warnings))
+    return ObjModel(Mesh(pos, nrm, indices, "ccw"), groups, _few(warnings))
 
 
 @lru_cache(maxsize=32)

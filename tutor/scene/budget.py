@@ -8,12 +8,23 @@ so that nothing the tutor reads can make it build gigabytes of meshes.
 
 from __future__ import annotations
 
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+
+from .files import TextError, text_blocks
 from .model import Object
 
 #: One object's limit: the same as ``tutor.geometry.MAX_TRIANGLES`` (a test checks).
 MAX_OBJECT_TRIANGLES = 2_000_000
 #: The whole scene's limit, all objects together.
 MAX_SCENE_TRIANGLES = 4_000_000
+
+#: Largest .obj or .mtl file read, in bytes, and its longest line.
+MAX_OBJ_BYTES = 256 * 1024 * 1024
+MAX_OBJ_LINE_BYTES = 1024 * 1024
+#: Most ``v`` (and, apart, ``vn`` and ``vt``) lines of one OBJ file: three a triangle of the largest mesh.
+MAX_OBJ_VERTICES = 3 * MAX_OBJECT_TRIANGLES
 
 #: Triangles of the shapes whose count does not depend on their arguments.
 FIXED_TRIANGLES = {
@@ -31,7 +42,7 @@ def triangles_of(shape: str, args: dict, vertices: int = 0) -> int:
     """The triangles ``mesh_for(shape, **args)`` builds (``vertices``: a triangle list's count)."""
     if shape == "triangles":
         return vertices // 3
-    if shape == "obj":  # known only once tutor.geometry reads the file, which refuses one over MAX_OBJECT_TRIANGLES
+    if shape == "obj":  # counted from the file: see object_triangles
         return 0
     if shape in FIXED_TRIANGLES:
         return FIXED_TRIANGLES[shape]
@@ -46,24 +57,108 @@ def triangles_of(shape: str, args: dict, vertices: int = 0) -> int:
     raise KeyError(f"no triangle count for shape {shape!r}")
 
 
+@dataclass(frozen=True)
+class ObjCounts:
+    """What an OBJ file holds, counted line by line: its ``v``, ``vn`` and ``vt`` lines and the
+    triangles its ``f`` lines make (a polygon of n corners: n - 2).  ``over`` names what passed
+    its limit (``"triangles"``, ``"v"``...), and ``line`` where; counting stopped there."""
+
+    v: int = 0
+    vn: int = 0
+    vt: int = 0
+    triangles: int = 0
+    over: str = ""
+    line: int = 0
+
+
+def count_obj_lines(lines, max_triangles: int = MAX_OBJECT_TRIANGLES, max_vertices: int = MAX_OBJ_VERTICES,
+                    start: ObjCounts = ObjCounts()) -> ObjCounts:
+    """:class:`ObjCounts` of ``(number, line)`` pairs (added to ``start``), stopping at the first
+    count over its limit.  Lines as the reader splits them: ``#`` starts a comment, the first word
+    is the statement."""
+    v, vn, vt, triangles = start.v, start.vn, start.vt, start.triangles
+    for number, raw in lines:
+        head = raw[:3]
+        if head[:1] == "f" and head[1:2] in (" ", "\t"):  # the common forms first: no Python object per word
+            words = (raw.split("#", 1)[0] if "#" in raw else raw).split()
+        elif head[:1] == "v" and head[1:2] in (" ", "\t"):
+            words = ("v",)
+        else:
+            words = raw.split("#", 1)[0].split()[:1]
+            if not words:
+                continue
+        key = words[0]
+        if key == "f":
+            triangles += max(len(words) - 3, 0)
+            if triangles > max_triangles:
+                return ObjCounts(v, vn, vt, triangles, "triangles", number)
+        elif key == "v":
+            v += 1
+            if v > max_vertices:
+                return ObjCounts(v, vn, vt, triangles, "v", number)
+        elif key == "vn":
+            vn += 1
+            if vn > max_vertices:
+                return ObjCounts(v, vn, vt, triangles, "vn", number)
+        elif key == "vt":
+            vt += 1
+            if vt > max_vertices:
+                return ObjCounts(v, vn, vt, triangles, "vt", number)
+    return ObjCounts(v, vn, vt, triangles)
+
+
+def count_obj_blocks(blocks, max_triangles: int = MAX_OBJECT_TRIANGLES,
+                     max_vertices: int = MAX_OBJ_VERTICES) -> ObjCounts:
+    """:func:`count_obj_lines` of ``(lines before, text)`` blocks (``tutor.scene.files.text_blocks``)."""
+    total = ObjCounts()
+    for before, text in blocks:
+        total = count_obj_lines(enumerate(text.splitlines(), before + 1), max_triangles, max_vertices, total)
+        if total.over:
+            break
+    return total
+
+
+@lru_cache(maxsize=64)
+def _count_file(path: str, stamp: tuple) -> ObjCounts:
+    return count_obj_blocks(text_blocks(path, MAX_OBJ_BYTES, MAX_OBJ_LINE_BYTES))
+
+
+def count_obj(path: str | os.PathLike) -> ObjCounts | None:
+    """The :class:`ObjCounts` of the OBJ file ``path`` (streamed, nothing built; cached until the
+    file changes), or None if it cannot be read as one (the model's reader then says why)."""
+    try:
+        st = os.stat(path)
+        return _count_file(os.path.abspath(path), (st.st_mtime_ns, st.st_size, st.st_ino))
+    except (OSError, ValueError, TextError):  # missing, not a regular file, not UTF-8, too large...
+        return None
+
+
 def object_triangles(obj: Object) -> int:
+    """The triangles ``obj`` draws; an OBJ model's counted from its file (0 if it cannot be read)."""
+    if obj.shape == "obj":
+        counts = count_obj(obj.arg_dict["path"])
+        return 0 if counts is None else counts.triangles
     return triangles_of(obj.shape, obj.arg_dict, len(obj.vertices or ()))
 
 
-def over_budget(counts: list[tuple[int, int]]) -> str | None:
+def over_budget(counts: list[tuple[int, int]], names: dict[int, str] | None = None) -> str | None:
     """Why a scene with these ``(object index, triangles)`` is too large, or None.
 
-    The reason names the total and the largest objects (``objects[3] 1,900,000``).
+    The reason names the total and the largest objects (``objects[3] 1,900,000``; with
+    ``names``, an OBJ object's file too: ``objects[3] (car.obj) 1,900,000``).
     """
     total = sum(n for _, n in counts)
     if total <= MAX_SCENE_TRIANGLES:
         return None
+    names = names or {}
     largest = sorted(counts, key=lambda c: -c[1])[:3]
-    named = ", ".join(f"objects[{i}] {n:,}" for i, n in largest)
+    named = ", ".join(f"objects[{i}]{f' ({names[i]})' if i in names else ''} {n:,}" for i, n in largest)
     return (
         f"{total:,} triangles in all is more than the limit of {MAX_SCENE_TRIANGLES:,} "
         f"(largest: {named}); lower slices/stacks/sides/rings or remove objects"
     )
 
 
-__all__ = ["FIXED_TRIANGLES", "MAX_OBJECT_TRIANGLES", "MAX_SCENE_TRIANGLES", "object_triangles", "over_budget", "triangles_of"]
+__all__ = ["FIXED_TRIANGLES", "MAX_OBJECT_TRIANGLES", "MAX_OBJ_BYTES", "MAX_OBJ_LINE_BYTES", "MAX_OBJ_VERTICES",
+           "MAX_SCENE_TRIANGLES", "ObjCounts", "count_obj", "count_obj_blocks", "count_obj_lines", "object_triangles", "over_budget",
+           "triangles_of"]

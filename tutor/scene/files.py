@@ -67,6 +67,97 @@ def read_limited(path: str | os.PathLike, limit: int) -> bytes:
         os.close(fd)
 
 
+def describe(path: str | os.PathLike) -> str | None:
+    """What is at ``path`` when it is not a regular file (``"a FIFO (named pipe)"``); None for a
+    regular file.  OSError if there is nothing (or it cannot be stat-ed)."""
+    mode = os.stat(path).st_mode
+    return None if stat.S_ISREG(mode) else _kind_of(mode)
+
+
+def open_regular(path: str | os.PathLike):
+    """``path`` open for reading in binary, only if it is a regular file: a FIFO, a device, a
+    folder or a socket is refused with OSError saying which, without waiting on it.
+
+    The type is checked on the open descriptor (opened without blocking), so a file swapped
+    for a FIFO after a stat cannot block the reader.
+    """
+    what = describe(path)  # a folder cannot be opened on Windows: say so first
+    if what is not None:
+        raise OSError(errno.EINVAL, f"is {what}, not a regular file")
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
+    try:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            raise OSError(errno.EINVAL, f"is {_kind_of(mode)}, not a regular file")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        return os.fdopen(fd, "rb")
+    except BaseException:
+        os.close(fd)
+        raise
+
+
+class TextError(ValueError):
+    """A text file that is not what :func:`text_lines` reads; ``line`` is 1-based (0: the whole file)."""
+
+    def __init__(self, line: int, message: str):
+        super().__init__(message)
+        self.line = line
+
+
+def text_blocks(path: str | os.PathLike, max_bytes: int, max_line_bytes: int):
+    """The UTF-8 text file ``path`` streamed as ``(number of lines before, text)`` blocks of whole
+    lines (about a MiB each; never the whole file in memory), a leading byte-order mark dropped.
+
+    Only a regular file is read (:func:`open_regular`).  Raises OSError (cannot be read) or
+    :class:`TextError`: more than ``max_bytes``, a line longer than ``max_line_bytes``, not UTF-8.
+    """
+    size = os.stat(path).st_size
+    if size > max_bytes:
+        raise TextError(0, f"the file is {size:,} bytes; the limit is {max_bytes:,}")
+    number, offset, done, tail = 0, 0, 0, b""  # offset: where in the file ``tail`` starts
+    with open_regular(path) as f:
+        while True:
+            block = f.read(1 << 20)
+            done += len(block)
+            if done > max_bytes:
+                raise TextError(0, f"the file is more than {max_bytes:,} bytes, the limit")
+            data = tail + block
+            cut = data.rfind(b"\n") + 1 if block else len(data)
+            chunk, tail = data[:cut], data[cut:]
+            if len(tail) > max_line_bytes:
+                raise TextError(number + 1, f"a line of more than {max_line_bytes:,} bytes, the limit")
+            if chunk:
+                try:
+                    text = chunk.decode("utf-8-sig" if offset == 0 else "utf-8")
+                except UnicodeDecodeError as e:
+                    line = number + chunk.count(b"\n", 0, e.start) + 1
+                    raise TextError(line, f"not UTF-8 text (byte {offset + e.start})") from None
+                offset += len(chunk)
+                yield number, text
+                number += len(text.splitlines()) if _ODD_BREAKS.search(text) else text.count("\n") + (not text.endswith("\n"))
+            if not block:
+                return
+
+
+#: Line breaks that ``str.splitlines`` cuts at besides "\n" and "\r\n".
+_ODD_BREAKS = re.compile("\r(?!\n)|[\x0b\x0c\x1c-\x1e\x85\u2028\u2029]")
+
+
+def text_lines(path: str | os.PathLike, max_bytes: int, max_line_bytes: int):
+    """The lines of :func:`text_blocks` as ``(number, line)``, as ``str.splitlines`` cuts them."""
+    for before, text in text_blocks(path, max_bytes, max_line_bytes):
+        for number, line in enumerate(text.splitlines(), before + 1):
+            if len(line) > max_line_bytes:
+                raise TextError(number, f"a line of more than {max_line_bytes:,} bytes, the limit")
+            yield number, line
+
+
+def has_odd_breaks(text: str) -> bool:
+    """Whether ``text`` has a line break other than "\n" and "\r\n" (a form feed, a lone "\r"...)."""
+    return _ODD_BREAKS.search(text) is not None
+
+
 def _read_stream(fd: int, limit: int, what: str) -> bytes:
     import select
 
@@ -213,4 +304,5 @@ def _fsync_directory(directory: Path) -> None:
         pass
 
 
-__all__ = ["READ_WAIT_S", "atomic_write", "read_limited", "shown_name"]
+__all__ = ["READ_WAIT_S", "TextError", "atomic_write", "describe", "open_regular", "read_limited", "shown_name", "text_blocks",
+           "text_lines", "has_odd_breaks"]

@@ -601,10 +601,25 @@ def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
         kw[key] = tuple(vals)
 
 
+def _too_large(o: Object, n: int) -> str | None:
+    """Why one object is over its limits (an OBJ file: the line where its count passed the limit), or None."""
+    if o.shape == "obj":
+        counts = budget.count_obj(o.arg_dict["path"])
+        if counts is None or not counts.over:
+            return None
+        what, limit = ("triangles", budget.MAX_OBJECT_TRIANGLES) if counts.over == "triangles" else \
+            (f"{counts.over} lines", budget.MAX_OBJ_VERTICES)
+        return f"{shown_name(o.arg_dict['path'])}:{counts.line}: more than {limit:,} {what} by this line, one model's limit"
+    if n > budget.MAX_OBJECT_TRIANGLES:
+        return f"{n:,} triangles is more than one object's limit of {budget.MAX_OBJECT_TRIANGLES:,}"
+    return None
+
+
 def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) -> tuple[Object, ...]:
     """The [[objects]], each within one object's triangle limit and all within the scene's."""
     out = []
     counts = []
+    names: dict[int, str] = {}  # the OBJ objects' file names, for the budget's message
     listed = 0  # vertices of all triangle lists
     steps = 0  # transform steps of all objects
     for i, item in enumerate(objs):
@@ -612,17 +627,20 @@ def _read_objects(r: _Reader, objs: list, scene_materials: dict[str, Material]) 
         if o is None:
             continue
         n = budget.object_triangles(o)
-        if n > budget.MAX_OBJECT_TRIANGLES:
-            r.problem(f"objects[{i}]", f"{n:,} triangles is more than one object's limit of {budget.MAX_OBJECT_TRIANGLES:,}")
+        reason = _too_large(o, n)
+        if reason is not None:
+            r.problem(f"objects[{i}]", reason)
         out.append(o)
         counts.append((i, n))
+        if o.shape == "obj":
+            names[i] = shown_name(os.path.basename(o.arg_dict["path"]))
         listed += len(o.vertices or ())
         steps += len(o.transform)
     if steps > MAX_TRANSFORM_STEPS:
         r.problem("objects", f"the objects have {steps:,} transform steps in all, more than the limit of {MAX_TRANSFORM_STEPS:,}")
     if listed > MAX_TRIANGLE_VERTICES:
         r.problem("objects", f"the triangle lists hold {listed:,} vertices in all, more than the limit of {MAX_TRIANGLE_VERTICES:,}")
-    reason = budget.over_budget(counts)
+    reason = budget.over_budget(counts, names)
     if reason is not None:
         r.problem("objects", reason)
     return tuple(out)
