@@ -17,6 +17,12 @@ work under the project's licence (no model is copied from anywhere):
 Faces are written as polygons (quads where the surface has them) so the
 tutor's reader triangulates them as glm does; no normals are written
 (the tutor computes them as glmVertexNormals does).
+
+The files are the same bytes on every machine: a vertex is shared by an exact key
+that says how it was made (a ring's index and a step, a panel's corners and
+integer weights), never by its rounded coordinates, where a last-bit difference
+between two CPUs' float kernels would merge a vertex on one and not on the other;
+the arithmetic is plain Python float64 (each sum a math.fsum), no numpy or BLAS.
 """
 from __future__ import annotations
 
@@ -26,30 +32,73 @@ import math
 import sys
 from pathlib import Path
 
-import numpy as np
-
 OUT = Path(__file__).resolve().parent.parent / "presets" / "models"
 HEADER = "# {name}: made by scripts/make_models.py (the project's own model, under the project's licence)\n"
 
 
+# --- plain float64 vectors: every sum a math.fsum, so no result depends on a CPU's kernels -------
+
+
+def add(*vs):
+    return tuple(math.fsum(c) for c in zip(*vs))
+
+
+def sub(a, b):
+    return tuple(x - y for x, y in zip(a, b))
+
+
+def scale(a, k):
+    return tuple(x * k for x in a)
+
+
+def dot(a, b):
+    return math.fsum(x * y for x, y in zip(a, b))
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def norm(a):
+    return math.sqrt(dot(a, a))
+
+
+def unit(a):
+    return scale(a, 1.0 / norm(a))
+
+
+def mean(points):
+    return tuple(math.fsum(c) / len(points) for c in zip(*points))
+
+
+def matmul(m, v):
+    return tuple(dot(row, v) for row in m)
+
+
+def combine(weighted):
+    """``sum(w * p for p, w in weighted)``, each coordinate one math.fsum."""
+    return tuple(math.fsum(w * p[i] for p, w in weighted) for i in range(3))
+
+
 class Builder:
-    """Vertices (shared where they coincide) and faces grouped by material."""
+    """Vertices (shared where their keys are equal) and faces grouped by material."""
 
     def __init__(self) -> None:
         self.vertices: list[tuple[float, float, float]] = []
-        self.index: dict[tuple, int] = {}
+        self.index: dict[object, int] = {}
         self.faces: list[tuple[str, str, list[int]]] = []  # (group, material, 1-based indices)
 
-    def vertex(self, p) -> int:
-        key = tuple(round(float(c), 6) + 0.0 for c in p)
+    def vertex(self, key, p) -> int:
+        """The vertex ``key`` (an exact key: ints and strings), at ``p`` when it is first made."""
         if key not in self.index:
-            self.vertices.append(key)
+            self.vertices.append(tuple(round(float(c), 6) + 0.0 for c in p))  # + 0.0: no "-0.000000"
             self.index[key] = len(self.vertices)
         return self.index[key]
 
-    def face(self, group: str, material: str, points) -> None:
+    def face(self, group: str, material: str, corners) -> None:
+        """A polygon of ``(key, point)`` corners."""
         ids = []
-        for i in (self.vertex(p) for p in points):  # a corner repeated (a pole of a revolution) is one corner
+        for i in (self.vertex(key, p) for key, p in corners):  # a corner repeated (a pole) is one corner
             if i not in ids:
                 ids.append(i)
         if len(ids) >= 3:
@@ -89,46 +138,56 @@ def mtl(name: str, materials: dict[str, dict[str, tuple]]) -> str:
 # --- soccer ball ---------------------------------------------------------------------
 
 
-def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
+def _icosahedron() -> tuple[list[tuple[float, float, float]], list[tuple[int, int, int]]]:
     phi = (1 + math.sqrt(5)) / 2
     v = []
     for a, b in itertools.product((-1, 1), repeat=2):
-        v += [(0, a, b * phi), (a, b * phi, 0), (b * phi, 0, a)]
-    v = np.array(v, dtype=float)
+        v += [(0.0, float(a), b * phi), (float(a), b * phi, 0.0), (b * phi, 0.0, float(a))]
     edge = 2.0
     faces = [f for f in itertools.combinations(range(12), 3)
-             if all(abs(np.linalg.norm(v[i] - v[j]) - edge) < 1e-9 for i, j in itertools.combinations(f, 2))]
+             if all(abs(norm(sub(v[i], v[j])) - edge) < 1e-9 for i, j in itertools.combinations(f, 2))]
     # turn it so that one face (a hexagon of the ball) faces +z, toward the default eye, with a
     # pentagon above it, as in Nate's picture
-    c = v[list(faces[0])].mean(axis=0)
-    c /= np.linalg.norm(c)
-    axis = np.cross(c, (0.0, 0.0, 1.0))
-    s, cos = np.linalg.norm(axis), c[2]
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]) / s
-    rot = np.diag([-1.0, -1.0, 1.0]) @ (np.eye(3) + s * k + (1 - cos) * (k @ k))  # then half a turn about z
-    return v @ rot.T, faces
+    c = unit(mean([v[i] for i in faces[0]]))
+    axis = cross(c, (0.0, 0.0, 1.0))
+    s, cos = norm(axis), c[2]
+    k = [[0.0, -axis[2] / s, axis[1] / s], [axis[2] / s, 0.0, -axis[0] / s], [-axis[1] / s, axis[0] / s, 0.0]]
+    kk = [[dot(k[i], [k[r][j] for r in range(3)]) for j in range(3)] for i in range(3)]
+    turn = [[(1.0 if i == j else 0.0) + s * k[i][j] + (1 - cos) * kk[i][j] for j in range(3)] for i in range(3)]
+    rot = [[-x for x in turn[0]], [-x for x in turn[1]], turn[2]]  # then half a turn about z
+    return [matmul(rot, p) for p in v], faces
 
 
-def _ccw(points: list[np.ndarray]) -> list[np.ndarray]:
-    """Points of a convex face on a sphere, sorted counter-clockwise seen from outside."""
-    c = np.mean(points, axis=0)
-    n = c / np.linalg.norm(c)
-    u = points[0] - c
-    u /= np.linalg.norm(u)
-    w = np.cross(n, u)
-    return sorted(points, key=lambda p: math.atan2(float((p - c) @ w), float((p - c) @ u)))
+def _ccw(corners: list) -> list:
+    """``(key, point)`` corners of a convex face on a sphere, sorted counter-clockwise seen from outside."""
+    points = [p for _, p in corners]
+    c = mean(points)
+    n = unit(c)
+    u = unit(sub(points[0], c))
+    w = cross(n, u)
+
+    def angle(kp):
+        # in (-pi, pi]: the corner opposite the first one (a hexagon's) is at pi, whichever sign the
+        # last bit of its sine has on this CPU (atan2 says -pi or pi; the ring would start there or end)
+        a = math.atan2(dot(sub(kp[1], c), w), dot(sub(kp[1], c), u))
+        return a + 2 * math.pi if a < -math.pi + 1e-9 else a
+
+    return sorted(corners, key=angle)
 
 
-def _truncated_icosahedron() -> list[tuple[str, list[np.ndarray]]]:
+def _truncated_icosahedron() -> list[tuple[str, list]]:
+    """The 32 panels: (kind, ccw corners), each corner ``(("cut", i, j), point)``: a third of
+    the way along the icosahedron's edge from vertex i to vertex j."""
     v, faces = _icosahedron()
-    edges = {tuple(sorted(e)) for f in faces for e in itertools.combinations(f, 2)}
+    edges = sorted({tuple(sorted(e)) for f in faces for e in itertools.combinations(f, 2)})
+    edge_set = set(edges)
     cut = {}
     for i, j in edges:
-        cut[(i, j)] = v[i] + (v[j] - v[i]) / 3
-        cut[(j, i)] = v[j] + (v[i] - v[j]) / 3
+        cut[(i, j)] = (("cut", i, j), add(v[i], scale(sub(v[j], v[i]), 1 / 3)))
+        cut[(j, i)] = (("cut", j, i), add(v[j], scale(sub(v[i], v[j]), 1 / 3)))
     panels = []
     for i in range(12):  # a pentagon around each icosahedron vertex
-        panels.append(("pentagon", _ccw([cut[(i, j)] for j in range(12) if tuple(sorted((i, j))) in edges])))
+        panels.append(("pentagon", _ccw([cut[(i, j)] for j in range(12) if (min(i, j), max(i, j)) in edge_set])))
     for f in faces:  # a hexagon inside each icosahedron face
         panels.append(("hexagon", _ccw([cut[(a, b)] for a in f for b in f if a != b])))
     return panels
@@ -136,21 +195,21 @@ def _truncated_icosahedron() -> list[tuple[str, list[np.ndarray]]]:
 
 def soccerball(steps: int = 4, seam: float = 0.025) -> Builder:
     b = Builder()
-    for kind, ring in _truncated_icosahedron():
-        c = np.mean(ring, axis=0)
+    for number, (kind, ring) in enumerate(_truncated_icosahedron()):
+        center = (("center", number), mean([p for _, p in ring]))
         material = "black" if kind == "pentagon" else "white"
-
-        def onto_ball(p, on_seam):
-            return p / np.linalg.norm(p) * (1.0 - seam if on_seam else 1.0)
-
         for k in range(len(ring)):
             a, e = ring[k], ring[(k + 1) % len(ring)]
             grid = {}
             for i in range(steps + 1):  # rows from the edge a-e (i = 0) to the center (i = steps)
                 for j in range(steps + 1 - i):
-                    s, t = i / steps, j / steps
-                    p = c * s + a * (1 - s - t) + e * t
-                    grid[i, j] = onto_ball(p, i == 0)
+                    weights = {}  # the point c*s + a*(1-s-t) + e*t, s = i/steps, t = j/steps: integer weights
+                    for (key, p), w in ((center, i), (a, steps - i - j), (e, j)):
+                        if w:
+                            weights[key] = (p, weights.get(key, (p, 0))[1] + w)
+                    exact = tuple(sorted((key, w) for key, (_, w) in weights.items()))
+                    p = combine([(p, w / steps) for p, w in weights.values()])
+                    grid[i, j] = (exact, scale(p, (1.0 - seam if i == 0 else 1.0) / norm(p)))  # onto the ball
             for i in range(steps):
                 for j in range(steps - i):
                     b.face(kind, material, [grid[i, j], grid[i, j + 1], grid[i + 1, j]])
@@ -163,13 +222,17 @@ def soccerball(steps: int = 4, seam: float = 0.025) -> Builder:
 
 
 def _revolve(b: Builder, group: str, material: str, profile, sides: int) -> None:
-    """Turn the (r, y) profile about y; quads ccw seen from outside, a zero radius closes to a point."""
-    for (r0, y0), (r1, y1) in zip(profile, profile[1:]):
+    """Turn the (r, y) profile about y; quads ccw seen from outside, a zero radius closes to a point.
+
+    A vertex's key: (its profile point, its step round), the step 0 where the radius is 0."""
+    def corner(n, k):
+        r, y = profile[n]
+        a = 2 * math.pi * k / sides
+        return (n, k % sides if r != 0 else 0), (r * math.cos(a), y, -r * math.sin(a))
+
+    for n in range(len(profile) - 1):
         for k in range(sides):
-            a0, a1 = 2 * math.pi * k / sides, 2 * math.pi * (k + 1) / sides
-            quad = [(r0 * math.cos(a0), y0, -r0 * math.sin(a0)), (r0 * math.cos(a1), y0, -r0 * math.sin(a1)),
-                    (r1 * math.cos(a1), y1, -r1 * math.sin(a1)), (r1 * math.cos(a0), y1, -r1 * math.sin(a0))]
-            b.face(group, material, quad)
+            b.face(group, material, [corner(n, k), corner(n, k + 1), corner(n + 1, k + 1), corner(n + 1, k)])
 
 
 def goblet() -> Builder:
@@ -186,17 +249,17 @@ def torusknot(p: int = 2, q: int = 3, segments: int = 180, sides: int = 14, tube
 
     def curve(t):
         r = 0.62 + 0.28 * math.cos(q * t)
-        return np.array([r * math.cos(p * t), r * math.sin(p * t), 0.28 * math.sin(q * t)])
+        return (r * math.cos(p * t), r * math.sin(p * t), 0.28 * math.sin(q * t))
 
     rings = []
     for i in range(segments):
         t = 2 * math.pi * i / segments
-        c, d = curve(t), curve(t + 1e-4) - curve(t - 1e-4)
-        tangent = d / np.linalg.norm(d)
-        normal = np.cross(tangent, (0.0, 0.0, 1.0))
-        normal /= np.linalg.norm(normal)
-        binormal = np.cross(tangent, normal)
-        rings.append([c + tube * (math.cos(2 * math.pi * k / sides) * normal + math.sin(2 * math.pi * k / sides) * binormal)
+        c = curve(t)
+        tangent = unit(sub(curve(t + 1e-4), curve(t - 1e-4)))
+        normal = unit(cross(tangent, (0.0, 0.0, 1.0)))
+        binormal = cross(tangent, normal)
+        rings.append([((i, k), combine([(c, 1.0), (normal, tube * math.cos(2 * math.pi * k / sides)),
+                                         (binormal, tube * math.sin(2 * math.pi * k / sides))]))
                       for k in range(sides)])
     for i in range(segments):
         r0, r1 = rings[i], rings[(i + 1) % segments]
@@ -207,7 +270,7 @@ def torusknot(p: int = 2, q: int = 3, segments: int = 180, sides: int = 14, tube
 
 
 def _loft(b: Builder, group: str, material: str, sections) -> None:
-    """Quads between closed cross sections along x (each a list of points), capped at both ends."""
+    """Quads between closed cross sections along x (each a list of corners), capped at both ends."""
     for s0, s1 in zip(sections, sections[1:]):
         n = len(s0)
         for k in range(n):
@@ -216,24 +279,30 @@ def _loft(b: Builder, group: str, material: str, sections) -> None:
     b.face(group, material, list(sections[-1]))
 
 
+def _literal(points) -> list:
+    """Corners written as numbers in this file: each its own exact key."""
+    return [(("at", *p), p) for p in points]
+
+
 def fish() -> Builder:
     b = Builder()
     sides = 10
     sections = []
-    for x, h, w in ((-0.62, 0.05, 0.03), (-0.5, 0.16, 0.08), (-0.25, 0.3, 0.15), (0.05, 0.36, 0.18),
-                    (0.35, 0.3, 0.15), (0.6, 0.17, 0.1), (0.78, 0.05, 0.04)):
-        sections.append([(x, h * math.sin(2 * math.pi * k / sides), w * math.cos(2 * math.pi * k / sides))
+    for n, (x, h, w) in enumerate(((-0.62, 0.05, 0.03), (-0.5, 0.16, 0.08), (-0.25, 0.3, 0.15), (0.05, 0.36, 0.18),
+                                   (0.35, 0.3, 0.15), (0.6, 0.17, 0.1), (0.78, 0.05, 0.04))):
+        sections.append([(("body", n, k), (x, h * math.sin(2 * math.pi * k / sides), w * math.cos(2 * math.pi * k / sides)))
                          for k in range(sides)])
     _loft(b, "body", "scales", sections[::-1])
     for z in (0.012, -0.012):  # the tail, and the dorsal fin: thin plates, both sides
-        tail = [(-0.6, 0.0, z), (-1.0, 0.38, z), (-0.88, 0.0, z), (-1.0, -0.38, z)]
-        fin = [(-0.15, 0.28, z), (0.15, 0.33, z), (-0.25, 0.55, z)]
+        tail = _literal([(-0.6, 0.0, z), (-1.0, 0.38, z), (-0.88, 0.0, z), (-1.0, -0.38, z)])
+        fin = _literal([(-0.15, 0.28, z), (0.15, 0.33, z), (-0.25, 0.55, z)])
         for part in (tail, fin):
             b.face("fins", "fins", part if z > 0 else flip(part))
     for side in (1, -1):  # the eyes: small pyramids on each flank
         cx, cy, cz = 0.5, 0.07, side * 0.125
-        ring = [(cx + 0.04 * math.cos(a), cy + 0.04 * math.sin(a), cz) for a in np.linspace(0, 2 * math.pi, 7)[:-1]]
-        tip = (cx, cy, cz + side * 0.03)
+        ring = [(("eye", side, k), (cx + 0.04 * math.cos(2 * math.pi * k / 6), cy + 0.04 * math.sin(2 * math.pi * k / 6), cz))
+                for k in range(6)]
+        tip = (("eye tip", side), (cx, cy, cz + side * 0.03))
         for k in range(6):
             tri = [ring[k], ring[(k + 1) % 6], tip]
             b.face("eyes", "eye", tri if side > 0 else flip(tri))
@@ -245,17 +314,17 @@ def car() -> Builder:
     profile = [(-1.0, -0.25), (1.0, -0.25), (1.0, 0.05), (0.92, 0.12), (0.35, 0.16), (0.15, 0.42), (-0.45, 0.44),
                (-0.72, 0.16), (-1.0, 0.12)]  # side view (x, y), counter-clockwise
     half = 0.42
-    sides = [[(x, y, z) for x, y in profile] for z in (half, -half)]
+    sides = [_literal([(x, y, z) for x, y in profile]) for z in (half, -half)]
     b.face("body", "paint", sides[0])  # the profile is star-shaped from its first corner, (-1, -0.25)
     b.face("body", "paint", flip(sides[1]))
     n = len(profile)
     for k in range(n):
         quad = [sides[0][(k + 1) % n], sides[0][k], sides[1][k], sides[1][(k + 1) % n]]
         b.face("body", "glass" if k in (4, 5, 6) else "paint", quad)
-    for x, z in itertools.product((-0.62, 0.62), (half + 0.005, -half - 0.09)):
-        ring = [(x + 0.22 * math.cos(a), -0.25 + 0.22 * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 17)[:-1]]
-        front = [(px, py, z + 0.085) for px, py in ring]
-        back = [(px, py, z) for px, py in ring]
+    for wheel, (x, z) in enumerate(itertools.product((-0.62, 0.62), (half + 0.005, -half - 0.09))):
+        ring = [(x + 0.22 * math.cos(2 * math.pi * k / 16), -0.25 + 0.22 * math.sin(2 * math.pi * k / 16)) for k in range(16)]
+        front = [(("wheel", wheel, "front", k), (px, py, z + 0.085)) for k, (px, py) in enumerate(ring)]
+        back = [(("wheel", wheel, "back", k), (px, py, z)) for k, (px, py) in enumerate(ring)]
         b.face("wheels", "tire", front)
         b.face("wheels", "tire", flip(back))
         for k in range(16):
@@ -291,16 +360,18 @@ def files() -> dict[str, str]:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="compare with presets/models/ instead of writing")
+    parser.add_argument("--out", type=Path, default=OUT, help="the folder (default: presets/models)")
     args = parser.parse_args(argv)
     made = files()
-    if args.check:
-        stale = [n for n, text in made.items() if not (OUT / n).is_file() or (OUT / n).read_text() != text]
-        print("presets/models/ is up to date" if not stale else f"out of date: {', '.join(stale)}")
+    out = args.out
+    if args.check:  # byte for byte
+        stale = [n for n, text in made.items() if not (out / n).is_file() or (out / n).read_bytes() != text.encode()]
+        print(f"{'presets/models' if out == OUT else out}/ is up to date" if not stale else f"out of date: {', '.join(stale)}")
         return 1 if stale else 0
-    OUT.mkdir(parents=True, exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     for name, text in made.items():
-        (OUT / name).write_text(text, newline="\n")
-    print(f"wrote {len(made)} files to {OUT.relative_to(OUT.parent.parent)}")
+        (out / name).write_bytes(text.encode())
+    print(f"wrote {len(made)} files to {out}")
     return 0
 
 

@@ -4,8 +4,10 @@ program under Mesa."""
 
 from __future__ import annotations
 
+import ast
 import dataclasses
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -279,8 +281,53 @@ def test_at_least_five_models_ship_and_the_script_made_them():
     for _, path in shipped_models():
         assert path.with_suffix(".mtl").is_file()
         assert "made by scripts/make_models.py" in path.read_text().splitlines()[0]
-    r = subprocess.run([sys.executable, "scripts/make_models.py", "--check"], cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
+
+
+#: The CPU features and libraries a float result could depend on, each turned another way (issue 24:
+#: the soccer ball was out of date on another machine: a vertex merged by a key rounded to 6 decimals).
+MACHINES = {"native": {}, "no X86_V3 kernels": {"NPY_DISABLE_CPU_FEATURES": "X86_V3"},
+            "OpenBLAS as a Prescott, one thread": {"OPENBLAS_CORETYPE": "Prescott", "OPENBLAS_NUM_THREADS": "1",
+                                                  "OMP_NUM_THREADS": "1"},
+            "another hash seed": {"PYTHONHASHSEED": "12345"}}
+
+
+@pytest.mark.parametrize("machine", list(MACHINES))
+def test_make_models_writes_the_committed_bytes_on_every_cpu(machine):
+    env = {**os.environ, **MACHINES[machine]}
+    r = subprocess.run([sys.executable, "scripts/make_models.py", "--check"], cwd=ROOT, capture_output=True, text=True,
+                       env=env, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "presets/models/ is up to date", r.stdout + r.stderr
+
+
+def test_make_models_check_fails_on_one_changed_byte(tmp_path):
+    run = [sys.executable, "scripts/make_models.py", "--out", str(tmp_path)]
+    assert subprocess.run(run, cwd=ROOT, capture_output=True, timeout=120).returncode == 0
+    path = tmp_path / "soccerball.obj"
+    assert path.read_bytes() == (obj.models_dir() / "soccerball.obj").read_bytes()
+    data = bytearray(path.read_bytes())
+    data[-3] ^= 1
+    path.write_bytes(bytes(data))
+    r = subprocess.run([*run, "--check"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1 and r.stdout.strip() == "out of date: soccerball.obj", r.stdout
+
+
+def test_make_models_uses_no_float_kernels_and_merges_vertices_by_exact_keys():
+    """No numpy (its SIMD kernels and BLAS differ between CPUs); a vertex is shared by the key it
+    was made with, so two copies of one point that differ in the last bit are still one vertex."""
+    tree = ast.parse((ROOT / "scripts" / "make_models.py").read_text())
+    imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+    assert not imported & {"numpy", "scipy"}, imported
+    sys.path.insert(0, str(ROOT / "scripts"))
+    try:
+        import make_models
+    finally:
+        sys.path.remove(str(ROOT / "scripts"))
+    b = make_models.Builder()
+    x = 0.1234565  # on the boundary of round(x, 6): one ulp decides, as between two CPUs
+    b.face("g", "m", [(("a",), (x, 0, 0)), (("b",), (1, 0, 0)), (("c",), (0, 1, 0))])
+    b.face("g", "m", [(("a",), (math.nextafter(x, 1), 0, 0)), (("c",), (0, 1, 0)), (("d",), (0, 0, 1))])
+    assert len(b.vertices) == 4 and b.faces[1][2][0] == b.faces[0][2][0]
 
 
 def test_soccer_ball_has_black_pentagons_and_white_hexagons():
