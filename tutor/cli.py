@@ -9,11 +9,14 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .cliargs import Parser, parse_size
+from .cliargs import Parser, int_arg, parse_size
 
+
+#: The most frames a `--frames N` replay draws.
+MAX_FRAMES = 1_000_000
 
 #: Options whose value may start with "-" (``--size -5x5`` is a bad size, not a missing one).
-_VALUE_OPTIONS = ("--size", "--frames")
+_VALUE_OPTIONS = ("--size", "--frames", "--per-field", "--seed")
 
 
 def _join_option_values(argv: list[str]) -> list[str]:
@@ -236,9 +239,6 @@ def _cmd_open(args: argparse.Namespace) -> int:
     if args.stats and args.frames is None:
         print("tutor: --stats needs --frames N", file=sys.stderr)
         return 1
-    if args.frames is not None and args.frames < 1:
-        print("tutor: --frames must be at least 1", file=sys.stderr)
-        return 1
     return run(args.scene, frames=args.frames, stats=args.stats, lang=args.lang)
 
 
@@ -249,12 +249,16 @@ def _cmd_lesson(args: argparse.Namespace) -> int:
         return commands.list_lessons()
     from .lessons.catalog import LESSONS
 
-    if not args.what.isdigit() or not 1 <= int(args.what) <= len(LESSONS):
-        print(f"tutor lesson: {args.what!r} is not 'list' or a lesson number 1..{len(LESSONS)}", file=sys.stderr)
+    from .scene.numtext import NumberTextError, parse_int
+
+    try:
+        number = parse_int(args.what, 1, len(LESSONS))
+    except NumberTextError as e:
+        print(f"tutor lesson: {e}, or 'list'", file=sys.stderr)
         return 1
     from .app import run
 
-    return run(lesson=int(args.what))
+    return run(lesson=number)
 
 
 def _cmd_exercise(args: argparse.Namespace) -> int:
@@ -271,7 +275,7 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
 
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
-    c.add_argument("--frames", type=int, default=None, metavar="N",
+    c.add_argument("--frames", type=int_arg(1, MAX_FRAMES), default=None, metavar="N",
                    help="replay a scripted drag for N frames at 1280x800 and print frame times and their "
                         "ratios to the same window showing nothing (the floor), then exit")
     c.add_argument("--stats", action="store_true",
@@ -327,8 +331,8 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("exercise", help="list the exercises; check NAME SCENE...: grade saved scenes (exit 1 on a fail)")
     c.add_argument("what", choices=["list", "check", "measure"])
     c.add_argument("args", nargs="*", metavar="NAME SCENE")
-    c.add_argument("--per-field", type=int, default=2, help="measure: perturbations of each editable value")
-    c.add_argument("--seed", type=int, default=16, help="measure: the random seed")
+    c.add_argument("--per-field", type=int_arg(1, 100), default=2, help="measure: perturbations of each editable value (1..100)")
+    c.add_argument("--seed", type=int_arg(0, 2**32 - 1), default=16, help="measure: the random seed (0..4294967295)")
     c.set_defaults(func=_cmd_exercise)
     return p
 

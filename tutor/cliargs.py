@@ -24,16 +24,33 @@ class Parser(argparse.ArgumentParser):
         raise SystemExit(1)
 
 
+def int_arg(lo: int, hi: int):
+    """An argparse ``type`` for a whole number within ``lo..hi``: any other text (``²``, 5,000
+    digits, ``1.5``) is one line naming it and the range, never a traceback."""
+    from .scene.numtext import NumberTextError, parse_int
+
+    def parse(text: str) -> int:
+        try:
+            return parse_int(text, lo, hi)
+        except NumberTextError as e:
+            raise argparse.ArgumentTypeError(str(e)) from None
+
+    parse.__name__ = f"whole number {lo}..{hi}"  # argparse names the type in some messages
+    return parse
+
+
 def parse_size(text: str) -> tuple[int, int]:
     """``"800x600"`` -> ``(800, 600)``; each within 1..16384 and at most 4096 x 4096 pixels, else an ArgumentTypeError saying so."""
     from .scene.io import MAX_PIXELS, MAX_SIZE
+    from .scene.numtext import NumberTextError, parse_int, shown
 
+    parts = text.lower().split("x")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not WIDTHxHEIGHT (e.g. 800x600)")
     try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT (e.g. 800x600)") from None
-    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
-        raise argparse.ArgumentTypeError(f"{text!r}: width and height must be within 1..{MAX_SIZE}")
+        w, h = (parse_int(x, 1, MAX_SIZE) for x in parts)
+    except NumberTextError as e:
+        raise argparse.ArgumentTypeError(f"{shown(text)}: width and height must be within 1..{MAX_SIZE} ({e})") from None
     if w * h > MAX_PIXELS:
         raise argparse.ArgumentTypeError(f"{text!r} is {w * h:,} pixels, more than the limit of {MAX_PIXELS:,} (4096 x 4096)")
     return w, h

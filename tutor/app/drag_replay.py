@@ -36,6 +36,7 @@ import numpy as np
 
 from .. import i18n
 from ..scene import Material, Scene, get_path
+from ..scene.numtext import parse_float, parse_int
 from . import fonts
 from .state import Edit
 
@@ -61,9 +62,9 @@ def process_age() -> float | None:
     """Seconds since this process started (Linux's /proc), None where that cannot be read."""
     try:
         with open("/proc/self/stat", "rb") as f:
-            start_ticks = int(f.read().rsplit(b")", 1)[1].split()[19])
+            start_ticks = parse_int(f.read().rsplit(b")", 1)[1].split()[19].decode("ascii", "replace"))
         with open("/proc/uptime", "rb") as f:
-            uptime = float(f.read().split()[0])
+            uptime = parse_float(f.read().split()[0].decode("ascii", "replace"))
     except (OSError, ValueError, IndexError):
         return None
     return uptime - start_ticks / os.sysconf("SC_CLK_TCK")

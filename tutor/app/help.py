@@ -13,6 +13,7 @@ import re
 
 from ..i18n import N_, _
 from ..scene import fields
+from ..scene.numtext import parse_int
 from ..scene.model import SHAPE_ARG_INFO, Scene, Transform, default_light_color
 
 _COMPONENT = (N_("red"), N_("green"), N_("blue"), N_("alpha"))
@@ -53,7 +54,7 @@ def _value_text(value) -> str:
 
 def _light_id(path: str) -> int | None:
     m = re.match(r"^lights\[(\d+)\]", path)
-    return int(m.group(1)) if m else None
+    return parse_int(m.group(1)) if m else None
 
 
 def default_text(info: fields.FieldInfo, default, comp: int | None = None) -> str:

@@ -246,23 +246,25 @@ def report_pareto(rows: list[dict], out=None) -> list[tuple[dict, bool, dict, fl
 
 
 def _levels(text: str) -> tuple[int, ...]:
+    from ..scene.numtext import NumberTextError, parse_int, shown
+
+    parts = text.split(",")
+    if len(parts) > 64:
+        raise argparse.ArgumentTypeError(f"{len(parts):,} levels; at most 64")
     try:
-        out = tuple(int(x) for x in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of levels") from None
-    if not out or any(not 3 <= n <= 1024 for n in out):
-        raise argparse.ArgumentTypeError("levels must be within 3..1024")
-    return out
+        return tuple(parse_int(x, 3, 1024) for x in parts)
+    except NumberTextError as e:
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not a comma-separated list of levels within 3..1024 ({e})") from None
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cliargs import Parser, parse_size
+    from ..cliargs import Parser, int_arg, parse_size
     from .speed import TUNABLES
 
     ap = Parser(prog="tutor bench accuracy", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files (default: shiny-sphere)")
     ap.add_argument("--levels", type=_levels, default=DEFAULT_LEVELS, help="tessellation levels (slices), e.g. 4,8,16")
-    ap.add_argument("--frames", type=int, default=30, help="frames per setting (median; default 30)")
+    ap.add_argument("--frames", type=int_arg(1, 10_000), default=30, help="frames per setting (median; 1..10,000; default 30)")
     ap.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH")
     ap.add_argument("--csv", type=Path, default=Path("accuracy.csv"), metavar="OUT.csv")
     ap.add_argument("--png", type=Path, default=Path("accuracy.png"), metavar="OUT.png")
@@ -270,8 +272,6 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--convergence", action="store_true", help="also print per-pixel shading's convergence to the truth")
     ap.add_argument("--no-tunables", action="store_true", help="do not re-run with GLIBC_TUNABLES set")
     args = ap.parse_args(argv)
-    if args.frames < 1:
-        ap.error("--frames must be at least 1")
     if not args.no_tunables and not os.environ.get("GLIBC_TUNABLES"):
         env = {**os.environ, "GLIBC_TUNABLES": TUNABLES}
         cmd = [sys.executable, "-m", "tutor.bench.accuracy", *(argv if argv is not None else sys.argv[1:])]

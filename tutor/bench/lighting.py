@@ -26,11 +26,11 @@ def heavy_scene() -> Scene:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cliargs import Parser
+    from ..cliargs import Parser, int_arg
 
     ap = Parser(prog="tutor bench lighting", description=__doc__.splitlines()[0])
-    ap.add_argument("--vertices", type=int, default=1_000_000)
-    ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--vertices", type=int_arg(1, 2_000_000), default=1_000_000, help="1..2,000,000 (default 1,000,000)")
+    ap.add_argument("--repeat", type=int_arg(1, 100), default=7, help="1..100 (default 7)")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(0)
     n = args.vertices

@@ -205,11 +205,11 @@ def run(frames: int, size: tuple[int, int], names: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cliargs import Parser, parse_size
+    from ..cliargs import Parser, int_arg, parse_size
 
     ap = Parser(prog="tutor bench speed", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or files; stress64, stress256")
-    ap.add_argument("--frames", type=int, default=200)
+    ap.add_argument("--frames", type=int_arg(1, 100_000), default=200, help="1..100,000 (default 200)")
     ap.add_argument("--size", type=parse_size, default=(800, 600))
     ap.add_argument("--no-tunables", action="store_true", help="do not re-run with GLIBC_TUNABLES set")
     args = ap.parse_args(argv)

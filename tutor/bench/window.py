@@ -16,7 +16,6 @@ that gave them.  With no display it starts its own Xvfb when one is installed.
 
 from __future__ import annotations
 
-import argparse
 import os
 import re
 import shutil
@@ -130,13 +129,14 @@ def run(names: list[str], frames: int, repeats: int, env: dict) -> int:
 def main(argv: list[str] | None = None) -> int:
     from ..scene import presets
 
-    ap = argparse.ArgumentParser(prog="tutor bench window", description=__doc__.splitlines()[0])
+    from ..cliargs import Parser, int_arg
+
+    ap = Parser(prog="tutor bench window", description=__doc__.splitlines()[0])
     ap.add_argument("scenes", nargs="*", metavar="SCENE", help="preset names or scene files (default: every preset)")
-    ap.add_argument("--frames", type=int, default=150, help="drag frames a run (default 150)")
-    ap.add_argument("--runs", type=int, default=3, help="runs of each scene; the table shows their medians (default 3)")
+    ap.add_argument("--frames", type=int_arg(1, 100_000), default=150, help="drag frames a run (1..100,000; default 150)")
+    ap.add_argument("--runs", type=int_arg(1, 100), default=3,
+                    help="runs of each scene; the table shows their medians (1..100; default 3)")
     args = ap.parse_args(argv)
-    if args.frames < 1 or args.runs < 1:
-        ap.error("--frames and --runs must be at least 1")
     env = dict(os.environ)
     xvfb = None
     if not (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")):

@@ -23,6 +23,7 @@ from pycparser import c_ast, c_parser
 
 from ..scene.io import scene_from_dict, scene_to_dict
 from ..scene.model import Scene
+from ..scene.numtext import parse_int
 from . import libc
 from .build import build
 from .errors import CImportError
@@ -78,8 +79,8 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
         return parser.parse(text, filename=shown)
     except c_parser.ParseError as e:
         parts = str(e).split(":", 3)
-        if len(parts) == 4 and parts[1].isdigit():
-            line, what = int(parts[1]), parts[3].strip()
+        if len(parts) == 4 and parts[1].isascii() and parts[1].isdigit() and len(parts[1]) < 20:
+            line, what = parse_int(parts[1]), parts[3].strip()
         else:
             line, what = _parse_position(parser, raw), str(e).rsplit(": ", 1)[-1]
         what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
@@ -142,7 +143,8 @@ def _checked(scene: Scene, gl: GL, shown: str) -> Scene:
         return again
     first = problems[0]
     m = re.match(r"objects\[(\d+)\]", first.path)
-    line = gl.draws[int(m.group(1))].line if m and int(m.group(1)) < len(gl.draws) else 0
+    index = parse_int(m.group(1)) if m else len(gl.draws)  # a path the scene reader wrote: objects[3]
+    line = gl.draws[index].line if index < len(gl.draws) else 0
     raise CImportError(shown, line, f"the scene cannot hold this: {first}")
 
 

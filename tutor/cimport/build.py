@@ -47,7 +47,7 @@ PER_PIXEL_MARK = 'The scene asks for per-pixel lighting (shading = "per-pixel"),
 def num(x):
     """A number for the scene: a C float as the shortest decimal that is that float (``0.1f`` -> 0.1)."""
     if isinstance(x, F32):
-        return float(str(np.float32(x)))
+        return float(str(np.float32(x)))  # own text: numpy's shortest decimal of a float32
     return float(x)
 
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..scene.fields import described, info
+from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
@@ -28,7 +29,7 @@ def _read_enums() -> dict[str, int]:
     out: dict[str, int] = {}
     for header in ("GL/gl.h", "GL/glu.h", "GL/glut.h"):
         for m in re.finditer(r"^#define (\w+) (0x[0-9A-Fa-f]+|\d+)$", (INCLUDE_DIR / header).read_text(), re.M):
-            out[m.group(1)] = int(m.group(2), 0)
+            out[m.group(1)] = parse_c_uint(m.group(2))
     return out
 
 
@@ -499,7 +500,7 @@ class GL:
     # -- current color and normal ------------------------------------------------------------
     def vertex_attribute(self, name: str, args: list, line: int):
         m = re.fullmatch(r"gl(Color|Normal|Vertex)([234])(b|s|i|f|d|ub|us|ui)(v?)", name)
-        what, n, t, v = m.group(1), int(m.group(2)), m.group(3), m.group(4)
+        what, n, t, v = m.group(1), "234".index(m.group(2)) + 2, m.group(3), m.group(4)
         values = self.vector(args[0], n, name) if v else [self.number(a, name) for a in args]
         if len(values) != n:
             raise EvalError(f"takes {n} arguments")

@@ -18,6 +18,7 @@ import re
 
 from pycparser import c_ast
 
+from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
@@ -685,10 +686,13 @@ def constant(ctype: str, text: str, fail):
         m = _INT.fullmatch(text)
         if m is None:
             raise fail(f"the constant {text} is not followed")
-        return int(m.group(1), 0) if not re.fullmatch(r"0[0-7]+", m.group(1)) else int(m.group(1), 8)
+        try:
+            return parse_c_uint(m.group(1))
+        except NumberTextError as e:
+            raise fail(f"the constant {shown(text)}: {e}") from None
     t = text.rstrip("fFlL")
     try:
-        value = float.fromhex(t) if t.lower().startswith("0x") else float(t)
+        value = float.fromhex(t) if t.lower().startswith("0x") else parse_float(t, finite=False)
     except ValueError:
         raise fail(f"the constant {text} is not followed") from None
     return f32(value) if text[-1] in "fF" else value

@@ -17,6 +17,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
+from ..scene.numtext import NumberTextError, parse_int
 from .errors import CImportError
 
 INCLUDE_DIR = Path(__file__).resolve().parent / "include"
@@ -145,6 +146,9 @@ def _cpp_error(stderr: str, marker: str) -> tuple[int, str]:
     for line in stderr.splitlines():
         m = re.match(r"(?:.*?):(\d+):(?:\d+:)?\s*(?:fatal )?error:\s*(.*)", line)
         if m:
-            return int(m.group(1)), m.group(2).strip()
+            try:
+                return parse_int(m.group(1)), m.group(2).strip()
+            except NumberTextError:  # a line number of 40 digits or more: no line
+                return 0, m.group(2).strip()
     first = stderr.strip().splitlines()
     return 0, "the preprocessor failed: " + (first[0] if first else "no message")

@@ -65,7 +65,7 @@ def c_double(x: float) -> str:
         f = np.float32(x)
     if float(f) == x:
         short = str(f)
-        if len(short) < len(s) and np.float32(float(short)) == f:  # strtod, then the cast GL makes
+        if len(short) < len(s) and np.float32(float(short)) == f:  # own text (numpy's); strtod, then the cast GL makes
             s = short
     if "e" not in s and "." not in s:
         s += ".0"

@@ -31,6 +31,7 @@ from ..scene import Scene, get_path, set_path
 from ..scene.fields import resolve
 from ..scene.model import SHAPE_ARG_INFO
 from ..scene.numbers import as_float32
+from ..scene.numtext import parse_int
 from ..steps import finish
 from .scoring import Painter, differs, score_size
 
@@ -106,7 +107,7 @@ def gl_name(path: str) -> str:
         return path
     name = info.gl
     if info.kind in ("color", "vec3", "vec4") and path.endswith("]"):
-        i = int(path.rsplit("[", 1)[1][:-1])
+        i = parse_int(path.rsplit("[", 1)[1][:-1])
         comp = ("r", "g", "b", "a") if info.kind == "color" else ("x", "y", "z", "w")
         name += f" {comp[i]}"
     return name

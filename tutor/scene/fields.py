@@ -29,6 +29,8 @@ import typing
 from dataclasses import dataclass
 from typing import Any
 
+from .numtext import parse_int
+
 # The kinds of value a field holds, and so which widget, reader and writer it gets.
 KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "choice", "text")
 VECTOR_SIZES = {"color": (3, 4), "vec3": (3,), "vec4": (4,), "vec6": (6,)}
@@ -59,10 +61,10 @@ def shortest_decimal(x: float) -> float:
     # to it; when one does, "%.6g" (trailing zeros dropped) finds it, and it may be shorter.
     # A subnormal holds fewer digits: try them all.
     for digits in (6, 7, 8) if abs(target) >= FLOAT32_MIN_NORMAL else range(1, 9):
-        candidate = float(f"{target:.{digits}g}")
+        candidate = float(f"{target:.{digits}g}")  # own text: a float32 printed here
         if to_float32(candidate) == target:
             return candidate
-    return float(f"{target:.9g}")  # 9 significant digits always give a float32 back
+    return float(f"{target:.9g}")  # own text: 9 significant digits always give a float32 back
 
 
 def N_(message: str) -> str:
@@ -349,7 +351,7 @@ def resolve(root: type, path: str, extra: dict[str, FieldInfo] | None = None) ->
             raise KeyError(path)
         name, idx = m.group(1), m.group(2)
         if k == len(parts) - 1:
-            comp = int(idx.rsplit("[", 1)[1][:-1]) if idx and _is_vector_field(cls, name) else None
+            comp = parse_int(idx.rsplit("[", 1)[1][:-1]) if idx and _is_vector_field(cls, name) else None
             try:
                 return cls, name, info(cls, name), comp
             except KeyError:

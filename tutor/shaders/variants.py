@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..lighting.equation import MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
 from ..scene import Scene
+from ..scene.numtext import NumberTextError, parse_int
 from .layout import glsl_declaration
 
 SHADER_DIR = Path(__file__).resolve().parent
@@ -182,7 +183,10 @@ def explain_compile_error(source: str, log: str, context: int = 2) -> str:
     out = [log.strip()]
     seen = set()
     for m in _LOCATION.finditer(log):
-        n = int(m.group(2))
+        try:
+            n = parse_int(m.group(2))
+        except NumberTextError:  # a line number of 40 digits or more: no line of ours
+            continue
         if n in seen or not (1 <= n <= len(lines)):
             continue
         seen.add(n)
