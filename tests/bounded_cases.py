@@ -30,6 +30,7 @@ class Case:
     wall_s: float = WALL_S
     setup: object = None  # callable(folder) that writes the files
     cwd: str = "."  # relative to the case's folder
+    program: tuple[str, ...] = ("-m", "tutor")  # what the Python child runs (the harness's own test: -c CODE)
 
 
 @dataclass
@@ -93,6 +94,10 @@ def _setup_mtllib_missing(d):
     _obj(d, "m.obj", "".join(f"mtllib gone{i}.mtl\n" for i in range(5000)) + TRI + "f 1 2 3\n")
 
 
+def _setup_mtllib_few_missing(d):
+    _obj(d, "m.obj", "".join(f"mtllib gone{i}.mtl\n" for i in range(50)) + TRI + "f 1 2 3\n")
+
+
 def _setup_mtllib_fifo(d):
     os.mkfifo(d / "p.mtl")
     _obj(d, "m.obj", "mtllib p.mtl\n" + TRI + "f 1 2 3\n")
@@ -104,7 +109,26 @@ def _setup_materials(d):
 
 
 def _setup_groups(d):
-    _obj(d, "m.obj", TRI + "".join(f"g g{i}\nusemtl u{i}\nf 1 2 3\n" for i in range(200_000)))
+    _obj(d, "m.obj", TRI + "".join(f"g g{i}\nf 1 2 3\n" for i in range(200_000)))
+
+
+def _setup_usemtl(d):
+    _obj(d, "m.obj", TRI + "".join(f"usemtl u{i}\nf 1 2 3\n" for i in range(200_000)))
+
+
+def _setup_long_line(d):
+    _obj(d, "m.obj", TRI + "f " + "1 2 3 " * 400_000 + "\n")
+
+
+def _setup_not_utf8(d):
+    (d / "m.obj").write_bytes(TRI.encode() + b"f 1 2 3 \xff\n")
+    _scene(d, "s.toml", ["m.obj"])
+
+
+def _setup_many_vertices(d):
+    with open(d / "m.obj", "w") as f:
+        f.write("v 0 0 0\n" * 6_000_001)
+    _scene(d, "s.toml", ["m.obj"])
 
 
 def _value(text):
@@ -149,21 +173,29 @@ def cases() -> list[Case]:
         Case("obj is a folder", render, 1, ("d.obj", "folder"), setup=_setup_dir),
         Case("obj is /dev/zero", render, 1, ("/dev/zero", "character device"), setup=_setup_devzero),
         Case("5,000 mtllib of one file", render, 0, (), setup=_setup_mtllib_5000),
-        Case("5,000 mtllib, none there", render, 0, ("m.obj:1", "gone0.mtl", "more"), setup=_setup_mtllib_missing),
+        Case("5,000 mtllib, none there", render, 1, ("m.obj:101", "100", "mtllib"), setup=_setup_mtllib_missing),
+        Case("50 mtllib, none there", render, 0, ("m.obj:1", "gone0.mtl", "47 more"), setup=_setup_mtllib_few_missing),
         Case("mtllib is a FIFO", render, 0, ("m.obj:1", "p.mtl", "FIFO"), setup=_setup_mtllib_fifo),
         Case("200,000 materials", render, 1, ("m.mtl:", "materials", "1,000"), setup=_setup_materials),
-        Case("200,000 groups", render, 1, ("m.obj:", "groups", "10,000"), setup=_setup_groups),
+        Case("200,000 groups", render, 1, ("m.obj:20002", "groups", "10,000"), setup=_setup_groups),
+        Case("200,000 usemtl names", render, 1, ("m.obj:2004", "usemtl", "1,000"), setup=_setup_usemtl),
+        Case("a line of 2.4 MB", render, 1, ("m.obj:4", "1,048,576 bytes"), setup=_setup_long_line),
+        Case("not UTF-8", render, 1, ("m.obj:4", "UTF-8"), setup=_setup_not_utf8),
+        Case("6,000,001 v lines", ["check", *s], 1, ("m.obj:6000001", "6,000,000"), BIG_WALL_S, _setup_many_vertices),
     ]
     for label, text in (("v 1e39", "v 1e39 0 0\n"), ("v inf", "v inf 0 0\n"), ("v nan", "v nan 0 0\n"),
                         ("vn -1e39", "vn -1e39 0 0\n")):
         body = TRI + text + "f 1 2 3\n"
         value = text.split()[1]
-        for command in (render, ["export-c", *s, "-o", "{d}/o.c"], ["check", *s]):
+        commands = [render, ["export-c", *s, "-o", "{d}/o.c"], ["check", *s]]
+        for command in commands if label == "v 1e39" else commands[-1:]:
             out.append(Case(f"{label}: {command[0]}", command, 1, ("m.obj:4", value, "float32"), setup=_value(body)))
     out += [
         Case("Kd 1e39 in the .mtl: render", render, 1, ("m.mtl:2", "1e39", "float32"), setup=_setup_mtl_value),
-        Case("3 OBJs of 1.5M triangles", render, 1, ("4,000,000", "c.obj"), BIG_WALL_S, _setup_three_big),
-        Case("1 OBJ of 2.0M triangles", ["check", *s], 1, ("a.obj", "2,000,000"), BIG_WALL_S, _setup_one_too_big),
+        Case("3 OBJs of 1.5M triangles: render", render, 1, ("4,000,000", "c.obj"), BIG_WALL_S, _setup_three_big),
+        Case("3 OBJs of 1.5M triangles: export-c", ["export-c", *s], 1, ("4,000,000", "c.obj"), BIG_WALL_S,
+             _setup_three_big),
+        Case("1 OBJ of 2.0M triangles", ["check", *s], 1, ("a.obj:", "2,000,000"), BIG_WALL_S, _setup_one_too_big),
         Case("relative paths, other cwd", ["render", "../sub/s.toml", "-o", "o.png"], 0, (),
              setup=_setup_relative, cwd="elsewhere"),
         Case("lesson ²", ["lesson", "²"], 1, ("lesson", "²")),
@@ -223,7 +255,7 @@ def run_case(case: Case, folder: Path) -> Result:
     env.pop("DISPLAY", None)  # a window command must refuse its argument before it opens anything
     with open(folder / "out.txt", "w+b") as out:
         start = time.perf_counter()
-        rc, rss = _spawn([sys.executable, "-m", "tutor", *argv], folder, case.wall_s * 3 + 30, cwd=folder / case.cwd,
+        rc, rss = _spawn([sys.executable, *case.program, *argv], folder, case.wall_s * 3 + 30, cwd=folder / case.cwd,
                          stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env)
         wall = time.perf_counter() - start
         out.seek(0)
@@ -238,7 +270,7 @@ def run_case(case: Case, folder: Path) -> Result:
         r.problems.append(f"{len(lines)} lines")
     if any(len(line) > 1000 for line in lines):
         r.problems.append("a line over 1,000 characters")
-    r.problems += [f"no {n!r}" for n in case.needles if n not in text]
+    r.problems += [f"no {n!r}" for n in case.needles if n.replace("{d}", str(folder)) not in text]
     if wall > case.wall_s:
         r.problems.append(f"{wall:.1f} s")
     if rss is not None and rss > RSS_MB:

@@ -498,3 +498,43 @@ def test_groups_with_and_without_mtl_match_the_exported_c(display, tmp_path, var
     red = (ref[..., 0].astype(int) > 2 * ref[..., 1]) & (ref[..., 0] > 60)
     green = (ref[..., 1].astype(int) > 2 * ref[..., 0]) & (ref[..., 1] > 60)
     assert variant == "color_material" or (red.sum() > 500 and green.sum() > 500)  # both materials drawn
+
+
+# -- the first pass: counting an OBJ file's lines, streamed ------------------------------------------
+
+_WORDS = ["v 1 2 3", "v", "v#", "f#", "f 1 2 3#", "vn\t0 0 1", "vn 0 0 1", "vt 0 0", "f 1 2 3", "f 1 2 3 4 5", "f 1 2",
+          "f", "# c", "f 1 2 3 # x", "  f 1 2 3 4", "\tv 1 1 1", "", "fx 1 2 3", "g x", "f  1\t2   3 ", "vt", "vn",
+          "vnx 1", "f 1 2 3\r", "é", "f 1 2 3 4 5 6 7 8 9"]
+
+
+def test_the_block_count_agrees_with_the_line_by_line_count(tmp_path):
+    """tutor.scene.budget counts plain blocks with numpy and odd ones line by line; both must give
+    the counts and the stopping line the reader's own line-by-line reading gives."""
+    import random
+
+    from tutor.scene import budget
+    from tutor.scene.files import text_blocks, text_lines
+
+    rng = random.Random(24)
+    path = tmp_path / "t.obj"
+    for _ in range(1500):
+        breaks = ["\n", "\r\n", "\r", "\x0c", "\u2028"] if rng.random() < 0.1 else ["\n"]
+        text = "".join(rng.choice(_WORDS) + rng.choice(breaks) for _ in range(rng.randint(0, 40)))
+        path.write_bytes(text.encode())
+        limits = rng.choice([2, 5, 1000]), rng.choice([2, 5, 1000])
+        want = budget.count_obj_lines(enumerate(text.splitlines(), 1), *limits)
+        assert budget.count_obj_blocks(text_blocks(path, 1 << 20, 1 << 20), *limits) == want, repr(text)
+        assert list(text_lines(path, 1 << 20, 1 << 20)) == list(enumerate(text.splitlines(), 1)), repr(text)
+
+
+def test_a_large_file_is_streamed_in_blocks_with_its_line_numbers(tmp_path):
+    from tutor.scene import budget
+    from tutor.scene.files import text_blocks
+
+    path = tmp_path / "big.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\n" + "f 1 2 3\n" * 300_000 + "f 1 2 3 1 2 3\n")
+    blocks = list(text_blocks(path, 1 << 30, 1 << 20))
+    assert len(blocks) > 1 and blocks[0][0] == 0 and blocks[1][0] == blocks[0][1].count("\n")
+    assert budget.count_obj_blocks(iter(blocks)) == budget.ObjCounts(3, 0, 0, 300_004)
+    stopped = budget.count_obj_blocks(iter(blocks), max_triangles=200_000)
+    assert (stopped.over, stopped.line) == ("triangles", 200_004)

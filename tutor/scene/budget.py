@@ -107,11 +107,58 @@ def count_obj_lines(lines, max_triangles: int = MAX_OBJECT_TRIANGLES, max_vertic
     return ObjCounts(v, vn, vt, triangles)
 
 
+_SPACE, _TAB, _CR, _LF, _HASH = 32, 9, 13, 10, 35
+
+
+def _count_block(text: str) -> tuple[int, int, int, int] | None:
+    """``(v, vn, vt, triangles)`` of a block of whole lines, counted with numpy a byte at a time
+    (no Python object per line); None where the block is not plain: not ASCII, a line break other
+    than "\n" and "\r\n", a control character, a line starting with white space, or a ``#``
+    after the start of a line.  Then :func:`count_obj_lines` counts it."""
+    import numpy as np
+
+    try:
+        data = text.encode("ascii") + b"\n\n"  # two: every line has a second and third byte to look at
+    except UnicodeEncodeError:
+        return None
+    a = np.frombuffer(data, dtype=np.uint8)
+    if data.count(b"\r") != data.count(b"\r\n") or bool(((a < 32) & (a != _TAB) & (a != _CR) & (a != _LF)).any()):
+        return None
+    ends = np.flatnonzero(a == _LF)
+    starts = np.concatenate(([0], ends[:-1] + 1))
+    starts = starts[starts < len(a) - 2]  # the padding's empty lines
+    first, second, third = a[starts], a[starts + 1], a[starts + 2]
+    if bool(((first == _SPACE) | (first == _TAB)).any()):
+        return None
+    if data.count(b"#") != int((first == _HASH).sum()):
+        return None
+    sep = lambda c: (c == _SPACE) | (c == _TAB) | (c == _CR) | (c == _LF)  # noqa: E731
+    is_v = (first == ord("v")) & sep(second)
+    is_vn = (first == ord("v")) & (second == ord("n")) & sep(third)
+    is_vt = (first == ord("v")) & (second == ord("t")) & sep(third)
+    is_f = (first == ord("f")) & sep(second)
+    triangles = 0
+    if is_f.any():
+        ws = sep(a)
+        word_start = ~ws & np.concatenate(([True], ws[:-1]))
+        words = np.add.reduceat(word_start.astype(np.int64), starts)  # the first word ("f") included
+        triangles = int(np.maximum(words[is_f] - 3, 0).sum())
+    return int(is_v.sum()), int(is_vn.sum()), int(is_vt.sum()), triangles
+
+
 def count_obj_blocks(blocks, max_triangles: int = MAX_OBJECT_TRIANGLES,
                      max_vertices: int = MAX_OBJ_VERTICES) -> ObjCounts:
-    """:func:`count_obj_lines` of ``(lines before, text)`` blocks (``tutor.scene.files.text_blocks``)."""
+    """:func:`count_obj_lines` of ``(lines before, text)`` blocks (``tutor.scene.files.text_blocks``):
+    a plain block (see :func:`_count_block`) counted at once, and one where a limit is passed
+    again line by line, to name the line."""
     total = ObjCounts()
     for before, text in blocks:
+        fast = _count_block(text)
+        if fast is not None:
+            v, vn, vt, triangles = total.v + fast[0], total.vn + fast[1], total.vt + fast[2], total.triangles + fast[3]
+            if triangles <= max_triangles and max(v, vn, vt) <= max_vertices:
+                total = ObjCounts(v, vn, vt, triangles)
+                continue
         total = count_obj_lines(enumerate(text.splitlines(), before + 1), max_triangles, max_vertices, total)
         if total.over:
             break

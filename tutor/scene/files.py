@@ -135,13 +135,9 @@ def text_blocks(path: str | os.PathLike, max_bytes: int, max_line_bytes: int):
                     raise TextError(line, f"not UTF-8 text (byte {offset + e.start})") from None
                 offset += len(chunk)
                 yield number, text
-                number += len(text.splitlines()) if _ODD_BREAKS.search(text) else text.count("\n") + (not text.endswith("\n"))
+                number += len(text.splitlines()) if _odd_breaks(chunk) else chunk.count(b"\n") + (not chunk.endswith(b"\n"))
             if not block:
                 return
-
-
-#: Line breaks that ``str.splitlines`` cuts at besides "\n" and "\r\n".
-_ODD_BREAKS = re.compile("\r(?!\n)|[\x0b\x0c\x1c-\x1e\x85\u2028\u2029]")
 
 
 def text_lines(path: str | os.PathLike, max_bytes: int, max_line_bytes: int):
@@ -153,9 +149,13 @@ def text_lines(path: str | os.PathLike, max_bytes: int, max_line_bytes: int):
             yield number, line
 
 
-def has_odd_breaks(text: str) -> bool:
-    """Whether ``text`` has a line break other than "\n" and "\r\n" (a form feed, a lone "\r"...)."""
-    return _ODD_BREAKS.search(text) is not None
+#: The UTF-8 bytes of the line breaks that ``str.splitlines`` cuts at besides "\n" and "\r\n" (a lone "\r" aside).
+_ODD_BREAK_BYTES = (b"\x0b", b"\x0c", b"\x1c", b"\x1d", b"\x1e", "\x85".encode(), "\u2028".encode(), "\u2029".encode())
+
+
+def _odd_breaks(data: bytes) -> bool:
+    """Whether the UTF-8 ``data`` has a line break other than "\n" and "\r\n" (a few fast scans)."""
+    return data.count(b"\r") != data.count(b"\r\n") or any(b in data for b in _ODD_BREAK_BYTES)
 
 
 def _read_stream(fd: int, limit: int, what: str) -> bytes:
@@ -305,4 +305,4 @@ def _fsync_directory(directory: Path) -> None:
 
 
 __all__ = ["READ_WAIT_S", "TextError", "atomic_write", "describe", "open_regular", "read_limited", "shown_name", "text_blocks",
-           "text_lines", "has_odd_breaks"]
+           "text_lines"]
