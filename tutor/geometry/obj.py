@@ -39,6 +39,15 @@ material, GL's default colors); a zero-area triangle gets the facet normal
 (0, 0, 0) (glm: 0/0); a face may name vertices written after it, as glm's
 first pass counts them all.
 
+Reading is bounded: only a regular file is read (a FIFO, a device or a folder
+is refused without waiting on it), streamed a block at a time, twice: the
+first pass counts the ``v`` lines and the triangles
+(:func:`tutor.scene.budget.count_obj_blocks`) and refuses a file over the
+limits before anything is built; the second fills flat arrays (no Python
+object per number).  Each ``mtllib`` file is read once; groups, ``usemtl``
+names, ``mtllib`` files and materials are capped (the ``MAX_`` constants).
+Every number must be a finite float32 (GL's GLfloat).
+
 Bad input raises :class:`ObjError` with one line ``FILE:LINE: what``.
 """
 from __future__ import annotations
@@ -53,7 +62,7 @@ from pathlib import Path
 import numpy as np
 
 from ..scene import Material, budget, numtext, presets
-from ..scene.files import TextError, describe, shown_name, text_lines
+from ..scene.files import TextError, describe, shown_name, text_blocks, text_lines
 from ..scene.numbers import FLOAT32_MAX, FLOAT32_RANGE, to_float32
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh
 
@@ -132,10 +141,6 @@ class _Parsed:
     totals: budget.ObjCounts  # how many v, vn, vt the whole file has
     texcoords: int = 0
 
-    def material_of(self) -> list:
-        """Each triangle's material name (None for none); for tests and small models."""
-        return [None if k < 0 else self.material_names[k] for k in self.tri_material.tolist()]
-
 
 def _where(source: str, line: int) -> str:
     return f"{shown_name(source)}:{line}" if line else shown_name(source)
@@ -147,6 +152,9 @@ def _numbers(words: list[str], count: tuple[int, int], source: str, line: int, w
     if not lo <= len(words) <= hi:
         want = f"{lo}" if lo == hi else f"{lo} to {hi}"
         raise ObjError(f"{_where(source, line)}: {what} needs {want} numbers, got {len(words)}")
+    out = numtext.plain_floats(words)
+    if out is not None and all(-_SAFE < x < _SAFE for x in out):  # the common case, at once
+        return out
     out = []
     for w in words:
         try:
@@ -160,6 +168,10 @@ def _numbers(words: list[str], count: tuple[int, int], source: str, line: int, w
                            f"{FLOAT32_RANGE} (GL stores it as a GLfloat)")
         out.append(x)
     return out
+
+
+#: Numbers well inside float32's range need no closer look (nan is not inside it).
+_SAFE = 3.4e38
 
 
 def _word(w: str) -> str:
@@ -221,9 +233,13 @@ def _face(words: list[str], p: _Parsed, material: int, group: int, source: str, 
     count = len(words) - 2
     if len(p.tri_line) + count > MAX_TRIANGLES:  # the first pass stops sooner; the file may have changed since
         raise ObjError(f"{_where(source, line)}: more than {MAX_TRIANGLES:,} triangles, the limit for one mesh")
-    for k in range(1, len(words) - 1):  # glm's fan
-        p.tri_v.extend((vs[0], vs[k], vs[k + 1]))
-        p.tri_n.extend((ns[0], ns[k], ns[k + 1]))
+    if count == 1:
+        p.tri_v.extend(vs)
+        p.tri_n.extend(ns)
+    else:
+        for k in range(1, len(words) - 1):  # glm's fan
+            p.tri_v.extend((vs[0], vs[k], vs[k + 1]))
+            p.tri_n.extend((ns[0], ns[k], ns[k + 1]))
     p.tri_material.extend([material] * count)
     p.tri_group.extend([group] * count)
     p.tri_line.extend([line] * count)
@@ -320,7 +336,7 @@ def parse_obj(text, source: str, totals: budget.ObjCounts | None = None) -> _Par
 def _read_obj(path: Path) -> _Parsed:
     """Two passes over the streamed file: count (stopping at the limits), then parse."""
     try:
-        totals = budget.count_obj_lines(text_lines(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), MAX_TRIANGLES)
+        totals = budget.count_obj_blocks(text_blocks(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), MAX_TRIANGLES)
         return parse_obj(text_lines(path, MAX_OBJ_BYTES, MAX_LINE_BYTES), str(path), _totals(totals, str(path)))
     except TextError as e:
         raise ObjError(f"{_where(str(path), e.line)}: {e}") from None

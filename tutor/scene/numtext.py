@@ -76,9 +76,22 @@ def plain_ints(words: list[str]) -> list[int] | None:
 
     The fast path of the OBJ reader: 18 digits at most, so never a huge int.
     """
-    if all(w.isascii() and w.isdigit() and len(w) <= 18 for w in words):
-        return [int(w) for w in words]
+    joined = "".join(words)
+    if joined.isascii() and joined.isdigit() and max(map(len, words)) <= 18:
+        return list(map(int, words))
     return None
+
+
+def plain_floats(words: list[str]) -> list[float] | None:
+    """:func:`fast_float` of each word (``inf`` and ``nan`` included), or None if one is not a
+    number (then :func:`fast_float` word by word says which)."""
+    joined = "".join(words)
+    if not joined.isascii() or "_" in joined or max(map(len, words), default=0) > MAX_FLOAT_CHARS:
+        return None
+    try:
+        return list(map(float, words))
+    except ValueError:
+        return None
 
 
 def parse_float(text: str, lo: float | None = None, hi: float | None = None, finite: bool = True) -> float:
@@ -105,5 +118,5 @@ def fast_float(text: str) -> float:
         raise NumberTextError(f"{shown(text)} is not a number") from None
 
 
-__all__ = ["MAX_INT_DIGITS", "NumberTextError", "fast_float", "parse_c_uint", "parse_float", "parse_int", "plain_ints",
-           "shown"]
+__all__ = ["MAX_INT_DIGITS", "NumberTextError", "fast_float", "parse_c_uint", "parse_float", "parse_int", "plain_floats",
+           "plain_ints", "shown"]
