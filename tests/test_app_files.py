@@ -387,3 +387,21 @@ def test_a_huge_layout_file_is_not_read(tmp_path):
     good = App(load_scene("light"), "light", config=tmp_path / "other")
     assert not good.runner_params.ini_disable and good.runner_params.ini_filename.endswith("layout.ini")
     good._before_exit()
+
+
+@pytest.mark.parametrize("body,words", [
+    ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1e39 0 0\nf 1 2 3\n", "m.obj:4: v 1e39 is outside float32's range"),
+    ("v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n", "m.obj:3: nan is not a finite number"),
+    (None, "m.obj: cannot be read: is a FIFO (named pipe), not a regular file"),
+])
+def test_read_scene_reads_the_models_as_the_command_line_does(tmp_path, body, words):
+    """File > Open refuses a scene whose OBJ model `tutor check` refuses, with the same line."""
+    if body is None:
+        if not hasattr(os, "mkfifo"):
+            pytest.skip("no FIFOs here")
+        os.mkfifo(tmp_path / "m.obj")
+    else:
+        (tmp_path / "m.obj").write_text(body)
+    (tmp_path / "s.toml").write_text('format = 1\n[[objects]]\nshape = "obj"\npath = "m.obj"\n')
+    scene, problems = read_scene(str(tmp_path / "s.toml"))
+    assert scene is None and len(problems) == 1 and words in problems[0], problems

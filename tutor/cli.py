@@ -249,12 +249,12 @@ def _cmd_lesson(args: argparse.Namespace) -> int:
         return commands.list_lessons()
     from .lessons.catalog import LESSONS
 
-    from .scene.numtext import NumberTextError, parse_int
+    from .scene.numtext import NumberTextError, parse_int, shown
 
     try:
         number = parse_int(args.what, 1, len(LESSONS))
-    except NumberTextError as e:
-        print(f"tutor lesson: {e}, or 'list'", file=sys.stderr)
+    except NumberTextError:
+        print(f"tutor lesson: {shown(args.what)} is not 'list' or a lesson number 1..{len(LESSONS)}", file=sys.stderr)
         return 1
     from .app import run
 

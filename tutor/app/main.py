@@ -50,10 +50,16 @@ def read_scene(path: str) -> tuple[Scene | None, list[str]]:
         return None, [_("{path}: not a regular file").format(path=_one_line(path))]
     if st is not None and is_c_program(path):
         return _import_c(path)
+    from ..geometry import GeometryError, model_warnings
+
     try:
-        return load_scene(path), []
+        scene = load_scene(path)
+        model_warnings(scene)  # its OBJ models read here, as `tutor check`, render and export-c read them
+        return scene, []
     except SceneError as e:
         return None, [_one_line(f"{path}: {p}") for p in e.problems] or [_one_line(e)]
+    except GeometryError as e:  # a model that is not a regular file, a vertex at 1e39: FILE:LINE: what
+        return None, [_one_line(f"{path}: {e}")]
     except OSError as e:
         return None, [_one_line(f"{path}: {e.strerror or e}")]
     except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
