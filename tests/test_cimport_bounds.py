@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 import pytest
+from measured import run_measured
 
 ROOT = Path(__file__).resolve().parent.parent
 BUDGET_S = 10.0
@@ -128,27 +129,8 @@ CASES = {
 
 def run_import(path: Path) -> tuple[int, str, str, float, int | None]:
     """(exit status, stdout, stderr, wall seconds, peak resident bytes or None) of `tutor import-c PATH`."""
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        start = time.perf_counter()
-        child = subprocess.Popen([sys.executable, "-m", "tutor", "import-c", str(path)], cwd=ROOT,
-                                 stdin=subprocess.DEVNULL, stdout=out, stderr=err)
-        watchdog = threading.Timer(WATCHDOG_S, child.kill)
-        watchdog.start()
-        try:
-            if hasattr(os, "wait4"):
-                _, status, usage = os.wait4(child.pid, 0)
-                child.returncode = os.waitstatus_to_exitcode(status)
-                # ru_maxrss: kilobytes on Linux, bytes on macOS
-                peak = usage.ru_maxrss if sys.platform == "darwin" else usage.ru_maxrss * 1024
-            else:
-                child.wait()
-                peak = None
-        finally:
-            watchdog.cancel()
-        wall = time.perf_counter() - start
-        out.seek(0)
-        err.seek(0)
-        return child.returncode, out.read().decode("utf-8", "replace"), err.read().decode("utf-8", "replace"), wall, peak
+    m = run_measured([sys.executable, "-m", "tutor", "import-c", str(path)], cwd=ROOT, timeout=WATCHDOG_S)
+    return m.rc, m.stdout, m.stderr, m.wall_s, m.peak_bytes
 
 
 def assert_refused(path: Path, line: int | None, what: str) -> str:

@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 import pytest
+from measured import run_measured
 
 from tutor.cimport import CImportError, import_c
 from tutor.scene import dumps_scene, load_scene
@@ -316,19 +317,15 @@ BOMBS = {
 
 @pytest.mark.parametrize("name", list(BOMBS))
 def test_a_macro_bomb_ends_in_budget_with_one_line(name, tmp_path):
-    resource = pytest.importorskip("resource")  # the memory figure is POSIX's; the limit itself is counted in our code
     path = tmp_path / "bomb.c"
     path.write_text(BOMBS[name] + "int main(void) { return 0; }\n", encoding="utf-8")
     line = BOMBS[name].count("\n")
-    t0 = time.perf_counter()
-    done = subprocess.run([sys.executable, "-m", "tutor", "import-c", str(path)], cwd=ROOT, capture_output=True,
-                          text=True, timeout=60)
-    wall = time.perf_counter() - t0
-    rss_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # Linux: KB
-    assert done.returncode == 1 and done.stdout == ""
+    done = run_measured([sys.executable, "-m", "tutor", "import-c", str(path)], cwd=ROOT, timeout=60)
+    assert done.rc == 1 and done.stdout == ""
     assert done.stderr.count("\n") == 1 and done.stderr.startswith(f"{path}:{line}: macro "), done.stderr
     assert "100,000 tokens (the preprocessor's expansion-size limit)" in done.stderr
-    assert wall < 10 and rss_mb < 500, (wall, rss_mb)
+    assert done.wall_s < 10, done.wall_s
+    assert done.peak_bytes is None or done.peak_bytes < 500 * 2**20, done.peak_bytes  # None: no os.wait4 here
 
 
 # -- pcpp's work saved after the last directive --------------------------------------------------------

@@ -285,7 +285,7 @@ def test_bench_highlight_prints_the_table():
     assert lines[2].split()[:2] == ["10", "0"] and lines[3].split()[:2] == ["10", "90"]
     bad = subprocess.run([sys.executable, "-m", "tutor", "bench", "highlight", "--grid", "5"], capture_output=True,
                          text=True, timeout=120, cwd=ROOT)
-    assert bad.returncode == 1 and "--grid 5 is outside 16..2000" in bad.stderr and len(bad.stderr.splitlines()) == 1
+    assert bad.returncode == 1 and "--grid: '5' is outside 16..2,000" in bad.stderr and len(bad.stderr.splitlines()) == 1
 
 
 def test_the_world_view_draws_r_instead_of_h_under_phong():

@@ -31,7 +31,8 @@ STACK_BYTES = 64 * 1024 * 1024
 
 #: The loaders' stages (their :func:`tutor.scene.progress.check` calls), marked for the catalog.
 STAGES = (N_("reading the scene file"), N_("checking the objects"), N_("reading the materials of {name}"),
-          N_("reading {name}"), N_("preparing {name}"), N_("following the program"), N_("building the meshes"))
+          N_("reading {name}"), N_("preparing {name}"), N_("following the program"), N_("building the meshes"),
+          N_("counting the model's faces"))
 
 Reader = Callable[[str], "tuple[Scene | None, list[str]]"]
 

@@ -497,10 +497,10 @@ def _summary(case: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cliargs import Parser
+    from ..cliargs import Parser, float_arg
 
     ap = Parser(prog="tutor bench fuzz", description="hostile files from grammars, held to the budget")
-    ap.add_argument("--seconds", type=float, default=60.0, metavar="S", help="how long to fuzz (default 60)")
+    ap.add_argument("--seconds", type=float_arg(1.0, 86400.0), default=60.0, metavar="S", help="how long to fuzz (default 60)")
     ap.add_argument("--kind", choices=["toml", "obj", "c"], action="append", help="only these kinds (repeatable)")
     args = ap.parse_args(argv)
     kinds = {k: s for k, s in grammars("long").items() if not args.kind or k in args.kind}

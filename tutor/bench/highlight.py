@@ -36,15 +36,13 @@ def format_table(matches) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cliargs import Parser
+    from ..cliargs import Parser, float_arg, int_arg
 
     ap = Parser(prog="tutor bench highlight", description=__doc__.splitlines()[0])
-    ap.add_argument("--grid", type=int, default=hl.GRID, help="pixels across the sphere (default %(default)s)")
-    ap.add_argument("--exponents", type=float, nargs="+", default=list(hl.EXPONENTS), metavar="N")
-    ap.add_argument("--angles", type=float, nargs="+", default=list(hl.LIGHT_ANGLES), metavar="DEG")
+    ap.add_argument("--grid", type=int_arg(16, 2000), default=hl.GRID, help="pixels across the sphere (default %(default)s)")
+    ap.add_argument("--exponents", type=float_arg(0.0, 1000.0), nargs="+", default=list(hl.EXPONENTS), metavar="N")
+    ap.add_argument("--angles", type=float_arg(0.0, 180.0), nargs="+", default=list(hl.LIGHT_ANGLES), metavar="DEG")
     args = ap.parse_args(argv)
-    if not 16 <= args.grid <= 2000:
-        ap.error(f"--grid {args.grid} is outside 16..2000")
     for n in args.exponents:
         if not 0.0 < n <= 1000.0:
             ap.error(f"--exponents: {n:g} is outside (0, 1000]")

@@ -38,7 +38,7 @@ def source_line(text: str, pos: int, shown: str) -> int:
     followed); 0 when it is in a header."""
     line, name, start = 1, shown, 0
     for m in _MARKER.finditer(text, 0, pos):
-        line, start = int(m.group(1)), text.find("\n", m.end()) + 1
+        line, start = int(m.group(1)), text.find("\n", m.end()) + 1  # own text: a line marker the preprocessor wrote
         if m.group(2) is not None:
             name = m.group(2)
     if name != shown.replace("\\", "/").replace('"', ""):

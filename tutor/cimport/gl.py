@@ -28,6 +28,7 @@ import numpy as np
 
 from ..scene.fields import described, info
 from ..scene.io import MAX_OBJECTS, MAX_TRANSFORM_STEPS, MAX_TRIANGLE_VERTICES
+from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
@@ -38,7 +39,7 @@ def _read_enums() -> dict[str, int]:
     out: dict[str, int] = {}
     for header in ("GL/gl.h", "GL/glu.h", "GL/glut.h"):
         for m in re.finditer(r"^#define (\w+) (0x[0-9A-Fa-f]+|\d+)$", (INCLUDE_DIR / header).read_text(), re.M):
-            out[m.group(1)] = int(m.group(2), 0)
+            out[m.group(1)] = parse_c_uint(m.group(2))
     return out
 
 
@@ -719,7 +720,7 @@ class GL:
 def _attribute_form(name: str) -> tuple[str, int, str, str]:
     """glColor3f -> ("Color", 3, "f", ""); glVertex3fv -> ("Vertex", 3, "f", "v")."""
     m = re.fullmatch(r"gl(Color|Normal|Vertex)([234])(b|s|i|f|d|ub|us|ui)(v?)", name)
-    return m.group(1), int(m.group(2)), m.group(3), m.group(4)
+    return m.group(1), "234".index(m.group(2)) + 2, m.group(3), m.group(4)
 
 
 def triangulate(names: set[str], n: int) -> list[tuple[int, ...]] | None:

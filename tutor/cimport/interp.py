@@ -24,6 +24,7 @@ import re
 from pycparser import c_ast
 
 from ..scene import progress
+from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
@@ -774,16 +775,19 @@ def constant(ctype: str, text: str, fail):
     if ctype in ("int", "unsigned int", "long int", "unsigned long int", "long long int", "unsigned long long int"):
         m = _INT.fullmatch(text)
         if m is None:
-            raise fail(f"the constant {text[:40]} is not followed")
-        if len(m.group(1)) > 24:  # over 64 bits in any base; int() of it would be slow or refused
+            raise fail(f"the constant {shown(text)} is not followed")
+        if len(m.group(1)) > 24:  # over 64 bits in any base
             raise fail(f"the integer constant {text[:24]}... does not fit 64 bits (C's widest integer, the limit)")
-        value = int(m.group(1), 0) if not re.fullmatch(r"0[0-7]+", m.group(1)) else int(m.group(1), 8)
+        try:
+            value = parse_c_uint(m.group(1))
+        except NumberTextError as e:
+            raise fail(f"the constant {shown(text)}: {e}") from None
         if value >= 1 << 64:
             raise fail(f"the integer constant {text} does not fit 64 bits (C's widest integer, the limit)")
         return value
     t = text.rstrip("fFlL")
     try:
-        value = float.fromhex(t) if t.lower().startswith("0x") else float(t)
+        value = float.fromhex(t) if t.lower().startswith("0x") else parse_float(t, finite=False)
     except ValueError:
         raise fail(f"the constant {text} is not followed") from None
     return f32(value) if text[-1] in "fF" else value
