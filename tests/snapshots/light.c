@@ -11,14 +11,31 @@
  * come up out of black.
  *
  * Written by the OpenGL lighting tutor (tutor export-c): the scene's GL state, exactly.
- * Build: gcc -Wall -Wextra -std=c99 scene.c -lglut -lGLU -lGL -lm
- * Run:   ./a.out                  a window; Esc quits
- *        ./a.out --dump out.ppm   draw one frame, write it as a binary PPM, exit
+ *
+ * Build, one line for your system (save this file as scene.c first):
+ *   Linux (Debian/Ubuntu: sudo apt install gcc freeglut3-dev):
+ *     gcc -std=c99 -Wall -Wextra scene.c -o scene -lglut -lGLU -lGL -lm
+ *   macOS (the compiler: xcode-select --install; GLUT and OpenGL come with macOS):
+ *     clang -std=c99 -Wall -Wextra scene.c -o scene -framework OpenGL -framework GLUT
+ *   Windows, MinGW-w64 with freeglut (MSYS2 UCRT64: pacman -S mingw-w64-ucrt-x86_64-freeglut):
+ *     gcc -std=c99 -Wall -Wextra scene.c -o scene.exe -lfreeglut -lglu32 -lopengl32
+ *   Windows, Visual Studio with vcpkg's freeglut (vcpkg install freeglut:x64-windows), Developer Command Prompt:
+ *     cl scene.c /I "%VCPKG_ROOT%\installed\x64-windows\include" /link /LIBPATH:"%VCPKG_ROOT%\installed\x64-windows\lib"
+ *     (freeglut's header names freeglut.lib, glu32.lib and opengl32.lib itself; put freeglut.dll from
+ *     %VCPKG_ROOT%\installed\x64-windows\bin beside scene.exe. In a Visual Studio project with
+ *     `vcpkg integrate install`, just build.)
+ * Run:   ./scene                  a window; Esc quits (Windows: scene.exe)
+ *        ./scene --dump out.ppm   draw one frame, write it as a binary PPM, exit
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__APPLE__)
+#define GL_SILENCE_DEPRECATION  /* macOS calls OpenGL deprecated: it works, and clang need not say so */
+#include <GLUT/glut.h>
+#else
 #include <GL/glut.h>
+#endif
 
 #define WIDTH 500
 #define HEIGHT 500

@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import os
 import re
+from functools import cache
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -606,119 +608,102 @@ def snippet_text(scene: Scene) -> str:
     return "".join(s.text for s in snippet_spans(scene))
 
 
-def _header(scene: Scene) -> list:
-    lines = [[_t("/*")]]
+def _about(scene: Scene) -> list:
+    """The comment lines of the program's top that say what the scene is: its title and notes."""
     title = cfmt.comment_lines(scene.title) if scene.title else ["(untitled scene)"]
-    lines += [[_t((" * " + t).rstrip())] for t in title]
+    lines = [[_t((" * " + t).rstrip())] for t in title]
     if scene.notes:
         lines.append([_t(" *")])
         lines += [[_t((" * " + t).rstrip())] for t in cfmt.comment_lines(scene.notes)]
-    lines += [
-        [_t(" *")],
-        [_t(" * Written by the OpenGL lighting tutor (tutor export-c): the scene's GL state, exactly.")],
-        [_t(" * Build: gcc -Wall -Wextra -std=c99 scene.c -lglut -lGLU -lGL -lm")],
-        [_t(" * Run:   ./a.out                  a window; Esc quits")],
-        [_t(" *        ./a.out --dump out.ppm   draw one frame, write it as a binary PPM, exit")],
-    ]
-    if scene.state.shading == "per-pixel":
-        lines += [
-            [_t(" *")],
-            [_t(' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:')],
-            [_t(" * this program lights per vertex instead (the fixed-function equivalent).")],
-        ]
-    lines.append([_t(" */")])
     return lines
 
 
-_MAIN = """\
-static void dump_frame(void)
-{{
-    int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
-    unsigned char *pixels;
-    FILE *f;
-    int y;
+_PER_PIXEL_NOTE = (
+    " *",
+    ' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:',
+    " * this program lights per vertex instead (the fixed-function equivalent).",
+)
+_FREEGLUT_NOTE = (
+    " * This scene draws a shape only freeglut has (glutSolidCylinder, glutSolidRhombicDodecahedron):",
+    " * macOS's own GLUT lacks it; there, build with Homebrew's freeglut (brew install freeglut):",
+    " *     clang -std=c99 -Wall -Wextra scene.c -o scene -I$(brew --prefix)/include -L$(brew --prefix)/lib -lglut -lGL",
+)
+# Apple's GLUT is <GLUT/glut.h>; macOS marks its OpenGL deprecated (it works), and
+# GL_SILENCE_DEPRECATION keeps clang from saying so at every call. freeglut's header
+# includes <windows.h> itself under _WIN32 (lean, no min/max), so no #include of it is needed.
+_GLUT_INCLUDE = (
+    "#if defined(__APPLE__)",
+    "#define GL_SILENCE_DEPRECATION  /* macOS calls OpenGL deprecated: it works, and clang need not say so */",
+    "#include <GLUT/glut.h>",
+    "#else",
+    "#include <GL/glut.h>",
+    "#endif",
+)
+_FREEGLUT_INCLUDE = (
+    "#if defined(__APPLE__)",
+    "#define GL_SILENCE_DEPRECATION  /* macOS calls OpenGL deprecated: it works, and clang need not say so */",
+    "#endif",
+    "#include <GL/freeglut.h>   /* glutSolidCylinder, glutSolidRhombicDodecahedron */",
+)
 
-    if (w != WIDTH || h != HEIGHT) {{
-        fprintf(stderr, "--dump: the window is %d x %d, not %d x %d (is the screen big enough?)\\n",
-                w, h, WIDTH, HEIGHT);
-        exit(2);
-    }}
-    pixels = malloc((size_t) w * (size_t) h * 3);
-    if (pixels == NULL) {{
-        fprintf(stderr, "--dump: out of memory\\n");
-        exit(2);
-    }}
-    glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadBuffer(GL_BACK);
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
-    f = fopen(dump_path, "wb");
-    if (f == NULL) {{
-        perror(dump_path);
-        exit(2);
-    }}
-    fprintf(f, "P6\\n%d %d\\n255\\n", w, h);
-    for (y = h - 1; y >= 0; y--)  /* GL's first row is the bottom one; PPM's the top one */
-        fwrite(pixels + (size_t) y * (size_t) w * 3, 1, (size_t) w * 3, f);
-    if (fclose(f) != 0) {{
-        perror(dump_path);
-        exit(2);
-    }}
-    free(pixels);
-    exit(0);
-}}
 
-void keyboard(unsigned char key, int x, int y)
-{{
-    (void) x;
-    (void) y;
-    if (key == 27)
-        exit(0);
-}}
+@cache
+def skeleton() -> tuple[tuple[str, bool], ...]:
+    """tutor/codegen/skeleton.c cut at its holes: (text, False) pieces and (NAME, True) holes.
 
-int main(int argc, char **argv)
-{{
-    int i;
+    A hole is ``@NAME@``, alone on its line (filled with whole lines, or dropped with its line
+    when empty) or inside one (filled with a piece of a line)."""
+    text = (Path(__file__).resolve().parent / "skeleton.c").read_text(encoding="utf-8")
+    pieces = []
+    for k, part in enumerate(_HOLE.split(text)):
+        if k % 2:
+            pieces.append((part.strip().strip("@"), True))
+        elif part:
+            pieces.append((part, False))
+    return tuple(pieces)
 
-    glutInit(&argc, argv);
-    for (i = 1; i < argc; i++) {{
-        if (strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {{
-            dump_path = argv[++i];
-        }} else {{
-            fprintf(stderr, "usage: %s [--dump out.ppm]\\n", argv[0]);
-            return 1;
-        }}
-    }}
-    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
-    glutInitWindowSize(WIDTH, HEIGHT);
-    glutInitWindowPosition(0, 0);
-    glutCreateWindow({title});
-    init();
-    glutDisplayFunc(display);
-    glutReshapeFunc(reshape);
-    glutKeyboardFunc(keyboard);
-    glutMainLoop();
-    return 0;
-}}
-"""
+
+_HOLE = re.compile(r"(^@[A-Z_]+@\n|@[A-Z_]+@)", re.M)
+
+
+def _fill(holes: dict[str, list[Span]]) -> list[Span]:
+    """The skeleton with each hole replaced by its spans; a hole the skeleton has and ``holes``
+    lacks (or the other way round) is a KeyError."""
+    out: list[Span] = []
+    names = set()
+    for text, is_hole in skeleton():
+        if is_hole:
+            names.add(text)
+            out.extend(holes[text])
+        else:
+            out.append(_t(text))
+    if names != set(holes):
+        raise KeyError(f"skeleton.c holes {sorted(names)} != filled {sorted(holes)}")
+    return out
+
+
+def _lines_text(lines) -> list[Span]:
+    return [_t(line + "\n") for line in lines]
 
 
 def program_spans(scene: Scene) -> list[Span]:
-    """The whole GLUT program, as spans (numbers keep their fields)."""
+    """The whole GLUT program, as spans (numbers keep their fields): tutor/codegen/skeleton.c
+    with its holes filled."""
     g = _Gen(scene)
-    out: list[Span] = []
-    _emit(out, _header(scene))
-    includes = ["#include <stdio.h>", "#include <stdlib.h>", "#include <string.h>"]
-    if any(o.shape in _FREEGLUT_ONLY for o in scene.objects):
-        includes.append("#include <GL/freeglut.h>   /* glutSolidCylinder, glutSolidRhombicDodecahedron */")
-    else:
-        includes.append("#include <GL/glut.h>")
-    body_start = len(out)
-    out.append(_t("\n"))
+    holes: dict[str, list[Span]] = {}
+    about: list[Span] = []
+    _emit(about, _about(scene))
+    holes["ABOUT"] = about
+    freeglut = any(o.shape in _FREEGLUT_ONLY for o in scene.objects)
+    holes["FREEGLUT_NOTE"] = _lines_text(_FREEGLUT_NOTE if freeglut else ())
+    holes["SHADING_NOTE"] = _lines_text(_PER_PIXEL_NOTE if scene.state.shading == "per-pixel" else ())
+    holes["GLUT_INCLUDE"] = _lines_text(_FREEGLUT_INCLUDE if freeglut else _GLUT_INCLUDE)
     w, h = scene.size
-    out.append(_t(f"#define WIDTH {int(w)}\n#define HEIGHT {int(h)}\n\n"))
+    holes["WIDTH"], holes["HEIGHT"] = [_t(str(int(w)))], [_t(str(int(h)))]
+    holes["TITLE"] = [_t(cfmt.string_literal(scene.title or "scene"))]
 
     # file scope: every array the state-setting code uses (the command panel's lines)
+    out: list[Span] = []
     lm = g.light_model_section()
     lights = g.light_sections()
     mats = g.material_sections()
@@ -738,38 +723,34 @@ def program_spans(scene: Scene) -> list[Span]:
         if decls:
             _emit(out, decls)
             out.append(_t("\n"))
-    out.append(_t("static const char *dump_path = NULL;  /* --dump FILE */\n\n"))
+    holes["GLOBALS"] = out
 
-    # init()
-    out.append(_t("void init(void)\n{\n"))
+    # init(): the state, then the light model and each light
+    out = []
     _emit(out, g.state_lines(), "    ")
     out.append(_t("\n"))
     for k, sec in enumerate([lm] + lights):
         if k:
             out.append(_t("\n"))
         _emit(out, [_comment(sec.heading)] + sec.calls, "    ")
-    out.append(_t("}\n\n"))
+    holes["INIT"] = out
 
-    # reshape()
-    out.append(_t("void reshape(int w, int h)\n{\n    glViewport(0, 0, (GLsizei) w, (GLsizei) h);\n"))
+    out = []  # reshape(): the projection
     _emit(out, g.projection_lines(), "    ")
-    out.append(_t("    glLoadIdentity();\n}\n\n"))
+    holes["PROJECTION"] = out
 
-    out.append(_t("static void dump_frame(void);\n\n"))
-    # display()
-    out.append(_t("void display(void)\n{\n    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n    glMatrixMode(GL_MODELVIEW);\n"))
+    out = []  # display(): the viewing transform, then each object
     _emit(out, g.view_lines(), "    ")
     for _, lines in object_blocks:
         out.append(_t("\n"))
         _emit(out, lines, "    ")
-    out.append(_t("\n    if (dump_path != NULL)\n        dump_frame();\n    glutSwapBuffers();\n}\n\n"))
-    out.append(_t(_MAIN.format(title=cfmt.string_literal(scene.title or "scene"))))
+    holes["DISPLAY"] = out
 
-    text_so_far = "".join(s.text for s in out)
+    holes["MATH_INCLUDE"] = []
+    text_so_far = "".join(s.text for s in _fill(holes))
     if cfmt.needs_math_h(text_so_far):
-        includes.append("#include <math.h>   /* INFINITY: a number beyond the float32 range */")
-    out[body_start:body_start] = [_t("".join(i + "\n" for i in includes))]
-    return _merge(out)
+        holes["MATH_INCLUDE"] = _lines_text(["#include <math.h>   /* INFINITY: a number beyond the float32 range */"])
+    return _merge(_fill(holes))
 
 
 def program_text(scene: Scene) -> str:
