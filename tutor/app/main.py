@@ -14,7 +14,7 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 from .. import i18n
 from ..i18n import N_, _
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import commands, fonts, messages, settings
+from . import commands, fonts, glcheck, messages, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from ..steps import SLICE_S, run_for
@@ -761,6 +761,7 @@ class App:
         # UI fills: 21 -> 8 ms an idle frame, 27 -> 14 ms a drag, at 1280 x 800.
         gl_options = hello_imgui.OpenGlOptions()
         gl_options.anti_aliasing_samples = 0
+        glcheck.apply(glcheck.context_request(), gl_options)  # macOS: 4.1 core, forward-compatible
         rp.renderer_backend_options.open_gl_options = gl_options
         if use_ini:
             rp.ini_folder_type = hello_imgui.IniFolderType.absolute_path
@@ -821,10 +822,19 @@ class App:
         immapp.run(self.runner_params, self.add_ons())
 
 
-def no_display_message(argv: list[str] | None = None) -> str | None:
+#: Where the display is an X11 or Wayland server, named by $DISPLAY / $WAYLAND_DISPLAY
+#: (sys.platform's prefixes); Windows and macOS have their own window systems, always there.
+X11_PLATFORMS = ("linux", "freebsd", "openbsd", "netbsd", "dragonfly", "sunos")
+
+
+def no_display_message(argv: list[str] | None = None, platform: str | None = None,
+                       environ: dict | None = None) -> str | None:
     """The one line saying there is no display, with a command that works as typed: this very
-    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments."""
-    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments.
+    Only where X11/Wayland is the display (``platform``: ``sys.platform``); None elsewhere."""
+    platform = sys.platform if platform is None else platform
+    env = os.environ if environ is None else environ
+    if not platform.startswith(X11_PLATFORMS) or env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"):
         return None
     import shlex
 
@@ -835,6 +845,17 @@ def no_display_message(argv: list[str] | None = None) -> str | None:
             f"window on a virtual display: `{cmd}`")
 
 
+def gl_problem() -> str | None:
+    """The one line saying the driver cannot give the window's OpenGL context, or None (also when
+    glfw itself cannot start: hello_imgui then says why)."""
+
+    request = glcheck.context_request()
+    result = glcheck.probe(request)
+    if result is None or result.ok:
+        return None
+    return glcheck.too_old_line(result, request)
+
+
 def window_language(lang: str | None, config: Path) -> str:
     """The window's language: ``--lang``, else the one last chosen in View > Language, else the system locale's."""
     return lang or settings.read_language(config) or i18n.system_language()
@@ -843,7 +864,7 @@ def window_language(lang: str | None, config: Path) -> str:
 def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False,
         lang: str | None = None, lesson: int | None = None) -> int:
     """The window on ``scene_arg`` (or, with ``lesson``, at that lesson with its scene)."""
-    msg = no_display_message()
+    msg = no_display_message() or gl_problem()
     if msg:
         print(msg, file=sys.stderr)
         return 2
