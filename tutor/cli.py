@@ -345,7 +345,25 @@ def _window_argv(argv: list[str]) -> list[str]:
     return argv
 
 
+def _console_safe() -> None:
+    """stdout never raises UnicodeEncodeError: a character its encoding cannot show (Chinese on
+    a cp1252 console or in output redirected to a file) is written as a ``\\uXXXX`` escape.
+
+    What the tutor prints that is not English is the user's own (file names, scene titles) or
+    the lecture's (slide names): there is no English to fall back to, and the escape keeps it
+    exact.  A console that can show it (UTF-8, cp936) shows it as it is.  stderr escapes so
+    already (Python's default); the files the commands write are UTF-8 whatever the console."""
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None and getattr(stream, "errors", "strict") == "strict":
+            try:
+                reconfigure(errors="backslashreplace")
+            except (ValueError, OSError):  # a closed or detached stream: nothing to protect
+                pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    _console_safe()
     parser = build_parser()
     args = parser.parse_args(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))
     if args.command is None:
