@@ -71,7 +71,8 @@ def make_app(xdisplay, tmp_path, monkeypatch):
 def run(app, test):
     from imgui_bundle.immapp import testing
 
-    testing.run(test_function=test, runner_params=app.runner_params, add_ons_params=app.add_ons())
+    # the GUI is the runner_params' own callbacks; gui_function is positional before imgui-bundle 1.93
+    testing.run(None, test, runner_params=app.runner_params, add_ons_params=app.add_ons())
 
 
 def _snap(app, ctx):

@@ -146,7 +146,7 @@ def step_hint(app, budget: float = SLICE_S) -> None:
 def target_texture(app) -> int | None:
     """The target picture's texture (drawn when its inputs change), or None outside an exercise."""
     ex = app.course.exercise
-    size = app.ui.view_sizes.get("screen")
+    size = app.view_pixels().get("screen")  # as the student's picture beside it: framebuffer pixels
     if ex is None or size is None or app.views is None or size[0] < 2 or size[1] < 2:
         return None
     scene = display_scene(ex.target, app.ui.spin, app.ui.zoom)

@@ -14,7 +14,7 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 from .. import i18n
 from ..i18n import N_, _
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import commands, fonts, glcheck, messages, settings
+from . import commands, fonts, glcheck, hidpi, messages, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from ..steps import SLICE_S, run_for
@@ -599,7 +599,7 @@ class App:
         if timing is not None:
             self.ctx.finish()
             t0 = time.perf_counter()
-        self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows,
+        self.ui.textures = self.views.update(scene, self.view_pixels(), self.ui.world_camera, self.ui.term, arrows,
                                              self.ui.world_glyphs)
         if timing is not None:
             self.ctx.finish()
@@ -610,6 +610,12 @@ class App:
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()
+
+    def view_pixels(self) -> dict[str, tuple[int, int]]:
+        """Each view's size in framebuffer pixels: its pictures are rendered at this size, so a
+        Retina Mac's (framebuffer twice the window) are sharp (tutor.app.hidpi)."""
+        fb = imgui.get_io().display_framebuffer_scale
+        return {name: hidpi.view_pixels(size, (fb.x, fb.y)) for name, size in self.ui.view_sizes.items()}
 
     def _post_init(self) -> None:
         import moderngl

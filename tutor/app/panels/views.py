@@ -9,6 +9,7 @@ from imgui_bundle import imgui
 
 from ...i18n import N_, _
 from ...scene import Scene
+from ..hidpi import view_uv
 from ..state import NO_SPIN, Edit, UiState, spin_by
 from .menus import screen_menu, world_menu
 from .widgets import hint
@@ -77,8 +78,8 @@ def screen(scene: Scene, ui: UiState) -> list[Edit]:
         if d.x or d.y:
             ui.spin = spin_by(ui.spin, d.x, d.y)
     if imgui.is_item_deactivated() and imgui.is_mouse_released(0) and travel < 3.0:
-        m = io.mouse_pos
-        ui.request("pick", ((m.x - pos.x) / w, (m.y - pos.y) / h), (w, h))
+        m = io.mouse_pos  # window coordinates; the same fraction of the picture at any resolution
+        ui.request("pick", view_uv((m.x, m.y), (pos.x, pos.y), (w, h)), (w, h))
     if imgui.is_item_hovered() and io.mouse_wheel:
         ui.zoom = min(4.0, max(0.05, ui.zoom * math.pow(0.9, io.mouse_wheel)))
     if ui.pick is not None:
