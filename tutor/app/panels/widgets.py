@@ -84,7 +84,7 @@ def outline(ui: UiState, path: str) -> None:
     if ui.highlight and any(_related(h, path) for h in ui.highlight):
         lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
         imgui.get_window_draw_list().add_rect(imgui.ImVec2(lo.x - 2, lo.y - 1), imgui.ImVec2(hi.x + 2, hi.y + 1),
-                                              imgui.get_color_u32(HIGHLIGHT), 2.0, 2.0)
+                                              imgui.get_color_u32(HIGHLIGHT), rounding=2.0, thickness=2.0)
         ui.widget_ids["highlighted:" + path] = imgui.get_item_id()
 
 
