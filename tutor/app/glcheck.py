@@ -20,7 +20,9 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass
 
-REQUIRED = (3, 3)
+#: Where the display is an X11 or Wayland server, named by $DISPLAY / $WAYLAND_DISPLAY
+#: (sys.platform's prefixes); Windows and macOS have their own window systems, always there.
+X11_PLATFORMS = ("linux", "freebsd", "openbsd", "netbsd", "dragonfly", "sunos")
 
 
 @dataclass(frozen=True)

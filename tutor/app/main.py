@@ -828,11 +828,6 @@ class App:
         immapp.run(self.runner_params, self.add_ons())
 
 
-#: Where the display is an X11 or Wayland server, named by $DISPLAY / $WAYLAND_DISPLAY
-#: (sys.platform's prefixes); Windows and macOS have their own window systems, always there.
-X11_PLATFORMS = ("linux", "freebsd", "openbsd", "netbsd", "dragonfly", "sunos")
-
-
 def no_display_message(argv: list[str] | None = None, platform: str | None = None,
                        environ: dict | None = None) -> str | None:
     """The one line saying there is no display, with a command that works as typed: this very
@@ -840,7 +835,7 @@ def no_display_message(argv: list[str] | None = None, platform: str | None = Non
     Only where X11/Wayland is the display (``platform``: ``sys.platform``); None elsewhere."""
     platform = sys.platform if platform is None else platform
     env = os.environ if environ is None else environ
-    if not platform.startswith(X11_PLATFORMS) or env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"):
+    if not platform.startswith(glcheck.X11_PLATFORMS) or env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"):
         return None
     import shlex
 

@@ -139,14 +139,17 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--frames and --runs must be at least 1")
     env = dict(os.environ)
     xvfb = None
-    if not (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")):
+    from ..app.glcheck import X11_PLATFORMS
+
+    if sys.platform.startswith(X11_PLATFORMS) and not (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")):
         xvfb, display = _xvfb()
         if xvfb is None:
             print("tutor bench window: no display (DISPLAY is not set) and no Xvfb to start one; "
                   "install xvfb or run it under `xvfb-run`", file=sys.stderr)
             return 2
         env["DISPLAY"] = display
-    print(f"load average at start: {' '.join(f'{x:.2f}' for x in os.getloadavg())} ({os.cpu_count()} cores)")
+    if hasattr(os, "getloadavg"):  # not on Windows
+        print(f"load average at start: {' '.join(f'{x:.2f}' for x in os.getloadavg())} ({os.cpu_count()} cores)")
     try:
         return run(args.scenes or presets.scene_names(), args.frames, args.runs, env)
     finally:
