@@ -50,9 +50,11 @@ def test_at_150_percent_fonts_are_15_times_the_views_are_pixels_and_picking_hold
 
     at100 = _measure(make_app("light"), 1.0)
     at150 = _measure(make_app("light"), 1.5)
-    assert at150["factor"] == 1.5 and at150["font_scale_dpi"] == pytest.approx(1.5)
-    assert at150["font"] == pytest.approx(hidpi.font_size(at150["nominal"], 1.5))
-    assert at100["font"] == pytest.approx(hidpi.font_size(at100["nominal"], 1.0))
+    assert at150["factor"] == 1.5 and at100["factor"] == 1.0
+    # the font as drawn: the 100% size times 1.5, rounded as imgui rounds it (hello_imgui 1.93 does it
+    # with style.font_scale_dpi, 1.92.700 otherwise: the size drawn is what counts)
+    assert at100["font"] == hidpi.font_size(at100["nominal"], 1.0)
+    assert at150["font"] == hidpi.font_size(at100["font"], 1.5)
     assert at150["fb_scale"] == (1.0, 1.0)
     # the views' pictures: exactly their size in window coordinates (= pixels here)
     for got in (at100, at150):
