@@ -2,7 +2,7 @@
 ``tutor lesson list``, ``tutor lesson N``, ``tutor exercise list|check`` and ``tutor check`` print and
 every error they print; each line's start stays ASCII (``SCENE: score``, ``hint: FIELD_PATH:``,
 ``FILE: FIELD_PATH:``, ``SCENE: warning:``) for scripts and graders; a console that cannot encode
-Chinese (cp1252) gets English and ``?``, never a UnicodeEncodeError; a locked field's change is named
+Chinese (cp1252) gets English and ``\\uXXXX`` escapes, never a UnicodeEncodeError; a locked field's change is named
 with its value and the locked value.
 """
 
@@ -207,7 +207,8 @@ def test_a_console_that_cannot_encode_chinese_gets_english_never_a_traceback(sce
     lines = subprocess.run([sys.executable, "-m", "tutor", "lesson", "list"], cwd=ROOT, capture_output=True,
                            timeout=120, env={**os.environ, "LC_ALL": "zh_CN.UTF-8", "PYTHONIOENCODING": "cp1252"}
                            ).stdout.decode("cp1252").splitlines()
-    assert lines[0] == " 1  Normals  [1?????? / ???]  scene: fails-normalize"  # English; the slide's CJK as ?
+    slide = "1、定义法向量 / 注意：".encode("ascii", "backslashreplace").decode("ascii")
+    assert lines[0] == f" 1  Normals  [{slide}]  scene: fails-normalize"  # English; the slide's CJK escaped
 
 
 def _stream(encoding):
@@ -224,9 +225,9 @@ def test_console_language_decides_once_from_the_option_the_locale_and_the_stream
         assert console_language(None, (_stream("gbk"),), {"LANG": "zh_CN.GBK"}) == "zh_CN"  # cp936 shows Chinese
         out, err = _stream("cp1252"), _stream("utf-8")
         assert console_language("zh_CN", (out, err), {}) == "en"
-        out.write("1、定义法向量\n")  # replaced, not raised
+        out.write("1、定义法向量\n")  # escaped, not raised
         out.flush()
-        assert out.buffer.getvalue() == b"1??????\n"
+        assert out.buffer.getvalue() == "1、定义法向量\n".encode("cp1252", "backslashreplace")
         assert console_language(None, (_stream("ascii"),), {"LANG": "C"}) == "en"
     finally:
         i18n.set_language(i18n.ENGLISH)

@@ -402,9 +402,25 @@ def _lang_first(argv: list[str]) -> list[str]:
         if argv[i].startswith("--lang="):
             return [argv[0], argv[i], *argv[1:i], *argv[i + 1:]]
     return argv
+def _console_safe(streams=None) -> None:
+    """The streams never raise UnicodeEncodeError: a character their encoding cannot show (Chinese on
+    a cp1252 console or in output redirected to a file) is written as a ``\\uXXXX`` escape.
+
+    What the tutor prints that is not English is the user's own (file names, scene titles) or
+    the lecture's (slide names): there is no English to fall back to, and the escape keeps it
+    exact.  A console that can show it (UTF-8, cp936) shows it as it is.  Called first in main(), so
+    that argparse's messages too are safe; the files the commands write are UTF-8 whatever the console."""
+    for stream in (sys.stdout, sys.stderr) if streams is None else streams:
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None and getattr(stream, "errors", "strict") == "strict":
+            try:
+                reconfigure(errors="backslashreplace")
+            except (ValueError, OSError):  # a closed or detached stream: nothing to protect
+                pass
 
 
 def main(argv: list[str] | None = None) -> int:
+    _console_safe()
     parser = build_parser()
     args = parser.parse_args(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv)))))
     if args.command is None:
@@ -433,7 +449,7 @@ def console_language(lang: str | None, streams=None, environ=None) -> str:
     """Set the language of what the command line prints and return it: ``lang`` (``--lang``), else the
     locale's (tutor.i18n.system_language). Where stdout or stderr cannot encode Chinese (a Windows
     console in cp1252, ``PYTHONIOENCODING=cp1252``) it is English, and characters such a stream cannot
-    encode (a lesson's slide heading is Chinese in every language) are written as ``?``, never a
+    encode (a slide heading, a file's name) are written as ``\\uXXXX`` escapes (_console_safe), never a
     UnicodeEncodeError. The one place the command line decides its language and its console."""
     from . import i18n
 
@@ -445,8 +461,7 @@ def console_language(lang: str | None, streams=None, environ=None) -> str:
             _CHINESE_PROBE.encode(getattr(stream, "encoding", None) or "ascii")
         except (UnicodeEncodeError, LookupError):
             chinese_ok = False
-            if hasattr(stream, "reconfigure"):
-                stream.reconfigure(errors="replace")
+    _console_safe(streams)
     if wanted != i18n.ENGLISH and not chinese_ok:
         wanted = i18n.ENGLISH
     if not i18n.set_language(wanted):

@@ -14,7 +14,7 @@ from .. import i18n
 from ..i18n import N_, _
 from ..geometry.mesh import GeometryError
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import commands, fonts, messages, settings
+from . import commands, fonts, glcheck, hidpi, messages, settings
 from .panels.files import UNSAVED
 from .settings import config_dir
 from ..steps import SLICE_S, run_for
@@ -656,7 +656,7 @@ class App:
         if timing is not None:
             self.ctx.finish()
             t0 = time.perf_counter()
-        self.ui.textures = self.views.update(scene, self.ui.view_sizes, self.ui.world_camera, self.ui.term, arrows,
+        self.ui.textures = self.views.update(scene, self.view_pixels(), self.ui.world_camera, self.ui.term, arrows,
                                              self.ui.world_glyphs)
         if timing is not None:
             self.ctx.finish()
@@ -667,6 +667,12 @@ class App:
         if self.views.last_error:
             self.ui.status = self.views.last_error
         self._step_measure()
+
+    def view_pixels(self) -> dict[str, tuple[int, int]]:
+        """Each view's size in framebuffer pixels: its pictures are rendered at this size, so a
+        Retina Mac's (framebuffer twice the window) are sharp (tutor.app.hidpi)."""
+        fb = imgui.get_io().display_framebuffer_scale
+        return {name: hidpi.view_pixels(size, (fb.x, fb.y)) for name, size in self.ui.view_sizes.items()}
 
     def _post_init(self) -> None:
         import moderngl
@@ -819,6 +825,7 @@ class App:
         # UI fills: 21 -> 8 ms an idle frame, 27 -> 14 ms a drag, at 1280 x 800.
         gl_options = hello_imgui.OpenGlOptions()
         gl_options.anti_aliasing_samples = 0
+        glcheck.apply(glcheck.context_request(), gl_options)  # macOS: 4.1 core, forward-compatible
         rp.renderer_backend_options.open_gl_options = gl_options
         if use_ini:
             rp.ini_folder_type = hello_imgui.IniFolderType.absolute_path
@@ -879,10 +886,14 @@ class App:
         immapp.run(self.runner_params, self.add_ons())
 
 
-def no_display_message(argv: list[str] | None = None) -> str | None:
+def no_display_message(argv: list[str] | None = None, platform: str | None = None,
+                       environ: dict | None = None) -> str | None:
     """The one line saying there is no display, with a command that works as typed: this very
-    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments."""
-    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+    Python (``tutor`` itself may not be on PATH) under xvfb-run, with the same arguments.
+    Only where X11/Wayland is the display (``platform``: ``sys.platform``); None elsewhere."""
+    platform = sys.platform if platform is None else platform
+    env = os.environ if environ is None else environ
+    if not platform.startswith(glcheck.X11_PLATFORMS) or env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"):
         return None
     import shlex
 
@@ -893,6 +904,17 @@ def no_display_message(argv: list[str] | None = None) -> str | None:
         render=shlex.join([sys.executable, "-m", "tutor", "render", "SCENE", "-o", "out.png"]), window=cmd)
 
 
+def gl_problem() -> str | None:
+    """The one line saying the driver cannot give the window's OpenGL context, or None (also when
+    glfw itself cannot start: hello_imgui then says why)."""
+
+    request = glcheck.context_request()
+    result = glcheck.probe(request)
+    if result is None or result.ok:
+        return None
+    return glcheck.too_old_line(result, request)
+
+
 def window_language(lang: str | None, config: Path) -> str:
     """The window's language: ``--lang``, else the one last chosen in View > Language, else the system locale's."""
     return lang or settings.read_language(config) or i18n.system_language()
@@ -901,7 +923,7 @@ def window_language(lang: str | None, config: Path) -> str:
 def run(scene_arg: str = "lightmaterial", frames: int | None = None, stats: bool = False,
         lang: str | None = None, lesson: int | None = None) -> int:
     """The window on ``scene_arg`` (or, with ``lesson``, at that lesson with its scene)."""
-    msg = no_display_message()
+    msg = no_display_message() or gl_problem()
     if msg:
         print(msg, file=sys.stderr)
         return 2
