@@ -12,10 +12,10 @@ $py -m pip install -q --disable-pip-version-check --only-binary=:all: -r scripts
 $py -m pip install -q --disable-pip-version-check --no-deps .
 $py -m pip check
 # each dependency at its floor: the CLI end to end (moderngl, numpy, pillow, tomli-w), the window's
-# state and picking (pyrr, imgui-bundle), import-c (pycparser), the catalog (Babel), the systems
+# state and picking (pyrr, imgui-bundle), import-c (pycparser, pcpp), the catalog (Babel), the systems
 $py -m pytest -p no:cacheprovider -q -x tests/test_cli.py tests/test_app_state.py tests/test_i18n.py \
     tests/test_gl_contexts.py tests/test_hidpi.py tests/test_consoles_and_paths.py tests/test_export_c_platforms.py \
-    "tests/test_cimport.py::test_hostile_program_gives_one_line"
+    "tests/test_cimport.py::test_hostile_program_gives_one_line" tests/test_cimport_frontend.py
 # the real window at the floors (imgui-bundle, glfw): a process of its own under Xvfb
 TUTOR_WINDOW_TESTS=1 xvfb-run -a -s "-screen 0 2000x1200x24 -noreset" \
     $py -m pytest -p no:cacheprovider -q -x tests/window/test_gl_contexts.py tests/window/test_hidpi_window.py \

@@ -538,3 +538,17 @@ def test_a_large_file_is_streamed_in_blocks_with_its_line_numbers(tmp_path):
     assert budget.count_obj_blocks(iter(blocks)) == budget.ObjCounts(3, 0, 0, 300_004)
     stopped = budget.count_obj_blocks(iter(blocks), max_triangles=200_000)
     assert (stopped.over, stopped.line) == ("triangles", 200_004)
+
+
+def test_a_face_too_large_for_float32_is_one_line_in_every_command(tmp_path):
+    """Coordinates in float32's range whose cross product is not (1e20 with unitize = false): glm's float32
+    facet normal overflows. Each command refuses it naming the line, with no numpy warning on stderr."""
+    (tmp_path / "m.obj").write_text("v 0 0 0\nv 1e20 0 0\nv 0 1e20 0\nf 1 2 3\n")
+    scene = tmp_path / "s.toml"
+    scene.write_text('format = 1\n[[objects]]\nshape = "obj"\npath = "m.obj"\nunitize = false\n')
+    for args in (["check", str(scene)], ["render", str(scene), "-o", str(tmp_path / "x.png")],
+                 ["export-c", str(scene), "-o", str(tmp_path / "x.c")]):
+        r = subprocess.run([sys.executable, "-m", "tutor", *args], cwd=ROOT, capture_output=True, text=True, timeout=120)
+        out = (r.stdout + r.stderr).strip().splitlines()
+        assert r.returncode == 1 and len(out) == 1, (args, out)
+        assert "m.obj:4: this face is too large for float32" in out[0] and "Warning" not in out[0], (args, out)

@@ -414,11 +414,12 @@ def unitize(positions: np.ndarray) -> np.ndarray:
 def facet_normals(corners: np.ndarray) -> np.ndarray:
     """glmFacetNormals: (M, 3, 3) triangle corners -> (M, 3) unit normals, float32 (0 for zero area)."""
     c = np.asarray(corners, dtype=_f32)
-    n = np.cross(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]).astype(_f32)
-    length = np.sqrt((n * n).sum(axis=1, dtype=_f32).astype(np.float64)).astype(_f32)
-    out = np.zeros_like(n)
-    ok = length > 0
-    out[ok] = n[ok] / length[ok, None]
+    with np.errstate(over="ignore", invalid="ignore"):  # a face too large for float32: inf, refused by the caller
+        n = np.cross(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]).astype(_f32)
+        length = np.sqrt((n * n).sum(axis=1, dtype=_f32).astype(np.float64)).astype(_f32)
+        out = np.zeros_like(n)
+        ok = length > 0
+        out[ok] = n[ok] / length[ok, None]
     return out
 
 
@@ -453,6 +454,11 @@ def _normals(p: _Parsed, positions: np.ndarray, mode: str, angle: float, source:
     facet normal, with a warning), the facet normals, or glm's smooth normals."""
     vids = p.tri_v.reshape(-1, 3)
     facets = facet_normals(positions[vids])
+    bad = ~np.isfinite(facets).all(axis=1)
+    if bad.any():  # float32 as glm computes it: an edge's cross product past 3.4e38 (coordinates over ~1e19)
+        line = int(p.tri_line[int(np.flatnonzero(bad)[0])])
+        raise ObjError(f"{shown_name(source)}:{line}: this face is too large for float32: its facet normal "
+                       "overflows (coordinates over about 1e19; set unitize = true or scale the model down)")
     if mode == "file":
         nids = p.tri_n.reshape(-1, 3)
         missing = (nids < 0).any(axis=1)
