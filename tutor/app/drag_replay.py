@@ -9,9 +9,9 @@ the machine loads every kind alike:
 
 * ``floor``: the window showing nothing;
 * ``bare``: the window showing nothing in hello_imgui's own default style,
-  whose opaque window background imgui fills over the whole window (the
-  tutor's style makes the backgrounds transparent and clears the window to
-  their color instead).  It is what an empty hello_imgui app costs, the floor
+  whose window background imgui fills over the whole window (the tutor's
+  panels docked in the main dock space fill none: the window is cleared to
+  their color instead, see :mod:`tutor.app.style`).  It is what an empty hello_imgui app costs, the floor
   issue 18's goals were first measured against; it is printed for comparison,
   never used as the floor;
 * ``drag``: the scripted drag of one number (N frames);

@@ -14,7 +14,7 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 from .. import i18n
 from ..i18n import N_, _
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import commands, fonts, messages, settings
+from . import commands, fonts, messages, settings, style
 from .panels.files import UNSAVED
 from .settings import config_dir
 from ..steps import SLICE_S, run_for
@@ -648,9 +648,12 @@ class App:
                 self.set_language(i18n.ENGLISH, remember=False)
                 self.ui.notices.append(self.font_report.error)
         try:
-            self.mono_font = hello_imgui.load_font("fonts/Inconsolata-Medium.ttf", 16.0)
+            self.mono_font = hello_imgui.load_font("fonts/Inconsolata-Medium.ttf", fonts.CODE_SIZE)
         except Exception:
             self.mono_font = None
+        else:  # the code font draws Chinese too (its tooltips, a comment): the CJK glyphs merged at its size
+            if self.cjk_font is not None:
+                fonts.load_cjk(fonts.CODE_SIZE, self.cjk_font)
 
     def _shortcuts(self) -> None:
         io = imgui.get_io()
@@ -670,7 +673,7 @@ class App:
         size, backend options and style stay, and it draws only its cleared background.
         ``opaque``: also fill the window with hello_imgui's default, opaque window background, as
         the full-screen window of an empty hello_imgui app draws it (the tutor's own backgrounds
-        are transparent, the window cleared to their color instead)."""
+        docked in the main dock space fill no background, the window cleared to its color instead)."""
         self.empty = on
         self.empty_opaque = on and opaque
         rp = hello_imgui.get_runner_params()
@@ -700,6 +703,7 @@ class App:
                 imgui.get_background_draw_list().add_rect_filled(
                     imgui.ImVec2(0, 0), size, imgui.get_color_u32(self.default_window_bg))
             return
+        style.update_docked_backgrounds(style.current_runner_params(self.runner_params))
         self._shortcuts()
         commands.handle_keys(self)
         self.apply(files.dialogs(self.doc.scene, self.ui))
@@ -717,12 +721,15 @@ class App:
         return self._timed(gui)
 
     def _menus(self) -> None:
-        from .panels import files, help_pages
+        from .panels import files, help_pages, view_menu
 
         files.menus(self.doc.scene, self.ui, self.doc.history.can_undo(), self.doc.history.can_redo())
+        view_menu.show(self.ui, style.current_runner_params(self.runner_params))
         help_pages.menu(self.ui)
 
     def _status(self) -> None:
+        from .panels import view_menu
+
         name = self.doc.path or _("(untitled)")
         imgui.text(f"{name}{' *' if self.doc.dirty else ''}   {_(self.doc.scene.title)}")
         if self.doc.scene.notes and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
@@ -737,6 +744,7 @@ class App:
         if self.ui.autosave_warning:
             imgui.same_line()
             imgui.text_colored(imgui.ImVec4(1.0, 0.7, 0.2, 1.0), "   " + self.ui.autosave_warning)
+        view_menu.status_fps(self.ui, style.current_runner_params(self.runner_params))
 
     def _runner_params(self, size, use_ini: bool) -> hello_imgui.RunnerParams:
         from . import layout
@@ -750,8 +758,10 @@ class App:
         rp.imgui_window_params.enable_viewports = False
         rp.imgui_window_params.show_menu_bar = True
         rp.imgui_window_params.show_menu_app = False
-        rp.imgui_window_params.show_status_bar = True
-        rp.imgui_window_params.show_status_fps = True
+        rp.imgui_window_params.show_menu_view = False  # hello_imgui's View menu and status-bar items are
+        rp.imgui_window_params.show_status_bar = True  # English only: the tutor draws its own (panels/view_menu.py)
+        rp.imgui_window_params.show_status_fps = False
+        rp.imgui_window_params.remember_status_bar_settings = False
         rp.imgui_window_params.remember_theme = False
         rp.fps_idling.fps_idle = 1.0  # idle (no input for a few seconds): one frame a second
         # hello_imgui asks for an 8x multisampled window by default. The UI is
@@ -777,20 +787,8 @@ class App:
         cb.load_additional_fonts = self._load_fonts
         default_style = cb.setup_imgui_style
 
-        def setup_style() -> None:
-            # On a software renderer every pixel imgui fills costs: an opaque
-            # window background over the whole window was about 15 ms a frame at
-            # 1280 x 800. The backgrounds are made transparent (imgui then skips
-            # them) and the window is cleared to their color instead: the same
-            # picture, a fraction of the fill. Popups and tooltips stay opaque.
-            default_style()
-            style = imgui.get_style()
-            bg = style.color_(imgui.Col_.window_bg)
-            self.default_window_bg = imgui.ImVec4(bg.x, bg.y, bg.z, bg.w)  # a copy: `bg` is the style's own
-            for col in (imgui.Col_.window_bg, imgui.Col_.child_bg, imgui.Col_.docking_empty_bg):
-                c = style.color_(col)
-                style.set_color_(col, imgui.ImVec4(c.x, c.y, c.z, 0.0))
-            rp.imgui_window_params.background_color = imgui.ImVec4(bg.x, bg.y, bg.z, 1.0)
+        def setup_style() -> None:  # opaque backgrounds; the docked panels' fill left to the clear (style.py)
+            self.default_window_bg = style.setup(default_style, rp)
 
         cb.setup_imgui_style = setup_style
 
