@@ -4,8 +4,9 @@ imgui 1.92 (imgui-bundle 1.92+) builds its font atlas on demand: a glyph is
 rasterized the first time a frame draws it, so only the characters the window
 shows (those of the catalog's strings that are on screen) take atlas space,
 never the font's 20,000-odd ideographs.  The CJK font is merged into the
-default font, after it: the Latin text keeps the default font's glyphs and
-only the characters it lacks come from the CJK font.
+default font and into the code font, after each, at each one's size: the
+Latin text keeps each font's glyphs and only the characters it lacks come
+from the CJK font.
 
 ``$TUTOR_CJK_FONT`` names a font file to use instead of the search (empty:
 use none, as on a machine without one).
@@ -20,6 +21,8 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+CODE_SIZE = 16.0  #: the code font's size in pixels (Inconsolata, the command panel and its tooltips)
 
 # Well-known places, most wanted first: Noto Sans CJK and WenQuanYi on Linux
 # (Debian/Ubuntu, Fedora, Arch), Microsoft YaHei and SimHei on Windows, PingFang on macOS.
