@@ -330,7 +330,6 @@ _SHOWN_HELPERS = {"hint": (0,), "_wrapped": (0,)}
 # glLightfv, gluLookAt, glutSolidTeapot), scene field paths (objects[0], lights[{i}].frame) and these:
 _ALLOWED = {
     "x",  # the editors' remove-this-transform button
-    "View##kdsflmkdflm",  # hello_imgui's own View menu (English there): the tutor appends to it by its label
 }
 _AS_IS = r"\b(?:GL_[A-Z0-9_]*|glu?[A-Z]\w*|GLUT\w*|glut[A-Z]\w*)|\b[a-z_]+\[[^\]]*\]"
 

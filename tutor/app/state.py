@@ -364,6 +364,7 @@ class AccuracyState:
 class UiState:
     """Everything the panels show or change that is not the scene."""
 
+    show_fps: bool = True  # the frame rate in the status bar (View menu)
     spin: tuple[float, ...] = NO_SPIN
     zoom: float = 1.0
     world_camera: Any = None  # a WorldCamera, None: frame the scene

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from ... import i18n
 from ...i18n import N_, _
 from ...scene import Scene, presets
 from .. import dialogs as file_dialogs
@@ -25,17 +24,6 @@ UNSAVED, NOTICE = N_("Unsaved changes"), N_("Notice")
 def title(name: str) -> str:
     """A modal's title in the current language; its imgui id stays the English ``name``."""
     return f"{_(name)}###{name}"
-
-
-def _language_menu(ui: UiState) -> None:
-    """View > Language: switches the window's language now (remembered for the next window)."""
-    # "语言 (Language)": the way back is readable whatever the language is now
-    label = _("Language") if i18n.language() == i18n.ENGLISH else f"{_('Language')} (Language)"
-    if imgui.begin_menu(label):
-        for code, name in i18n.LANGUAGES:
-            if imgui.menu_item(name, "", i18n.language() == code)[0] and i18n.language() != code:
-                ui.request("language", code)
-        imgui.end_menu()
 
 
 def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edit]:
@@ -81,9 +69,6 @@ def menus(scene: Scene, ui: UiState, can_undo: bool, can_redo: bool) -> list[Edi
         if imgui.menu_item(_("Swap the selected light before/after gluLookAt"), key_label("swap_frame"), False,
                            bool(scene.lights))[0]:
             ui.request("swap_frame")
-        imgui.end_menu()
-    if imgui.begin_menu("View##kdsflmkdflm"):  # hello_imgui's own View menu (its id; its items, in English): appended to
-        _language_menu(ui)
         imgui.end_menu()
     return []
 
