@@ -13,7 +13,7 @@ from imgui_bundle import imgui
 from ...i18n import _
 from ...scene import Scene
 from ..state import Edit, UiState
-from .widgets import DIM, ERROR, NUMBER
+from .widgets import DIM, ERROR, NUMBER, same_line_if_fits
 
 PASS = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
 
@@ -29,17 +29,23 @@ def _lesson_picker(ui: UiState) -> None:
     solved, total = course.solved_count()
     current = course.lesson.number if course.lesson is not None else 0
     labels = [f"{item.number}. {_(item.title)}{_progress(course, item.number)}" for item in course.lessons]
-    imgui.set_next_item_width(imgui.get_font_size() * 16)
+    open_label = _("Open")
+    style = imgui.get_style()
+    room = imgui.get_content_region_avail().x  # the combo narrows to leave room for "Open" in a narrow panel
+    if current == 0:
+        room -= imgui.calc_text_size(open_label).x + style.frame_padding.x * 2 + style.item_spacing.x
+    imgui.set_next_item_width(max(min(imgui.get_font_size() * 16, room), imgui.get_font_size() * 6))
     changed, new = imgui.combo("##lesson", max(current - 1, 0), labels)
     ui.widget_ids["lesson:combo"] = imgui.get_item_id()
     if changed:
         ui.request("lesson", new + 1)
     if current == 0:
-        imgui.same_line()
-        if imgui.small_button(_("Open")):
+        same_line_if_fits(imgui.calc_text_size(open_label).x + style.frame_padding.x * 2)
+        if imgui.small_button(open_label):
             ui.request("lesson", new + 1)
-    imgui.same_line()
-    imgui.text_colored(DIM, _("exercises solved: {solved} of {total}").format(solved=solved, total=total))
+    count = _("exercises solved: {solved} of {total}").format(solved=solved, total=total)
+    same_line_if_fits(imgui.calc_text_size(count).x)
+    imgui.text_colored(DIM, count)
 
 
 def _steps(ui: UiState) -> None:
@@ -84,11 +90,13 @@ def _exercise_list(ui: UiState) -> None:
         if imgui.small_button(_("Start") + f"##ex-{ex.name}"):
             ui.request("exercise", ex.name)
         ui.widget_ids[f"exercise:{ex.name}"] = imgui.get_item_id()
-        imgui.same_line()
         mark = _("solved") if rec.solved else (_("{n} attempts").format(n=rec.attempts) if rec.attempts else _("new"))
+        same_line_if_fits(imgui.calc_text_size(f"[{mark}]").x)
         imgui.text_colored(PASS if rec.solved else DIM, f"[{mark}]")
         imgui.same_line()
+        imgui.push_text_wrap_pos(0.0)
         imgui.text_unformatted(_(ex.title))
+        imgui.pop_text_wrap_pos()
 
 
 def _exercise(ui: UiState) -> None:
@@ -103,16 +111,20 @@ def _exercise(ui: UiState) -> None:
     if imgui.button(_("Check my match")):
         ui.request("check")
     ui.widget_ids["exercise:check"] = imgui.get_item_id()
-    imgui.same_line()
-    if imgui.small_button(_("Leave the exercise")):
+    leave = _("Leave the exercise")
+    same_line_if_fits(imgui.calc_text_size(leave).x + imgui.get_style().frame_padding.x * 2)
+    if imgui.small_button(leave):
         ui.request("leave_exercise")
     rec = course.progress.get(ex.name)
-    imgui.same_line()
-    imgui.text_colored(DIM, _("attempts {n}, best {best:.1%}").format(n=rec.attempts, best=rec.best))
+    attempts = _("attempts {n}, best {best:.1%}").format(n=rec.attempts, best=rec.best)
+    same_line_if_fits(imgui.calc_text_size(attempts).x)
+    imgui.text_colored(DIM, attempts)
     r = course.result
     if r is not None:
         text = _("score {score:.1%} of the pixels within 2/255 (pass: {need:.0%})").format(score=r.score, need=ex.pass_score)
+        imgui.push_text_wrap_pos(0.0)
         imgui.text_colored(PASS if r.passed else ERROR, (_("Solved!") + " " if r.passed else "") + text)
+        imgui.pop_text_wrap_pos()
         if r.hint is not None:
             imgui.push_text_wrap_pos(0.0)
             imgui.text_unformatted(_("Hint: ") + r.hint.sentence(_))

@@ -18,6 +18,14 @@ ERROR = imgui.ImVec4(1.0, 0.35, 0.3, 1.0)
 DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
 
 
+def same_line_if_fits(width: float) -> None:
+    """Put the next item, ``width`` pixels wide, on the line of the last one where it fits in the
+    window; else it starts a line of its own (nothing is drawn past the window's edge)."""
+    right = imgui.get_cursor_screen_pos().x + imgui.get_content_region_avail().x  # the line's right edge
+    if imgui.get_item_rect_max().x + imgui.get_style().item_spacing.x + width <= right:
+        imgui.same_line()
+
+
 _warned: list = [None, []]  # [scene, its warnings]: computed once per scene, not once per field
 
 
