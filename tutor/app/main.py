@@ -810,6 +810,9 @@ class App:
         rp.docking_params.docking_splits = layout.docking_splits(size[0], self.doc.scene)
         rp.docking_params.dockable_windows = windows
         rp.docking_params.layout_name = layout.NAME
+        # hello_imgui's default (PassthruCentralNode) has DockSpace() fill the window background over the
+        # whole dock space under the panels: a full-window fill, now that the background is opaque (style.py)
+        rp.docking_params.main_dock_space_node_flags = imgui.DockNodeFlags_.none
         return rp
 
     def add_ons(self) -> immapp.AddOnsParams:

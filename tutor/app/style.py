@@ -11,6 +11,10 @@ a panel the user undocked or docked into a floating node), popups, menus, modals
 the status bar.  A child region of a window draws nothing of its own when its colour is its
 window's: it lies over its window's opaque background, or the window's clear.
 
+The main dock space itself fills nothing either: hello_imgui's default dock-space flag
+(``PassthruCentralNode``) has imgui fill the window background over the whole dock space, under
+the panels; ``App._runner_params`` turns it off.
+
 Which panels are docked is read each frame before they are drawn (after imgui's NewFrame has
 carried out last frame's docking and undocking requests).
 """
