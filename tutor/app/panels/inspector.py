@@ -47,13 +47,17 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
                     imgui.table_next_column()
                     imgui.text(f"{v:.4f}")
                 imgui.table_next_column()
+                imgui.push_text_wrap_pos(0.0)  # "how" wraps in its column, never cut at the table's edge
                 imgui.text_colored(DIM, extra)
+                imgui.pop_text_wrap_pos()
             else:
                 imgui.table_next_column()
                 imgui.table_next_column()
                 imgui.table_next_column()
                 imgui.table_next_column()
+                imgui.push_text_wrap_pos(0.0)
                 imgui.text_unformatted(extra)
+                imgui.pop_text_wrap_pos()
             ui.inspector_rows.append((label, rgba, extra))
         imgui.table_next_row()
         imgui.table_next_column()
