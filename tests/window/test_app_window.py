@@ -333,9 +333,9 @@ def _opaque_area(draw_data) -> float:
 
 
 def test_the_bare_window_fills_itself_as_an_empty_hello_imgui_app_does(make_app):
-    """`--frames --stats`' comparison window: with nothing shown, the floor fills nothing (its backgrounds
-    are transparent, the window is cleared to their color); hello_imgui's own empty window fills the whole
-    window with its default, opaque window background."""
+    """`--frames --stats`' comparison window: with nothing shown, the floor fills nothing (its docked panels
+    and its empty dock space fill no background, the window is cleared to their color); hello_imgui's own
+    empty window fills the whole window with its default, opaque window background."""
     from imgui_bundle import imgui
 
     app = make_app()

@@ -13,7 +13,9 @@ window's: it lies over its window's opaque background, or the window's clear.
 
 The main dock space itself fills nothing either: hello_imgui's default dock-space flag
 (``PassthruCentralNode``) has imgui fill the window background over the whole dock space, under
-the panels; ``App._runner_params`` turns it off.
+the panels; ``App._runner_params`` turns it off.  A dock node left empty (every panel dragged out
+of it) fills nothing and shows the window's clear, as the window showing nothing (the floor of
+``tutor --frames --stats``) does.
 
 Which panels are docked is read each frame before they are drawn (after imgui's NewFrame has
 carried out last frame's docking and undocking requests).
@@ -38,6 +40,8 @@ def setup(default_style, runner_params) -> imgui.ImVec4:
     for col in OPAQUE:
         c = style.color_(col)
         style.set_color_(col, imgui.ImVec4(c.x, c.y, c.z, 1.0))
+    empty = style.color_(imgui.Col_.docking_empty_bg)  # an empty dock node shows the window's clear
+    style.set_color_(imgui.Col_.docking_empty_bg, imgui.ImVec4(empty.x, empty.y, empty.z, 0.0))
     child = style.color_(imgui.Col_.child_bg)
     if (child.x, child.y, child.z) == (default.x, default.y, default.z):
         style.set_color_(imgui.Col_.child_bg, imgui.ImVec4(child.x, child.y, child.z, 0.0))
