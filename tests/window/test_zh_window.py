@@ -260,6 +260,7 @@ def test_chinese_window_opaque_no_tofu_fits(make_app, xdisplay, size):
         _check_all(ctx, out, "undocked", size, xdisplay, before)
         out["fallback"] = fallback_glyphs()
         out["glyphless"] = glyphless(catalog_texts())
+        out["atlas"] = fonts.atlas_size()  # after the whole tour (reported, not asserted)
 
     try:
         run(app, test)
