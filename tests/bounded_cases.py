@@ -151,6 +151,12 @@ def _setup_three_big(d):
     _scene(d, "s.toml", ["a.obj", "b.obj", "c.obj"])
 
 
+def _setup_two_models(d):
+    big_obj(d / "a.obj", 448)  # 401,408 triangles each: 802,816 together, over the models' 750,000
+    os.link(d / "a.obj", d / "b.obj")
+    _scene(d, "s.toml", ["a.obj", "b.obj"])
+
+
 def _setup_one_too_big(d):
     big_obj(d / "a.obj", 1001)  # 2,004,002 triangles: over one object's 2,000,000
     _scene(d, "s.toml", ["a.obj"])
@@ -194,9 +200,11 @@ def cases() -> list[Case]:
             out.append(Case(f"{label}: {command[0]}", command, 1, ("m.obj:4", value, "float32"), setup=_value(body)))
     out += [
         Case("Kd 1e39 in the .mtl: render", render, 1, ("m.mtl:2", "1e39", "float32"), setup=_setup_mtl_value),
-        Case("3 OBJs of 1.5M triangles: render", render, 1, ("4,000,000", "c.obj"), BIG_WALL_S, _setup_three_big),
-        Case("3 OBJs of 1.5M triangles: export-c", ["export-c", *s], 1, ("4,000,000", "c.obj"), BIG_WALL_S,
+        Case("3 OBJs of 1.5M triangles: render", render, 1, ("750,000", "c.obj"), BIG_WALL_S, _setup_three_big),
+        Case("3 OBJs of 1.5M triangles: export-c", ["export-c", *s], 1, ("750,000", "c.obj"), BIG_WALL_S,
              _setup_three_big),
+        Case("2 OBJs of 400k triangles: check", ["check", *s], 1, ("802,816", "750,000 for models", "b.obj"), BIG_WALL_S,
+             _setup_two_models),
         Case("1 OBJ of 2.0M triangles", ["check", *s], 1, ("a.obj:", "2,000,000"), BIG_WALL_S, _setup_one_too_big),
         Case("relative paths, other cwd", ["render", "../sub/s.toml", "-o", "o.png"], 0, (),
              setup=_setup_relative, cwd="elsewhere"),

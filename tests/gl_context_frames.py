@@ -30,7 +30,7 @@ def main() -> int:
         real = glcheck.context_request
         glcheck.context_request = lambda platform=None: real("darwin")
     app = App(load_scene("lightmaterial"), "lightmaterial", use_ini=False, offer_autosave=False, lang="en")
-    app.runner_params.imgui_window_params.show_status_fps = False
+    app.ui.show_fps = False  # the status bar's frame rate (panels/view_menu.py)
     app.runner_params.fps_idling.enable_idling = False
     got: dict = {}
 

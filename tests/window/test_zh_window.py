@@ -19,6 +19,7 @@ import json
 import os
 import sys
 import tempfile
+import time
 
 import numpy as np
 import pytest
@@ -235,8 +236,14 @@ def test_chinese_window_opaque_no_tofu_fits(make_app, xdisplay, size):
         ctx.yield_(3)
         before = _screen(ctx, xdisplay, size, f"zh-{size[0]}x{size[1]}-before-tooltip.png")
         ctx.mouse_move(imgui.test_engine.TestRef(app.ui.widget_ids[AMBIENT]))
-        ctx.sleep_standard()
-        ctx.yield_(4)
+        # imgui shows a tooltip once the mouse has rested on the item for its hover delay, in real time:
+        # frames are waited for until it shows (on a fast machine a few frames are not enough)
+        for _ in range(100):
+            ctx.yield_(1)
+            if any(w.flags & imgui.WindowFlags_.tooltip for w in _shown_windows()):
+                break
+            time.sleep(0.02)
+        ctx.yield_(2)
         _check_all(ctx, out, "tooltip", size, xdisplay, before)
         out["tooltip"] = [w.name for w in _shown_windows() if w.flags & imgui.WindowFlags_.tooltip]
         # the File menu, open over the views

@@ -20,6 +20,11 @@ from .model import Object
 MAX_OBJECT_TRIANGLES = 2_000_000
 #: The whole scene's limit, all objects together.
 MAX_SCENE_TRIANGLES = 4_000_000
+#: The OBJ models' triangles in one scene, all together: what the OBJ reader (Python a line) reads within
+#: the 10 s budget of a command, with a margin.  A 980,000-triangle model took 9.0 to 10.5 s and 450 MB
+#: for `tutor check` on this project's 2-core machine (under load); 1.5M took 16.4 s and 685 MB.  The
+#: GLUT solids are built with numpy and take the scene's whole budget (4M triangles: 1.6 s, 410 MB, `render`).
+MAX_SCENE_OBJ_TRIANGLES = 750_000
 
 #: Largest .obj or .mtl file read, in bytes, and its longest line.
 MAX_OBJ_BYTES = 256 * 1024 * 1024
@@ -194,12 +199,19 @@ def over_budget(counts: list[tuple[int, int]], names: dict[int, str] | None = No
     """Why a scene with these ``(object index, triangles)`` is too large, or None.
 
     The reason names the total and the largest objects (``objects[3] 1,900,000``; with
-    ``names``, an OBJ object's file too: ``objects[3] (car.obj) 1,900,000``).
+    ``names``, an OBJ object's file too: ``objects[3] (car.obj) 1,900,000``).  ``names`` holds exactly
+    the OBJ objects: their triangles together are bounded by :data:`MAX_SCENE_OBJ_TRIANGLES` as well.
     """
+    names = names or {}
+    models = [(i, n) for i, n in counts if i in names]
+    in_models = sum(n for _, n in models)
+    if in_models > MAX_SCENE_OBJ_TRIANGLES:
+        named = ", ".join(f"objects[{i}] ({names[i]}) {n:,}" for i, n in sorted(models, key=lambda c: -c[1])[:3])
+        return (f"the OBJ models hold {in_models:,} triangles in all, more than the limit of "
+                f"{MAX_SCENE_OBJ_TRIANGLES:,} for models ({named}); decimate the model or use fewer")
     total = sum(n for _, n in counts)
     if total <= MAX_SCENE_TRIANGLES:
         return None
-    names = names or {}
     largest = sorted(counts, key=lambda c: -c[1])[:3]
     named = ", ".join(f"objects[{i}]{f' ({names[i]})' if i in names else ''} {n:,}" for i, n in largest)
     return (
@@ -209,5 +221,5 @@ def over_budget(counts: list[tuple[int, int]], names: dict[int, str] | None = No
 
 
 __all__ = ["FIXED_TRIANGLES", "MAX_OBJECT_TRIANGLES", "MAX_OBJ_BYTES", "MAX_OBJ_LINE_BYTES", "MAX_OBJ_VERTICES",
-           "MAX_SCENE_TRIANGLES", "ObjCounts", "count_obj", "count_obj_blocks", "count_obj_lines", "object_triangles", "over_budget",
+           "MAX_SCENE_OBJ_TRIANGLES", "MAX_SCENE_TRIANGLES", "ObjCounts", "count_obj", "count_obj_blocks", "count_obj_lines", "object_triangles", "over_budget",
            "triangles_of"]
