@@ -108,5 +108,4 @@ def test_the_check_fails_a_case_over_the_budget_or_with_a_foreign_exception(tmp_
 def test_the_ci_profile_is_fixed_and_leaves_out_only_the_known_gaps():
     ci = settings.get_profile("ci")
     assert ci.derandomize and ci.database is None
-    assert set(fuzz.KNOWN_GAPS) == {"c_endless", "c_macro_bomb", "obj_beyond_float32", "obj_many_mtllib",
-                                    "obj_many_faces"}
+    assert fuzz.KNOWN_GAPS == {}  # ci holds the endless programs, macro bombs and numbers beyond float32 too

@@ -16,8 +16,8 @@ commands load it; :func:`check_case` then holds it to the budget:
 :data:`PROFILES`: ``ci`` (fixed seed, few examples: tests/test_fuzz.py) and ``long``
 (``tutor bench fuzz [--seconds S]``: batches of random cases until the time is up, then cases
 per second and the slowest case).  :data:`KNOWN_GAPS` lists the kinds of case the ``ci``
-profile leaves out because this branch does not bound them yet; the long profile keeps them
-and reports each failure.
+profile would leave out because the tutor does not bound them yet (none now); the long profile
+keeps every kind and reports each failure.
 
 Needs hypothesis (the ``test`` extra).
 """
@@ -45,22 +45,7 @@ PROFILES = ("ci", "long")
 
 #: Cases the ``ci`` profile does not generate, and why (the long profile does): remove an entry
 #: once the branch that bounds it is merged.
-KNOWN_GAPS = {
-    "c_endless": "an endless loop (or a 2e9-step one) in import-c runs up to 4,000,000 steps (`for (;;) "
-                 "glRotatef(...)` ran over 5 minutes here); "
-                 "the interpreter's limits branch bounds it",
-    "c_macro_bomb": "a chain of more than 14 doubling macros makes cpp's output (and pycparser's reading of it) "
-                    "take over 10 s; the interpreter's limits branch bounds the expansion",
-    "obj_beyond_float32": "an OBJ number beyond float32 (1e39, 3.5e38) becomes inf in the model, and one over "
-                          "about 1e19 with unitize = false makes inf/nan facet normals (the cross product "
-                          "overflows); "
-                          "the OBJ limits branch refuses values beyond float32",
-    "obj_many_mtllib": "thousands of mtllib lines read the .mtl once each: over 10 s (the OBJ limits branch "
-                       "reads each once); ci has at most 60",
-    "obj_many_faces": "a model of a few million fan triangles (one long f line or many) under the file limit "
-                      "takes over 10 s to read; the OBJ limits branch counts faces while streaming; ci has at "
-                      "most 3,000",
-}
+KNOWN_GAPS: dict[str, str] = {}  # none since import-c's and the OBJ reader's limits (issue 24)
 
 
 # -- TOML scenes ------------------------------------------------------------------------------
@@ -185,7 +170,7 @@ def toml_scenes() -> st.SearchStrategy:
 
 OBJ_NUMBERS = ["0", "1", "-1", "0.5", "-0", "1e-45", "1e-320", "nan", "inf", "-inf", "1e", "--1",
                "0x10", "1_0", "\u0663", "9" * 400, "+2", ".5", "5.", "1,5", "", "1e-7"]
-BEYOND_FLOAT32 = ["1e39", "-1e39", "3.5e38", "1e308", "3.4028234e38", "-3.4028234e38", "1e20"]  # KNOWN_GAPS
+BEYOND_FLOAT32 = ["1e39", "-1e39", "3.5e38", "1e308", "3.4028234e38", "-3.4028234e38", "1e20"]
 
 
 def _obj_number(beyond: bool, hostile: bool) -> st.SearchStrategy:
@@ -277,7 +262,7 @@ def _c_statement(draw, depth: int, endless: bool) -> str:
     choices = ["rotate", "translate", "scale", "light", "lightv", "material", "materialv", "enable", "sphere",
                "torus", "teapot", "cube", "push", "attrib", "list", "for", "call", "expr", "paren", "block",
                "div", "index", "pop"]
-    if endless:  # KNOWN_GAPS["c_endless"]
+    if endless:  # loops of 2e9 steps and for (;;): import-c's step limit stops them
         choices += ["forever", "while"]
     kind = draw(st.sampled_from(choices))
     inner = (lambda: _c_statement(draw, depth + 1, endless)) if depth < 3 else (lambda: "glRotatef(1, 0, 0, 1);")
@@ -341,7 +326,7 @@ def c_programs(draw, endless: bool = False) -> dict:
     body = " ".join(_c_statement(draw, 0, endless) for _ in range(draw(st.integers(0, 6))))
     macros = ""
     if draw(st.integers(0, 4)) == 0:  # a macro chain: each level doubles the one below
-        levels = draw(st.integers(1, 40 if endless else 14))  # over 14: KNOWN_GAPS["c_macro_bomb"]
+        levels = draw(st.integers(1, 40 if endless else 14))  # over 14: the preprocessor's expansion limit
         macros = "#define a0 x\n" + "".join(f"#define a{i} a{i - 1} + a{i - 1}\n" for i in range(1, levels + 1))
         body += f" x = a{levels};"
     header = draw(st.sampled_from(["#include <GL/glut.h>\n", "#include <GL/glut.h>\n#include <math.h>\n",
@@ -360,8 +345,8 @@ def grammars(profile: str = "ci") -> dict[str, st.SearchStrategy]:
     ci = profile == "ci"
     return {
         "toml": toml_scenes(),
-        "obj": obj_models(beyond_float32=not ci, max_faces=3000 if ci else 2_500_000, max_mtllibs=60 if ci else 6000),
-        "c": c_programs(endless=not ci),
+        "obj": obj_models(beyond_float32=True, max_faces=3000 if ci else 2_500_000, max_mtllibs=600 if ci else 6000),
+        "c": c_programs(endless=True),
     }
 
 
@@ -505,7 +490,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     kinds = {k: s for k, s in grammars("long").items() if not args.kind or k in args.kind}
     print(f"tutor bench fuzz: the long profile for {args.seconds:g} s; budget {BUDGET_S:g} s a case; "
-          f"known gaps kept in: {', '.join(KNOWN_GAPS)}")
+          f"known gaps kept in: {', '.join(KNOWN_GAPS) or 'none'}")
     per = {k: {"cases": 0, "loaded": 0, "refused": 0, "seconds": 0.0, "slowest": (0.0, k, [], ""), "failures": []}
            for k in kinds}
     end = time.monotonic() + args.seconds
