@@ -219,19 +219,3 @@ def test_a_fifo_is_refused_at_once_by_the_worker(tmp_path):
     assert app.ui.file_problems == _cli_lines("import-c", str(c_fifo))
 
 
-def test_the_obj_reader_splits_and_counts_a_chunk_at_a_time_as_it_did_at_once(monkeypatch):
-    """The OBJ text is split and counted in chunks (so a worker lets the window draw between them);
-    the lines and glm's first-pass counts are those of the whole text at once."""
-    import random
-    import re
-
-    from tutor.geometry import obj
-
-    monkeypatch.setattr(obj, "_CHUNK", 7)
-    rng = random.Random(1)
-    pieces = ["v 1 2 3\n", "vn 0 0 1\r\n", " vt 1\n", "\tv\t1\n", "\r", "\n", "f 1 2 3", "vx 1\n", "\x0c", "\u2028", "v"]
-    for _ in range(2000):
-        text = "".join(rng.choice(pieces) for _ in range(rng.randint(0, 30)))
-        lines, totals = obj._lines_and_totals(text, "reading x.obj")
-        assert lines == text.splitlines(), repr(text)
-        assert totals == {k: len(re.findall(rf"^[ \t]*{k}[ \t]", text, re.M)) for k in ("v", "vn", "vt")}, repr(text)

@@ -94,7 +94,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
         try:
             scene = load_scene(name)
             for w in model_warnings(scene):  # the OBJ models are read too
-                print(f"{name}: warning: {_problem(w)}")
+                print(f"{name}: warning: {_problem(str(w))}")
         except SceneError as e:
             bad += 1
             for line in _problem_lines(name, e):
@@ -105,7 +105,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
             print(f"{name}: {e}")
             continue
         for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
-            print(f"{name}: warning: {_problem(w)}")
+            print(f"{name}: warning: {_problem(str(w))}")
         lights = sum(1 for L in scene.lights if L.enabled)
         summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
     if bad:
