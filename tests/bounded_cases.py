@@ -157,6 +157,11 @@ def _setup_two_models(d):
     _scene(d, "s.toml", ["a.obj", "b.obj"])
 
 
+def _setup_export_too_big(d):
+    big_obj(d / "a.obj", 361)  # 260,642 triangles: over what a program holds as C arrays (250,000)
+    _scene(d, "s.toml", ["a.obj"])
+
+
 def _setup_one_too_big(d):
     big_obj(d / "a.obj", 1001)  # 2,004,002 triangles: over one object's 2,000,000
     _scene(d, "s.toml", ["a.obj"])
@@ -205,6 +210,10 @@ def cases() -> list[Case]:
              _setup_three_big),
         Case("2 OBJs of 400k triangles: check", ["check", *s], 1, ("802,816", "750,000 for models", "b.obj"), BIG_WALL_S,
              _setup_two_models),
+        Case("OBJ of 260k triangles: export-c", ["export-c", *s, "-o", "{d}/o.c"], 1, ("260,642", "250,000"),
+             setup=_setup_export_too_big),
+        Case("OBJ of 260k triangles: export-c --snippet", ["export-c", *s, "--snippet", "-o", "{d}/o.c"], 0, (),
+             setup=_setup_export_too_big),
         Case("1 OBJ of 2.0M triangles", ["check", *s], 1, ("a.obj:", "2,000,000"), BIG_WALL_S, _setup_one_too_big),
         Case("relative paths, other cwd", ["render", "../sub/s.toml", "-o", "o.png"], 0, (),
              setup=_setup_relative, cwd="elsewhere"),

@@ -224,10 +224,16 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _cmd_export_c(args: argparse.Namespace) -> int:
-    from .codegen import program_text, snippet_text
+    from .codegen import export_problem, program_text, snippet_text
 
     scene = _load(args.scene)
-    if scene is None or not _model_warnings(scene, "export-c"):
+    if scene is None:
+        return 1
+    problem = None if args.snippet else export_problem(scene)
+    if problem is not None:  # before the models are read: they would be read only to be refused
+        print(f"tutor export-c: {_shown(args.scene)}: {problem}", file=sys.stderr)
+        return 1
+    if not _model_warnings(scene, "export-c"):
         return 1
     text = snippet_text(scene) if args.snippet else program_text(scene)
     data = text.encode("utf-8")

@@ -341,7 +341,7 @@ class App:
         return True
 
     def export_c(self, path: str) -> None:
-        from ..codegen import program_text
+        from ..codegen import ExportError, program_text
         from ..geometry import GeometryError
 
         try:
@@ -349,7 +349,7 @@ class App:
             self.ui.status = _("wrote {path}").format(path=os.path.abspath(path))
         except OSError as e:
             self.ui.status = _("cannot write {path}: {error}").format(path=os.path.abspath(path), error=e.strerror or e)
-        except GeometryError as e:  # an OBJ model that can no longer be read
+        except (GeometryError, ExportError) as e:  # a model that can no longer be read, or too large a one
             self.ui.status = _("not exported: {error}").format(error=e)
 
     def import_model(self, path: str) -> bool:

@@ -377,7 +377,7 @@ def _expected_triangles(obj_text: str) -> int:
 def _load_scene(folder: Path, case: dict) -> tuple[str, str]:
     import numpy as np
 
-    from ..codegen import program_text, snippet_text
+    from ..codegen import ExportError, program_text, snippet_text
     from ..geometry import GeometryError, model_warnings, object_model
     from ..scene import SceneError, dumps_scene, load_scene, parse_scene
 
@@ -402,7 +402,10 @@ def _load_scene(folder: Path, case: dict) -> tuple[str, str]:
             if "m.obj" in case:
                 assert len(mesh.indices) == _expected_triangles(case["m.obj"]), "triangles lost or made up"
             assert np.isfinite(mesh.positions).all() and np.isfinite(mesh.normals).all(), "a number not finite"
-    program_text(scene)
+    try:
+        program_text(scene)
+    except ExportError as e:  # too large a model to write as C arrays: export-c's one line
+        _one_line(str(e), "export-c's refusal")
     snippet_text(scene)
     return "loaded", warnings[0] if warnings else ""
 

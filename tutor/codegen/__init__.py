@@ -15,10 +15,13 @@ of triangle lists) and numpy.
 """
 
 from .cfmt import c_double, c_float, comment_text, identifier, string_literal
-from .emit import Span, program_spans, program_text, snippet_spans, snippet_text
+from .emit import MAX_EXPORT_OBJ_TRIANGLES, ExportError, Span, export_problem, program_spans, program_text, snippet_spans, snippet_text
 
 __all__ = [
+    "MAX_EXPORT_OBJ_TRIANGLES",
+    "ExportError",
     "Span",
+    "export_problem",
     "c_double",
     "c_float",
     "comment_text",

@@ -701,6 +701,9 @@ def _lines_text(lines) -> list[Span]:
 def program_spans(scene: Scene) -> list[Span]:
     """The whole GLUT program, as spans (numbers keep their fields): tutor/codegen/skeleton.c
     with its holes filled."""
+    problem = export_problem(scene)
+    if problem is not None:
+        raise ExportError(problem)
     g = _Gen(scene)
     holes: dict[str, list[Span]] = {}
     about: list[Span] = []
@@ -764,6 +767,32 @@ def program_spans(scene: Scene) -> list[Span]:
     if cfmt.needs_math_h(text_so_far):
         holes["MATH_INCLUDE"] = _lines_text(["#include <math.h>   /* INFINITY: a number beyond the float32 range */"])
     return _merge(_fill(holes))
+
+
+#: The OBJ models' triangles one program holds as static arrays, all models together.  249,218 took
+#: 4.7 s and 208 MB for `tutor export-c` on the project's 2-core machine and wrote 13.8 MB of C, which
+#: gcc -Wall -Wextra builds cleanly in 3.6 s; 741,762 took 15.9 s and 556 MB (over a command's 10 s /
+#: 500 MB budget) and wrote 41 MB.
+MAX_EXPORT_OBJ_TRIANGLES = 250_000
+
+
+class ExportError(ValueError):
+    """A scene that export-c does not write as a program; the message is one line: what, and the limit."""
+
+
+def export_problem(scene: Scene) -> str | None:
+    """Why ``scene`` cannot be written as a whole program, or None (the models counted from their
+    files, streamed, before any is read)."""
+    from ..scene import budget
+
+    models = [(i, budget.object_triangles(o)) for i, o in enumerate(scene.objects) if o.shape == "obj"]
+    total = sum(n for _, n in models)
+    if total <= MAX_EXPORT_OBJ_TRIANGLES:
+        return None
+    named = ", ".join(f"objects[{i}] ({os.path.basename(str(scene.objects[i].arg_dict['path']))}) {n:,}"
+                      for i, n in sorted(models, key=lambda c: -c[1])[:3])
+    return (f"the OBJ models hold {total:,} triangles ({named}); a program holds at most "
+            f"{MAX_EXPORT_OBJ_TRIANGLES:,} as C arrays (about 14 MB of C); --snippet writes the state alone")
 
 
 def program_text(scene: Scene) -> str:
