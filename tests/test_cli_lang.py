@@ -294,3 +294,12 @@ def test_the_windows_lock_names_the_fields_with_their_labels(chinese):
     shown = messages.error(doc.error)
     assert shown.startswith("被拒绝：0 号光源的漫反射的红色分量 (lights[0].diffuse[0])：")
     assert shown.endswith("0 号物体的材质的镜面指数 (objects[0].material.shininess)")
+
+
+def test_check_s_summary_in_both_languages_keeps_its_ascii_start():
+    r = _tutor("check", "hw5", **ZH)
+    assert r.returncode == 0 and r.stdout.strip() == "hw5: ok (8 个物体，3 个光源已启用)", r.stdout
+    r = _tutor("check", "hw5", "light", **ZH)
+    assert r.returncode == 0 and r.stdout.strip() == "2 个场景均无问题：hw5, light", r.stdout
+    r = _tutor("check", "hw5", "--lang", "en", **ZH)
+    assert r.returncode == 0 and r.stdout.strip() == "hw5: ok (8 objects, 3 lights on)", r.stdout

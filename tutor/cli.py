@@ -107,13 +107,15 @@ def _cmd_check(args: argparse.Namespace) -> int:
         for w in warnings(scene):  # GL accepts these, but leaves the result undefined: not a failure
             print(f"{name}: warning: {_problem(str(w))}")
         lights = sum(1 for L in scene.lights if L.enabled)
-        summaries.append(f"{_shown(name)}: ok ({len(scene.objects)} objects, {lights} lights on)")
+        # "FILE: ok (" stays ASCII (scripts read it); what is inside the parentheses is in the CLI's language
+        counts = _("{objects} objects, {lights} lights on").format(objects=len(scene.objects), lights=lights)
+        summaries.append(f"{_shown(name)}: ok ({counts})")
     if bad:
         return 1
     if len(summaries) == 1:
         print(summaries[0])
     else:
-        print(f"{len(summaries)} scenes ok: " + ", ".join(_shown(f) for f in args.files))
+        print(_("{n} scenes ok: {files}").format(n=len(summaries), files=", ".join(_shown(f) for f in args.files)))
     return 0
 
 
