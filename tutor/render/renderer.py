@@ -22,6 +22,7 @@ from ..geometry import GeometryError, object_mesh, object_model
 from ..geometry import obj as obj_file
 from ..lighting import transforms
 from ..scene import Object, Scene
+from ..scene import object_state
 from ..shaders import variants
 from . import glyphs
 from .glflush import gl_flush
@@ -108,11 +109,13 @@ class _GpuMesh:
 class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
-    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first")
+    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first", "scene", "scene_values", "cull_face")
 
     def __init__(self, vao, uniforms, values, front_face, triangles: int = 0, first: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
         self.triangles, self.first = triangles, first
+        # the scene as GL sees it for this object (tutor.scene.object_state), its shared uniforms, its culling
+        self.scene, self.scene_values, self.cull_face = None, {}, "none"
 
 
 class _Uniforms:
@@ -190,7 +193,16 @@ class Renderer:
             return
         self._scene_uniforms = scene_uniforms(scene)
         shared = scene_inputs(scene)  # the same for every object: made once
-        self._inputs = [object_inputs(scene, i, shared) for i in range(len(scene.objects))]
+        # the objects with GL state of their own: the scene as GL sees it for each such state, made once
+        self._states = {(None,) * len(object_state.OVERRIDES): (scene, self._scene_uniforms, shared)}
+        for obj in scene.objects:
+            own = object_state.overrides(obj)
+            if own not in self._states:
+                seen = object_state.state_scene(scene, own)
+                self._states[own] = (seen, scene_uniforms(seen), scene_inputs(seen)) if seen is not scene else \
+                    self._states[(None,) * len(object_state.OVERRIDES)]
+        self._inputs = [object_inputs(self._states[object_state.overrides(o)][0], i,
+                                      self._states[object_state.overrides(o)][2]) for i, o in enumerate(scene.objects)]
         self._objects = [self._object_uniforms(inputs) for inputs in self._inputs]
         self._keys: dict[tuple, variants.ProgramKey] = {}
         self._scene = scene
@@ -257,24 +269,26 @@ class Renderer:
         n_planes = len(scene.state.clip_planes)
         for i in range(n_planes):
             ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
-        cull = scene.state.cull_face
-        if cull == "none":
-            ctx.disable(moderngl.CULL_FACE)
-        else:
-            ctx.enable(moderngl.CULL_FACE)
-            ctx.cull_face = cull
+        cull = None
         front_face = None
         unflushed = 0
         for item in items:
             uniforms = item.uniforms
             if uniforms.last is not item:  # a program keeps its uniforms: write only what changed
-                if uniforms.scene is not scene:  # the lights are the same for every object
-                    uniforms.write(self._scene_uniforms)
-                    uniforms.scene = scene
+                if uniforms.scene is not item.scene:  # the lights: the same for every object of one state
+                    uniforms.write(item.scene_values)
+                    uniforms.scene = item.scene
                 uniforms.write(item.values)
                 uniforms.last = item
             if item.front_face != front_face:
                 ctx.front_face = front_face = item.front_face
+            if item.cull_face != cull:
+                cull = item.cull_face
+                if cull == "none":
+                    ctx.disable(moderngl.CULL_FACE)
+                else:
+                    ctx.enable(moderngl.CULL_FACE)
+                    ctx.cull_face = cull
             t0 = time.perf_counter()
             unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
             self.gl_seconds += time.perf_counter() - t0
@@ -303,15 +317,19 @@ class Renderer:
         items = []
         for index, obj in enumerate(scene.objects):
             gm = self.gpu_mesh(obj)
+            own = object_state.overrides(obj)
+            seen, seen_values = self._states[own][:2]  # the scene as GL sees it for this object
             args = (gm.cbo is not None, term, term_light)  # key_for's arguments besides the scene
-            key = self._keys.get(args)
+            key = self._keys.get((own, args))
             if key is None:
-                key = self._keys[args] = variants.key_for(scene, *args)
+                key = self._keys[(own, args)] = variants.key_for(seen, *args)
             prog = self.program(key)
             for part, first, count in _parts(obj, self._inputs[index], gm.count // 3):
                 slots, modelview = self._object_uniforms(part)
-                items.append(_Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
-                                   {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first))
+                item = _Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
+                             {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first)
+                item.scene, item.scene_values, item.cull_face = seen, seen_values, seen.state.cull_face
+                items.append(item)
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 

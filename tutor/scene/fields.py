@@ -31,8 +31,9 @@ from typing import Any
 
 from .numtext import parse_int
 
-# The kinds of value a field holds, and so which widget, reader and writer it gets.
-KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "choice", "text")
+# The kinds of value a field holds, and so which widget, reader and writer it gets
+# ("ids": a list of distinct whole numbers within the field's range, such as light ids).
+KINDS = ("bool", "int", "number", "color", "vec3", "vec4", "vec6", "planes", "choice", "text", "ids")
 VECTOR_SIZES = {"color": (3, 4), "vec3": (3,), "vec4": (4,), "vec6": (6,)}
 
 

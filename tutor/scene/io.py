@@ -19,7 +19,7 @@ from typing import Any
 
 import tomli_w
 
-from . import budget, fields, numbers, presets, progress
+from . import budget, fields, numbers, object_state, presets, progress
 from .files import atomic_write, read_limited, shown_name
 from .model import (
     FORMAT_VERSION,
@@ -52,6 +52,7 @@ MAX_OBJECTS = 1_000
 MAX_TRIANGLE_VERTICES = 30_000  # all [[objects]] triangle lists together
 MAX_TRANSFORM_STEPS = 10_000  # all objects' transform steps together
 MAX_MATERIALS = 1_000
+MAX_IDS = 64  # the longest list of ids a field takes (an object's lights: 8)
 MAX_PIXELS = 4096 * 4096  # width x height: a 16384 x 16384 render took 4 GB and 20 s
 
 
@@ -224,6 +225,24 @@ class _Reader:
             out.append(x)
         return tuple(out) if ok else None  # type: ignore[return-value]
 
+    def ids(self, value: Any, path: str, rng: fields.Range | None) -> tuple[int, ...] | None:
+        """A list of distinct whole numbers inside ``rng`` (light ids), sorted."""
+        if not isinstance(value, list):
+            self.problem(path, f"{_fmt(value)} is {_kind(value)}; expected a list of whole numbers")
+            return None
+        lo, hi = (None, None) if rng is None else (rng.lo, rng.hi)
+        out = [self.integer(v, f"{path}[{i}]", None if lo is None else int(lo), None if hi is None else int(hi))
+               for i, v in enumerate(value[:MAX_IDS + 1])]
+        if len(value) > MAX_IDS:
+            self.problem(path, f"a list of {len(value):,} is longer than {MAX_IDS}")
+            return None
+        if any(v is None for v in out):
+            return None
+        if len(set(out)) != len(out):
+            self.problem(path, f"{_fmt(value)} names an id twice")
+            return None
+        return tuple(sorted(out))  # type: ignore[arg-type]
+
     def color(self, value: Any, path: str) -> tuple[float, float, float, float] | None:
         v = self.vector(value, path, (3, 4))
         if v is None:
@@ -281,6 +300,8 @@ def _read_value(r: _Reader, info: fields.FieldInfo, value: Any, path: str) -> An
         return r.color(value, path) if kind == "color" else r.vector(value, path, fields.VECTOR_SIZES[kind])
     if kind == "number":
         return r.number(value, path, info.range)
+    if kind == "ids":
+        return r.ids(value, path, info.range)
     raise AssertionError(f"no reader for the kind {kind!r} ({path})")
 
 
@@ -714,6 +735,7 @@ def scene_from_dict(doc: Any, require_format: bool = False,
         return None, r.problems
     scene = Scene(**{k: v for k, v in kw.items() if v is not None})
     problems = [Problem(path, reason) for path, reason in numbers.check_numbers(scene)]
+    problems += [Problem(path, reason) for path, reason in object_state.check(scene)]
     return (None, problems) if problems else (scene, [])
 
 
@@ -812,6 +834,8 @@ def _write_value(info: fields.FieldInfo, value: Any) -> Any:
         return _vec(value)
     if kind == "planes":
         return [_vec(p) for p in value]
+    if kind == "ids":
+        return [int(v) for v in value]
     return value  # bool, choice, text
 
 

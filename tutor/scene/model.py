@@ -439,6 +439,28 @@ class Object:
     vertices: tuple[Vec3, ...] = ()
     normals: tuple[Vec3, ...] | None = None
     colors: tuple[Color, ...] | None = None
+    # The GL state this object is drawn with where it is not the scene's (None: the scene's);
+    # tutor/scene/object_state.py says how they combine with the scene's state and lights.
+    lighting: bool | None = gl_field(
+        None, kind="bool", gl="GL_LIGHTING", call="glEnable", label="GL_LIGHTING", no_default=N_("(the scene's)"),
+        help=N_("glEnable(GL_LIGHTING) or glDisable(GL_LIGHTING) while this object is drawn: off, it takes "
+             "glColor as it is (a sun drawn unlit beside a lit planet)."))
+    lights: tuple[int, ...] | None = gl_field(
+        None, kind="ids", gl="GL_LIGHTi", call="glEnable", label=N_("lights on"), no_default=N_("(the scene's)"),
+        range=Range(lo=0, hi=MAX_LIGHTS - 1),
+        help=N_("The lights enabled (glEnable(GL_LIGHTi)) while this object is drawn, by id; each must be one "
+             "of the scene's lights. The others add nothing to it."))
+    shading: str | None = gl_field(
+        None, kind="choice", gl="glShadeModel", call="glShadeModel", label=N_("shading"),
+        choices=((N_("flat"), "GL_FLAT"), (N_("smooth"), "GL_SMOOTH")), no_default=N_("(the scene's)"),
+        help=N_("glShadeModel while this object is drawn: flat gives each triangle its last vertex's color; "
+             "smooth interpolates the vertices' colors."))
+    cull_face: str | None = gl_field(
+        None, kind="choice", gl="GL_CULL_FACE", call="glCullFace", label=N_("cull face"),
+        choices=((N_("none"), ""), (N_("back"), "GL_BACK"), (N_("front"), "GL_FRONT"), (N_("front_and_back"), "GL_FRONT_AND_BACK")),
+        no_default=N_("(the scene's)"),
+        help=N_("glCullFace + glEnable(GL_CULL_FACE) while this object is drawn: skip its triangles that face "
+             "away (back) or toward (front) the eye; none: glDisable(GL_CULL_FACE)."))
 
     def __post_init__(self) -> None:
         if self.front_face is None:
