@@ -577,6 +577,7 @@ def test_push_and_pop_attrib_restore_what_their_bits_save(tmp_path):
     glPopAttrib();"""
     objects = _import(tmp_path, body).scene.objects
     marker, sphere = objects
-    assert marker.material.emission == (1.0, 1.0, 0.0, 1.0)  # drawn unlit: it only emits its color
+    assert marker.lighting is False and marker.color == (1.0, 1.0, 0.0, 1.0)  # drawn unlit, with its glColor
+    assert sphere.lighting is None  # the scene's: GL_LIGHTING on again after glPopAttrib
     assert sphere.material is None and sphere.color == (0.0, 0.0, 1.0, 1.0) and sphere.front_face == "ccw"
     assert _import(tmp_path, body, name="q").scene.state.depth_test  # not a GL_POLYGON_BIT state

@@ -2,7 +2,9 @@
 
 The scene holds one camera, one set of lights and GL state, and objects with
 their transforms, materials and colors; a program's GL state at its first
-draw gives the camera, lights and state, and each draw gives an object.  The
+draw gives the camera, lights and state, and each draw gives an object, with
+the GL state it was drawn under where an object can hold its own
+(tutor.cimport.object_state: lighting, the lights on, shading, culling).  The
 viewing transform is the ``gluLookAt`` that starts the first object's
 modelview matrix (none: the identity).  Every value the program wrote comes
 back as written; a light or clip plane set under a matrix the scene has no
@@ -33,7 +35,7 @@ from ..scene.model import (
     State,
     Transform,
 )
-from . import matrices
+from . import matrices, object_state
 from .gl import ENUMS, GL, Draw, Frame
 from .values import F32, f32
 
@@ -98,7 +100,8 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     if shading == "smooth" and PER_PIXEL_MARK in source_text:
         shading = "per-pixel"
     camera = _camera(world["projection"], view, size, warn)
-    lights = tuple(_light(k, ls, view) for k, ls in sorted(world["lights"].items(), key=lambda kv: _order(gl, kv[0])))
+    scene_lights = object_state.union_lights(draws, world)  # every light on at some draw
+    lights = tuple(_light(k, ls, view) for k, ls in sorted(scene_lights.items(), key=lambda kv: _order(gl, kv[0])))
     if view.op is None and camera.look_at is not None:  # the projection's gluLookAt: GL lit without it
         lights = tuple(dataclasses.replace(light, frame="eye") for light in lights)
     return Scene(
@@ -124,26 +127,29 @@ def _lit(world: dict) -> bool:
 
 
 def _warn_changes(draws: list[Draw], chosen: dict, warn) -> None:
-    """One warning at the first object drawn under other GL state than the scene keeps (GL_LIGHTING
-    off aside: such an object gets an emitting material)."""
+    """One warning at the first object drawn under other GL state than the scene keeps, of the state an
+    object cannot hold of its own (tutor.cimport.object_state: lighting, the lights on, shading and
+    culling are each object's)."""
     for d in draws:
         w = d.world
-        changed = [k for k in ("light_model", "cull_mode", "cm", "clear_color") if w[k] != chosen[k]]
-        if {k: v for k, v in w["state"].items() if k != "lighting"} != \
-                {k: v for k, v in chosen["state"].items() if k != "lighting"}:
+        changed = [k for k in ("light_model", "cm", "clear_color") if w[k] != chosen[k]]
+        if {k: v for k, v in w["state"].items() if k not in object_state.OWN_STATE_KEYS} != \
+                {k: v for k, v in chosen["state"].items() if k not in object_state.OWN_STATE_KEYS}:
             changed.append("state")
-        if w["enabled"] != chosen["enabled"] or _lights_key(w) != _lights_key(chosen):
+        if w["enabled"] - set(object_state.OWN_ENABLES) != chosen["enabled"] - set(object_state.OWN_ENABLES) or \
+                _lit(w) and _lights_key(w, chosen) != _lights_key(chosen, w):
             changed.append("lights or enables")
-        if _lit(w) and not _lit(chosen):
-            changed.append("GL_LIGHTING")
         if changed:
             warn(d.line, f"the GL state ({', '.join(changed)}) differs from the scene's (the first lit object's); "
-                         "the scene keeps one state for every object")
+                         "the scene keeps one such state for every object")
             return
 
 
-def _lights_key(world: dict):
-    return {k: (ls.fields, ls.position_frame.ops, ls.spot_frame.ops) for k, ls in world["lights"].items()}
+def _lights_key(world: dict, other: dict):
+    """The lights' parameters but whether they are on (each object says which are), of the lights
+    ``other`` knows too."""
+    return {k: ({f: v for f, v in ls.fields.items() if f != "enabled"}, ls.position_frame.ops, ls.spot_frame.ops)
+            for k, ls in world["lights"].items() if k in other["lights"]}
 
 
 # -- the camera ----------------------------------------------------------------------------
@@ -264,27 +270,13 @@ def _object(d: Draw, view: View, world: dict, materials: dict, face_marked: bool
     two_side = world["light_model"].get("two_side", False)
     front = _material_ref(d, "front", materials)
     back = None
-    if _lit(world) and not _lit(d.world):
-        front = _unlit_material(d, world, warn)
-    elif _back_separate(d, two_side):
+    if _back_separate(d, two_side):
         back = _material_ref(d, "back", materials)
     kw = dict(shape=d.shape, args=d.args, transform=transform, material=front, back_material=back,
-              color=_nums(d.color), front_face=d.front_face)
+              color=_nums(d.color), front_face=d.front_face, **object_state.own_state(d, world))
     if d.shape == "triangles":
         kw.update(_triangle_fields(d, face_marked))
     return Object(**kw)
-
-
-def _unlit_material(d: Draw, world: dict, warn) -> Material:
-    """What GL draws with GL_LIGHTING off, in a lit scene: a material that only emits the glColor
-    (lit alpha is the diffuse alpha)."""
-    color = _nums(d.color)
-    exact = "GL_COLOR_MATERIAL" not in world["enabled"] and not (d.shape == "triangles" and len(set(d.colors)) > 1)
-    warn(d.line, "drawn with GL_LIGHTING off in a lit scene: the scene gives it a material that only emits its "
-                 "glColor" + (", what GL draws unlit" if exact else " (not exact: color material or per-vertex "
-                                                                    "colors)"))
-    black = (0.0, 0.0, 0.0, 1.0)
-    return Material(ambient=black, diffuse=(0.0, 0.0, 0.0, color[3]), specular=black, emission=color, shininess=0.0)
 
 
 def _transforms(ops, rel, d: Draw, warn) -> tuple[Transform, ...]:

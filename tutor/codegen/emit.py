@@ -32,7 +32,7 @@ import numpy as np
 from ..scene import Material, Object, Scene, presets
 from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
-from . import cfmt
+from . import cfmt, object_state
 
 
 class Span(NamedTuple):
@@ -404,6 +404,8 @@ class _Gen:
         lines += self.object_material_calls(i)
         lines.append(_call("glColor4f", *[_f(v, f"{base}.color[{k}]") for k, v in enumerate(obj.color)]))
         lines.append(_call("glFrontFace", info(Object, "front_face").gl_choice(obj.front_face)))
+        own_state, scene_state = object_state.calls(self.scene, obj)  # the object's own GL state, then the scene's
+        lines += [_call(*c) for c in own_state]
         if obj.shape == "triangles":
             d, body = self._triangles(i, obj)
             decls += d
@@ -420,6 +422,7 @@ class _Gen:
             lines.append(_call(f"glutSolid{_GLUT_NAME[obj.shape]}", *args))
         if obj.front_face == "cw":
             lines.append(_call("glFrontFace", "GL_CCW"))
+        lines += [_call(*c) for c in scene_state]
         lines.append(_call("glPopMatrix"))
         return decls, lines
 
