@@ -87,6 +87,7 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     # movelight.c), else the first object's
     chosen = next((d for d in draws if _lit(d.world)), draws[0]) if draws else None
     world = chosen.world if chosen else gl.world_snapshot()
+    world = object_state.scene_world(world, gl.world_snapshot())  # shading, culling, lights on: between draws
     first = draws[0].frame if draws else Frame()
     view = View(first.ops[0] if first.ops and first.ops[0][0] == "look_at" else None)
     materials: dict[str, Material] = {}

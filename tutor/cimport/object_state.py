@@ -1,6 +1,7 @@
 """Each object's own GL state, from the state GL had at its draw (tutor.scene.object_state).
 
-The scene keeps the state of one draw (build.py: the first lit object's); an object
+The scene keeps the state of one draw (build.py: the first lit object's; its shade model,
+culling and lights on as display() leaves them, :func:`scene_world`); an object
 drawn under other state of the kinds an Object can hold (GL_LIGHTING, the lights
 enabled, glShadeModel, glCullFace with GL_CULL_FACE) says so in its own fields.  The
 scene's lights are every light enabled at any draw: the chosen draw's lights, and
@@ -8,6 +9,8 @@ after them each light first enabled at a later draw, as GL had it there.
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 from ..scene.model import State
 from .gl import Draw
@@ -27,6 +30,22 @@ def lights_on(world: dict) -> tuple[int, ...]:
 
 def cull(world: dict) -> str:
     return world["cull_mode"] if "GL_CULL_FACE" in world["enabled"] else "none"
+
+
+def scene_world(chosen: dict, end: dict) -> dict:
+    """The scene's GL state: the chosen draw's (build.py), with the shade model, the culling and the
+    lights on as display() leaves them (the state between draws: export-c's program gives the
+    scene's back after each object with state of its own, so its import gives the same scene)."""
+    world = dict(chosen, state=dict(chosen["state"]), enabled=set(chosen["enabled"]), cull_mode=end["cull_mode"])
+    default = State().shading
+    world["state"]["shading"] = end["state"].get("shading", default)
+    (world["enabled"].add if "GL_CULL_FACE" in end["enabled"] else world["enabled"].discard)("GL_CULL_FACE")
+    lights = {}
+    for k, ls in chosen["lights"].items():
+        on = end["lights"][k].fields.get("enabled", False) if k in end["lights"] else ls.fields.get("enabled", False)
+        lights[k] = dataclasses.replace(ls, fields={**ls.fields, "enabled": on})
+    world["lights"] = lights
+    return world
 
 
 def union_lights(draws: list[Draw], chosen: dict) -> dict:

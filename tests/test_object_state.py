@@ -1,0 +1,149 @@
+"""Per-object GL state (tutor/scene/object_state.py): an object drawn with lighting off, with its
+own lights on, its own shade model or its own culling.
+
+- Against the real pipeline: small GLUT programs (tests/c_programs/object_state/, written for
+  these tests) that change that state between draws, compiled with gcc and freeglut, run under
+  Xvfb and grabbed (tests/c_grab.py), against `tutor render` of their import: at least 99.9% of
+  pixels within 1/255.  Each also checks that the import says the state per object (a test
+  that passed with the scene-wide state would not be testing this).
+- Round trip: a scene with every per-object field -> export-c -> gcc window, against `tutor
+  render` of the scene; and import-c of the export gives the scene back.
+- Scene files: the fields are read and written, an object's light must be one of the scene's,
+  and a scene without them is drawn as before.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import codegen_harness as harness
+from tutor.cimport import import_c
+from tutor.codegen import program_text
+from tutor.scene import Light, Object, Scene, SceneError, State, Transform, dumps_scene, parse_scene
+from tutor.scene.object_state import object_scene
+
+ROOT = Path(__file__).resolve().parent.parent
+PROGRAMS = ROOT / "tests" / "c_programs" / "object_state"
+
+
+@pytest.fixture(scope="module")
+def display():
+    missing = harness.missing_tools()
+    if missing:
+        pytest.skip(f"needs {', '.join(missing)}")
+    with harness.Xvfb() as d:
+        yield d
+
+
+def _close(window: np.ndarray, mine: np.ndarray) -> float:
+    assert mine.shape == window.shape
+    return float((np.abs(window.astype(int) - mine.astype(int)).max(axis=2) <= 1).mean())
+
+
+def _drawn(image: np.ndarray, clear_color) -> float:
+    background = np.round(np.array(clear_color[:3]) * 255)
+    return float(np.any(np.abs(image.astype(int) - background) > 8, axis=2).mean())
+
+
+def _own(obj: Object) -> dict:
+    return {k: getattr(obj, k) for k in ("lighting", "lights", "shading", "cull_face") if getattr(obj, k) is not None}
+
+
+#: program -> what the import must say of each object's own state
+EXPECTED = {
+    "sun_planet": [{"lighting": False}, {}, {}],
+    "light1_one_object": [{}, {"lights": (0, 1)}, {"lights": (1,)}],
+    # the scene's shading and culling are what display() leaves between draws: smooth, none
+    "shade_cull_lists": [{"shading": "flat"}, {}, {"cull_face": "front"}, {"shading": "flat", "cull_face": "back"}],
+}
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_program_window_equals_tutor_render(name, display, tmp_path):
+    import c_grab
+    from tutor.render.headless import render_scene
+
+    program = PROGRAMS / f"{name}.c"
+    window = c_grab.grab(c_grab.build(program, tmp_path), display)
+    result = import_c(program)
+    scene = result.scene
+    assert [_own(o) for o in scene.objects] == EXPECTED[name]
+    assert not [w for w in result.warnings if "differs from the scene" in w], result.warnings
+    mine = render_scene(scene)
+    assert _drawn(window, scene.clear_color) > 0.05, f"{name}: the window shows almost nothing"
+    close = _close(window, mine)
+    assert close >= 0.999, f"{name}: {close:.4%} of pixels within 1/255"
+    # the same scene drawn with one state for all objects is not the window: the test can fail
+    flat = dataclasses.replace(scene, objects=tuple(
+        dataclasses.replace(o, lighting=None, lights=None, shading=None, cull_face=None) for o in scene.objects))
+    assert _close(window, render_scene(flat)) < 0.999
+
+
+def _state_scene() -> Scene:
+    """Every per-object field, each different from the scene's."""
+    t = lambda x, y: (Transform("translate", (x, y, 0.0)),)  # noqa: E731
+    return Scene(
+        size=(240, 160), clear_color=(0.1, 0.1, 0.15, 1.0),
+        state=State(lighting=True, depth_test=True, shading="smooth"),
+        lights=(Light(id=0, position=(0.0, 1.0, 1.0, 0.0)),
+                Light(id=2, enabled=False, position=(-1.0, 0.0, 0.3, 0.0), diffuse=(0.1, 0.2, 1.0, 1.0))),
+        objects=(
+            Object(shape="sphere", args=(("radius", 0.5), ("slices", 10), ("stacks", 6)), transform=t(-0.8, 0.45),
+                   lighting=False, color=(1.0, 0.8, 0.1, 1.0)),
+            Object(shape="sphere", args=(("radius", 0.5), ("slices", 10), ("stacks", 6)), transform=t(0.8, 0.45),
+                   shading="flat", lights=(2,)),
+            Object(shape="torus", args=(("inner_radius", 0.15), ("outer_radius", 0.4)), transform=t(-0.8, -0.5),
+                   cull_face="front", lights=(0, 2)),
+            Object(shape="teapot", args=(("size", 0.4),), transform=t(0.8, -0.5)),
+        ),
+    )
+
+
+def test_export_window_equals_tutor_render(display, tmp_path):
+    from tutor.render.headless import render_scene
+
+    scene = _state_scene()
+    window = harness.compile_and_dump(scene, tmp_path, display=display)
+    close = _close(window, render_scene(scene))
+    assert close >= 0.999, f"{close:.4%} of pixels within 1/255"
+
+
+def test_export_then_import_gives_the_state_back(tmp_path):
+    scene = _state_scene()
+    path = tmp_path / "state.c"
+    path.write_text(program_text(scene), encoding="utf-8")
+    back = import_c(path).scene
+    assert [_own(o) for o in back.objects] == [_own(o) for o in scene.objects]
+    assert [(L.id, L.enabled) for L in back.lights] == [(L.id, L.enabled) for L in scene.lights]
+
+
+def test_fields_read_and_write_and_check_the_lights():
+    text = dumps_scene(_state_scene())
+    scene = parse_scene(text)  # its numbers as float32, as a file holds them
+    assert [_own(o) for o in scene.objects] == [_own(o) for o in _state_scene().objects]
+    assert parse_scene(dumps_scene(scene)) == scene
+    # a scene without the fields writes none of them
+    plain = dumps_scene(dataclasses.replace(scene, objects=(Object(),)))
+    assert "lights = [" not in plain and "cull_face" not in plain.split("[[objects]]")[1]
+    bad = text.replace("lights = [\n    2,\n]", "lights = [\n    3,\n]", 1)
+    assert bad != text
+    with pytest.raises(SceneError, match=r"objects\[1\]\.lights: 3 is not one of the scene's lights \(their ids: 0, 2\)"):
+        parse_scene(bad)
+    with pytest.raises(SceneError, match=r"objects\[1\]\.lights: \[2, 2\] names an id twice"):
+        parse_scene(text.replace("lights = [\n    2,\n]", "lights = [2, 2]", 1))
+    with pytest.raises(SceneError, match=r"objects\[1\]\.lights\[0\]: 9 is outside 0\.\.7"):
+        parse_scene(text.replace("lights = [\n    2,\n]", "lights = [9]", 1))
+
+
+def test_object_scene_is_the_scene_where_nothing_is_overridden():
+    scene = _state_scene()
+    assert object_scene(scene, scene.objects[3]) is scene
+    assert object_scene(scene, Object(lighting=True, shading="smooth")) is scene  # the scene's own values
+    seen = object_scene(scene, scene.objects[1])
+    assert seen.state.shading == "flat" and [(L.id, L.enabled) for L in seen.lights] == [(0, False), (2, True)]
+    per_pixel = dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading="per-pixel"))
+    assert object_scene(per_pixel, Object(shading="smooth")) is per_pixel  # smooth per pixel stays per pixel
