@@ -11,6 +11,7 @@ from ...scene import Scene, fields, get_path, warnings, warnings_at
 from ..gesture import NumberDrag
 from ..help import component_name, display_format, drag_rule, drag_speed, help_text, value_range
 from ..state import Edit, UiState
+from .own_state import is_own_state, own_state_widget
 
 NUMBER = imgui.ImVec4(0.45, 0.95, 0.55, 1.0)
 COMMENT = imgui.ImVec4(0.55, 0.58, 0.62, 1.0)
@@ -252,6 +253,8 @@ def field_widget(scene: Scene, ui: UiState, path: str, info: fields.FieldInfo, l
     """The editor widget a described field's kind calls for, labelled by its description."""
     label = _(info.label) if label is None else label
     kind = info.kind
+    if is_own_state(path, info):  # an object's own GL state: "(the scene's)" or its own value
+        return own_state_widget(scene, ui, path, info, label, tooltip_for)
     if kind == "bool":
         return checkbox(label, scene, ui, path)
     if kind == "choice":
