@@ -28,7 +28,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from . import glut, obj, platonic, teapot_bezier as _teapot
+from . import glut, obj, platonic, teapot_bezier as _teapot, wire
 from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS, Object, Scene
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh, check_float, check_int, check_triangle_budget
 from .obj import ObjError, ObjGroup, ObjModel, shipped_models
@@ -218,7 +218,14 @@ def object_mesh(o: Object) -> Mesh:
         return triangles(vertices=o.vertices, normals=o.normals, colors=o.colors)
     if o.shape == "obj":
         return object_model(o).mesh
+    if o.wire:  # glutWire*: freeglut's lines over the solid's vertices (tutor.geometry.wire)
+        return _wire_cached(o.shape, _NORMALIZE[o.shape](*(o.arg_dict[name] for name in DEFAULTS[o.shape])))
     return mesh_for(o.shape, **o.arg_dict)
+
+
+@lru_cache(maxsize=64)
+def _wire_cached(shape: str, key: tuple) -> wire.LineMesh:
+    return wire.wire_mesh(shape, key)
 
 
 def cache_info():

@@ -77,7 +77,7 @@ def _bernstein(n: int) -> tuple[np.ndarray, np.ndarray]:
     return b0.astype(_f32), b1.astype(_f32)
 
 
-_B0, _B1 = _bernstein(N_SUBDIV)
+_B0_SOLID, _B1_SOLID = _bernstein(N_SUBDIV)
 
 
 def _control_points(size: float) -> np.ndarray:
@@ -91,13 +91,13 @@ def _control_points(size: float) -> np.ndarray:
     return cp
 
 
-def _evaluate(cp: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Points and the two tangents on each patch's grid.
+def _evaluate(cp: np.ndarray, n: int = N_SUBDIV) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Points and the two tangents on each patch's ``n`` x ``n`` grid (glutWireTeapot's is 10 x 10).
 
     cp : (P, 4, 4, 3) float32 -> three (P, n, n, 3) float32 arrays indexed
     [patch, u (row), v (column)]: point, d/dv, d/du.
     """
-    n = N_SUBDIV
+    _B0, _B1 = _bernstein(n) if n != N_SUBDIV else (_B0_SOLID, _B1_SOLID)
     shape = (cp.shape[0], n, n, 3)
     point = np.zeros(shape, dtype=_f32)
     tan_v = np.zeros(shape, dtype=_f32)

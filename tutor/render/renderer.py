@@ -47,6 +47,8 @@ def _mesh_inputs(obj: Object) -> tuple:
         return "triangles", (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
     if obj.shape == "obj":
         return obj.shape, obj.args + (("stamp", obj_file.file_stamp(obj.arg("path"))),)
+    if obj.wire:
+        return obj.shape, obj.args + (("wire", True),)
     return obj.shape, obj.args
 
 
@@ -86,6 +88,7 @@ class _GpuMesh:
         self.cbo = ctx.buffer(np.ascontiguousarray(mesh.colors, dtype="f4").tobytes()) if mesh.colors is not None else None
         self.count = int(mesh.indices.size)
         self.vaos: dict[int, moderngl.VertexArray] = {}
+        self.lines = getattr(mesh, "primitive", "triangles") == "lines"  # a glutWire* shape's segments
 
     def vao(self, ctx: moderngl.Context, prog: moderngl.Program) -> moderngl.VertexArray:
         vao = self.vaos.get(prog.glo)
@@ -109,13 +112,15 @@ class _GpuMesh:
 class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
-    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first", "scene", "scene_values", "cull_face")
+    __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first", "scene", "scene_values", "cull_face",
+                 "lines", "wireframe")
 
     def __init__(self, vao, uniforms, values, front_face, triangles: int = 0, first: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
         self.triangles, self.first = triangles, first
         # the scene as GL sees it for this object (tutor.scene.object_state), its shared uniforms, its culling
         self.scene, self.scene_values, self.cull_face = None, {}, "none"
+        self.lines, self.wireframe = False, False  # GL_LINES segments (``triangles`` counts them); glPolygonMode GL_LINE
 
 
 class _Uniforms:
@@ -271,6 +276,7 @@ class Renderer:
             ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
         cull = None
         front_face = None
+        wireframe = False
         unflushed = 0
         for item in items:
             uniforms = item.uniforms
@@ -289,13 +295,19 @@ class Renderer:
                 else:
                     ctx.enable(moderngl.CULL_FACE)
                     ctx.cull_face = cull
+            if item.wireframe != wireframe:
+                ctx.wireframe = wireframe = item.wireframe
             t0 = time.perf_counter()
-            unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
+            if item.lines:
+                item.vao.render(moderngl.LINES, vertices=2 * item.triangles, first=2 * item.first)
+            else:
+                unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
             self.gl_seconds += time.perf_counter() - t0
         for i in range(n_planes):
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
         ctx.disable(moderngl.CULL_FACE)
         ctx.front_face = "ccw"
+        ctx.wireframe = False
         if view == "world":
             self._draw_glyphs(scene, cam, fbo, show)
         err = ctx.error
@@ -324,11 +336,12 @@ class Renderer:
             if key is None:
                 key = self._keys[(own, args)] = variants.key_for(seen, *args)
             prog = self.program(key)
-            for part, first, count in _parts(obj, self._inputs[index], gm.count // 3):
+            for part, first, count in _parts(obj, self._inputs[index], gm.count // (2 if gm.lines else 3)):
                 slots, modelview = self._object_uniforms(part)
                 item = _Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
                              {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first)
                 item.scene, item.scene_values, item.cull_face = seen, seen_values, seen.state.cull_face
+                item.lines, item.wireframe = gm.lines, obj.polygon_mode == "line"
                 items.append(item)
         self._list_scene, self._list_params, self._list = scene, params, items
         return items

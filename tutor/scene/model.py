@@ -461,6 +461,16 @@ class Object:
         no_default=N_("(the scene's)"),
         help=N_("glCullFace + glEnable(GL_CULL_FACE) while this object is drawn: skip its triangles that face "
              "away (back) or toward (front) the eye; none: glDisable(GL_CULL_FACE)."))
+    # How it is drawn (None: filled, GL's default):
+    wire: bool | None = gl_field(
+        None, kind="bool", gl="glutWire*", label=N_("wire"), no_default=N_("solid (glutSolid*)"),
+        help=N_("glutWire* in place of glutSolid*: the lines freeglut draws for the shape (a sphere's "
+             "meridians and rings, a cube's edges), lit at each vertex as GL lights lines."))
+    polygon_mode: str | None = gl_field(
+        None, kind="choice", gl="glPolygonMode", call="glPolygonMode", label=N_("polygon mode"),
+        choices=((N_("fill"), "GL_FILL"), (N_("line"), "GL_LINE")), no_default=N_("fill"),
+        help=N_("glPolygonMode(GL_FRONT_AND_BACK, mode) while this object is drawn: line draws only the "
+             "edges of its triangles, as lines."))
 
     def __post_init__(self) -> None:
         if self.front_face is None:
