@@ -49,8 +49,12 @@ def _drawn(image: np.ndarray, clear_color) -> float:
     return float(np.any(np.abs(image.astype(int) - background) > 8, axis=2).mean())
 
 
+#: The Object fields of its own state and of how it is drawn (None: the scene's; solid, filled)
+OWN = ("lighting", "lights", "shading", "cull_face", "wire", "polygon_mode")
+
+
 def _own(obj: Object) -> dict:
-    return {k: getattr(obj, k) for k in ("lighting", "lights", "shading", "cull_face") if getattr(obj, k) is not None}
+    return {k: getattr(obj, k) for k in OWN if getattr(obj, k) is not None}
 
 
 #: program -> what the import must say of each object's own state
@@ -59,6 +63,10 @@ EXPECTED = {
     "light1_one_object": [{}, {"lights": (0, 1)}, {"lights": (1,)}],
     # the scene's shading and culling are what display() leaves between draws: smooth, none
     "shade_cull_lists": [{"shading": "flat"}, {}, {"cull_face": "front"}, {"shading": "flat", "cull_face": "back"}],
+    # glutWire* as freeglut draws them, lit per vertex; glPolygonMode(GL_LINE) of a solid torus
+    "wire_shapes": [{"wire": True}] * 5 + [{"polygon_mode": "line"}, {"wire": True}],
+    # the other wire solids, flat-shaded (each line's last vertex), and one unlit
+    "wire_more": [{"wire": True}] * 5 + [{"wire": True, "lighting": False}],
 }
 
 
@@ -74,17 +82,16 @@ def test_program_window_equals_tutor_render(name, display, tmp_path):
     assert [_own(o) for o in scene.objects] == EXPECTED[name]
     assert not [w for w in result.warnings if "differs from the scene" in w], result.warnings
     mine = render_scene(scene)
-    assert _drawn(window, scene.clear_color) > 0.05, f"{name}: the window shows almost nothing"
+    assert _drawn(window, scene.clear_color) > 0.02, f"{name}: the window shows almost nothing"  # lines are thin
     close = _close(window, mine)
     assert close >= 0.999, f"{name}: {close:.4%} of pixels within 1/255"
     # the same scene drawn with one state for all objects is not the window: the test can fail
-    flat = dataclasses.replace(scene, objects=tuple(
-        dataclasses.replace(o, lighting=None, lights=None, shading=None, cull_face=None) for o in scene.objects))
+    flat = dataclasses.replace(scene, objects=tuple(dataclasses.replace(o, **dict.fromkeys(OWN)) for o in scene.objects))
     assert _close(window, render_scene(flat)) < 0.999
 
 
 def _state_scene() -> Scene:
-    """Every per-object field, each different from the scene's."""
+    """Every per-object field, each different from the scene's; a wire teapot, a torus drawn with GL_LINE."""
     t = lambda x, y: (Transform("translate", (x, y, 0.0)),)  # noqa: E731
     return Scene(
         size=(240, 160), clear_color=(0.1, 0.1, 0.15, 1.0),
@@ -97,8 +104,8 @@ def _state_scene() -> Scene:
             Object(shape="sphere", args=(("radius", 0.5), ("slices", 10), ("stacks", 6)), transform=t(0.8, 0.45),
                    shading="flat", lights=(2,)),
             Object(shape="torus", args=(("inner_radius", 0.15), ("outer_radius", 0.4)), transform=t(-0.8, -0.5),
-                   cull_face="front", lights=(0, 2)),
-            Object(shape="teapot", args=(("size", 0.4),), transform=t(0.8, -0.5)),
+                   cull_face="front", lights=(0, 2), polygon_mode="line"),
+            Object(shape="teapot", args=(("size", 0.4),), transform=t(0.8, -0.5), wire=True),
         ),
     )
 

@@ -274,7 +274,8 @@ def _object(d: Draw, view: View, world: dict, materials: dict, face_marked: bool
     if _back_separate(d, two_side):
         back = _material_ref(d, "back", materials)
     kw = dict(shape=d.shape, args=d.args, transform=transform, material=front, back_material=back,
-              color=_nums(d.color), front_face=d.front_face, **object_state.own_state(d, world))
+              color=_nums(d.color), front_face=d.front_face, **object_state.own_state(d, world),
+              **object_state.drawing(d, warn))
     if d.shape == "triangles":
         kw.update(_triangle_fields(d, face_marked))
     return Object(**kw)

@@ -129,6 +129,8 @@ class Draw:
     normals: tuple = ()
     colors: tuple = ()
     world: dict = field(default_factory=dict)  # lights, light model, state, projection... (shared snapshot)
+    wire: bool = False  # glutWire*
+    polygon_mode: dict = field(default_factory=dict)  # face -> "fill" | "line" | "point" (glPolygonMode)
 
 
 def _field(cls: type, enum: int, calls: tuple[str, ...]):
@@ -171,6 +173,7 @@ class GL:
         self.color = tuple(f32(c) for c in Object().color)
         self.normal = (f32(0.0), f32(0.0), f32(1.0))
         self.front_face = "ccw"
+        self.polygon_mode = {"front": "fill", "back": "fill"}
         self.clear_color = None
         self.viewport = None
         self.attrib_stack: list = []
@@ -304,7 +307,7 @@ class GL:
         "GL_LIGHTING_BIT": ("lights", "light_model", "material", "sources", "cm", "state:shading", "state:lighting",
                             "enabled:GL_COLOR_MATERIAL"),
         "GL_ENABLE_BIT": ("state:*", "enabled:*", "lights:enabled"),
-        "GL_POLYGON_BIT": ("cull_mode", "front_face", "enabled:GL_CULL_FACE"),
+        "GL_POLYGON_BIT": ("cull_mode", "front_face", "enabled:GL_CULL_FACE", "polygon_mode"),
         "GL_TRANSFORM_BIT": ("mode", "clip", "state:normalize", "state:rescale_normal"),
     }
 
@@ -318,7 +321,7 @@ class GL:
         self.charge(ATTRIB_COST)
         saved = {k: copy.deepcopy(getattr(self, k)) for k in ("color", "normal", "lights", "light_model", "material",
                                                                "sources", "cm", "state", "enabled", "cull_mode",
-                                                               "front_face", "mode", "clip")}
+                                                               "front_face", "mode", "clip", "polygon_mode")}
         self.attrib_stack.append((mask, saved))
 
     def c_glPopAttrib(self, line):
@@ -498,9 +501,13 @@ class GL:
             self.warn(line, f"glDepthFunc({enum_name(func)}): the tutor's depth test is GL's default, GL_LESS")
 
     def c_glPolygonMode(self, face, mode, line):
-        if "GL_FILL" not in NAMES.get(mode, set()):
-            self.warn(line, f"glPolygonMode({enum_name(face)}, {enum_name(mode)}): the tutor draws filled "
-                            "polygons only")
+        faces = {"GL_FRONT": ("front",), "GL_BACK": ("back",), "GL_FRONT_AND_BACK": ("front", "back")}
+        face_names = next((faces[n] for n in NAMES.get(face, set()) if n in faces), None)
+        value = next((m for m in ("fill", "line", "point") if f"GL_{m.upper()}" in NAMES.get(mode, set())), None)
+        if face_names is None or value is None:
+            self.warn(line, f"glPolygonMode({enum_name(face)}, {enum_name(mode)}): not a face and a mode; ignored")
+            return
+        self.do(self.polygon_mode.update, {f: value for f in face_names})
 
     def c_glShadeModel(self, mode, line):
         value = _choice(State, "shading", mode)
@@ -588,6 +595,10 @@ class GL:
             return
         if not tris:
             return
+        if self.polygon_mode["front"] == self.polygon_mode["back"] == "line" and \
+                NAMES.get(mode, set()) & {"GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON"}:
+            self.warn(start, f"glBegin({enum_name(mode)}) under glPolygonMode(GL_LINE): the tutor draws the edges "
+                             "of its triangles, the diagonals GL leaves out (edge flags) included")
         self.triangle_vertices += 3 * len(tris)
         if self.triangle_vertices > MAX_TRIANGLE_VERTICES:
             raise EvalError(f"the triangle lists drawn have {self.triangle_vertices:,} vertices, over the scene's "
@@ -607,18 +618,16 @@ class GL:
         for (arg, default), value in zip(spec, args):
             value = self.number(value, name)
             values.append((arg, int(value) if isinstance(default, int) else float(value)))
-        if wire:
-            self.warn(line, f"{name}: wireframes are not modelled; the tutor draws it solid")
-        self.do(self.draw, line, shape, tuple(values))
+        self.do(self.draw, line, shape, tuple(values), (), (), (), None, wire)
 
-    def draw(self, line, shape, args, vertices=(), normals=(), colors=(), color=None):
+    def draw(self, line, shape, args, vertices=(), normals=(), colors=(), color=None, wire=False):
         if len(self.draws) >= MAX_OBJECTS:
             raise EvalError(f"over {MAX_OBJECTS:,} objects drawn (the limit of a scene's objects)")
         self.draws.append(Draw(
             line=line, shape=shape, args=args, frame=self.stacks["modelview"][-1],
             material=copy.deepcopy(self.material), sources=copy.deepcopy(self.sources),
             color=self.color if color is None else color, front_face=self.front_face, vertices=vertices, normals=normals, colors=colors,
-            world=self.world_snapshot()))
+            world=self.world_snapshot(), wire=wire, polygon_mode=dict(self.polygon_mode)))
 
     def world_snapshot(self) -> dict:
         return {

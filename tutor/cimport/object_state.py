@@ -72,3 +72,16 @@ def own_state(d: Draw, chosen: dict) -> dict:
     if cull(w) != cull(chosen):
         out["cull_face"] = cull(w)
     return out
+
+
+def drawing(d: Draw, warn) -> dict:
+    """The Object fields of how ``d`` is drawn: glutWire* (``wire``) and glPolygonMode (``polygon_mode``,
+    where both faces are drawn as lines; other modes warn and are drawn filled)."""
+    out: dict = {"wire": True} if d.wire else {}
+    modes = d.polygon_mode or {"front": "fill", "back": "fill"}
+    if modes["front"] == modes["back"] == "line":
+        out["polygon_mode"] = "line"
+    elif modes != {"front": "fill", "back": "fill"}:
+        warn(d.line, f"glPolygonMode: front faces {modes['front']}, back faces {modes['back']}; the tutor draws "
+                     "both faces of an object alike, GL_LINE or GL_FILL: drawn filled")
+    return out

@@ -419,7 +419,7 @@ class _Gen:
             for name, value in obj.args:
                 fld = f"{base}.{name}"
                 args.append(_i(value, fld) if isinstance(value, int) and not isinstance(value, bool) else _d(value, fld))
-            lines.append(_call(f"glutSolid{_GLUT_NAME[obj.shape]}", *args))
+            lines.append(_call(f"glut{'Wire' if obj.wire else 'Solid'}{_GLUT_NAME[obj.shape]}", *args))
         if obj.front_face == "cw":
             lines.append(_call("glFrontFace", "GL_CCW"))
         lines += [_call(*c) for c in scene_state]

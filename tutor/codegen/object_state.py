@@ -1,6 +1,6 @@
 """The GL calls that draw one object with its own state (tutor.scene.object_state) and give the
-scene's back after it: glEnable/glDisable of GL_LIGHTING and of the lights, glShadeModel, and
-glCullFace with GL_CULL_FACE.  Each call is (function, argument, ...) in text; emit.py writes them."""
+scene's back after it: glEnable/glDisable of GL_LIGHTING and of the lights, glShadeModel,
+glCullFace with GL_CULL_FACE, and glPolygonMode.  Each call is (function, argument, ...) in text; emit.py writes them."""
 
 from __future__ import annotations
 
@@ -34,9 +34,12 @@ def _state_calls(state: State, lights: dict[int, bool], old: State, old_lights: 
 
 def calls(scene: Scene, obj: Object) -> tuple[list[tuple], list[tuple]]:
     """(the calls before ``obj`` is drawn, the calls after it that restore the scene's state)."""
+    line = [("glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE")] if obj.polygon_mode == "line" else []
+    fill = [("glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL")] if line else []
     seen = object_scene(scene, obj)
     if seen is scene:
-        return [], []
+        return line, fill
     on = {L.id: L.enabled for L in scene.lights}
     on_here = {L.id: L.enabled for L in seen.lights}
-    return _state_calls(seen.state, on_here, scene.state, on), _state_calls(scene.state, on, seen.state, on_here)
+    return (_state_calls(seen.state, on_here, scene.state, on) + line,
+            fill + _state_calls(scene.state, on, seen.state, on_here))

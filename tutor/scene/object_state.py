@@ -60,10 +60,14 @@ def object_scene(scene: Scene, obj: Object) -> Scene:
 
 
 def check(scene: Scene) -> list[tuple[str, str]]:
-    """(field path, what is wrong) for each object that enables a light the scene does not have."""
+    """(field path, what is wrong) for each object that enables a light the scene does not have, or
+    asks for the wire form of a shape that has none."""
     ids = sorted(L.id for L in scene.lights)
     out = []
     for i, obj in enumerate(scene.objects):
+        if obj.wire and obj.shape in ("triangles", "obj"):
+            out.append((f"objects[{i}].wire", f"a {obj.shape} object has no glutWire form (the GLUT shapes have); "
+                                              "polygon_mode = \"line\" draws its edges"))
         for light_id in obj.lights or ():
             if light_id not in ids:
                 have = ", ".join(str(k) for k in ids) if ids else "none"
