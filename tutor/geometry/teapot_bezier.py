@@ -181,3 +181,16 @@ def build_teapot(size: float) -> Mesh:
     normals[3, 0] = (0.0, 1.0, 0.0)  # top of the lid
     normals[5, 0] = (0.0, -1.0, 0.0)  # center of the bottom
     return Mesh(_copies(point), _copies(normals), _INDICES, "cw")
+
+
+def teapot_grid(size: float, n: int = N_SUBDIV) -> tuple[np.ndarray, np.ndarray]:
+    """The 32 drawn patches evaluated on an ``n`` x ``n`` grid as :func:`build_teapot` evaluates its
+    8 x 8 one (glutWireTeapot's is 10 x 10): (positions, normals), each (32 * n * n, 3) float32,
+    patch after patch, row after row (the forced normals of the lid's top and the bottom's center
+    included)."""
+    point, _, _ = _evaluate(_control_points(size), n)
+    _, tan_v, tan_u = _evaluate(_control_points(size if size != 0.0 else 1.0), n)
+    normals = _normals(tan_v, tan_u)
+    normals[3, 0] = (0.0, 1.0, 0.0)  # top of the lid
+    normals[5, 0] = (0.0, -1.0, 0.0)  # center of the bottom
+    return _copies(point), _copies(normals)

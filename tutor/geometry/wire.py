@@ -30,11 +30,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import glut, platonic
-from . import teapot_bezier as _teapot
-from .mesh import GeometryError, _readonly
+from .mesh import GeometryError
+from .teapot_bezier import teapot_grid
 
 #: glutWireTeapot's grid (GLUT_WIRE_N_SUBDIV in fg_teapot.c)
 TEAPOT_WIRE_SUBDIV = 10
+
+
+def _readonly(array: np.ndarray) -> np.ndarray:
+    array = np.ascontiguousarray(array)
+    array.setflags(write=False)
+    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -123,12 +129,7 @@ def _faces(solid, corners: int) -> LineMesh:
 
 def wire_teapot(size: float) -> LineMesh:
     n = TEAPOT_WIRE_SUBDIV
-    point, _, _ = _teapot._evaluate(_teapot._control_points(size), n)
-    _, tan_v, tan_u = _teapot._evaluate(_teapot._control_points(size if size != 0.0 else 1.0), n)
-    normals = _teapot._normals(tan_v, tan_u)
-    normals[3, 0] = (0.0, 1.0, 0.0)  # top of the lid, as the solid's
-    normals[5, 0] = (0.0, -1.0, 0.0)  # center of the bottom
-    positions, normals = _teapot._copies(point), _teapot._copies(normals)
+    positions, normals = teapot_grid(size, n)
     patches = len(positions) // (n * n)
     grid = np.arange(patches * n * n).reshape(patches, n, n)  # [patch, row, column]
     columns = grid.transpose(0, 2, 1).reshape(-1, n)  # each patch: for each column, down its rows
