@@ -67,7 +67,10 @@ EXPECTED = {
     "wire_shapes": [{"wire": True}] * 5 + [{"polygon_mode": "line"}, {"wire": True}],
     # the other wire solids, flat-shaded (each line's last vertex), and one unlit
     "wire_more": [{"wire": True}] * 5 + [{"wire": True, "lighting": False}],
+    # unlit GL_LINES and GL_LINE_LOOP in per-vertex colors, a lit GL_LINE_STRIP with its normals
+    "lines": [{"lighting": False}, {"lighting": False}, {}, {}],
 }
+SHAPES = {"lines": ["lines", "lines", "lines", "sphere"]}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
@@ -80,6 +83,7 @@ def test_program_window_equals_tutor_render(name, display, tmp_path):
     result = import_c(program)
     scene = result.scene
     assert [_own(o) for o in scene.objects] == EXPECTED[name]
+    assert name not in SHAPES or [o.shape for o in scene.objects] == SHAPES[name]
     assert not [w for w in result.warnings if "differs from the scene" in w], result.warnings
     mine = render_scene(scene)
     assert _drawn(window, scene.clear_color) > 0.02, f"{name}: the window shows almost nothing"  # lines are thin
@@ -106,6 +110,10 @@ def _state_scene() -> Scene:
             Object(shape="torus", args=(("inner_radius", 0.15), ("outer_radius", 0.4)), transform=t(-0.8, -0.5),
                    cull_face="front", lights=(0, 2), polygon_mode="line"),
             Object(shape="teapot", args=(("size", 0.4),), transform=t(0.8, -0.5), wire=True),
+            Object(shape="lines", vertices=((-1.1, -0.9, 0.5), (1.1, 0.9, 0.5), (-1.1, 0.9, 0.5), (1.1, -0.9, 0.5)),
+                   colors=((1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (1.0, 1.0, 1.0, 1.0)),
+                   lighting=False),
+            Object(shape="lines", vertices=((-1.1, 0.0, 0.5), (1.1, 0.0, 0.5)), normals=((0.0, 1.0, 0.0), (0.0, 0.0, 1.0))),
         ),
     )
 
@@ -125,6 +133,9 @@ def test_export_then_import_gives_the_state_back(tmp_path):
     path.write_text(program_text(scene), encoding="utf-8")
     back = import_c(path).scene
     assert [_own(o) for o in back.objects] == [_own(o) for o in scene.objects]
+    as_file = parse_scene(dumps_scene(scene))  # its numbers as float32, as the C program's GLfloats
+    assert [(o.shape, o.vertices, o.normals, o.colors) for o in back.objects] == \
+        [(o.shape, o.vertices, o.normals, o.colors) for o in as_file.objects]
     assert [(L.id, L.enabled) for L in back.lights] == [(L.id, L.enabled) for L in scene.lights]
 
 

@@ -44,7 +44,7 @@ def prepare(scene: Scene) -> None:
 
     for i, o in enumerate(scene.objects):
         progress.check("building the meshes", i, len(scene.objects))
-        if o.shape in ("triangles", "obj"):  # built afresh each time (small) / read with the scene
+        if o.shape in ("triangles", "obj", "lines"):  # built afresh each time (small) / read with the scene
             continue
         try:
             object_mesh(o)

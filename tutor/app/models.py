@@ -35,7 +35,7 @@ _SIZES: dict[str, tuple[tuple[str, float | int], ...]] = {"teapot": (("size", 0.
 def model_entries() -> tuple[ModelEntry, ...]:
     """The Models menu, in order: GLUT's solids, then the shipped OBJ models (by file name)."""
     glut = tuple(ModelEntry(f"glutSolid{''.join(w.capitalize() for w in name.split('_'))}", name, _SIZES.get(name, ()))
-                 for name in SHAPE_ARGS if name not in ("triangles", "obj"))
+                 for name in SHAPE_ARGS if name not in ("triangles", "obj", "lines"))
     return glut + tuple(ModelEntry(f"{name}.obj", "obj", (("path", str(path)),)) for name, path in shipped_models())
 
 

@@ -278,7 +278,23 @@ def _object(d: Draw, view: View, world: dict, materials: dict, face_marked: bool
               **object_state.drawing(d, warn))
     if d.shape == "triangles":
         kw.update(_triangle_fields(d, face_marked))
+    if d.shape == "lines":
+        kw.update(_line_fields(d))
     return Object(**kw)
+
+
+def _line_fields(d: Draw) -> dict:
+    """vertices, normals and colors of a line list: normals None where every one is GL's initial
+    normal (0, 0, 1); one color for all its vertices is the object's color."""
+    vertices = tuple(_nums(v) for v in d.vertices)
+    normals = tuple(_nums(n) for n in d.normals)
+    colors = tuple(_nums(c) for c in d.colors)
+    out = {"vertices": vertices, "normals": None if set(normals) == {(0.0, 0.0, 1.0)} else normals}
+    if len(set(colors)) == 1:
+        out["color"], out["colors"] = colors[0], None
+    else:
+        out["colors"] = colors
+    return out
 
 
 def _transforms(ops, rel, d: Draw, warn) -> tuple[Transform, ...]:

@@ -66,7 +66,7 @@ _UNMODELLED_CALLS = re.compile(r"gl(Fog|Tex|BindTexture|GenTextures|DeleteTextur
                                r"RasterPos|Bitmap|DrawPixels|PolygonOffset|CopyPixels)\w*$|glutBitmap\w*|glutStroke\w*")
 _IGNORED = {"gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture",
             "gluDeleteQuadric", "glClear", "glFlush", "glFinish", "glutSwapBuffers", "glutPostRedisplay", "glHint", "glClearDepth",
-            "glPixelStorei", "glReadBuffer", "glDrawBuffer", "glLineWidth", "glPointSize", "glutInit",
+            "glPixelStorei", "glReadBuffer", "glDrawBuffer", "glPointSize", "glutInit",
             "glutInitWindowPosition", "glutSetWindowTitle", "glutSetIconTitle", "glutSetWindow", "glutReshapeWindow",
             "glutPositionWindow", "glutSetCursor", "glutIgnoreKeyRepeat", "glClearIndex", "glClearAccum",
             "glClearStencil", "glGetError", "glutDestroyWindow", "glutShowWindow"}
@@ -562,8 +562,9 @@ class GL:
         if self.begin is None:
             self.warn(line, "glVertex outside glBegin/glEnd; ignored")
             return
-        if triangulate(NAMES.get(self.begin[0], set()), 0) is None:
-            return  # points and lines are not drawn: their vertices are not kept
+        names = NAMES.get(self.begin[0], set())
+        if triangulate(names, 0) is None and line_segments(names, 0) is None:
+            return  # points are not drawn: their vertices are not kept
         verts = self.begin[1]
         if len(verts) >= MAX_TRIANGLE_VERTICES:
             raise EvalError(f"a glBegin of over {MAX_TRIANGLE_VERTICES:,} vertices (the limit of a scene's "
@@ -590,8 +591,11 @@ class GL:
         mode, verts, start, color = self.begin
         self.begin = None
         tris = triangulate(NAMES.get(mode, set()), len(verts))
+        if tris is None and line_segments(NAMES.get(mode, set()), 0) is not None:
+            self._end_lines(mode, verts, start, color)
+            return
         if tris is None:
-            self.warn(start, f"glBegin({enum_name(mode)}): points and lines are not modelled; not drawn")
+            self.warn(start, f"glBegin({enum_name(mode)}): points are not modelled; not drawn")
             return
         if not tris:
             return
@@ -607,6 +611,25 @@ class GL:
         chosen = [verts[k] for t in tris for k in t]
         self.draw(start, "triangles", (), tuple(v[0] for v in chosen), tuple(v[1] for v in chosen),
                   tuple(v[2] for v in chosen), color)
+
+    def _end_lines(self, mode, verts, start, color):
+        """A glBegin of GL_LINES, GL_LINE_STRIP or GL_LINE_LOOP: a lines object of its segments."""
+        pairs = line_segments(NAMES.get(mode, set()), len(verts))
+        if not pairs:
+            return
+        self.triangle_vertices += 2 * len(pairs)
+        if self.triangle_vertices > MAX_TRIANGLE_VERTICES:
+            raise EvalError(f"the triangle and line lists drawn have {self.triangle_vertices:,} vertices, over the "
+                            f"scene's limit of {MAX_TRIANGLE_VERTICES:,}")
+        self.charge(2 * len(pairs))
+        chosen = [verts[k] for p in pairs for k in p]
+        self.draw(start, "lines", (), tuple(v[0] for v in chosen), tuple(v[1] for v in chosen),
+                  tuple(v[2] for v in chosen), color)
+
+    def c_glLineWidth(self, width, line):
+        width = self.number(width, "glLineWidth")
+        if width != 1.0:
+            self.warn(line, f"glLineWidth({width:g}): the tutor draws lines 1 pixel wide (GL's default)")
 
     def glut_shape(self, name: str, args: list, line: int):
         wire = name.startswith("glutWire")
@@ -748,6 +771,19 @@ def triangulate(names: set[str], n: int) -> list[tuple[int, ...]] | None:
         return [t for k in range(0, n - 3, 2) for t in ((k, k + 1, k + 3), (k + 2, k, k + 3))]
     if mode == "GL_POLYGON":
         return [(k, k + 1, 0) for k in range(1, n - 1)]
+    return None
+
+
+def line_segments(names: set[str], n: int) -> list[tuple[int, int]] | None:
+    """The segments GL draws for ``n`` vertices of a glBegin line mode, each ending on the vertex
+    whose color flat shading takes (a loop's last segment ends on its first vertex); None: not a
+    line mode."""
+    if "GL_LINES" in names:
+        return [(k, k + 1) for k in range(0, n - 1, 2)]
+    if "GL_LINE_STRIP" in names:
+        return [(k, k + 1) for k in range(n - 1)]
+    if "GL_LINE_LOOP" in names:
+        return [(k, k + 1) for k in range(n - 1)] + ([(n - 1, 0)] if n >= 2 else [])
     return None
 
 

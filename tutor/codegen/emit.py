@@ -410,6 +410,8 @@ class _Gen:
             d, body = self._triangles(i, obj)
             decls += d
             lines += body
+        elif obj.shape == "lines":
+            lines += self._lines(i, obj)
         elif obj.shape == "obj":
             d, body = self._obj(i, obj)
             decls += d
@@ -474,6 +476,21 @@ class _Gen:
             body.append([_t(f"        glColor4fv({p}_colors[k]);")])
         body += [[_t(f"        glVertex3fv({p}_vertices[k]);")], [_t("    }")], [_t("    glEnd();")], [_t("}")]]
         return decls, body
+
+    def _lines(self, i: int, obj: Object) -> list:
+        """A lines object as glBegin(GL_LINES): each vertex's normal (none given: GL's initial
+        (0, 0, 1), set once), color where it has its own, and position."""
+        base = f"objects[{i}]"
+        out = [] if obj.normals is not None else [_call("glNormal3f", "0.0f", "0.0f", "1.0f")]
+        out.append(_call("glBegin", "GL_LINES"))
+        for k, v in enumerate(obj.vertices):
+            if obj.normals is not None:
+                out.append(_call("glNormal3f", *[_f(x, f"{base}.normals[{k}][{c}]") for c, x in enumerate(obj.normals[k])]))
+            if obj.colors is not None:
+                out.append(_call("glColor4f", *[_f(x, f"{base}.colors[{k}][{c}]") for c, x in enumerate(obj.colors[k])]))
+            out.append(_call("glVertex3f", *[_f(x, f"{base}.vertices[{k}][{c}]") for c, x in enumerate(v)]))
+        out.append(_call("glEnd"))
+        return out
 
     def _obj(self, i: int, obj: Object) -> tuple[list, list]:
         """An OBJ model as static arrays (the corners as glm prepares them, shared where

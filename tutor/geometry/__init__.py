@@ -66,7 +66,7 @@ __all__ = [
 
 #: The tutor's default arguments per shape, in GLUT's argument order (the scene's own table).
 DEFAULTS: dict[str, dict[str, float | int]] = {
-    shape: dict(args) for shape, args in SHAPE_ARGS.items() if shape not in ("triangles", "obj")}
+    shape: dict(args) for shape, args in SHAPE_ARGS.items() if shape not in ("triangles", "obj", "lines")}
 
 
 # --- argument normalization: (shape, args) -> canonical cache key ----------
@@ -216,6 +216,8 @@ def object_mesh(o: Object) -> Mesh:
     """The mesh a scene object draws: its GLUT solid, its own triangles or its OBJ model."""
     if o.shape == "triangles":
         return triangles(vertices=o.vertices, normals=o.normals, colors=o.colors)
+    if o.shape == "lines":
+        return wire.lines(o.vertices, o.normals, o.colors)
     if o.shape == "obj":
         return object_model(o).mesh
     if o.wire:  # glutWire*: freeglut's lines over the solid's vertices (tutor.geometry.wire)

@@ -158,3 +158,28 @@ def wire_mesh(shape: str, args: tuple) -> LineMesh:
     if shape not in _WIRE:
         raise GeometryError(f"{shape} has no glutWire form; the wire shapes are {', '.join(WIRE_SHAPES)}")
     return _WIRE[shape](*args)
+
+
+def lines(vertices, normals=None, colors=None) -> LineMesh:
+    """A scene's own line segments, as ``glBegin(GL_LINES)`` draws them: vertices two a segment,
+    ``[x, y]`` meaning ``z = 0``; normals as given (none: GL's initial current normal, (0, 0, 1));
+    colors RGBA per vertex (RGB gets alpha 1)."""
+    pos = np.asarray(vertices, dtype=np.float64)
+    if pos.ndim != 2 or pos.shape[1] not in (2, 3) or len(pos) == 0 or len(pos) % 2:
+        raise GeometryError(f"line vertices must be [x, y, z] or [x, y] and come in twos, got {pos.shape}")
+    if not np.all(np.isfinite(pos)):
+        raise GeometryError("line vertices must be finite")
+    if pos.shape[1] == 2:
+        pos = np.concatenate([pos, np.zeros((len(pos), 1))], axis=1)
+    n = len(pos)
+    nrm = np.tile((0.0, 0.0, 1.0), (n, 1)) if normals is None else np.asarray(normals, dtype=np.float64)
+    if nrm.shape != (n, 3):
+        raise GeometryError(f"normals must be one [x, y, z] per vertex ({n}), got {nrm.shape}")
+    col = None
+    if colors is not None:
+        col = np.asarray(colors, dtype=np.float64)
+        if col.ndim != 2 or col.shape[0] != n or col.shape[1] not in (3, 4):
+            raise GeometryError(f"colors must be one RGB or RGBA per vertex ({n}), got {col.shape}")
+        if col.shape[1] == 3:
+            col = np.concatenate([col, np.ones((n, 1))], axis=1)
+    return LineMesh(pos, nrm, np.arange(n).reshape(-1, 2), col)

@@ -436,7 +436,7 @@ def _spot_cone(out: _Geometry, p, d, cutoff: float, length: float, color) -> Non
 def _object_box(obj) -> np.ndarray:
     """The 8 corners of the object's bounding box in the world (none for a shape that builds no mesh)."""
     try:
-        if obj.shape == "triangles":
+        if obj.shape in ("triangles", "lines"):
             pos = np.asarray(obj.vertices, dtype=np.float64).reshape(-1, 3)
         else:
             pos = object_mesh(obj).positions

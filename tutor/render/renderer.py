@@ -43,8 +43,8 @@ def _mesh_inputs(obj: Object) -> tuple:
     """What an object's mesh is built from, (shape, ((argument, value), ...)): the
     mesh cache's key, and all that :meth:`Renderer.gpu_mesh` builds the mesh from (an
     OBJ model's also its file's stamp, so that a changed file makes a new mesh)."""
-    if obj.shape == "triangles":
-        return "triangles", (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
+    if obj.shape in ("triangles", "lines"):
+        return obj.shape, (("vertices", obj.vertices), ("normals", obj.normals), ("colors", obj.colors))
     if obj.shape == "obj":
         return obj.shape, obj.args + (("stamp", obj_file.file_stamp(obj.arg("path"))),)
     if obj.wire:

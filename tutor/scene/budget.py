@@ -48,6 +48,8 @@ def triangles_of(shape: str, args: dict, vertices: int = 0) -> int:
     """The triangles ``mesh_for(shape, **args)`` builds (``vertices``: a triangle list's count)."""
     if shape == "triangles":
         return vertices // 3
+    if shape == "lines":  # a segment costs about what a triangle does
+        return vertices // 2
     if shape == "obj":  # counted from the file: see object_triangles
         return 0
     if shape in FIXED_TRIANGLES:

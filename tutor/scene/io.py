@@ -31,6 +31,7 @@ from .model import (
     ORTHO_NAMES,
     SHAPE_ARG_INFO,
     SHAPE_ARGS,
+    VERTEX_SHAPES,
     Camera,
     ColorMaterial,
     Light,
@@ -556,7 +557,7 @@ def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Ma
         r.problem(f"{path}.shape", f"{_fmt(shape)} is not one of {', '.join(SHAPE_ARGS)}")
         return None
     arg_names = tuple(name for name, _ in SHAPE_ARGS[shape])
-    extra = ("vertices", "normals", "colors") if shape == "triangles" else ()
+    extra = ("vertices", "normals", "colors") if shape in VERTEX_SHAPES else ()
     t = r.table(item, path, OBJECT_COMMON_KEYS + arg_names + extra)
     if t is None:
         return None
@@ -577,23 +578,26 @@ def _read_object(r: _Reader, item: Any, path: str, scene_materials: dict[str, Ma
         if key in t:
             kw[key] = _read_material_ref(r, t[key], f"{path}.{key}", scene_materials)
     kw.update(_read_fields(r, Object, t, path))
-    if shape == "triangles":
-        _read_triangles(r, t, path, kw)
+    if shape in VERTEX_SHAPES:
+        _read_triangles(r, t, path, kw, 2 if shape == "lines" else 3)
     if len(r.problems) != before:
         return None
     return Object(**kw)
 
 
-def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any]) -> None:
+def _read_triangles(r: _Reader, t: dict, path: str, kw: dict[str, Any], per: int = 3) -> None:
+    """A triangles object's vertices, normals and colors (``per`` = 2: a lines object's)."""
     verts = t.get("vertices")
+    what = "triangles" if per == 3 else "lines"
     if verts is None:
-        r.problem(f"{path}.vertices", "missing; a triangles object needs a list of [x, y, z] or [x, y]")
+        r.problem(f"{path}.vertices", f"missing; a {what} object needs a list of [x, y, z] or [x, y]")
         return
     if not isinstance(verts, list):
         r.problem(f"{path}.vertices", f"{_fmt(verts)} is {_kind(verts)}; expected a list of [x, y, z] or [x, y]")
         return
-    if len(verts) % 3 != 0 or len(verts) == 0:
-        r.problem(f"{path}.vertices", f"{len(verts)} vertices; a triangle list needs a positive multiple of 3")
+    if len(verts) % per != 0 or len(verts) == 0:
+        r.problem(f"{path}.vertices", f"{len(verts)} vertices; a {'triangle' if per == 3 else 'line'} list needs "
+                                      f"a positive multiple of {per}")
         return
     if len(verts) > MAX_TRIANGLE_VERTICES:
         r.problem(f"{path}.vertices", f"{len(verts):,} vertices is more than the limit of {MAX_TRIANGLE_VERTICES:,}")
@@ -882,7 +886,7 @@ def _write_object(o: Object, base_dir: str | None = None) -> dict[str, Any]:
     d: dict[str, Any] = {"shape": o.shape}
     for name, value in o.args:
         d[name] = _relative_path(value, base_dir) if name == "path" else _write_value(SHAPE_ARG_INFO[name], value)
-    if o.shape == "triangles":
+    if o.shape in VERTEX_SHAPES:
         d["vertices"] = [_vec(v) for v in o.vertices]
         if o.normals is not None:
             d["normals"] = [_vec(v) for v in o.normals]

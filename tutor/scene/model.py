@@ -353,7 +353,11 @@ SHAPE_ARGS: dict[str, tuple[tuple[str, ArgValue], ...]] = {
     "triangles": (),
     # A Wavefront OBJ model, prepared as Nate Robins' glm.c prepares it (tutor.geometry.obj).
     "obj": (("path", ""), ("normals", "smooth"), ("smoothing_angle", 90.0), ("unitize", True), ("materials", "mtl")),
+    # Line segments, two vertices each, as glBegin(GL_LINES) draws them (strips and loops as their segments).
+    "lines": (),
 }
+#: The shapes that hold their own vertices (and normals and colors) in the object.
+VERTEX_SHAPES = ("triangles", "lines")
 #: The arguments of shape = "obj" that are file-level choices, not GLUT numbers.
 OBJ_ARGS = tuple(name for name, _ in SHAPE_ARGS["obj"])
 INT_ARGS = frozenset({"slices", "stacks", "sides", "rings"})
@@ -435,7 +439,7 @@ class Object:
         choices=((N_("ccw"), "GL_CCW"), (N_("cw"), "GL_CW")), no_default=N_("ccw (cw for the teapot, as GLUT draws it)"),
         help=N_("glFrontFace: which winding faces the eye on a front face: counter-clockwise (GL's default) "
              "or clockwise."))
-    # shape = "triangles" only:
+    # shape = "triangles" or "lines" only:
     vertices: tuple[Vec3, ...] = ()
     normals: tuple[Vec3, ...] | None = None
     colors: tuple[Color, ...] | None = None

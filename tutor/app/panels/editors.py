@@ -17,7 +17,7 @@ from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, new_light, structure_key
 from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
 
-SHAPES = tuple(s for s in SHAPE_ARGS if s not in ("triangles", "obj"))  # obj: File > Import model
+SHAPES = tuple(s for s in SHAPE_ARGS if s not in ("triangles", "obj", "lines"))  # obj: File > Import model
 _LIGHT_TAB: dict[str, int] = {}  # the light whose tab was shown last frame (key S swaps the selected light)
 
 
@@ -201,7 +201,7 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
         return
     if obj.shape == "obj":
         _obj_args(scene, ui, edits, p)
-    elif obj.shape != "triangles":
+    elif obj.shape not in ("triangles", "lines"):
         cur = SHAPES.index(obj.shape) if obj.shape in SHAPES else 0
         changed, new = imgui.combo(_("shape") + f"###shape{p}", cur, list(SHAPES))
         if changed and SHAPES[new] != obj.shape:
