@@ -73,7 +73,7 @@ def test_every_model_entry_replaces_the_selected_object_and_keeps_its_material()
 
     scene = load_scene("hw5")
     entries = model_entries()
-    assert {e.shape for e in entries} >= set(SHAPE_ARGS) - {"triangles"}
+    assert {e.shape for e in entries} >= set(SHAPE_ARGS) - {"triangles", "lines"}
     for entry in entries:
         new = apply_edits(scene, [model_edit(scene, 1, entry)])  # validated as the loader reads it
         obj = new.objects[1]

@@ -106,8 +106,8 @@ def rich_scene(rng: np.random.Generator) -> Scene:
             else:
                 args.append((name, float(rng.uniform(0.01, 3.0))))
         kw = {}
-        if shape == "triangles":
-            n = 3 * int(rng.integers(1, 4))
+        if shape in ("triangles", "lines"):
+            n = (3 if shape == "triangles" else 2) * int(rng.integers(1, 4))
             kw["vertices"] = tuple(tuple(float(x) for x in rng.normal(0, 1, 3)) for _ in range(n))
             if rng.random() < 0.6:
                 kw["normals"] = tuple(tuple(float(x) for x in rng.normal(0, 1, 3)) for _ in range(n))
@@ -304,7 +304,8 @@ def test_material_defaults():
 
 @pytest.mark.parametrize("shape", sorted(SHAPE_ARGS))
 def test_front_face_default_teapot_cw_others_ccw(shape):
-    extra = {"triangles": "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n", "obj": "path = 'm.obj'\n"}.get(shape, "")
+    extra = {"triangles": "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n", "obj": "path = 'm.obj'\n",
+             "lines": "vertices = [[0, 0, 0], [1, 0, 0]]\n"}.get(shape, "")
     s = parse_scene(f"[[objects]]\nshape = '{shape}'\n{extra}")
     assert s.objects[0].front_face == ("cw" if shape == "teapot" else "ccw")
     assert Object(shape=shape).front_face == ("cw" if shape == "teapot" else "ccw")
