@@ -73,6 +73,21 @@ EXPECTED = {
 SHAPES = {"lines": ["lines", "lines", "lines", "sphere"]}
 
 
+def test_depth_lequal_window_equals_tutor_render(display, tmp_path):
+    """glDepthFunc(GL_LEQUAL): the second pass over the same quads is what the window shows."""
+    import c_grab
+    from tutor.render.headless import render_scene
+
+    program = PROGRAMS / "depth_lequal.c"
+    window = c_grab.grab(c_grab.build(program, tmp_path), display)
+    scene = import_c(program).scene
+    assert scene.state.depth_func == "lequal" and scene.state.depth_test
+    close = _close(window, render_scene(scene))
+    assert close >= 0.999, f"{close:.4%} of pixels within 1/255"
+    less = dataclasses.replace(scene, state=dataclasses.replace(scene.state, depth_func=None))
+    assert _close(window, render_scene(less)) < 0.9  # GL_LESS keeps the first pass's red
+
+
 @pytest.mark.parametrize("name", sorted(EXPECTED))
 def test_program_window_equals_tutor_render(name, display, tmp_path):
     import c_grab

@@ -497,8 +497,11 @@ class GL:
             self.warn(line, f"glEnable({enum_name(cap)}) is not modelled by the tutor; ignored")
 
     def c_glDepthFunc(self, func, line):
-        if "GL_LESS" not in NAMES.get(func, set()):
-            self.warn(line, f"glDepthFunc({enum_name(func)}): the tutor's depth test is GL's default, GL_LESS")
+        value = _choice(State, "depth_func", func)
+        if value is None:
+            self.warn(line, f"glDepthFunc({enum_name(func)}) is not a depth function (GL_INVALID_ENUM); ignored")
+            return
+        self.do(self.state.__setitem__, "depth_func", None if value == "less" else value)  # None: GL's default
 
     def c_glPolygonMode(self, face, mode, line):
         faces = {"GL_FRONT": ("front",), "GL_BACK": ("back",), "GL_FRONT_AND_BACK": ("front", "back")}

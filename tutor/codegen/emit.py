@@ -566,6 +566,8 @@ class _Gen:
                 )
             )
         lines += [_enable(gl, getattr(s, name)) for name, gl in _ENABLES]
+        if s.depth_func not in (None, "less"):  # GL_LESS is GL's default: not written
+            lines.append(_call("glDepthFunc", info(State, "depth_func").gl_choice(s.depth_func)))
         cull = info(State, "cull_face")
         if s.cull_face == "none":
             lines.append(_enable(cull.gl, False))

@@ -33,6 +33,9 @@ from .uniforms import ObjectInputs, mat4_bytes, object_inputs, object_uniforms, 
 FLUSH_TRIANGLES = 12000
 
 GL_CLIP_DISTANCE0 = 0x3000
+#: glDepthFunc's functions (State.depth_func) as moderngl names them
+DEPTH_FUNCS = {"less": "<", "lequal": "<=", "equal": "==", "greater": ">", "gequal": ">=", "notequal": "!=",
+               "always": "1", "never": "0"}
 
 
 class RenderError(RuntimeError):
@@ -271,6 +274,7 @@ class Renderer:
             ctx.enable(moderngl.DEPTH_TEST)
         else:
             ctx.disable(moderngl.DEPTH_TEST)
+        ctx.depth_func = DEPTH_FUNCS[scene.state.depth_func or "less"] if scene.state.depth_test else "<"
         n_planes = len(scene.state.clip_planes)
         for i in range(n_planes):
             ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
@@ -308,6 +312,7 @@ class Renderer:
         ctx.disable(moderngl.CULL_FACE)
         ctx.front_face = "ccw"
         ctx.wireframe = False
+        ctx.depth_func = "<"
         if view == "world":
             self._draw_glyphs(scene, cam, fbo, show)
         err = ctx.error

@@ -154,6 +154,14 @@ class State:
         (), kind="planes", gl="glClipPlane", label=N_("clip planes"), no_default=N_("(0, 0, 0, 0)"),
         help=N_("glClipPlane(a, b, c, d): keeps the points where ax + by + cz + d >= 0 (eye space of the "
              "modelview matrix current at the call)."))
+    depth_func: str | None = gl_field(
+        None, kind="choice", gl="glDepthFunc", call="glDepthFunc", label=N_("depth function"),
+        choices=(("less", "GL_LESS"), ("lequal", "GL_LEQUAL"), ("equal", "GL_EQUAL"), ("greater", "GL_GREATER"),
+                 ("gequal", "GL_GEQUAL"), ("notequal", "GL_NOTEQUAL"), ("always", "GL_ALWAYS"), ("never", "GL_NEVER")),
+        no_default=N_("less (GL's default)"),
+        help=N_("glDepthFunc: with GL_DEPTH_TEST on, a fragment is kept where its depth compares so with the "
+             "depth already there: less (GL's default) hides what is behind or level with something drawn "
+             "before; lequal also draws what is level with it."))
 
 
 @dataclass(frozen=True)
