@@ -38,6 +38,7 @@ import numpy as np
 from ..i18n import _
 from ..lighting import shade, transforms
 from ..scene import Scene
+from ..scene.object_state import has_own_state
 from ..steps import finish
 
 MAX_TRIANGLES = 4096
@@ -63,6 +64,9 @@ def cannot_trace(scene: Scene) -> str | None:
         if obj.shape not in TRACED_SHAPES:
             return _('objects[{index}] has shape = "{shape}", which the ray-cast ground truth cannot draw '
                      '(it knows: {known})').format(index=index, shape=obj.shape, known=", ".join(TRACED_SHAPES))
+        if has_own_state(obj) or obj.wire or obj.polygon_mode == "line":
+            return _("objects[{index}] has GL state of its own or is drawn as lines, which the ray-cast ground "
+                     "truth does not draw").format(index=index)
     return None
 
 

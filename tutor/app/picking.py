@@ -22,7 +22,9 @@ from .state import Pick
 
 
 def _mesh(obj: Object):
-    return object_mesh(obj)
+    if obj.shape == "lines":  # no surface to hit
+        raise ValueError("lines")
+    return object_mesh(dataclasses.replace(obj, wire=None) if obj.wire else obj)  # a wire shape: its solid
 
 
 def ndc_ray(inv: np.ndarray, x_ndc: float, y_ndc: float) -> np.ndarray | None:
