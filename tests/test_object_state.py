@@ -133,10 +133,19 @@ def _state_scene() -> Scene:
     )
 
 
-def test_export_window_equals_tutor_render(display, tmp_path):
+def _unlit_scene() -> Scene:
+    """The other way round: an unlit scene, flat and culling front faces, with one lit, smooth object."""
+    scene = _state_scene()
+    lit = dataclasses.replace(scene.objects[1], lighting=True, shading="smooth", cull_face="none", lights=(0, 2))
+    return dataclasses.replace(scene, state=State(lighting=False, depth_test=True, shading="flat", cull_face="front"),
+                               objects=(lit, scene.objects[2], scene.objects[3]))
+
+
+@pytest.mark.parametrize("make", [_state_scene, _unlit_scene], ids=["lit_scene", "unlit_scene"])
+def test_export_window_equals_tutor_render(make, display, tmp_path):
     from tutor.render.headless import render_scene
 
-    scene = _state_scene()
+    scene = make()
     window = harness.compile_and_dump(scene, tmp_path, display=display)
     close = _close(window, render_scene(scene))
     assert close >= 0.999, f"{close:.4%} of pixels within 1/255"
