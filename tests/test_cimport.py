@@ -243,8 +243,13 @@ def test_unmodelled_state_warns_naming_the_line_and_goes_on(tmp_path):
 def test_gl_defaults_set_again_do_not_warn_and_others_do(tmp_path):
     quiet = _import(tmp_path, "    glDepthFunc(GL_LESS);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);", name="q")
     assert quiet.warnings == ()
-    loud = _import(tmp_path, "    glDepthFunc(GL_GREATER);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);", name="l")
-    assert [w.split(": warning: ")[1].split("(")[0] for w in loud.warnings] == ["glDepthFunc", "glPolygonMode"]
+    assert quiet.scene.state.depth_func is None and quiet.scene.objects[0].polygon_mode is None
+    # modelled: the scene's depth function, an object's polygon mode (tests/test_object_state.py draws them)
+    modelled = _import(tmp_path, "    glDepthFunc(GL_GREATER);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);", name="m")
+    assert modelled.warnings == ()
+    assert modelled.scene.state.depth_func == "greater" and modelled.scene.objects[0].polygon_mode == "line"
+    loud = _import(tmp_path, "    glDepthFunc(GL_GREATER);\n    glPolygonMode(GL_FRONT, GL_POINT);", name="l")
+    assert [w.split(": warning: ")[1].split(":")[0] for w in loud.warnings] == ["glPolygonMode"]
 
 
 def test_program_structure_is_followed(tmp_path):
