@@ -28,7 +28,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from . import glut, obj, platonic, teapot_bezier as _teapot
+from . import glu, glut, obj, platonic, teapot_bezier as _teapot
 from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS, Object, Scene
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh, check_float, check_int, check_triangle_budget
 from .obj import ObjError, ObjGroup, ObjModel, shipped_models
@@ -140,6 +140,9 @@ _BUILD: dict[str, Callable[..., Mesh]] = {
     "icosahedron": platonic.build_icosahedron,
     "rhombic_dodecahedron": platonic.build_rhombic_dodecahedron,
 }
+
+_NORMALIZE.update(glu.NORMALIZE)  # GLU's quadrics (tutor.geometry.glu)
+_BUILD.update(glu.BUILD)
 
 #: Names accepted by :func:`mesh_for` (besides ``"triangles"``).
 SHAPES: tuple[str, ...] = tuple(DEFAULTS)

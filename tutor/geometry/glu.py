@@ -41,7 +41,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mesh import Mesh
+from ..scene.quadrics import GLU_MIN_TESSELLATION, quadric_triangles
+from .mesh import GeometryError, Mesh, check_float, check_int, check_triangle_budget
 
 _f32 = np.float32
 _PI = 3.14159265358979323846
@@ -306,3 +307,73 @@ def build_disk(inner: float, outer: float, slices: int, loops: int, normals: str
                orientation: str = "outside", current_normal=INITIAL_NORMAL) -> Mesh:
     """gluDisk(quadric, inner, outer, slices, loops): gluPartialDisk from 0 through 360 degrees (as GLU)."""
     return build_partial_disk(inner, outer, slices, loops, 0.0, 360.0, normals, orientation, current_normal)
+
+
+# --- argument checks: (args in SHAPE_ARGS order) -> the cache key ---------------------------------
+
+
+def _choice(name: str, value: object, allowed: tuple[str, ...]) -> str:
+    if value not in allowed:
+        raise GeometryError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
+    return str(value)
+
+
+def _count(name: str, value: object, shape: str) -> int:
+    return check_int(name, value, GLU_MIN_TESSELLATION[(shape, name)])
+
+
+def _non_negative(name: str, value: object) -> float:
+    value = check_float(name, value)
+    if value < 0.0:
+        raise GeometryError(f"{name} must be >= 0 (GLU draws nothing otherwise), got {value}")
+    return value
+
+
+def _state(normals, orientation) -> tuple[str, str]:
+    return _choice("quadric_normals", normals, NORMALS), _choice("orientation", orientation, ORIENTATIONS)
+
+
+def _sphere_args(radius, slices, stacks, normals, orientation):
+    key = (_non_negative("radius", radius), _count("slices", slices, "glu_sphere"),
+           _count("stacks", stacks, "glu_sphere"), *_state(normals, orientation))
+    check_triangle_budget(quadric_triangles("glu_sphere", {"slices": key[1], "stacks": key[2]}),
+                          f"glu_sphere(slices={key[1]}, stacks={key[2]})")
+    return key
+
+
+def _cylinder_args(base_radius, top_radius, height, slices, stacks, normals, orientation):
+    base, top, h = (_non_negative(n, v) for n, v in (("base_radius", base_radius), ("top_radius", top_radius),
+                                                     ("height", height)))
+    if base == top and h == 0.0:
+        raise GeometryError("glu_cylinder: base_radius == top_radius with height 0 has no side (GLU draws nothing)")
+    slices, stacks = _count("slices", slices, "glu_cylinder"), _count("stacks", stacks, "glu_cylinder")
+    check_triangle_budget(quadric_triangles("glu_cylinder", {"slices": slices, "stacks": stacks}),
+                          f"glu_cylinder(slices={slices}, stacks={stacks})")
+    return (base, top, h, slices, stacks, *_state(normals, orientation))
+
+
+def _disk_numbers(shape, inner, outer, slices, loops):
+    inner, outer = _non_negative("inner", inner), check_float("outer", outer)
+    if not 0.0 < outer or inner > outer:
+        raise GeometryError(f"{shape}: outer must be > 0 and >= inner (GLU draws nothing otherwise), "
+                            f"got inner {inner}, outer {outer}")
+    slices, loops = _count("slices", slices, shape), _count("loops", loops, shape)
+    check_triangle_budget(quadric_triangles(shape, {"slices": slices, "loops": loops, "inner": inner}),
+                          f"{shape}(slices={slices}, loops={loops})")
+    return inner, outer, slices, loops
+
+
+def _disk_args(inner, outer, slices, loops, normals, orientation):
+    return (*_disk_numbers("glu_disk", inner, outer, slices, loops), *_state(normals, orientation))
+
+
+def _partial_disk_args(inner, outer, slices, loops, start, sweep, normals, orientation):
+    return (*_disk_numbers("glu_partial_disk", inner, outer, slices, loops), check_float("start", start),
+            check_float("sweep", sweep), *_state(normals, orientation))
+
+
+#: Shape -> its argument check and its builder (tutor.geometry's tables take these).
+NORMALIZE = {"glu_sphere": _sphere_args, "glu_cylinder": _cylinder_args, "glu_disk": _disk_args,
+             "glu_partial_disk": _partial_disk_args}
+BUILD = {"glu_sphere": build_sphere, "glu_cylinder": build_cylinder, "glu_disk": build_disk,
+         "glu_partial_disk": build_partial_disk}

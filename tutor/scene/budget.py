@@ -15,6 +15,7 @@ from functools import lru_cache
 from . import progress
 from .files import TextError, text_blocks
 from .model import Object
+from .quadrics import GLU_SHAPE_ARGS, quadric_triangles
 
 #: One object's limit: the same as ``tutor.geometry.MAX_TRIANGLES`` (a test checks).
 MAX_OBJECT_TRIANGLES = 2_000_000
@@ -60,6 +61,8 @@ def triangles_of(shape: str, args: dict, vertices: int = 0) -> int:
         return 2 * args["slices"] * (args["stacks"] + 2)
     if shape == "torus":
         return 2 * args["sides"] * args["rings"]
+    if shape in GLU_SHAPE_ARGS:
+        return quadric_triangles(shape, args)
     raise KeyError(f"no triangle count for shape {shape!r}")
 
 

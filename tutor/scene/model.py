@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from . import fields
 from .fields import NON_NEGATIVE, POSITIVE, FieldInfo, N_, Range, described, gl_field, info
+from .quadrics import GLU_ARG_INFO, GLU_MIN_TESSELLATION, GLU_SHAPE_ARGS
 
 Color = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
@@ -354,6 +355,7 @@ SHAPE_ARGS: dict[str, tuple[tuple[str, ArgValue], ...]] = {
     # A Wavefront OBJ model, prepared as Nate Robins' glm.c prepares it (tutor.geometry.obj).
     "obj": (("path", ""), ("normals", "smooth"), ("smoothing_angle", 90.0), ("unitize", True), ("materials", "mtl")),
 }
+SHAPE_ARGS.update(GLU_SHAPE_ARGS)  # GLU's quadrics (tutor.scene.quadrics)
 #: The arguments of shape = "obj" that are file-level choices, not GLUT numbers.
 OBJ_ARGS = tuple(name for name, _ in SHAPE_ARGS["obj"])
 INT_ARGS = frozenset({"slices", "stacks", "sides", "rings"})
@@ -391,6 +393,7 @@ SHAPE_ARG_INFO: dict[str, FieldInfo] = {
                                 "glMaterialfv(GL_FRONT_AND_BACK, ...), Ns / 1000 * 128 as GL_SHININESS); "
                                 "object: the whole model takes this object's material."),
 }
+SHAPE_ARG_INFO.update(GLU_ARG_INFO)
 # GLUT's smallest accepted tessellation per argument and shape: freeglut 3.x
 # generates nothing for a sphere with slices == 0 or stacks < 2, a cone or a
 # cylinder with slices == 0 or stacks < 1, a torus with sides < 2 or rings < 2.
@@ -404,6 +407,7 @@ MIN_TESSELLATION: dict[tuple[str, str], int] = {
     ("torus", "sides"): 2,
     ("torus", "rings"): 2,
 }
+MIN_TESSELLATION.update(GLU_MIN_TESSELLATION)
 MAX_TESSELLATION = 4096
 #: The largest window width or height (pixels) a scene or `render --size` may ask for.
 MAX_SIZE = 16384
