@@ -513,13 +513,13 @@ int main(int argc, char **argv)
 ''', encoding="utf-8")
     result = import_c(program, shown="hw.c")
     objects = result.scene.objects
-    assert [o.shape for o in objects] == ["sphere", "cube", "teapot"]
-    assert objects[0].args == (("radius", 0.5), ("slices", 12), ("stacks", 8))
+    assert [o.shape for o in objects] == ["glu_sphere", "cube", "teapot"]
+    assert objects[0].args == (("radius", 0.5), ("slices", 12), ("stacks", 8), ("quadric_normals", "smooth"),
+                               ("orientation", "outside"))
     assert [o.material.shininess for o in objects] == pytest.approx([5.0, 51.2, 77.0], rel=1e-7)
     assert objects[1].material.diffuse == pytest.approx((0.75, 0.6, 0.23, 1.0), rel=1e-7)
     assert objects[2].material.diffuse == (0.0, 0.5, 0.0, 1.0) and objects[2].material.ambient == (0.0, 0.0, 0.0, 0.0)
-    assert result.warnings == ("hw.c:21: warning: gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own "
-                               "triangle order)",)
+    assert result.warnings == ()
 
 
 def test_a_matrix_multiplied_in_is_decomposed_into_transforms(tmp_path):

@@ -32,6 +32,8 @@ from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
+from .quadrics import QuadricCalls
+from .rect import RectCalls
 from .values import CArray, EvalError, Ptr, f32
 
 
@@ -152,7 +154,7 @@ def enum_name(enum) -> str:
     return names[0] if names else str(enum)
 
 
-class GL:
+class GL(QuadricCalls, RectCalls):
     """The GL/GLU/GLUT state machine one program drives."""
 
     def __init__(self, warn, array_name):
@@ -699,15 +701,7 @@ class GL:
     def c_glutGetWindow(self, line):
         return 1
 
-    # -- GLU quadrics ------------------------------------------------------------------------
-    def c_gluNewQuadric(self, line):
-        return 1  # a handle: the importer keeps no quadric state
-
-    def c_gluSphere(self, quadric, radius, slices, stacks, line):
-        self.warn(line, "gluSphere: drawn as glutSolidSphere (the same sphere, GLU's own triangle order)")
-        values = (("radius", float(self.number(radius, "gluSphere"))), ("slices", int(self.number(slices, "gluSphere"))),
-                  ("stacks", int(self.number(stacks, "gluSphere"))))
-        self.do(self.draw, line, "sphere", values)
+    # -- GLU quadrics: tutor.cimport.quadrics ------------------------------------------------
 
     def c_glutMainLoop(self, line):
         raise MainLoop()

@@ -1,0 +1,107 @@
+"""GLU's quadric objects and their drawing calls, as import-c follows them.
+
+A quadric is GLU's client state, not GL's: ``gluNewQuadric`` makes one (a
+handle here), ``gluQuadricNormals`` / ``gluQuadricOrientation`` /
+``gluQuadricDrawStyle`` set it at once, even while a display list is being
+compiled.  ``gluSphere``, ``gluCylinder``, ``gluDisk`` and
+``gluPartialDisk`` draw with the quadric's state as it is at the call (a
+display list keeps what GLU sent then) and become the scene's ``glu_*``
+shapes (tutor.scene.quadrics), drawn as libGLU draws them
+(tutor.geometry.glu).
+
+GLU's draw styles other than GLU_FILL (lines, silhouette, points) are
+drawn filled, with a warning.  Where GLU draws nothing (fewer than 2
+slices, a negative radius...), the call warns and nothing is drawn.  GL's
+current normal after the call is the one GLU set last, as in GL.
+"""
+from __future__ import annotations
+
+from ..geometry import GeometryError, mesh_for
+from ..geometry import glu as glu_geometry
+from ..scene.quadrics import GLU_SHAPE_ARGS
+from .values import f32
+
+#: GLU 1.3's quadric enums (their values are in the importer's GL/glu.h).
+_NORMALS = {"GLU_SMOOTH": "smooth", "GLU_FLAT": "flat", "GLU_NONE": "none"}
+_ORIENTATIONS = {"GLU_OUTSIDE": "outside", "GLU_INSIDE": "inside"}
+_STYLES = {"GLU_FILL": "fill", "GLU_LINE": "line", "GLU_SILHOUETTE": "silhouette", "GLU_POINT": "point"}
+_NEW = {"normals": "smooth", "orientation": "outside", "style": "fill"}
+
+
+class QuadricCalls:
+    """The GLU quadric functions of :class:`tutor.cimport.gl.GL` (a mixin: it uses GL's state and helpers)."""
+
+    def _quadric(self, handle, line) -> dict:
+        quadrics = self.__dict__.setdefault("quadrics", {})
+        if handle not in quadrics:
+            self.warn(line, "a quadric that gluNewQuadric did not make; the tutor takes GLU's initial quadric state")
+            quadrics[handle] = dict(_NEW)
+        return quadrics[handle]
+
+    def c_gluNewQuadric(self, line):
+        quadrics = self.__dict__.setdefault("quadrics", {})
+        handle = len(quadrics) + 1
+        quadrics[handle] = dict(_NEW)
+        return handle
+
+    def _quadric_enum(self, what: str, table: dict, quadric, value, line) -> None:
+        from .gl import NAMES, enum_name  # gl imports this module
+
+        hit = next((table[n] for n in NAMES.get(value, ()) if n in table), None)
+        if hit is None:
+            self.warn(line, f"glu{what}: {enum_name(value)} is not one of {', '.join(table)} (GLU_INVALID_ENUM); "
+                            "ignored")
+            return
+        self._quadric(quadric, line)[{"QuadricNormals": "normals", "QuadricOrientation": "orientation",
+                                      "QuadricDrawStyle": "style"}[what]] = hit
+
+    def c_gluQuadricNormals(self, quadric, value, line):
+        self._quadric_enum("QuadricNormals", _NORMALS, quadric, value, line)
+
+    def c_gluQuadricOrientation(self, quadric, value, line):
+        self._quadric_enum("QuadricOrientation", _ORIENTATIONS, quadric, value, line)
+
+    def c_gluQuadricDrawStyle(self, quadric, value, line):
+        self._quadric_enum("QuadricDrawStyle", _STYLES, quadric, value, line)
+
+    def c_gluSphere(self, quadric, radius, slices, stacks, line):
+        self._glu_draw("gluSphere", "glu_sphere", quadric, (radius, slices, stacks), line)
+
+    def c_gluCylinder(self, quadric, base, top, height, slices, stacks, line):
+        self._glu_draw("gluCylinder", "glu_cylinder", quadric, (base, top, height, slices, stacks), line)
+
+    def c_gluDisk(self, quadric, inner, outer, slices, loops, line):
+        self._glu_draw("gluDisk", "glu_disk", quadric, (inner, outer, slices, loops), line)
+
+    def c_gluPartialDisk(self, quadric, inner, outer, slices, loops, start, sweep, line):
+        self._glu_draw("gluPartialDisk", "glu_partial_disk", quadric, (inner, outer, slices, loops, start, sweep),
+                       line)
+
+    def _glu_draw(self, name: str, shape: str, quadric, numbers: tuple, line) -> None:
+        state = self._quadric(quadric, line)
+        spec = GLU_SHAPE_ARGS[shape][: len(numbers)]
+        args = []
+        for (arg, default), value in zip(spec, numbers):
+            value = self.number(value, name)
+            args.append((arg, int(value) if isinstance(default, int) else float(value)))
+        args += [("quadric_normals", state["normals"]), ("orientation", state["orientation"])]
+        try:
+            mesh = mesh_for(shape, **dict(args))
+        except GeometryError as e:
+            self.warn(line, f"{name}: {e}; GLU draws nothing")
+            return
+        if state["style"] != "fill":
+            self.warn(line, f"{name}: GLU_{state['style'].upper()} is not modelled; the tutor draws it filled "
+                            "(GLU_FILL)")
+        if state["normals"] == "none" or (state["normals"] == "flat" and shape == "glu_sphere"):
+            self.do(self._check_current_normal, name, line)
+        self.do(self.draw, line, shape, tuple(args))
+        if state["normals"] != "none" and mesh.vertex_count:
+            last = tuple(f32(float(x)) for x in mesh.normals[-1])
+            self.do(setattr, self, "normal", last)
+
+    def _check_current_normal(self, name: str, line) -> None:
+        if tuple(float(x) for x in self.normal) != glu_geometry.INITIAL_NORMAL:
+            self.warn(line, f"{name}: with this quadric's normals GLU leaves vertices on the current normal "
+                            f"{tuple(float(x) for x in self.normal)}; the scene takes GL's initial (0, 0, 1)")
+
