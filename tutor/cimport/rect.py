@@ -2,12 +2,18 @@
 
 The GL spec (1.5, section 2.9) defines ``glRect(x1, y1, x2, y2)`` as
 ``glBegin(GL_POLYGON)`` with the vertices (x1, y1), (x2, y1), (x2, y2),
-(x1, y2) at z = 0, then ``glEnd()``: so the importer draws it through its
-own glBegin path, a triangle list with the current normal and color.
+(x1, y2) at z = 0, then ``glEnd()``: the importer draws it as a triangle
+list of two triangles with the current normal and color.
 """
 from __future__ import annotations
 
-from .values import f32
+from ..scene.io import MAX_TRIANGLE_VERTICES
+from .values import EvalError, f32
+
+#: The polygon's two triangles, each ending on its last corner (x1, y2): flat shading takes the
+#: color of that corner for the whole rectangle, as Mesa 22.3 (llvmpipe) draws it; the spec's
+#: table says the first corner (tests/test_glu_shapes.py compares with the real window).
+RECT_TRIANGLES = (0, 1, 3, 1, 2, 3)
 
 
 class RectCalls:
@@ -18,17 +24,19 @@ class RectCalls:
         self.do(self._rect_polygon, name, (x1, y1, x2, y2), line)
 
     def _rect_polygon(self, name: str, xy: tuple, line) -> None:
-        from .gl import ENUMS  # gl imports this module
-
         if self.begin is not None:
             self.warn(line, f"{name} inside glBegin/glEnd (GL_INVALID_OPERATION); ignored")
             return
         x1, y1, x2, y2 = xy
         zero = f32(0.0)
-        self._begin(ENUMS["GL_POLYGON"], line)
-        for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
-            self._vertex((x, y, zero), line)
-        self._end(line)
+        corners = ((x1, y1, zero), (x2, y1, zero), (x2, y2, zero), (x1, y2, zero))
+        self.triangle_vertices += len(RECT_TRIANGLES)
+        if self.triangle_vertices > MAX_TRIANGLE_VERTICES:
+            raise EvalError(f"the triangle lists drawn have {self.triangle_vertices:,} vertices, over the scene's "
+                            f"limit of {MAX_TRIANGLE_VERTICES:,}")
+        n = len(RECT_TRIANGLES)
+        self.draw(line, "triangles", (), tuple(corners[k] for k in RECT_TRIANGLES), (self.normal,) * n,
+                  (self.color,) * n, self.color)
 
     def _rect_v(self, name: str, v1, v2, line) -> None:
         self._rect(name, self.vector(v1, 2, name) + self.vector(v2, 2, name), line)

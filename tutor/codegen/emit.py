@@ -33,6 +33,7 @@ from ..scene import Material, Object, Scene, presets
 from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
 from . import cfmt
+from .quadrics import is_quadric, quadric_lines
 
 
 class Span(NamedTuple):
@@ -410,6 +411,10 @@ class _Gen:
             lines += body
         elif obj.shape == "obj":
             d, body = self._obj(i, obj)
+            decls += d
+            lines += body
+        elif is_quadric(obj):  # GLU's (tutor.codegen.quadrics)
+            d, body = quadric_lines(self, i, obj)
             decls += d
             lines += body
         else:
