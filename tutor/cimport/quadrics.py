@@ -84,11 +84,13 @@ class QuadricCalls:
         for (arg, default), value in zip(spec, numbers):
             value = self.number(value, name)
             args.append((arg, int(value) if isinstance(default, int) else float(value)))
+        if shape == "glu_partial_disk" and abs(args[-1][1]) > 360.0:
+            args[-1] = ("sweep", 360.0)  # GLU takes a sweep past +-360 as 360
         args += [("quadric_normals", state["normals"]), ("orientation", state["orientation"])]
         try:
             mesh = mesh_for(shape, **dict(args))
         except GeometryError as e:
-            self.warn(line, f"{name}: {e}; GLU draws nothing")
+            self.warn(line, f"{name}: {e}; not drawn")
             return
         if state["style"] != "fill":
             self.warn(line, f"{name}: GLU_{state['style'].upper()} is not modelled; the tutor draws it filled "

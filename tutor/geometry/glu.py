@@ -319,7 +319,11 @@ def _choice(name: str, value: object, allowed: tuple[str, ...]) -> str:
 
 
 def _count(name: str, value: object, shape: str) -> int:
-    return check_int(name, value, GLU_MIN_TESSELLATION[(shape, name)])
+    minimum = GLU_MIN_TESSELLATION[(shape, name)]
+    value = check_int(name, value, -(2**63))
+    if value < minimum:
+        raise GeometryError(f"{name} must be >= {minimum} (GLU draws nothing otherwise), got {value}")
+    return value
 
 
 def _non_negative(name: str, value: object) -> float:

@@ -1,0 +1,261 @@
+"""GLU's quadrics, glRect and vertex arrays against the real thing: Mesa's libGLU and real GLUT windows.
+
+* tutor.geometry.glu against libGLU in GL feedback (tests/glu_capture.py, under a private Xvfb):
+  every case at several slices/stacks/loops, each normals mode and both orientations; the same
+  triangles in the same order, every corner's position and normal within 1e-5, and flat-shaded
+  pictures of libGLU's drawing and of the mesh identical (the provoking vertex).
+* C programs compiled with gcc + freeglut + libGLU, run under Xvfb: their window against
+  ``tutor render`` of their import (99.9% of pixels within 1/255), and the export of that
+  import compiled and run against the same render.
+"""
+from __future__ import annotations
+
+import ctypes.util
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tutor.geometry as geo
+from tutor.cimport import import_c
+from tutor.geometry import glu
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+import codegen_harness as harness  # noqa: E402
+from test_geometry_freeglut import TOL, _MISSING as _ORACLE_MISSING, _start_xvfb, compare  # noqa: E402
+
+_MISSING = _ORACLE_MISSING + ([] if ctypes.util.find_library("GLU") else ["libGLU"])
+
+_SHAPES = {  # key -> (scene shape, GLU's arguments)
+    "sphere": ("glu_sphere", [1.0, 20, 16]),
+    "sphere-coarse": ("glu_sphere", [0.7, 5, 3]),
+    "sphere-one-stack": ("glu_sphere", [0.5, 4, 1]),
+    "sphere-clamped": ("glu_sphere", [1.0, 250, 6]),  # GLU draws 239 slices
+    "cylinder": ("glu_cylinder", [1.0, 0.5, 2.0, 12, 3]),
+    "cone": ("glu_cylinder", [0.6, 0.0, 1.0, 7, 1]),
+    "disk": ("glu_disk", [0.0, 1.0, 10, 3]),
+    "annulus": ("glu_disk", [0.3, 1.0, 9, 2]),
+    "partial": ("glu_partial_disk", [0.0, 1.0, 10, 2, 30.0, 135.0]),
+    "partial-negative": ("glu_partial_disk", [0.2, 1.2, 6, 1, 10.0, -200.0]),
+}
+CASES = [(f"{key}-{normals}-{orientation}", shape, args + [normals, orientation])
+         for key, (shape, args) in _SHAPES.items()
+         for normals in glu.NORMALS for orientation in glu.ORIENTATIONS
+         if key != "sphere-clamped" or (normals, orientation) == ("smooth", "outside")]
+CASE_IDS = [c[0] for c in CASES]
+
+
+def _mesh(shape: str, args: list) -> geo.Mesh:
+    from tutor.scene.model import SHAPE_ARGS
+
+    names = [name for name, _ in SHAPE_ARGS[shape]]
+    return geo.mesh_for(shape, **dict(zip(names, args)))
+
+
+@pytest.fixture(scope="module")
+def glu_capture(tmp_path_factory):
+    if _MISSING:
+        pytest.skip(f"needs {', '.join(_MISSING)} for the libGLU oracle")
+    tmp = tmp_path_factory.mktemp("glu")
+    cases_file = tmp / "cases.json"
+    cases_file.write_text(json.dumps([{"key": k, "shape": s, "args": a} for k, s, a in CASES]))
+    meshes = {}
+    for key, shape, args in CASES:
+        mesh = _mesh(shape, args)
+        meshes.update({f"{key}/positions": mesh.positions, f"{key}/normals": mesh.normals,
+                       f"{key}/indices": mesh.indices})
+    np.savez(tmp / "meshes.npz", **meshes)
+    out_file = tmp / "capture.npz"
+    xvfb, display = _start_xvfb()
+    try:
+        env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
+        env["DISPLAY"] = display
+        env["PYTHONPATH"] = os.pathsep.join([str(ROOT), str(HERE), env.get("PYTHONPATH", "")])
+        run = subprocess.run([sys.executable, str(HERE / "glu_capture.py"), str(cases_file), str(out_file),
+                              str(tmp / "meshes.npz")], env=env, capture_output=True, text=True, timeout=120)
+    finally:
+        xvfb.terminate()
+        try:
+            xvfb.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            xvfb.kill()
+    assert run.returncode == 0, f"libGLU capture failed:\n{run.stdout}\n{run.stderr}"
+    with np.load(out_file) as data:
+        return {k: data[k] for k in data.files}
+
+
+@pytest.mark.parametrize("key,shape,args", CASES, ids=CASE_IDS)
+def test_quadric_matches_libglu(glu_capture, key, shape, args):
+    mesh = _mesh(shape, args)
+    assert np.all(glu_capture[f"{key}/count"] == 3), "libGLU drew a polygon that is not a triangle (clipped?)"
+    result = compare(mesh, glu_capture[f"{key}/pos"], glu_capture[f"{key}/nrm"])
+    assert not result["problems"], "; ".join(result["problems"])
+    theirs, ours = glu_capture[f"{key}/flat_glut"], glu_capture[f"{key}/flat_mesh"]
+    t = mesh.triangle_vertices().astype(np.float64)
+    if np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1).sum() > 1e-6:  # (one stack: no area)
+        assert (np.abs(theirs[..., :3].astype(int) - 128).max(axis=-1) > 1).sum() > 50, "nothing was drawn"
+    differing = int((theirs != ours).any(axis=-1).sum())
+    assert differing == 0, f"{differing} pixels of the flat-shaded pictures differ"
+
+
+def test_parity_report(glu_capture):
+    """Every case's worst difference, printed (see with -s)."""
+    rows, worst = [], 0.0
+    for key, shape, args in CASES:
+        r = compare(_mesh(shape, args), glu_capture[f"{key}/pos"], glu_capture[f"{key}/nrm"])
+        worst = max(worst, r["pos_err"], r["nrm_err"])
+        rows.append(f"{key:34s} triangles {_mesh(shape, args).triangle_count:5d}  pos {r['pos_err']:.2e}  "
+                    f"nrm {r['nrm_err']:.2e}")
+    print("\nlibGLU parity (max abs difference):\n" + "\n".join(rows))
+    assert worst <= TOL, worst
+
+
+def test_comparison_catches_the_other_quad_split(glu_capture):
+    """The check can fail: the cylinder's quads split the other way (same area, same provoking vertex)."""
+    key, shape, args = next(c for c in CASES if c[0] == "cylinder-smooth-outside")
+    mesh = _mesh(shape, args)
+    idx = mesh.indices.reshape(-1, 2, 3).copy()
+    a, b = idx[:, 0].copy(), idx[:, 1].copy()  # (v2, v0, v3), (v0, v1, v3) -> (v0, v1, v2), (v2, v1, v3)
+    idx[:, 0] = np.stack([a[:, 1], b[:, 1], a[:, 0]], axis=1)
+    idx[:, 1] = np.stack([a[:, 0], b[:, 1], b[:, 2]], axis=1)
+    other = geo.Mesh(mesh.positions, mesh.normals, idx.reshape(-1, 3), "ccw")
+    assert compare(other, glu_capture[f"{key}/pos"], glu_capture[f"{key}/nrm"])["problems"]
+
+
+# --- what the scene and the geometry say without GL -------------------------------------------
+
+
+def test_triangle_counts_agree_with_the_budget():
+    from tutor.scene.budget import triangles_of
+    from tutor.scene.model import SHAPE_ARGS
+
+    for _key, shape, args in CASES:
+        names = [name for name, _ in SHAPE_ARGS[shape]]
+        assert _mesh(shape, args).triangle_count == triangles_of(shape, dict(zip(names, args)))
+
+
+@pytest.mark.parametrize("shape,args,what", [
+    ("glu_sphere", dict(slices=1), "slices must be >= 2"),
+    ("glu_cylinder", dict(base_radius=-1.0), "base_radius must be >= 0"),
+    ("glu_cylinder", dict(base_radius=1.0, top_radius=1.0, height=0.0), "no side"),
+    ("glu_disk", dict(inner=2.0, outer=1.0), ">= inner"),
+    ("glu_partial_disk", dict(loops=0), "loops must be >= 1"),
+    ("glu_sphere", dict(quadric_normals="bumpy"), "quadric_normals must be one of smooth, flat, none"),
+])
+def test_bad_arguments_name_what_is_wrong(shape, args, what):
+    with pytest.raises(geo.GeometryError, match=what):
+        geo.mesh_for(shape, **args)
+
+
+def test_scene_file_round_trip_and_refusals():
+    from tutor.scene.io import SceneError, dumps_scene, parse_scene
+
+    text = """format = 1
+[[objects]]
+shape = "glu_cylinder"
+base_radius = 0.5
+top_radius = 0.0
+height = 2.0
+slices = 9
+quadric_normals = "flat"
+orientation = "inside"
+[[objects]]
+shape = "glu_partial_disk"
+inner = 0.25
+sweep = -120.0
+"""
+    scene = parse_scene(text)
+    assert scene.objects[0].arg_dict == {"base_radius": 0.5, "top_radius": 0.0, "height": 2.0, "slices": 9,
+                                         "stacks": 1, "quadric_normals": "flat", "orientation": "inside"}
+    assert scene.objects[1].arg("start") == 0.0 and scene.objects[1].arg("sweep") == -120.0
+    assert parse_scene(dumps_scene(scene)) == scene
+    for bad, message in (('slices = 9', "objects[0].slices: 1 is outside 2..4096"),
+                         ('orientation = "inside"', "objects[0].orientation: 'out' is not one of"),
+                         ('sweep = -120.0', "objects[1].sweep: -400 is outside -360..360")):
+        broken = text.replace(bad, {"slices = 9": "slices = 1", 'orientation = "inside"': 'orientation = "out"',
+                                    "sweep = -120.0": "sweep = -400.0"}[bad])
+        with pytest.raises(SceneError, match=message.replace("[", r"\[").replace("]", r"\]")):
+            parse_scene(broken)
+
+
+def test_import_keeps_each_quadrics_state_and_warns_of_lines(tmp_path):
+    program = tmp_path / "q.c"
+    program.write_text(r'''#include <GL/glut.h>
+GLUquadric *a, *b;
+void display(void)
+{
+    gluSphere(a, 1.0, 8, 4);
+    gluQuadricDrawStyle(b, GLU_LINE);
+    gluCylinder(b, 1.0, 0.5, 2.0, 6, 2);
+    gluDisk(b, 0.0, 1.0, 1, 1);
+    glNormal3f(1.0f, 0.0f, 0.0f);
+    gluPartialDisk(a, 0.0, 1.0, 6, 1, 0.0, 90.0);
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    a = gluNewQuadric();
+    b = gluNewQuadric();
+    gluQuadricNormals(a, GLU_NONE);
+    gluQuadricOrientation(b, GLU_INSIDE);
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+''', encoding="utf-8")
+    result = import_c(program, shown="q.c")
+    objects = result.scene.objects
+    assert [o.shape for o in objects] == ["glu_sphere", "glu_cylinder", "glu_partial_disk"]
+    assert [(o.arg("quadric_normals"), o.arg("orientation")) for o in objects] == [
+        ("none", "outside"), ("smooth", "inside"), ("none", "outside")]
+    assert result.warnings == (
+        "q.c:7: warning: gluCylinder: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
+        "q.c:8: warning: gluDisk: slices must be >= 2 (GLU draws nothing otherwise), got 1; not drawn",
+        "q.c:10: warning: gluPartialDisk: with this quadric's normals GLU leaves vertices on the current normal "
+        "(1.0, 0.0, 0.0); the scene takes GL's initial (0, 0, 1)",
+    )
+
+
+# --- real programs: gcc + freeglut + libGLU windows --------------------------------------------
+
+PROGRAMS = [HERE / "c_programs" / "glu_shapes.c", HERE / "c_programs" / "glu_shapes_flat.c"]
+
+
+@pytest.fixture(scope="module")
+def display():
+    missing = harness.missing_tools()
+    if missing:
+        pytest.skip(f"needs {', '.join(missing)}")
+    with harness.Xvfb() as d:
+        yield d
+
+
+def _close(a: np.ndarray, b: np.ndarray) -> float:
+    return float((np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1).mean())
+
+
+@pytest.mark.parametrize("program", PROGRAMS, ids=lambda p: p.stem)
+def test_program_window_equals_render_of_its_import_and_of_its_export(program, display, tmp_path):
+    import c_grab
+    from tutor.render.headless import render_scene
+
+    window = c_grab.grab(c_grab.build(program, tmp_path), display)
+    result = import_c(program)
+    assert result.warnings == ()
+    scene = result.scene
+    shapes = {o.shape for o in scene.objects}
+    assert shapes >= {"glu_sphere", "glu_cylinder", "triangles"}, shapes
+    mine = render_scene(scene)
+    background = np.round(np.array(scene.clear_color[:3]) * 255)
+    drawn = np.any(np.abs(window.astype(int) - background) > 8, axis=2).mean()
+    assert drawn > 0.05, f"{program.name}: the window shows almost nothing ({drawn:.1%} drawn)"
+    assert _close(window, mine) >= 0.999, f"{program.name}: {_close(window, mine):.4%} of pixels within 1/255"
+    exported = harness.compile_and_dump(scene, tmp_path / "export", display=display)
+    assert _close(exported, mine) >= 0.999, f"export of {program.name}: {_close(exported, mine):.4%} within 1/255"
