@@ -225,7 +225,13 @@ int main(int argc, char **argv)
 
 # --- real programs: gcc + freeglut + libGLU windows --------------------------------------------
 
-PROGRAMS = [HERE / "c_programs" / "glu_shapes.c", HERE / "c_programs" / "glu_shapes_flat.c"]
+#: program -> the shapes its import must have
+PROGRAMS = {
+    HERE / "c_programs" / "glu_shapes.c": {"glu_sphere", "glu_cylinder", "glu_partial_disk", "triangles"},
+    HERE / "c_programs" / "glu_shapes_flat.c": {"glu_sphere", "glu_cylinder", "glu_disk", "triangles"},
+    HERE / "c_programs" / "vertex_arrays.c": {"triangles"},
+    HERE / "c_corpus" / "redbook_varray.c": {"triangles"},  # the redbook's, as found (glDrawArrays of GL_INT)
+}
 
 
 @pytest.fixture(scope="module")
@@ -241,7 +247,7 @@ def _close(a: np.ndarray, b: np.ndarray) -> float:
     return float((np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1).mean())
 
 
-@pytest.mark.parametrize("program", PROGRAMS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("program", list(PROGRAMS), ids=lambda p: p.stem)
 def test_program_window_equals_render_of_its_import_and_of_its_export(program, display, tmp_path):
     import c_grab
     from tutor.render.headless import render_scene
@@ -251,7 +257,7 @@ def test_program_window_equals_render_of_its_import_and_of_its_export(program, d
     assert result.warnings == ()
     scene = result.scene
     shapes = {o.shape for o in scene.objects}
-    assert shapes >= {"glu_sphere", "glu_cylinder", "triangles"}, shapes
+    assert shapes == PROGRAMS[program], shapes
     mine = render_scene(scene)
     background = np.round(np.array(scene.clear_color[:3]) * 255)
     drawn = np.any(np.abs(window.astype(int) - background) > 8, axis=2).mean()
@@ -259,3 +265,69 @@ def test_program_window_equals_render_of_its_import_and_of_its_export(program, d
     assert _close(window, mine) >= 0.999, f"{program.name}: {_close(window, mine):.4%} of pixels within 1/255"
     exported = harness.compile_and_dump(scene, tmp_path / "export", display=display)
     assert _close(exported, mine) >= 0.999, f"export of {program.name}: {_close(exported, mine):.4%} within 1/255"
+
+
+def _program(tmp_path: Path, body: str, globals_: str = "") -> Path:
+    path = tmp_path / "p.c"
+    path.write_text("#include <GL/glut.h>\n" + globals_ + "\nvoid display(void)\n{\n" + body + "\n}\n"
+                    "int main(int argc, char **argv)\n{\n    glutInit(&argc, argv);\n"
+                    "    glutDisplayFunc(display);\n    glutMainLoop();\n    return 0;\n}\n", encoding="utf-8")
+    return path
+
+
+def test_vertex_arrays_read_rows_strides_and_indices_as_gl_does(tmp_path):
+    globals_ = """
+GLfloat rows[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+GLfloat mixed[] = {9, 9, 0, 0, 1,  9, 9, 2, 0, 1,  9, 9, 2, 2, 1};
+GLushort idx[] = {3, 2, 0};
+GLdouble wrong[] = {0, 0, 0, 1, 0, 0, 1, 1, 0};
+"""
+    body = """
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, rows);
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, idx);
+    glVertexPointer(3, GL_FLOAT, 5 * sizeof(GLfloat), &mixed[2]);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDrawArrays(GL_TRIANGLES, 1, 3);
+    glVertexPointer(3, GL_FLOAT, 0, wrong);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 3);"""
+    result = import_c(_program(tmp_path, body, globals_), shown="p.c")
+    objects = result.scene.objects
+    assert [o.vertices for o in objects] == [((0.0, 1.0, 0.0), (1.0, 1.0, 0.0), (0.0, 0.0, 0.0)),
+                                             ((0.0, 0.0, 1.0), (2.0, 0.0, 1.0), (2.0, 2.0, 1.0))]
+    assert result.warnings == (
+        "p.c:16: warning: glDrawArrays: element 3 of the vertex array reads past the end of the array; not drawn",
+        "p.c:18: warning: glDrawArrays: the vertex array is read as GL_FLOAT but the program's array holds doubles; "
+        "not drawn",
+        "p.c:20: warning: glDrawArrays with GL_VERTEX_ARRAY disabled draws nothing",
+    )
+
+
+def test_array_element_sets_the_current_color_and_draw_arrays_keeps_it(tmp_path):
+    globals_ = """
+GLfloat v[] = {0, 0, 1, 0, 0, 1};
+GLubyte c[] = {255, 0, 0,  0, 255, 0,  0, 0, 255};
+"""
+    body = """
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, c);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glBegin(GL_TRIANGLES);
+    glArrayElement(0); glArrayElement(1); glArrayElement(2);
+    glEnd();
+    glDisableClientState(GL_COLOR_ARRAY);
+    glBegin(GL_TRIANGLES);
+    glArrayElement(0); glArrayElement(1); glArrayElement(2);
+    glEnd();"""
+    objects = import_c(_program(tmp_path, body, globals_)).scene.objects
+    red, green, blue, grey = (1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0)
+    assert [o.colors or (o.color,) * 3 for o in objects] == [(red, green, blue), (grey, grey, grey),
+                                                             (red, green, blue), (blue, blue, blue)]

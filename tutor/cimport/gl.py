@@ -32,6 +32,7 @@ from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
+from .arrays import ArrayCalls
 from .quadrics import QuadricCalls
 from .rect import RectCalls
 from .values import CArray, EvalError, Ptr, f32
@@ -154,7 +155,7 @@ def enum_name(enum) -> str:
     return names[0] if names else str(enum)
 
 
-class GL(QuadricCalls, RectCalls):
+class GL(QuadricCalls, RectCalls, ArrayCalls):
     """The GL/GLU/GLUT state machine one program drives."""
 
     def __init__(self, warn, array_name):
