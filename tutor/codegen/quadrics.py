@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from ..scene.model import SHAPE_ARG_INFO, Object
 from ..scene.quadrics import GLU_SHAPE_ARGS
+from . import cfmt
 
 GLU_CALL = {"glu_sphere": "gluSphere", "glu_cylinder": "gluCylinder", "glu_disk": "gluDisk",
             "glu_partial_disk": "gluPartialDisk"}
@@ -23,7 +24,16 @@ def is_quadric(obj: Object) -> bool:
 
 def quadric_lines(gen, i: int, obj: Object) -> tuple[list, list]:
     """(global declarations, display() lines) of the quadric object ``i``; ``gen`` is emit's _Gen."""
-    from .emit import _call, _d, _i, _t
+    from .emit import Span  # emit imports this module
+
+    def _t(text: str) -> Span:
+        return Span(text, None)
+
+    def _call(fn: str, *args) -> list:
+        out = [_t(f"{fn}(")]
+        for k, a in enumerate(args):
+            out += ([_t(", ")] if k else []) + [a if isinstance(a, Span) else _t(a)]
+        return out + [_t(");")]
 
     decls: list = []
     name = getattr(gen, "quadric_name", None)
@@ -43,6 +53,7 @@ def quadric_lines(gen, i: int, obj: Object) -> tuple[list, list]:
         if arg in _STATE:
             continue
         fld = f"{base}.{arg}"
-        args.append(_i(value, fld) if isinstance(value, int) and not isinstance(value, bool) else _d(value, fld))
+        is_int = isinstance(value, int) and not isinstance(value, bool)
+        args.append(Span(cfmt.c_int(value) if is_int else cfmt.c_double(value), fld))
     lines.append(_call(GLU_CALL[obj.shape], *args))
     return decls, lines

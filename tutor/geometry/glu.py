@@ -118,6 +118,29 @@ def _xyz(x, y, z) -> np.ndarray:
 # --- gluSphere ---------------------------------------------------------------------------
 
 
+def _fan_normals(tables, normals: str, north: bool, reverse: bool, idx, slices: int, stacks: int, current):
+    """(pole normal (1, 3), ring normals) of a gluSphere pole fan, or (None, None) for GLU_NONE."""
+    sin2a, cos2a, sin2b, cos2b, sin3a, cos3a, sin3b, cos3b = tables
+    if normals == "smooth":
+        s3, c3 = (sin2b[1], cos2b[1]) if north else (sin2b[stacks - 1], cos2b[stacks - 1])
+        if north:
+            pole_n = _xyz(sin2a[0] * sin2b[0], cos2a[0] * sin2b[0], cos2b[0])
+        else:
+            k = stacks if stacks <= slices else None  # GLU indexes the slice table with stacks
+            tx = sin2a[k] * sin2b[stacks] if k is not None else _f32(0.0)
+            ty = cos2a[k] * sin2b[stacks] if k is not None else _f32(0.0)
+            pole_n = _xyz(tx, ty, cos2b[stacks])
+        return pole_n, _xyz(sin2a[idx] * s3, cos2a[idx] * s3, c3)
+    if normals == "flat":
+        s3, c3 = (sin3b[1], cos3b[1]) if north else (sin3b[stacks], cos3b[stacks])
+        pole_n = np.asarray(current).reshape(1, 3)
+        if reverse:  # i == slices sets no normal: it keeps the pole's
+            given = _xyz(sin3a[idx[1:] + 1] * s3, cos3a[idx[1:] + 1] * s3, c3)
+            return pole_n, np.concatenate([pole_n, given])
+        return pole_n, _xyz(sin3a[idx] * s3, cos3a[idx] * s3, c3)
+    return None, None
+
+
 def build_sphere(radius: float, slices: int, stacks: int, normals: str = "smooth",
                  orientation: str = "outside", current_normal=INITIAL_NORMAL) -> Mesh:
     """gluSphere(quadric, radius, slices, stacks) with the quadric's normals and orientation (GLU_FILL).
@@ -161,26 +184,8 @@ def build_sphere(radius: float, slices: int, stacks: int, normals: str = "smooth
         pole = _xyz(0.0, 0.0, r32 if north else -r32)
         reverse = north == outside  # i = slices .. 0
         idx = np.arange(slices, -1, -1) if reverse else np.arange(slices + 1)
-        if normals == "smooth":
-            s3, c3 = (sin2b[1], cos2b[1]) if north else (sin2b[stacks - 1], cos2b[stacks - 1])
-            if north:
-                pole_n = _xyz(sin2a[0] * sin2b[0], cos2a[0] * sin2b[0], cos2b[0])
-            else:
-                k = stacks if stacks <= slices else None  # GLU indexes the slice table with stacks
-                tx = sin2a[k] * sin2b[stacks] if k is not None else _f32(0.0)
-                ty = cos2a[k] * sin2b[stacks] if k is not None else _f32(0.0)
-                pole_n = _xyz(tx, ty, cos2b[stacks])
-            ring_n = _xyz(sin2a[idx] * s3, cos2a[idx] * s3, c3)
-        elif normals == "flat":
-            s3, c3 = (sin3b[1], cos3b[1]) if north else (sin3b[stacks], cos3b[stacks])
-            pole_n = out.current.reshape(1, 3)
-            if reverse:  # i == slices sets no normal: it keeps the pole's
-                given = _xyz(sin3a[idx[1:] + 1] * s3, cos3a[idx[1:] + 1] * s3, c3)
-                ring_n = np.concatenate([pole_n, given])
-            else:
-                ring_n = _xyz(sin3a[idx] * s3, cos3a[idx] * s3, c3)
-        else:
-            pole_n = ring_n = None
+        t = (sin2a, cos2a, sin2b, cos2b, sin3a, cos3a, sin3b, cos3b)
+        pole_n, ring_n = _fan_normals(t, normals, north, reverse, idx, slices, stacks, out.current)
         nrm = None if pole_n is None else np.concatenate([pole_n, ring_n])
         pos = np.concatenate([pole, ring(st2, z, idx)])
         out.fan(pos, _held(nrm, out.current, len(pos)))
