@@ -1,6 +1,6 @@
 """"The models the screen view's right-click menu offers, and what picking one does to the scene.
 
-:func:`model_entries` is the one list of them: GLUT's solids, then the OBJ
+:func:`model_entries` is the one list of them: GLUT's solids and GLU's quadrics, then the OBJ
 models the tutor ships (:func:`tutor.geometry.shipped_models`).  File > Import
 model takes any .obj through :func:`use_model`, which reads it first so that a
 bad file is one message and the scene stays.  No imgui here.
@@ -15,6 +15,7 @@ from pathlib import Path
 from ..geometry import object_model, shipped_models
 from ..scene import Object, Scene
 from ..scene.model import SHAPE_ARGS, ArgValue
+from ..scene.quadrics import GLU_CALLS
 from .state import Edit
 
 
@@ -34,8 +35,9 @@ _SIZES: dict[str, tuple[tuple[str, float | int], ...]] = {"teapot": (("size", 0.
 
 def model_entries() -> tuple[ModelEntry, ...]:
     """The Models menu, in order: GLUT's solids, then the shipped OBJ models (by file name)."""
-    glut = tuple(ModelEntry(f"glutSolid{''.join(w.capitalize() for w in name.split('_'))}", name, _SIZES.get(name, ()))
-                 for name in SHAPE_ARGS if name not in ("triangles", "obj"))
+    glut = tuple(ModelEntry(GLU_CALLS.get(name, f"glutSolid{''.join(w.capitalize() for w in name.split('_'))}"), name,
+                            _SIZES.get(name, ()))
+                 for name in SHAPE_ARGS if name not in ("triangles", "obj"))  # GLU's quadrics named by their call
     return glut + tuple(ModelEntry(f"{name}.obj", "obj", (("path", str(path)),)) for name, path in shipped_models())
 
 

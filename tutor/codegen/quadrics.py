@@ -10,11 +10,9 @@ the one the tutor draws with (tutor.geometry.glu).
 from __future__ import annotations
 
 from ..scene.model import SHAPE_ARG_INFO, Object
-from ..scene.quadrics import GLU_SHAPE_ARGS
+from ..scene.quadrics import GLU_CALLS, GLU_SHAPE_ARGS
 from . import cfmt
 
-GLU_CALL = {"glu_sphere": "gluSphere", "glu_cylinder": "gluCylinder", "glu_disk": "gluDisk",
-            "glu_partial_disk": "gluPartialDisk"}
 _STATE = ("quadric_normals", "orientation")
 
 
@@ -55,5 +53,5 @@ def quadric_lines(gen, i: int, obj: Object) -> tuple[list, list]:
         fld = f"{base}.{arg}"
         is_int = isinstance(value, int) and not isinstance(value, bool)
         args.append(Span(cfmt.c_int(value) if is_int else cfmt.c_double(value), fld))
-    lines.append(_call(GLU_CALL[obj.shape], *args))
+    lines.append(_call(GLU_CALLS[obj.shape], *args))
     return decls, lines

@@ -30,6 +30,10 @@ GLU_SHAPE_ARGS: dict[str, tuple] = {
                          ("sweep", 90.0), *_QUADRIC_STATE),
 }
 
+#: Each shape's GLU call.
+GLU_CALLS = {"glu_sphere": "gluSphere", "glu_cylinder": "gluCylinder", "glu_disk": "gluDisk",
+             "glu_partial_disk": "gluPartialDisk"}
+
 #: GLU's smallest counts (gluSphere/gluCylinder: slices >= 2, stacks >= 1; the disks: loops >= 1).
 GLU_MIN_TESSELLATION: dict[tuple[str, str], int] = {
     **{(shape, "slices"): 2 for shape in GLU_SHAPE_ARGS},

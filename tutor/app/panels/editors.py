@@ -208,6 +208,9 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             o2 = Object(shape=SHAPES[new], transform=obj.transform, material=obj.material, back_material=obj.back_material, color=obj.color)
             edits.append(Edit(p, obj, o2))
         for name, _value in obj.args:
+            if SHAPE_ARG_INFO[name].kind == "choice":  # a GLU quadric's normals and orientation
+                _add(edits, field_widget(scene, ui, f"{p}.{name}", SHAPE_ARG_INFO[name]))
+                continue
             _add(edits, drag(_(WORDS.get(name, name)), scene, ui, f"{p}.{name}"))
         if obj.shape in CURVED:
             _auto(scene, ui, i)
