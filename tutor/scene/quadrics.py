@@ -69,12 +69,12 @@ GLU_ARG_INFO: dict[str, FieldInfo] = {
                        help=N_("gluPartialDisk sweep: how many degrees the slice covers (360: the whole disk).")),
     "quadric_normals": FieldInfo(
         kind="choice", gl="gluQuadricNormals", label=N_("quadric normals"),
-        choices=((N_("smooth"), "GLU_SMOOTH"), (N_("flat"), "GLU_FLAT"), (N_("none"), "GLU_NONE")),
+        choices=(("smooth", "GLU_SMOOTH"), ("flat", "GLU_FLAT"), ("none", "GLU_NONE")),  # the window shows the enums
         help=N_("gluQuadricNormals: smooth gives each vertex the surface's own normal, flat one normal per "
                 "face, none no normal at all (every vertex keeps the current normal, (0, 0, 1) here).")),
     "orientation": FieldInfo(
         kind="choice", gl="gluQuadricOrientation", label=N_("orientation"),
-        choices=((N_("outside"), "GLU_OUTSIDE"), (N_("inside"), "GLU_INSIDE")),
+        choices=(("outside", "GLU_OUTSIDE"), ("inside", "GLU_INSIDE")),
         help=N_("gluQuadricOrientation: which way the normals point and the front faces look, out of the "
                 "quadric or into it.")),
 }

@@ -15,7 +15,7 @@ from ...scene.fields import names as described_names
 from ...scene.model import LIGHT_KINDS, MAX_LIGHTS, OBJ_ARGS, SHAPE_ARG_INFO, SHAPE_ARGS
 from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState, new_light, structure_key
-from .widgets import DIM, ERROR, described_widgets, drag, drag_vec, field_widget
+from .widgets import DIM, ERROR, combo, described_widgets, drag, drag_vec, field_widget
 
 SHAPES = tuple(s for s in SHAPE_ARGS if s not in ("triangles", "obj"))  # obj: File > Import model
 _LIGHT_TAB: dict[str, int] = {}  # the light whose tab was shown last frame (key S swaps the selected light)
@@ -208,8 +208,10 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             o2 = Object(shape=SHAPES[new], transform=obj.transform, material=obj.material, back_material=obj.back_material, color=obj.color)
             edits.append(Edit(p, obj, o2))
         for name, _value in obj.args:
-            if SHAPE_ARG_INFO[name].kind == "choice":  # a GLU quadric's normals and orientation
-                _add(edits, field_widget(scene, ui, f"{p}.{name}", SHAPE_ARG_INFO[name]))
+            info = SHAPE_ARG_INFO[name]
+            if info.kind == "choice":  # a GLU quadric's normals and orientation, shown as GLU's enums
+                _add(edits, combo(_(info.label), scene, ui, f"{p}.{name}", info.choice_values,
+                                  [gl for _value, gl in info.choices]))
                 continue
             _add(edits, drag(_(WORDS.get(name, name)), scene, ui, f"{p}.{name}"))
         if obj.shape in CURVED:

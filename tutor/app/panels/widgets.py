@@ -238,10 +238,12 @@ def checkbox(label: str, scene: Scene, ui: UiState, path: str) -> Edit | None:
     return Edit(path, old, bool(new)) if changed and new != old else None
 
 
-def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, ...]) -> Edit | None:
+def combo(label: str, scene: Scene, ui: UiState, path: str, options: tuple[str, ...],
+          shown: list[str] | None = None) -> Edit | None:
+    """A choice among ``options`` (the file's values), shown translated or as ``shown`` says."""
     old = get_path(scene, path)
     idx = options.index(old) if old in options else 0
-    changed, new = imgui.combo(f"{label}###{path}", idx, [_(o) for o in options])
+    changed, new = imgui.combo(f"{label}###{path}", idx, [_(o) for o in options] if shown is None else shown)
     ui.widget_ids[path] = imgui.get_item_id()
     outline(ui, path)
     tooltip_for(scene, path)
