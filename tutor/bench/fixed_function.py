@@ -18,7 +18,7 @@ from ..geometry import object_mesh
 from ..lighting import transforms
 from ..scene import Object, Scene, object_materials
 from ..scene.fields import described, info
-from ..scene.model import ColorMaterial, Light, LightModel, Material, State
+from ..scene.model import ColorMaterial, Fog, Light, LightModel, Material, State
 
 
 def _enum(GL, name: str) -> int:
@@ -55,6 +55,21 @@ def _set_light(GL, L) -> None:
     (GL.glEnable if L.enabled else GL.glDisable)(lid)
 
 
+def set_fog(GL, scene: Scene) -> None:
+    """glEnable(GL_FOG) or glDisable, and every glFog parameter."""
+    fog = scene.fog
+    for d in described(Fog):
+        value = getattr(fog, d.name)
+        if d.info.call == "glEnable":
+            (GL.glEnable if value else GL.glDisable)(_enum(GL, d.info.gl))
+        elif d.info.kind == "choice":
+            GL.glFogi(_enum(GL, d.info.gl), _enum(GL, d.info.gl_choice(value)))
+        elif d.info.kind == "color":
+            GL.glFogfv(_enum(GL, d.info.gl), value)
+        else:
+            GL.glFogf(_enum(GL, d.info.gl), value)
+
+
 def set_lighting(GL, GLU, scene: Scene) -> None:
     """Light model, lights and enables; leaves the modelview at the viewing transform."""
     GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -66,6 +81,7 @@ def set_lighting(GL, GLU, scene: Scene) -> None:
         if d.info.call == "glEnable" and d.name != "depth_test":
             (GL.glEnable if getattr(st, d.name) else GL.glDisable)(_enum(GL, d.info.gl))
     GL.glShadeModel(_enum(GL, info(State, "shading").gl_choice(st.shading)))
+    set_fog(GL, scene)
     _set_light_model(GL, scene.light_model)
     for frame in ("eye", "world"):  # eye-frame lights before gluLookAt, world-frame ones after
         if frame == "world":
@@ -130,6 +146,7 @@ class FixedFunctionFrame:
         set_lighting(GL, GLU, scene)
         st = scene.state
         (GL.glEnable if st.depth_test else GL.glDisable)(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(_enum(GL, info(State, "depth_func").gl_choice(st.depth_func)))
         if st.cull_face == "none":
             GL.glDisable(GL.GL_CULL_FACE)
         else:
@@ -165,6 +182,7 @@ class FixedFunctionFrame:
             GL.glDisable(GL.GL_CLIP_PLANE0 + i)
         GL.glDisable(GL.GL_CULL_FACE)
         GL.glFrontFace(GL.GL_CCW)
+        GL.glDepthFunc(GL.GL_LESS)
         GL.glEndList()
         self._keep.clear()
 

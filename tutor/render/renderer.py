@@ -32,6 +32,9 @@ from .uniforms import ObjectInputs, mat4_bytes, object_inputs, object_uniforms, 
 FLUSH_TRIANGLES = 12000
 
 GL_CLIP_DISTANCE0 = 0x3000
+#: glDepthFunc's functions as moderngl names them (State.depth_func's choices).
+DEPTH_FUNCS = {"less": "<", "lequal": "<=", "equal": "==", "greater": ">", "gequal": ">=", "notequal": "!=",
+               "never": "0", "always": "1"}
 
 
 class RenderError(RuntimeError):
@@ -254,6 +257,7 @@ class Renderer:
             ctx.enable(moderngl.DEPTH_TEST)
         else:
             ctx.disable(moderngl.DEPTH_TEST)
+        ctx.depth_func = DEPTH_FUNCS[scene.state.depth_func] if scene.state.depth_test else "<"
         n_planes = len(scene.state.clip_planes)
         for i in range(n_planes):
             ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
@@ -282,6 +286,7 @@ class Renderer:
             ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
         ctx.disable(moderngl.CULL_FACE)
         ctx.front_face = "ccw"
+        ctx.depth_func = "<"
         if view == "world":
             self._draw_glyphs(scene, cam, fbo, show)
         err = ctx.error

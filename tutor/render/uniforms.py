@@ -20,6 +20,7 @@ from ..lighting import transforms
 from ..lighting.equation import light_eye, normal_inverse
 from ..scene import Camera, LookAt, Material, Scene, Transform, object_materials
 from ..shaders.layout import object_layout, object_slots
+from .fog import fog_uniforms
 
 
 def _f32(a) -> bytes:
@@ -72,6 +73,7 @@ def scene_uniforms(scene: Scene) -> dict[str, bytes]:
     if scene.state.clip_planes:
         inv_view = np.linalg.inv(view)
         out["u_clip_plane"] = _f32([np.asarray(p) @ inv_view for p in scene.state.clip_planes])
+    out.update(fog_uniforms(scene))
     return out
 
 

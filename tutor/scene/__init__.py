@@ -10,6 +10,7 @@ from .io import Problem, SceneError, atomic_write, dumps_scene, load_scene, pars
 from .model import (
     Camera,
     ColorMaterial,
+    Fog,
     Light,
     LightModel,
     LookAt,
@@ -43,7 +44,7 @@ def object_materials(scene: Scene, obj: Object) -> tuple[Material, Material]:
 
 
 __all__ = [
-    "Camera", "ColorMaterial", "Light", "LightModel", "LookAt", "Material", "Object", "Perspective",
+    "Camera", "ColorMaterial", "Fog", "Light", "LightModel", "LookAt", "Material", "Object", "Perspective",
     "Problem", "Scene", "SceneError", "State", "Transform", "atomic_write", "dumps_scene", "get_path", "load_scene",
     "object_materials", "parse_scene", "presets", "resolve_material", "save_scene", "scene_from_dict",
     "scene_to_dict", "set_path", "warnings", "warnings_at", "WorldView",

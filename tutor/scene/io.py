@@ -33,6 +33,7 @@ from .model import (
     SHAPE_ARGS,
     Camera,
     ColorMaterial,
+    Fog,
     Light,
     LightModel,
     LookAt,
@@ -258,6 +259,7 @@ TOP_KEYS = (
     "materials",
     "objects",
     "world_view",
+    "fog",
 )
 # Old files said the shading as two fields; they still load (docs/scene-format.md).
 LEGACY_SHADING_KEYS = ("shade_model", "per_pixel")
@@ -403,6 +405,11 @@ def _read_light_model(r: _Reader, value: Any) -> LightModel:
     if t is None:
         return LightModel()
     return LightModel(**_read_fields(r, LightModel, t, "light_model"))
+
+
+def _read_fog(r: _Reader, value: Any) -> Fog:
+    t = r.table(value, "fog", fields.names(Fog))
+    return Fog() if t is None else Fog(**_read_fields(r, Fog, t, "fog"))
 
 
 def _read_lights(r: _Reader, value: Any) -> tuple[Light, ...]:
@@ -702,6 +709,8 @@ def scene_from_dict(doc: Any, require_format: bool = False,
     if "world_view" in t:
         wv = r.table(t["world_view"], "world_view", fields.names(WorldView))
         kw["world_view"] = WorldView(**_read_fields(r, WorldView, wv, "world_view")) if wv is not None else None
+    if "fog" in t:
+        kw["fog"] = _read_fog(r, t["fog"])
     if "objects" in t:
         objs = t["objects"]
         if not isinstance(objs, list):
@@ -899,6 +908,8 @@ def scene_to_dict(scene: Scene, base_dir: str | os.PathLike | None = None) -> di
         doc["objects"] = [_write_object(o, base) for o in scene.objects]
     if scene.world_view != WorldView():  # the tutor's view, not GL state: written only when set
         doc["world_view"] = _write_fields(scene.world_view)
+    if scene.fog != Fog():  # written only when set, so a scene without fog keeps its file as it was
+        doc["fog"] = _write_fields(scene.fog)
     return doc
 
 

@@ -154,6 +154,13 @@ class State:
         (), kind="planes", gl="glClipPlane", label=N_("clip planes"), no_default=N_("(0, 0, 0, 0)"),
         help=N_("glClipPlane(a, b, c, d): keeps the points where ax + by + cz + d >= 0 (eye space of the "
              "modelview matrix current at the call)."))
+    depth_func: str = gl_field(
+        "less", kind="choice", gl="glDepthFunc", call="glDepthFunc", label="glDepthFunc",
+        choices=((N_("less"), "GL_LESS"), (N_("lequal"), "GL_LEQUAL"), (N_("equal"), "GL_EQUAL"),
+                 (N_("greater"), "GL_GREATER"), (N_("gequal"), "GL_GEQUAL"), (N_("notequal"), "GL_NOTEQUAL"),
+                 (N_("never"), "GL_NEVER"), (N_("always"), "GL_ALWAYS")),
+        help=N_("glDepthFunc: with GL_DEPTH_TEST on, a fragment is drawn when its depth compares so with the "
+             "depth already there: less (GL's default) keeps the nearer one, lequal also an equal one."))
 
 
 @dataclass(frozen=True)
@@ -482,6 +489,36 @@ class WorldView:
         help="The point the world view camera orbits and looks at, in world coordinates.")
 
 
+FOG_MODES = ("linear", "exp", "exp2")
+
+
+@dataclass(frozen=True)
+class Fog:
+    """glFog parameters and glEnable(GL_FOG): the scene's one fog (GL's defaults)."""
+
+    enabled: bool = gl_field(
+        False, kind="bool", gl="GL_FOG", call="glEnable", label="GL_FOG",
+        help=N_("glEnable(GL_FOG): blend each fragment's color toward the fog color by its distance from the "
+             "eye, color = f C + (1 - f) C_fog."))
+    mode: str = gl_field(
+        "exp", kind="choice", gl="GL_FOG_MODE", call="glFogi", label=N_("fog mode"),
+        choices=((N_("linear"), "GL_LINEAR"), (N_("exp"), "GL_EXP"), (N_("exp2"), "GL_EXP2")),
+        help=N_("GL_FOG_MODE: the fog factor f from the eye distance z: linear (end - z) / (end - start), "
+             "exp e^(-density z), exp2 e^(-(density z)^2); f is clamped to 0..1."))
+    density: float = gl_field(
+        1.0, kind="number", gl="GL_FOG_DENSITY", call="glFogf", label=N_("fog density"), range=NON_NEGATIVE,
+        speed=0.005, help=N_("GL_FOG_DENSITY: how thick the exp and exp2 fog is."))
+    start: float = gl_field(
+        0.0, kind="number", gl="GL_FOG_START", call="glFogf", label=N_("fog start"), speed=0.05,
+        help=N_("GL_FOG_START: where linear fog begins (eye distance; nearer is clear)."))
+    end: float = gl_field(
+        1.0, kind="number", gl="GL_FOG_END", call="glFogf", label=N_("fog end"), speed=0.05,
+        help=N_("GL_FOG_END: where linear fog is complete (eye distance; farther is all fog color)."))
+    color: Color = gl_field(
+        (0.0, 0.0, 0.0, 0.0), kind="color", gl="GL_FOG_COLOR", call="glFogfv", label=N_("fog color"),
+        speed=_COLOR_SPEED, help=N_("GL_FOG_COLOR: the color far things fade to (GL clamps it to 0..1)."))
+
+
 @dataclass(frozen=True)
 class Scene:
     """A whole scene: what one GLUT program's init() and display() set up."""
@@ -500,6 +537,7 @@ class Scene:
     materials: tuple[tuple[str, Material], ...] = ()
     objects: tuple[Object, ...] = ()
     world_view: WorldView = field(default_factory=WorldView)
+    fog: Fog = field(default_factory=Fog)
 
     def light(self, light_id: int) -> Light | None:
         for light in self.lights:

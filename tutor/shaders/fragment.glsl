@@ -1,5 +1,5 @@
 // fragment.glsl: pick the face's color (or, per pixel, light it here), then the color sum.
-// Needs: uniforms.glsl, material.glsl, light.glsl, shade.glsl; PER_PIXEL, TWO_SIDE.
+// Needs: uniforms.glsl, material.glsl, light.glsl, shade.glsl, fog.glsl; PER_PIXEL, TWO_SIDE.
 
 #if PER_PIXEL
 in vec3 v_p_eye;
@@ -52,9 +52,9 @@ void main() {
     secondary = v_front2;
 #endif
 #else
-    frag_color = primary;
+    frag_color = fogged(primary);
     return;
 #endif
 #endif
-    frag_color = clamp(primary + secondary, 0.0, 1.0);  // the color sum
+    frag_color = fogged(clamp(primary + secondary, 0.0, 1.0));  // the color sum, then fog
 }

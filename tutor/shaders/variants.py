@@ -19,6 +19,7 @@ from pathlib import Path
 
 from ..lighting.equation import MAX_SPECULAR_FACTOR, MIN_ATTENUATION_DENOMINATOR
 from ..scene import Scene
+from ..scene.model import FOG_MODES
 from ..scene.numtext import NumberTextError, parse_int
 from .layout import glsl_declaration
 
@@ -61,6 +62,7 @@ class ProgramKey:
     clip_planes: int = 0
     term: str = "all"  # or one of TERMS[1:]: that term alone, as a picture
     term_light: int = 0  # the light slot whose attenuation / spot factor is shown
+    fog: str = ""  # "" (no GL_FOG) or the fog mode, one of FOG_MODES (its numbers are uniforms)
 
     def defines(self) -> dict[str, str]:
         """The ``#define``s of this variant, in a stable order."""
@@ -83,6 +85,7 @@ class ProgramKey:
             "NUM_CLIP_PLANES": self.clip_planes,
             "TERM": TERMS.index(self.term),
             "TERM_LIGHT": self.term_light,
+            "FOG": FOG_MODES.index(self.fog) + 1 if self.fog else 0,
             # the numpy equation's own constants (tutor.lighting.equation), so both cap alike
             "MAX_SPECULAR_FACTOR": repr(MAX_SPECULAR_FACTOR),
             "MIN_ATTENUATION_DENOMINATOR": repr(MIN_ATTENUATION_DENOMINATOR),
@@ -124,6 +127,7 @@ def key_for(scene: Scene, vertex_colors: bool = False, term: str = "all", term_l
         rescale_normal=st.rescale_normal and not st.normalize,
         vertex_colors=vertex_colors,
         clip_planes=len(st.clip_planes),
+        fog=scene.fog.mode if scene.fog.enabled else "",
     )
     if not st.lighting:
         return ProgramKey(lighting=False, **common)
@@ -169,7 +173,7 @@ def sources(key: ProgramKey) -> tuple[str, str]:
     common = "// ---- u_object (tutor/shaders/layout.py)\n" + layout
     common += "".join(f"// ---- {name}\n{chunk(name)}" for name in _COMMON)
     vs = header + common + "// ---- vertex.glsl\n" + chunk("vertex.glsl")
-    fs = header + common + "// ---- fragment.glsl\n" + chunk("fragment.glsl")
+    fs = header + common + "// ---- fog.glsl\n" + chunk("fog.glsl") + "// ---- fragment.glsl\n" + chunk("fragment.glsl")
     return vs, fs
 
 

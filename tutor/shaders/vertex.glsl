@@ -29,6 +29,9 @@ SHADE out vec4 v_back2;
 #if NUM_CLIP_PLANES > 0
 out float gl_ClipDistance[NUM_CLIP_PLANES];
 #endif
+#if FOG
+out float v_fog_z;  // the fog coordinate, |z_eye| (fog.glsl)
+#endif
 
 vec3 eye_normal() {
     vec3 n = u_normal_matrix * in_normal;
@@ -52,6 +55,9 @@ void main() {
 #if NUM_CLIP_PLANES > 0
     for (int k = 0; k < NUM_CLIP_PLANES; k++)
         gl_ClipDistance[k] = dot(u_clip_plane[k], vec4(p_eye, 1.0));
+#endif
+#if FOG
+    v_fog_z = abs(p_eye.z);
 #endif
 
 #if PER_PIXEL

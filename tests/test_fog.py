@@ -1,0 +1,184 @@
+"""Fog (glFog, glEnable(GL_FOG)) against Mesa's own fixed-function fog, picture for picture.
+
+What Mesa 22.3 (llvmpipe, GL_FOG_HINT at its default GL_DONT_CARE) does, measured here and read in
+its source (src/mesa/main/ffvertex_prog.c): the fog coordinate is |z_eye| of each vertex (not the
+eye-space length), interpolated with perspective across the triangle (smooth under GL_FLAT too),
+and the factor is computed per fragment, clamped to 0..1.  ``test_mesa_fog_is_per_fragment_abs_z``
+pins that down on one big quad; the scene tests draw the same scene with Mesa
+(tutor.bench.fixed_function, the same triangles) and with the tutor's renderer in one context and
+ask for 99.9% of pixels within 1/255, for every mode, lit and unlit, smooth and flat, near and far.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import os
+
+import numpy as np
+import pytest
+
+from tutor.scene import Camera, Fog, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
+
+W, H = 160, 120
+
+
+@pytest.fixture(scope="module")
+def gl():
+    from tutor.bench.compat_gl import CompatUnavailable, compat_context, moderngl_on_current
+
+    try:
+        GL, GLU = compat_context()
+        ctx = moderngl_on_current()
+    except CompatUnavailable as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"the GL oracle must run in CI: {e}")
+        pytest.skip(f"no GL oracle here: {e}")
+    from tutor.render.renderer import Renderer
+
+    fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H))], depth_attachment=ctx.depth_renderbuffer((W, H)))
+    renderer = Renderer(ctx)
+    yield GL, GLU, ctx, fbo, renderer
+    renderer.release()
+    fbo.release()
+
+
+def _read(fbo) -> np.ndarray:
+    return np.frombuffer(fbo.read(components=3), dtype=np.uint8).reshape(H, W, 3)
+
+
+def pictures(gl, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """(Mesa's picture, the tutor's) of ``scene``, drawn into one framebuffer of one context."""
+    import moderngl
+
+    from tutor.bench.fixed_function import FixedFunctionFrame
+
+    GL, GLU, ctx, fbo, renderer = gl
+    ff = FixedFunctionFrame(GL, GLU, scene, W, H)
+    fbo.use()
+    fbo.clear(*scene.clear_color, depth=1.0)
+    ff.draw()
+    GL.glFinish()
+    mesa = _read(fbo)
+    ff.release()
+    GL.glDisable(GL.GL_FOG)
+    ctx.disable(moderngl.DEPTH_TEST)  # moderngl's state as it thinks it is
+    renderer.draw(scene, fbo)
+    return mesa, _read(fbo)
+
+
+def within(mesa: np.ndarray, ours: np.ndarray) -> tuple[float, int]:
+    diff = np.abs(mesa.astype(np.int16) - ours.astype(np.int16)).max(axis=2)
+    return float((diff <= 1).mean()), int(diff.max())
+
+
+FOG_COLOR = (0.5, 0.55, 0.6, 1.0)
+FOGS = {
+    "linear": Fog(enabled=True, mode="linear", start=3.0, end=30.0, color=FOG_COLOR),
+    "exp": Fog(enabled=True, mode="exp", density=0.08, color=FOG_COLOR),
+    "exp2": Fog(enabled=True, mode="exp2", density=0.06, color=FOG_COLOR),
+}
+
+
+def fog_scene(fog: Fog, lighting: bool, shading: str) -> Scene:
+    """Spheres from 2 to 40 units away and a floor reaching past the fog's end."""
+    floor = ((-12.0, -1.0, 4.0), (12.0, -1.0, 4.0), (12.0, -1.0, -60.0),
+             (-12.0, -1.0, 4.0), (12.0, -1.0, -60.0), (-12.0, -1.0, -60.0))
+    mat = Material(diffuse=(0.9, 0.4, 0.2, 1.0), specular=(0.6, 0.6, 0.6, 1.0), shininess=30.0)
+    spheres = tuple(Object(shape="sphere", args=(("radius", 0.8), ("slices", 24), ("stacks", 16)), material=mat,
+                           color=(0.2, 0.8, 0.3, 1.0), transform=(Transform("translate", (x, 0.0, z)),))
+                    for x, z in ((-1.5, 1.0), (1.5, -4.0), (-2.5, -12.0), (3.0, -22.0), (0.0, -36.0)))
+    floor_obj = Object(shape="triangles", vertices=floor, normals=((0.0, 1.0, 0.0),) * 6, material=mat,
+                       color=(0.9, 0.9, 0.2, 1.0))
+    return Scene(
+        size=(W, H), clear_color=(0.1, 0.1, 0.1, 1.0),
+        camera=Camera(look_at=LookAt(eye=(0.0, 1.0, 4.0), center=(0.0, 0.0, -10.0)),
+                      perspective=Perspective(fovy=50.0, near=1.0, far=80.0)),
+        state=State(lighting=lighting, shading=shading, depth_test=True),
+        lights=(Light(id=0, position=(0.3, 1.0, 0.6, 0.0)),),
+        objects=(floor_obj,) + spheres,
+        fog=fog,
+    )
+
+
+@pytest.mark.parametrize("mode", sorted(FOGS))
+@pytest.mark.parametrize("lighting,shading", [(True, "smooth"), (False, "smooth"), (True, "flat"), (False, "flat")])
+def test_fog_equals_mesa(gl, mode, lighting, shading):
+    scene = fog_scene(FOGS[mode], lighting, shading)
+    mesa, ours = pictures(gl, scene)
+    clear, _ = pictures(gl, dc.replace(scene, fog=Fog()))
+    assert within(mesa, clear)[0] < 0.9, "the fog changes Mesa's picture"  # the test sees the fog at all
+    share, worst = within(mesa, ours)
+    assert share >= 0.999, f"{mode} lighting={lighting} {shading}: {share:.4%} within 1/255 (max {worst})"
+
+
+def test_fog_in_ortho_with_points_behind_the_eye(gl):
+    """glOrtho with a negative near plane draws points at z_eye > 0: the fog takes |z_eye|."""
+    scene = fog_scene(dc.replace(FOGS["linear"], start=0.0, end=4.0), True, "smooth")
+    scene = dc.replace(scene, camera=Camera(look_at=LookAt(eye=(0.0, 1.0, 4.0), center=(0.0, 0.0, -10.0)),
+                                            ortho=(-6.0, 6.0, -4.5, 4.5, -8.0, 40.0)))
+    mesa, ours = pictures(gl, scene)
+    share, worst = within(mesa, ours)
+    assert share >= 0.999, f"{share:.4%} within 1/255 (max {worst})"
+
+
+def test_linear_fog_with_start_equal_to_end(gl):
+    """GL divides by END - START; Mesa takes a scale of 1 there (f = z - END: fog up to END, clear beyond),
+    and so does the tutor."""
+    scene = fog_scene(dc.replace(FOGS["linear"], start=6.0, end=6.0), False, "smooth")
+    mesa, ours = pictures(gl, scene)
+    share, worst = within(mesa, ours)
+    assert share >= 0.999, f"{share:.4%} within 1/255 (max {worst})"
+
+
+def test_mesa_fog_is_per_fragment_abs_z(gl):
+    """One quad from 1.2 to 35 units away, unlit, EXP2 fog: Mesa's picture is the factor of |z_eye| at each
+    pixel's own point (within rounding), and not that of the eye-space distance."""
+    GL, GLU, ctx, fbo, renderer = gl
+    fbo.use()
+    GL.glUseProgram(0)
+    GL.glBindVertexArray(0)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glDisable(GL.GL_LIGHTING)
+    GL.glClearColor(0, 0, 0, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(60.0, W / H, 1.0, 40.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glEnable(GL.GL_FOG)
+    GL.glFogi(GL.GL_FOG_MODE, GL.GL_EXP2)
+    GL.glFogf(GL.GL_FOG_DENSITY, 0.15)
+    GL.glFogfv(GL.GL_FOG_COLOR, (0.3, 0.4, 0.5, 1.0))
+    GL.glColor3f(1.0, 0.5, 0.2)
+    GL.glBegin(GL.GL_QUADS)
+    for x, z in ((-12.0, -1.2), (12.0, -1.2), (12.0, -35.0), (-12.0, -35.0)):
+        GL.glVertex3f(x, -1.0, z)
+    GL.glEnd()
+    GL.glDisable(GL.GL_FOG)
+    GL.glFinish()
+    got = _read(fbo).astype(np.float64)
+    ys, xs = np.mgrid[0:H, 0:W] + 0.5
+    t = np.tan(np.radians(30.0))
+    dx, dy = (xs / W * 2 - 1) * t * W / H, (ys / H * 2 - 1) * t
+    with np.errstate(divide="ignore"):
+        z = np.where(dy < 0, -1.0 / np.minimum(dy, -1e-9), np.inf)  # the floor y = -1 along each pixel's ray
+    inside = (z > 1.3) & (z < 34.0) & (np.abs(dx * z) < 11.0)
+    color, fog_color = np.array([1.0, 0.5, 0.2]), np.array([0.3, 0.4, 0.5])
+    for distance, expect_match in ((z, True), (z * np.sqrt(dx**2 + dy**2 + 1), False)):
+        f = np.exp(-(0.15 * distance) ** 2)[..., None]
+        want = (f * color + (1 - f) * fog_color) * 255
+        ok = (np.abs(got - want).max(axis=2) <= 1.0)[inside].mean()
+        assert (ok > 0.999) == expect_match, ok
+
+
+def test_dragging_a_fog_number_compiles_nothing(gl):
+    GL, GLU, ctx, fbo, renderer = gl
+    scene = fog_scene(FOGS["linear"], True, "smooth")
+    renderer.draw(scene, fbo)
+    before, picture = renderer.compiles, _read(fbo)
+    for end in (20.0, 12.0, 8.0):
+        renderer.draw(dc.replace(scene, fog=dc.replace(scene.fog, end=end)), fbo)
+    assert renderer.compiles == before
+    assert not np.array_equal(_read(fbo), picture)  # the uniform reached the picture
