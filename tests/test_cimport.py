@@ -232,11 +232,11 @@ def test_a_value_gl_rejects_is_ignored_with_a_warning(tmp_path):
 
 
 def test_unmodelled_state_warns_naming_the_line_and_goes_on(tmp_path):
-    result = _import(tmp_path, "    glEnable(GL_FOG);\n    glFogf(GL_FOG_DENSITY, 0.3);\n    glEnable(GL_TEXTURE_2D);\n"
+    result = _import(tmp_path, "    glEnable(GL_ALPHA_TEST);\n    glAlphaFunc(GL_GREATER, 0.3);\n    glEnable(GL_TEXTURE_2D);\n"
                                "    glEnable(GL_BLEND);\n    glEnable(GL_LIGHTING);")
     lines = [w.split(":")[1] for w in result.warnings]
     assert lines == ["5", "6", "7", "8"], result.warnings
-    assert "fog" in result.warnings[0] and "textures" in result.warnings[2] and "blending" in result.warnings[3]
+    assert "alpha test" in result.warnings[0] and "textures" in result.warnings[2] and "blending" in result.warnings[3]
     assert result.scene.state.lighting and result.scene.objects[0].shape == "sphere"
 
 
@@ -244,7 +244,8 @@ def test_gl_defaults_set_again_do_not_warn_and_others_do(tmp_path):
     quiet = _import(tmp_path, "    glDepthFunc(GL_LESS);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);", name="q")
     assert quiet.warnings == ()
     loud = _import(tmp_path, "    glDepthFunc(GL_GREATER);\n    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);", name="l")
-    assert [w.split(": warning: ")[1].split("(")[0] for w in loud.warnings] == ["glDepthFunc", "glPolygonMode"]
+    assert [w.split(": warning: ")[1].split("(")[0] for w in loud.warnings] == ["glPolygonMode"]
+    assert loud.scene.state.depth_func == "greater"  # modelled: the scene keeps it (tests/test_fog.py)
 
 
 def test_program_structure_is_followed(tmp_path):
@@ -444,12 +445,12 @@ def _app(tmp_path):
 
 def test_window_opens_a_c_program_and_never_saves_over_it(tmp_path):
     program = tmp_path / "fog.c"
-    program.write_text(_PROGRAM.format(globals="", body="    glEnable(GL_FOG);\n    glEnable(GL_LIGHTING);"),
+    program.write_text(_PROGRAM.format(globals="", body="    glEnable(GL_BLEND);\n    glEnable(GL_LIGHTING);"),
                        encoding="utf-8")
     app = _app(tmp_path)
     assert app.open(str(program))
     assert app.doc.scene == import_c(program).scene
-    assert any("GL_FOG" in n and f"{program}:5:" in n for n in app.ui.notices)
+    assert any("GL_BLEND" in n and f"{program}:5:" in n for n in app.ui.notices)
     assert app.doc.path is None and app.ui.save_path == str(tmp_path / "fog.toml")
     assert not app.save(None, ask=True) and app.ui.popup == "Save scene as"
     assert program.read_text(encoding="utf-8").startswith("#include <GL/glut.h>")

@@ -13,10 +13,12 @@ from __future__ import annotations
 
 import dataclasses as dc
 import os
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from tutor.scene.numbers import to_float32
 from tutor.scene import Camera, Fog, Light, LookAt, Material, Object, Perspective, Scene, State, Transform
 
 W, H = 160, 120
@@ -182,3 +184,157 @@ def test_dragging_a_fog_number_compiles_nothing(gl):
         renderer.draw(dc.replace(scene, fog=dc.replace(scene.fog, end=end)), fbo)
     assert renderer.compiles == before
     assert not np.array_equal(_read(fbo), picture)  # the uniform reached the picture
+
+
+# -- the redbook's fog programs, as found (tests/c_corpus), against their own windows -------------
+
+CORPUS = Path(__file__).resolve().parent / "c_corpus"
+
+
+@pytest.fixture(scope="module")
+def display():
+    import codegen_harness as harness
+
+    missing = harness.missing_tools()
+    if missing:
+        if os.environ.get("CI"):
+            pytest.fail(f"the window oracle must run in CI; missing: {missing}")
+        pytest.skip(f"needs {', '.join(missing)}")
+    with harness.Xvfb() as d:
+        yield d
+
+
+def window_and_render(program: Path, display: str, workdir: Path) -> tuple[np.ndarray, np.ndarray, Scene]:
+    import c_grab
+    from tutor.cimport import import_c
+    from tutor.render.headless import render_scene
+
+    window = c_grab.grab(c_grab.build(program, workdir), display)
+    scene = import_c(program).scene
+    return window, render_scene(scene), scene
+
+
+def test_redbook_fog_window_equals_tutor_render(display, tmp_path):
+    window, mine, scene = window_and_render(CORPUS / "redbook_fog.c", display, tmp_path)
+    assert scene.fog == Fog(enabled=True, mode="exp", density=to_float32(0.35), color=(0.5, 0.5, 0.5, 1.0))
+    assert mine.shape == window.shape
+    unfogged = render_scene_without_fog(scene)
+    assert within(window, unfogged)[0] < 0.9  # the fog is in the picture
+    share, worst = within(window, mine)
+    assert share >= 0.999, f"{share:.4%} of pixels within 1/255 (max {worst})"
+
+
+def render_scene_without_fog(scene: Scene) -> np.ndarray:
+    from tutor.render.headless import render_scene
+
+    return render_scene(dc.replace(scene, fog=Fog()))
+
+
+def test_redbook_depthcue_imports_its_fog(display, tmp_path):
+    window, mine, scene = window_and_render(CORPUS / "redbook_depthcue.c", display, tmp_path)
+    assert scene.fog == Fog(enabled=True, mode="linear", start=3.0, end=5.0, color=(0.0, 0.0, 0.0, 1.0))
+    assert scene.state.depth_func == "less" and scene.state.shading == "flat"
+
+
+@pytest.mark.xfail(strict=True, reason="depthcue.c draws glutWireIcosahedron, which the tutor draws solid (wire "
+                                       "solids are issue 22's Deliver 4, not modelled yet): 77% of pixels match")
+def test_redbook_depthcue_window_equals_tutor_render(display, tmp_path):
+    window, mine, scene = window_and_render(CORPUS / "redbook_depthcue.c", display, tmp_path)
+    assert within(window, mine)[0] >= 0.999
+
+
+# -- import-c and export-c -----------------------------------------------------------------------
+
+PROGRAM = """\
+#include <GL/glut.h>
+{globals}
+void display(void)
+{{
+{body}
+    glutSolidSphere(1.0, 8, 6);
+}}
+int main(int argc, char **argv)
+{{
+    glutInit(&argc, argv);
+    glutInitWindowSize(64, 64);
+    glutCreateWindow("t");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}}
+"""
+
+
+def imported(tmp_path: Path, body: str, globals_: str = ""):
+    from tutor.cimport import import_c
+
+    path = tmp_path / "p.c"
+    path.write_text(PROGRAM.format(globals=globals_, body=body), encoding="utf-8")
+    return import_c(path)
+
+
+def test_import_reads_every_fog_call(tmp_path):
+    result = imported(tmp_path, "    glEnable(GL_FOG);\n    glFogi(GL_FOG_MODE, GL_EXP2);\n    glFogf(GL_FOG_DENSITY, 0.25);\n"
+                                "    glFogi(GL_FOG_START, 2);\n    glFogfv(GL_FOG_END, end);\n    glFogfv(GL_FOG_COLOR, c);\n"
+                                "    glHint(GL_FOG_HINT, GL_NICEST);\n    glDepthFunc(GL_LEQUAL);",
+                      "GLfloat end[] = { 7.5 };\nGLfloat c[] = { 0.25, 0.5, 0.75, 1.0 };")
+    assert result.warnings == ()
+    assert result.scene.fog == Fog(enabled=True, mode="exp2", density=0.25, start=2.0, end=7.5,
+                                   color=(0.25, 0.5, 0.75, 1.0))
+    assert result.scene.state.depth_func == "lequal"
+
+
+def test_import_fogiv_color_and_a_display_list(tmp_path):
+    result = imported(tmp_path, "    GLuint list = glGenLists(1);\n    glNewList(list, GL_COMPILE);\n"
+                                "    glEnable(GL_FOG);\n    glFogiv(GL_FOG_COLOR, c);\n    glFogi(GL_FOG_MODE, GL_LINEAR);\n"
+                                "    glEndList();\n    glCallList(list);",
+                      "GLint c[] = { 2147483647, 0, 0, 2147483647 };")
+    assert result.warnings == ()
+    assert result.scene.fog == Fog(enabled=True, mode="linear", color=(1.0, 0.0, 0.0, 1.0))
+
+
+def test_import_warns_of_what_gl_rejects_and_what_is_not_modelled(tmp_path):
+    result = imported(tmp_path, "    glFogf(GL_FOG_DENSITY, -1.0);\n    glFogi(GL_FOG_MODE, GL_LESS);\n"
+                                "    glFogf(GL_FOG_INDEX, 3.0);\n    glFogf(GL_FOG_COLOR, 1.0);\n"
+                                "    glHint(GL_FOG_HINT, GL_FASTEST);\n    glDepthFunc(GL_LIGHT0);\n    glEnable(GL_FOG);")
+    lines = [(w.split(":")[1], w.split(": warning: ")[1]) for w in result.warnings]
+    assert [n for n, _ in lines] == ["5", "6", "7", "8", "9", "10"], result.warnings
+    assert "GL_INVALID_VALUE" in lines[0][1] and "GL_INVALID_ENUM" in lines[1][1] and "color-index" in lines[2][1]
+    assert "per pixel" in lines[4][1] and "not a depth function" in lines[5][1]
+    assert result.scene.fog == Fog(enabled=True)  # every rejected value left GL's default
+
+
+def test_export_writes_the_fog_and_the_depth_function_and_defaults_write_nothing():
+    from tutor.codegen.emit import program_text
+
+    plain = fog_scene(Fog(), True, "smooth")
+    assert "glFog" not in program_text(plain) and "GL_FOG" not in program_text(plain)
+    assert "glDepthFunc" not in program_text(plain)
+    text = program_text(dc.replace(plain, fog=FOGS["exp2"], state=dc.replace(plain.state, depth_func="lequal")))
+    for call in ("glEnable(GL_FOG);", "glFogi(GL_FOG_MODE, GL_EXP2);", "glFogf(GL_FOG_DENSITY, 0.06f);",
+                 "glFogfv(GL_FOG_COLOR, fog_color);", "glDepthFunc(GL_LEQUAL);"):
+        assert call in text
+
+
+@pytest.mark.parametrize("mode", ["linear", "exp2"])
+def test_exported_program_window_equals_tutor_render(display, tmp_path, mode):
+    """export-c's program, built with gcc and freeglut and run under Xvfb, draws what `tutor render` draws."""
+    import codegen_harness as harness
+    from tutor.render.headless import render_scene
+
+    scene = fog_scene(FOGS[mode], True, "smooth")
+    scene = dc.replace(scene, size=(200, 150), state=dc.replace(scene.state, depth_func="lequal"))
+    window = harness.compile_and_dump(scene, tmp_path, display=display)
+    assert within(window, render_scene(dc.replace(scene, fog=Fog())))[0] < 0.9
+    share, worst = within(window, render_scene(scene))
+    assert share >= 0.999, f"{share:.4%} of pixels within 1/255 (max {worst})"
+
+
+def test_scene_file_round_trip_and_a_file_without_fog_is_unchanged():
+    from tutor.scene import dumps_scene, parse_scene
+
+    scene = dc.replace(fog_scene(FOGS["linear"], True, "flat"), state=dc.replace(State(), depth_func="gequal"))
+    once = parse_scene(dumps_scene(scene))
+    assert once.fog == dc.replace(FOGS["linear"], color=tuple(to_float32(c) for c in FOG_COLOR))
+    assert once.state.depth_func == "gequal" and parse_scene(dumps_scene(once)) == once
+    assert "[fog]" not in dumps_scene(dc.replace(scene, fog=Fog()))

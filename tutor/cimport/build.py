@@ -112,6 +112,7 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
         lights=lights,
         materials=tuple(materials.items()),
         objects=objects,
+        fog=gl.fog_fields(world),
     )
 
 

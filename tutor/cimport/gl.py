@@ -31,6 +31,8 @@ from ..scene.io import MAX_OBJECTS, MAX_TRANSFORM_STEPS, MAX_TRIANGLE_VERTICES
 from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
+from .colormat_notice import ColorMaterialNotice
+from .fog import FogCalls
 from .preprocess import INCLUDE_DIR
 from .values import CArray, EvalError, Ptr, f32
 
@@ -53,7 +55,7 @@ _GLUT_SHAPE = {"Sphere": "sphere", "Cube": "cube", "Cone": "cone", "Torus": "tor
                "Dodecahedron": "dodecahedron", "Icosahedron": "icosahedron",
                "RhombicDodecahedron": "rhombic_dodecahedron"}
 #: Capabilities the tutor does not model: enabling one warns.
-UNMODELLED = {"GL_FOG": "fog", "GL_TEXTURE_1D": "textures", "GL_TEXTURE_2D": "textures", "GL_BLEND": "blending",
+UNMODELLED = {"GL_TEXTURE_1D": "textures", "GL_TEXTURE_2D": "textures", "GL_BLEND": "blending",
               "GL_ALPHA_TEST": "the alpha test", "GL_STENCIL_TEST": "the stencil test", "GL_SCISSOR_TEST": "scissoring",
               "GL_LINE_SMOOTH": "antialiasing", "GL_POINT_SMOOTH": "antialiasing", "GL_POLYGON_SMOOTH": "antialiasing",
               "GL_POLYGON_STIPPLE": "stipples", "GL_LINE_STIPPLE": "stipples", "GL_TEXTURE_GEN_S": "textures",
@@ -152,7 +154,7 @@ def enum_name(enum) -> str:
     return names[0] if names else str(enum)
 
 
-class GL:
+class GL(FogCalls, ColorMaterialNotice):
     """The GL/GLU/GLUT state machine one program drives."""
 
     def __init__(self, warn, array_name):
@@ -166,6 +168,7 @@ class GL:
         self.cull_mode = "back"
         self.cm = {"face": ColorMaterial().face, "mode": ColorMaterial().mode}
         self.clip: dict[int, tuple] = {}
+        self.fog: dict = {}  # the [fog] fields glFog set (glEnable(GL_FOG) is in self.enabled)
         self.material = {"front": {}, "back": {}}
         self.sources = {"front": {}, "back": {}}
         self.color = tuple(f32(c) for c in Object().color)
@@ -461,7 +464,7 @@ class GL:
         if face is None or mode is None:
             self.warn(line, "glColorMaterial: not a face and a material color; ignored")
             return
-        self.do(self.cm.update, {"face": face, "mode": mode})
+        self.do(self.set_color_material, {"face": face, "mode": mode})
 
     # -- enables and state -------------------------------------------------------------------
     def c_glEnable(self, cap, line):
@@ -480,9 +483,11 @@ class GL:
         if d is not None:
             self.state[d.name] = on
             return
-        modelled = {"GL_COLOR_MATERIAL", "GL_CULL_FACE"} | {f"GL_CLIP_PLANE{k}" for k in range(MAX_CLIP_PLANES)}
+        modelled = {"GL_COLOR_MATERIAL", "GL_CULL_FACE", "GL_FOG"} | {f"GL_CLIP_PLANE{k}" for k in range(MAX_CLIP_PLANES)}
         hit = names & modelled
         if hit:
+            if "GL_COLOR_MATERIAL" in hit:
+                self.color_material_enabled(on, line)
             (self.enabled.add if on else self.enabled.discard)(hit.pop())
             return
         what = next((UNMODELLED[n] for n in names if n in UNMODELLED), None)
@@ -494,8 +499,11 @@ class GL:
             self.warn(line, f"glEnable({enum_name(cap)}) is not modelled by the tutor; ignored")
 
     def c_glDepthFunc(self, func, line):
-        if "GL_LESS" not in NAMES.get(func, set()):
-            self.warn(line, f"glDepthFunc({enum_name(func)}): the tutor's depth test is GL's default, GL_LESS")
+        value = _choice(State, "depth_func", func)
+        if value is None:
+            self.warn(line, f"glDepthFunc({enum_name(func)}) is not a depth function (GL_INVALID_ENUM); ignored")
+            return
+        self.do(self.state.__setitem__, "depth_func", value)
 
     def c_glPolygonMode(self, face, mode, line):
         if "GL_FILL" not in NAMES.get(mode, set()):
@@ -544,7 +552,7 @@ class GL:
         if what == "Color":
             scale = {"ub": 255.0, "us": 65535.0, "ui": 4294967295.0, "b": 127.0, "s": 32767.0, "i": 2147483647.0}
             values = [f32(x / scale[t]) if t in scale else f32(x) for x in values] + ([f32(1.0)] if n == 3 else [])
-            self.do(setattr, self, "color", tuple(values))
+            self.do(self.set_color, tuple(values))
         elif what == "Normal":
             self.do(setattr, self, "normal", tuple(f32(x) for x in values))
         else:
@@ -614,6 +622,7 @@ class GL:
     def draw(self, line, shape, args, vertices=(), normals=(), colors=(), color=None):
         if len(self.draws) >= MAX_OBJECTS:
             raise EvalError(f"over {MAX_OBJECTS:,} objects drawn (the limit of a scene's objects)")
+        self.notice_color_material(line)
         self.draws.append(Draw(
             line=line, shape=shape, args=args, frame=self.stacks["modelview"][-1],
             material=copy.deepcopy(self.material), sources=copy.deepcopy(self.sources),
@@ -625,6 +634,7 @@ class GL:
             "lights": copy.deepcopy(self.lights), "light_model": dict(self.light_model), "state": dict(self.state),
             "enabled": set(self.enabled), "cull_mode": self.cull_mode, "cm": dict(self.cm), "clip": dict(self.clip),
             "projection": self.stacks["projection"][-1], "clear_color": self.clear_color, "viewport": self.viewport,
+            "fog": dict(self.fog),
         }
 
     # -- display lists ------------------------------------------------------------------------
@@ -762,6 +772,7 @@ def library(gl: GL) -> dict:
         (r"glLight[fi]v?", gl.light_call),
         (r"glLightModel[fi]v?", gl.light_model_call),
         (r"glMaterial[fi]v?", gl.material_call),
+        (r"glFog[fi]v?", gl.fog_call),
         (r"gl(Color|Normal|Vertex)[234](b|s|i|f|d|ub|us|ui)v?", gl.vertex_attribute),
         (r"glut(Solid|Wire)(" + "|".join(_GLUT_SHAPE) + ")", gl.glut_shape),
     ]

@@ -32,6 +32,7 @@ import numpy as np
 from ..scene import Material, Object, Scene, presets
 from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
+from .fog import fog_and_depth_lines
 from . import cfmt
 
 
@@ -559,6 +560,7 @@ class _Gen:
             lines.append(_call("glColorMaterial", info(ColorMaterial, "face").gl_choice(cm.face),
                                info(ColorMaterial, "mode").gl_choice(cm.mode)))
             lines.append(_enable("GL_COLOR_MATERIAL", True))
+        lines += fog_and_depth_lines(self.scene)
         return lines
 
 
