@@ -4,8 +4,7 @@ The GL specification (2.1, section 2.14.3) says that with GL_COLOR_MATERIAL enab
 tracks the current color at all times, so glEnable(GL_COLOR_MATERIAL) takes the current glColor
 at once.  Mesa 22.3 does not: the material keeps its old value (glGetMaterialfv reads it, and an
 object drawn with no glColor of its own shows it) until the next glColor, or a glColorMaterial
-call, updates it (tests/test_fog.py's test_mesa_color_material_waits_for_a_glcolor measures
-it).  The tutor draws the specification.  A program depends on the difference where an object is
+call that changes its face or mode, updates it (tests/test_color_material_notice.py measures it).  The tutor draws the specification.  A program depends on the difference where an object is
 drawn lit after the enable with no glColor in between, and the current color differs from the
 material it replaces: it gets one line, at that draw.
 
@@ -32,8 +31,9 @@ class ColorMaterialNotice:
         self.cm_enabled_at = None
 
     def set_color_material(self, values: dict) -> None:
+        changed = values != self.cm
         self.cm.update(values)
-        if "GL_COLOR_MATERIAL" in self.enabled:  # Mesa takes the current color here (as the spec does)
+        if changed and "GL_COLOR_MATERIAL" in self.enabled:  # Mesa takes the current color on a change only
             self.cm_enabled_at = None
 
     def color_material_enabled(self, on: bool, line: int) -> None:
