@@ -172,3 +172,34 @@ def test_the_real_window_shows_mesa_and_the_render_shows_the_spec(tmp_path):
     assert m_center[0] > 40 and m_center[2] <= 1, m_center  # the tutor: the spec's red
     assert (np.abs(window.astype(int) - mine.astype(int)).max(axis=2) > 8).mean() > 0.2  # the whole sphere
     assert len(notices(path)) == 1
+
+
+def test_redbook_colormat_gets_the_notice_and_its_window_is_mesas_material(tmp_path):
+    """The redbook's colormat.c (as found) enables GL_COLOR_MATERIAL in init() and draws with no glColor:
+    its window shows the old GL_DIFFUSE (Mesa), the tutor the spec's white; the import says so at line 74.
+    The scene with color material left off (the material as set) is what the window shows."""
+    import dataclasses as dc
+
+    import c_grab
+    import codegen_harness as harness
+    from tutor.render.headless import render_scene
+
+    missing = harness.missing_tools()
+    if missing:
+        if os.environ.get("CI"):
+            pytest.fail(f"the window oracle must run in CI; missing: {missing}")
+        pytest.skip(f"needs {', '.join(missing)}")
+    path = Path(__file__).resolve().parent / "c_corpus" / "redbook_colormat.c"
+    result = import_c(path)
+    found = [w for w in result.warnings if "GL_COLOR_MATERIAL" in w]
+    assert len(found) == 1 and found[0].startswith(f"{path}:74: warning: ") and "line 68" in found[0], found
+    with harness.Xvfb() as display:
+        window = c_grab.grab(c_grab.build(path, tmp_path), display)
+    scene = result.scene
+    mesa_like = dc.replace(scene, state=dc.replace(scene.state, color_material=None))
+
+    def share(picture):
+        return (np.abs(window.astype(int) - picture.astype(int)).max(axis=2) <= 1).mean()
+
+    assert share(render_scene(mesa_like)) >= 0.999
+    assert share(render_scene(scene)) < 0.9
