@@ -6,7 +6,7 @@ import dataclasses
 
 from imgui_bundle import imgui
 
-from ...scene import (ColorMaterial, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
+from ...scene import (ColorMaterial, Fog, Light, LightModel, LookAt, Material, Object, Perspective, Scene, State, Transform,
                       get_path, object_materials, presets)
 from ...i18n import N_, _
 from ...scene import fields
@@ -265,5 +265,7 @@ def show(scene: Scene, ui: UiState) -> list[Edit]:
         _state(scene, ui, edits)
     if imgui.collapsing_header(_("Camera") + "###Camera"):
         _camera(scene, ui, edits)
+    if imgui.collapsing_header(_("Fog") + "###Fog"):
+        edits += described_widgets(scene, ui, Fog, "fog")
     imgui.pop_item_width()
     return edits
