@@ -338,3 +338,9 @@ def test_scene_file_round_trip_and_a_file_without_fog_is_unchanged():
     assert once.fog == dc.replace(FOGS["linear"], color=tuple(to_float32(c) for c in FOG_COLOR))
     assert once.state.depth_func == "gequal" and parse_scene(dumps_scene(once)) == once
     assert "[fog]" not in dumps_scene(dc.replace(scene, fog=Fog()))
+
+
+def test_import_warns_where_objects_are_drawn_in_another_fog(tmp_path):
+    result = imported(tmp_path, "    glEnable(GL_FOG);\n    glutSolidCube(1.0);\n    glFogf(GL_FOG_DENSITY, 0.5);")
+    assert any(w.split(":")[1] == "8" and "(fog)" in w and "one state" in w for w in result.warnings), result.warnings
+    assert result.scene.fog == Fog(enabled=True)  # the first object's

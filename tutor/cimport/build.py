@@ -129,7 +129,7 @@ def _warn_changes(draws: list[Draw], chosen: dict, warn) -> None:
     off aside: such an object gets an emitting material)."""
     for d in draws:
         w = d.world
-        changed = [k for k in ("light_model", "cull_mode", "cm", "clear_color") if w[k] != chosen[k]]
+        changed = [k for k in ("light_model", "cull_mode", "cm", "clear_color", "fog") if w[k] != chosen[k]]
         if {k: v for k, v in w["state"].items() if k != "lighting"} != \
                 {k: v for k, v in chosen["state"].items() if k != "lighting"}:
             changed.append("state")
