@@ -84,7 +84,7 @@ def test_depth_lequal_window_equals_tutor_render(display, tmp_path):
     assert scene.state.depth_func == "lequal" and scene.state.depth_test
     close = _close(window, render_scene(scene))
     assert close >= 0.999, f"{close:.4%} of pixels within 1/255"
-    less = dataclasses.replace(scene, state=dataclasses.replace(scene.state, depth_func=None))
+    less = dataclasses.replace(scene, state=dataclasses.replace(scene.state, depth_func="less"))
     assert _close(window, render_scene(less)) < 0.9  # GL_LESS keeps the first pass's red
 
 

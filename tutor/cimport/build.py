@@ -116,6 +116,7 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
         lights=lights,
         materials=tuple(materials.items()),
         objects=objects,
+        fog=gl.fog_fields(world),
     )
 
 
@@ -133,7 +134,7 @@ def _warn_changes(draws: list[Draw], chosen: dict, warn) -> None:
     culling are each object's)."""
     for d in draws:
         w = d.world
-        changed = [k for k in ("light_model", "cm", "clear_color") if w[k] != chosen[k]]
+        changed = [k for k in ("light_model", "cm", "clear_color", "fog") if w[k] != chosen[k]]
         if {k: v for k, v in w["state"].items() if k not in object_state.OWN_STATE_KEYS} != \
                 {k: v for k, v in chosen["state"].items() if k not in object_state.OWN_STATE_KEYS}:
             changed.append("state")

@@ -33,6 +33,7 @@ from ..scene import Material, Object, Scene, presets
 from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
 from . import cfmt, object_state
+from .fog import fog_and_depth_lines
 from .quadrics import is_quadric, quadric_lines
 
 
@@ -571,8 +572,6 @@ class _Gen:
                 )
             )
         lines += [_enable(gl, getattr(s, name)) for name, gl in _ENABLES]
-        if s.depth_func not in (None, "less"):  # GL_LESS is GL's default: not written
-            lines.append(_call("glDepthFunc", info(State, "depth_func").gl_choice(s.depth_func)))
         cull = info(State, "cull_face")
         if s.cull_face == "none":
             lines.append(_enable(cull.gl, False))
@@ -586,6 +585,7 @@ class _Gen:
             lines.append(_call("glColorMaterial", info(ColorMaterial, "face").gl_choice(cm.face),
                                info(ColorMaterial, "mode").gl_choice(cm.mode)))
             lines.append(_enable("GL_COLOR_MATERIAL", True))
+        lines += fog_and_depth_lines(self.scene)
         return lines
 
 
