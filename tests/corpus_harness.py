@@ -37,6 +37,7 @@ LIBS = ["-lglut", "-lGLU", "-lGL", "-lm"]
 SOURCES = (".c", ".cpp", ".cc", ".cxx")
 MATCH = 0.999
 _MAIN = re.compile(rb"\bmain\s*\(")
+_COMMENT = re.compile(rb"/\*.*?\*/|//[^\n]*", re.S)
 _MISSING = re.compile(r"fatal error: (.+?): No such file or directory")
 
 #: seconds each step may take
@@ -93,8 +94,13 @@ class Row:
 def programs(folder: Path) -> list[Path]:
     """The programs of a set: every source file that defines main(), sorted by its path."""
     folder = Path(folder)
-    out = [p for p in folder.rglob("*") if p.is_file() and p.suffix.lower() in SOURCES and _MAIN.search(p.read_bytes())]
+    out = [p for p in folder.rglob("*") if p.is_file() and p.suffix.lower() in SOURCES and _defines_main(p)]
     return sorted(out, key=lambda p: p.relative_to(folder).as_posix())
+
+
+def _defines_main(path: Path) -> bool:
+    """Whether the file has main( outside its comments (a file whose code is all commented out is no program)."""
+    return bool(_MAIN.search(_COMMENT.sub(b" ", path.read_bytes())))
 
 
 def label(program: Path, folder: Path) -> str:
@@ -111,7 +117,7 @@ def units(program: Path, folder: Path) -> list[Path]:
     if program.parent.resolve() == Path(folder).resolve():
         return [program]
     others = [p for p in sorted(program.parent.iterdir()) if p.is_file() and p.suffix.lower() in SOURCES
-              and p != program and not _MAIN.search(p.read_bytes())]
+              and p != program and not _defines_main(p)]
     return [program, *others]
 
 
