@@ -208,7 +208,8 @@ def import_and_render(program: Path, folder: Path, size: tuple[int, int], work: 
 
     scene = Path(work) / "scene.toml"
     picture = Path(work) / "tutor.png"
-    env = {**os.environ, "PYTHONWARNINGS": "default"}
+    # the tutor of this checkout, whatever is installed (the runs' working folder is the program's copy)
+    env = {**os.environ, "PYTHONWARNINGS": "default", "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     env.pop("DISPLAY", None)
     done = _run([sys.executable, "-m", "tutor", "import-c", label(program, folder), "-o", str(scene)],
                 TIMEOUTS["import"], cwd=folder, env=env)
