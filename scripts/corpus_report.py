@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -48,15 +50,20 @@ def row_of(program: Path, folder: Path, display: str, name: str) -> harness.Row:
     """The row of one program, compared in a child process; a crash or a hang is a row too."""
     cmd = [sys.executable, __file__, "--one", str(program), "--folder", str(folder), "--display", display]
     base = harness.Row(name, harness.language(program))
+    # a session of its own: on a timeout the whole group goes (the program it runs, too)
+    child = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True,
+                             start_new_session=True)
     try:
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=PER_PROGRAM, stdin=subprocess.DEVNULL)
+        out, err = child.communicate(timeout=PER_PROGRAM)
     except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)
+        child.communicate()
         base.why = f"the comparison ran over {PER_PROGRAM} s and was stopped"
         return base
-    lines = done.stdout.strip().splitlines()
-    if done.returncode != 0 or not lines:
-        err = done.stderr.strip().splitlines()
-        base.why = f"the comparison crashed (status {done.returncode}): " + (err[-1] if err else "no message")
+    lines = out.strip().splitlines()
+    if child.returncode != 0 or not lines:
+        last = err.strip().splitlines()
+        base.why = f"the comparison crashed (status {child.returncode}): " + (last[-1] if last else "no message")
         return base
     data = json.loads(lines[-1])
     data["program"] = name

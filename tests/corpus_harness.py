@@ -202,8 +202,8 @@ def grab(exe: Path, run_dir: Path, display: str) -> tuple[np.ndarray | None, str
     return None, f"exits (status {done.returncode}) before its first frame: {_short(last)}"
 
 
-def import_and_render(program: Path, folder: Path, size: tuple[int, int], work: Path) -> tuple[np.ndarray | None, bool, str]:
-    """(the tutor's picture or None, whether it imported, the refusal or the warnings)."""
+def import_and_render(program: Path, folder: Path, size: tuple[int, int] | None, work: Path) -> tuple[np.ndarray | None, bool, str]:
+    """(the tutor's picture at ``size``, or None with no size, whether it imported, the refusal or the warnings)."""
     from PIL import Image
 
     scene = Path(work) / "scene.toml"
@@ -218,6 +218,8 @@ def import_and_render(program: Path, folder: Path, size: tuple[int, int], work: 
     said = _text(done.stderr).strip()
     if done.returncode != 0 or not scene.is_file():
         return None, False, said
+    if size is None:
+        return None, True, said
     done = _run([sys.executable, "-m", "tutor", "render", str(scene), "-o", str(picture), "--size", f"{size[0]}x{size[1]}"],
                 TIMEOUTS["render"], env=env)
     if done is None or done.returncode != 0 or not picture.is_file():
@@ -281,7 +283,7 @@ def compare(program: Path, folder: Path, work: Path, display: str) -> Row:
     mine_program = copy / row.program
     exe, why_build = build(mine_program, copy, work)
     window, why_run = (None, why_build) if exe is None else grab(exe, mine_program.parent, display)
-    size = (window.shape[1], window.shape[0]) if window is not None else (300, 300)
+    size = (window.shape[1], window.shape[0]) if window is not None else None  # no window: the import alone
     mine, row.imports, said = import_and_render(mine_program, copy, size, work)
     if not row.imports:
         refusal = said.splitlines()[-1] if said else "no message"
