@@ -183,6 +183,18 @@ def build(program: Path, folder: Path, work: Path) -> tuple[Path | None, str]:
     return None, "does not build with " + ("g++" if cxx else "gcc") + ": " + _short(first)
 
 
+_READS = re.compile(rb"\b(fopen|ifstream|fstream|freopen|scanf|getchar|fgets|cin\s*>>|getline)\b")
+
+
+def reads_input(sources: list[Path]) -> str:
+    """What the program calls that reads a file or its input (the first such name in its sources), or ""."""
+    for s in sources:
+        m = _READS.search(_COMMENT.sub(b" ", Path(s).read_bytes()))
+        if m:
+            return m.group(1).decode()
+    return ""
+
+
 def grab(exe: Path, run_dir: Path, display: str) -> tuple[np.ndarray | None, str]:
     """(the first frame, "") or (None, why there is none)."""
     from codegen_harness import read_ppm  # noqa: PLC0415 - tests/ is on the path where this runs
@@ -283,6 +295,9 @@ def compare(program: Path, folder: Path, work: Path, display: str) -> Row:
     mine_program = copy / row.program
     exe, why_build = build(mine_program, copy, work)
     window, why_run = (None, why_build) if exe is None else grab(exe, mine_program.parent, display)
+    reads = reads_input(units(mine_program, copy))
+    if exe is not None and window is None and reads:
+        why_run += f" (it reads a file or its input: {reads})"
     size = (window.shape[1], window.shape[0]) if window is not None else None  # no window: the import alone
     mine, row.imports, said = import_and_render(mine_program, copy, size, work)
     if not row.imports:
