@@ -8,7 +8,7 @@ tests/corpus_harness.py; each program runs in a process of its own with a timeou
 crashes or hangs (or crashes the importer) is a row of the table, not the end of the run.
 
   .venv/bin/python scripts/corpus_report.py                   # the kept set -> docs/import-c-corpus.md
-  .venv/bin/python scripts/corpus_report.py --set DIR --out /tmp/x.md
+  .venv/bin/python scripts/corpus_report.py --set DIR --out OUT.md
   .venv/bin/python scripts/corpus_report.py --check           # the committed table is what a run gives
 
 The table is sorted by the program's path and holds no timings: the same code and Mesa give the same file.
