@@ -19,12 +19,15 @@ over a whole set, each program in a process of its own.
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
+import functools
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -151,15 +154,24 @@ def _standin(name: str, shims: Path) -> bool:
     return True
 
 
+@functools.lru_cache(maxsize=1)
+def _grab_object() -> Path | None:
+    """corpus_grab.c compiled once a process (removed at exit); None if gcc refuses it."""
+    folder = Path(tempfile.mkdtemp(prefix="corpus-grab-"))
+    atexit.register(shutil.rmtree, folder, True)
+    obj = folder / "corpus_grab.o"
+    done = _run(["gcc", "-c", str(GRAB_C), "-o", str(obj)], TIMEOUTS["gcc"], env={**os.environ, "LC_ALL": "C"})
+    return obj if done is not None and done.returncode == 0 else None
+
+
 def build(program: Path, folder: Path, work: Path) -> tuple[Path | None, str]:
     """(the executable, "") or (None, why gcc failed).  Builds in ``work`` from a copy of the folder."""
     work = Path(work)
     shims = work / "standins"
     shims.mkdir(parents=True, exist_ok=True)
     env = {**os.environ, "LC_ALL": "C"}
-    grab_o = work / "corpus_grab.o"
-    done = _run(["gcc", "-c", str(GRAB_C), "-o", str(grab_o)], TIMEOUTS["gcc"], env=env)
-    if done is None or done.returncode != 0:
+    grab_o = _grab_object()
+    if grab_o is None:
         return None, "the grab harness does not compile"
     sources = units(program, folder)
     cxx = any(language(s) == "C++" for s in sources)

@@ -110,9 +110,9 @@ def test_the_report_makes_a_stopped_or_failed_comparison_a_row(display, tmp_path
     folder = tmp_path / "set"
     folder.mkdir()
     (folder / "hangs.c").write_text(HANGS, encoding="utf-8")
-    monkeypatch.setattr(script, "PER_PROGRAM", 4)  # the child's own run limit (20 s) is longer: the report stops it
+    monkeypatch.setattr(script, "PER_PROGRAM", 2)  # the child's own run limit (20 s) is longer: the report stops it
     stopped = script.row_of(folder / "hangs.c", folder, display, "hangs.c")
-    assert stopped.why == "the comparison ran over 4 s and was stopped" and stopped.imports is None
+    assert stopped.why == "the comparison ran over 2 s and was stopped" and stopped.imports is None
     failed = script.row_of(folder / "gone.c", folder, display, "gone.c")  # the child itself fails
     assert failed.why.startswith("the comparison crashed (status 1): ") and failed.match is None
     text = script.table([stopped, failed, corpus.Row("a.c", "C", True, 1.0)], ["set"])
