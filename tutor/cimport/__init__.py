@@ -32,6 +32,7 @@ from .build import build
 from .errors import CImportError
 from .gl import GL, MainLoop, library
 from .interp import Evaluator
+from .lines import SourceLines, source_lines
 from . import bounds
 from .preprocess import preprocess
 from .values import CArray, EvalError, FuncRef, Ptr
@@ -50,6 +51,7 @@ _RECURSION = 20_000
 class Imported:
     scene: Scene
     warnings: tuple[str, ...]
+    lines: SourceLines = SourceLines()  # source lines per object and light (tutor.cimport.lines)
 
 
 def import_c(path: str | Path, shown: str | None = None) -> Imported:
@@ -67,7 +69,7 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
         ast = _parse(pre.text, shown, raw)
         depths = bounds.nesting(ast, shown)
         done = _evaluate(ast, shown, raw, depths)
-        return Imported(done.scene, pre.warnings + done.warnings)
+        return Imported(done.scene, pre.warnings + done.warnings, done.lines)
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError, EvalError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
@@ -150,7 +152,7 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int]) 
                                            "the limit)") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
-    return Imported(_checked(build(gl, shown, raw, warn), gl, shown), tuple(warnings))
+    return Imported(_checked(build(gl, shown, raw, warn), gl, shown), tuple(warnings), source_lines(gl))
 
 
 def _checked(scene: Scene, gl: GL, shown: str) -> Scene:

@@ -183,6 +183,7 @@ class GL:
         self.line = 0
         self.charge = lambda n: None  # the evaluator's: work of n steps (display lists, copies)
         self.triangle_vertices = 0  # of all glBegin/glEnd objects drawn
+        self.lines: dict[tuple, int] = {}  # ("light", k, field) / ("state", field) -> the line that last set it
 
     # -- applying or recording -------------------------------------------------------------
     def do(self, fn, *values) -> None:
@@ -391,6 +392,7 @@ class GL:
         if light is None:
             return
         light.fields[name] = value
+        self.lines[("light", light_enum - ENUMS["GL_LIGHT0"], name)] = line
         if name == "position":
             light.position_frame = self.stacks["modelview"][-1]
         elif name == "spot_direction":
@@ -475,10 +477,12 @@ class GL:
         light = next((n for n in names if re.fullmatch(r"GL_LIGHT\d", n)), None)
         if light is not None:
             self.light(cap, line).fields["enabled"] = on
+            self.lines[("light", cap - ENUMS["GL_LIGHT0"], "enabled")] = line
             return
         d = next((d for d in described(State) if d.info.call == "glEnable" and d.info.gl in names), None)
         if d is not None:
             self.state[d.name] = on
+            self.lines[("state", d.name)] = line
             return
         modelled = {"GL_COLOR_MATERIAL", "GL_CULL_FACE"} | {f"GL_CLIP_PLANE{k}" for k in range(MAX_CLIP_PLANES)}
         hit = names & modelled
