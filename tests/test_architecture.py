@@ -111,6 +111,10 @@ RULES = {
     # lessons score pictures with the headless renderer: GL only through tutor.render, never imgui
     "lessons imports only scene, render, lighting, i18n and steps": _only("lessons", {"scene", "render", "lighting", "i18n", "steps"}),
     "lessons imports no GL": lambda u: part(u.importer) == "lessons" and u.target.split(".")[0] in GL,
+    # grading reads programs through import-c and grades them with the lessons' painter and the geometry
+    "grading imports only lessons, cimport, scene, geometry, lighting, render and i18n": _only(
+        "grading", {"lessons", "cimport", "scene", "geometry", "lighting", "render", "i18n"}),
+    "grading imports no GL": lambda u: part(u.importer) == "grading" and u.target.split(".")[0] in GL,
     "nothing below app imports imgui": lambda u: part(u.importer) != "app" and u.target.split(".")[0] in IMGUI,
     "lighting imports no GL": lambda u: part(u.importer) == "lighting" and u.target.split(".")[0] in GL,
     "nothing imports cli": lambda u: u.target == "tutor.cli" and u.importer != "tutor.__main__",
@@ -182,6 +186,9 @@ BROKEN = {  # file -> (its text, the rule it breaks)
     "tutor/scene/presets.py": ("from .io import _Reader\n", "no module takes another's private names"),
     "tutor/lessons/hints.py": ("from ..app import state\n", "lessons imports only scene, render, lighting, i18n and steps"),
     "tutor/lessons/scoring.py": ("import moderngl\n", "lessons imports no GL"),
+    "tutor/grading/criteria.py": ("from ..app import state\n",
+                                  "grading imports only lessons, cimport, scene, geometry, lighting, render and i18n"),
+    "tutor/grading/placement.py": ("import moderngl\n", "grading imports no GL"),
     "tutor/app/view_targets.py": ("from ..render import uniforms\nuniforms._mat4\n", "no module takes another's private names"),
 }
 

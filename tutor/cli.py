@@ -306,7 +306,9 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
     if len(args.args) < 2:
         print("tutor exercise check: " + _("give the exercise's NAME and at least one SCENE file"), file=sys.stderr)
         return 1
-    return commands.check(args.args[0], args.args[1:], _problem)
+    from .grading import programs
+
+    return programs.check(args.args[0], args.args[1:], _problem, args.csv)
 
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
@@ -379,6 +381,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("args", nargs="*", metavar="NAME SCENE")
     c.add_argument("--per-field", type=int_arg(1, 100), default=2, help="measure: perturbations of each editable value (1..100)")
     c.add_argument("--seed", type=int_arg(0, 2**32 - 1), default=16, help="measure: the random seed (0..4294967295)")
+    c.add_argument("--csv", metavar="FILE", default=None,
+                   help="check: also write one row per program (file, exercise, score, result, problems) to FILE")
     _add_lang_option(c)
     c.set_defaults(func=_cmd_exercise)
     return p

@@ -110,9 +110,11 @@ def _print_problems(source: str, problems, problem, file=None) -> None:
         print(problem(f"{source}: {p}"), file=file)
 
 
-def check(name: str, files: list[str], problem=lambda line: line) -> int:
+def check(name: str, files: list[str], problem=lambda line: line, read=None, rows=None) -> int:
     """Grade ``files`` against exercise ``name``; ``problem`` words a ``FILE: problem`` line of the
-    loader in the current language (the CLI passes tutor.app.messages.problem)."""
+    loader in the current language (the CLI passes tutor.app.messages.problem).  ``read`` reads one
+    file into a scene (default: a saved scene; tutor.grading passes one that imports C programs too);
+    ``rows``, a list, gets one :class:`Graded` per file."""
     from .hints import hint
     from .scoring import Painter, score
 
@@ -123,17 +125,21 @@ def check(name: str, files: list[str], problem=lambda line: line) -> int:
         return 1
     painter = Painter()
     failed = 0
+    rows = [] if rows is None else rows
     for path in files:
         try:
-            scene = read_student_scene(path)
+            scene = (read or read_student_scene)(path)
         except SceneError as e:
             failed += 1
-            _print_problems(path, e.problems, problem, sys.stderr)
+            _print_problems(e.source, e.problems, problem, sys.stderr)
+            rows.append(Graded(path, ex.name, 0.0, False, tuple(problem(f"{e.source}: {p}") for p in e.problems)))
             continue
         missing = _missing_fields(ex, scene)
         if missing:
             failed += 1
             print(_(NOT_THIS_EXERCISE).format(path=path, field=missing, name=ex.name), file=sys.stderr)
+            rows.append(Graded(path, ex.name, 0.0, False, (_(NOT_THIS_EXERCISE).format(path=path, field=missing,
+                                                                                        name=ex.name),)))
             continue
         m = score(painter, scene, ex.target)
         ok = m.score >= ex.pass_score
@@ -144,12 +150,26 @@ def check(name: str, files: list[str], problem=lambda line: line) -> int:
                                                          locked=_value_text(locked)))
         if len(changes) > MAX_LOCKED_LINES:
             print(f"{path}: warning: " + _(MORE_LOCKED).format(n=len(changes) - MAX_LOCKED_LINES))
+        said = []
         if not ok:
             failed += 1
             h = hint(painter, scene, ex.target, ex.scalar_fields())
             if h is not None:
                 print(h.line(_))
+                said.append(h.line(_))
+        rows.append(Graded(path, ex.name, m.score, ok, tuple(said)))
     return 1 if failed else 0
+
+
+@dataclasses.dataclass(frozen=True)
+class Graded:
+    """One graded file, as `exercise check --csv` writes it: what is missing or wrong, one text a problem."""
+
+    file: str
+    exercise: str
+    score: float
+    ok: bool
+    problems: tuple[str, ...]
 
 
 def measure(per_field: int, seed: int) -> int:
