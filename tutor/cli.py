@@ -214,6 +214,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import highlight
 
         return highlight.main(args.rest)
+    if args.what == "grade":
+        from .bench import grade
+
+        return grade.main(args.rest)
     if args.what == "fuzz":
         try:
             from .bench import fuzz
@@ -350,8 +354,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=_cmd_render)
 
     c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits, "
-                                     "highlight, fuzz)")
-    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "highlight", "fuzz"])
+                                     "highlight, fuzz, grade)")
+    c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "highlight", "fuzz",
+                                   "grade"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 
