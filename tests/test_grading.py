@@ -1,0 +1,289 @@
+"""Grading students' programs: `tutor exercise check NAME PROGRAM.c... | FOLDER [--csv FILE]` and the hw5 rubric.
+
+The programs are ours, written as students write hw5 (tests/student_programs/README.md).  Each passes or
+fails naming the right criterion; the CSV has one row per program; a program that does not import is a row
+with its error; the rubric is data a teacher can change; and the pictures the rubric judged (too dark, an
+object cut) are what the program's own window shows when gcc + freeglut build it and it runs under Xvfb.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+STUDENTS = ROOT / "tests" / "student_programs"
+sys.path.insert(0, str(ROOT / "tests"))
+
+import codegen_harness as harness  # noqa: E402
+
+from tutor.grading import programs  # noqa: E402
+
+LINE = re.compile(r"^(?P<file>[^:\s]+)(?::(?P<line>\d+))?: (?P<name>[\w-]+): (?P<verdict>pass|fail): (?P<what>.+)$")
+SCORE = re.compile(r"^(?P<file>\S+): score (?P<score>\d\.\d{4}) \(pass (?P<pass>\d\.\d\d)\): (?P<verdict>\w+)$")
+HINT = re.compile(r"^hint: (?P<name>[\w-]+): (?P<what>.+)$")
+CRITERIA = ["table", "teapot", "sphere", "cube", "teapot-on-table", "sphere-on-table", "cube-on-table", "sizes",
+            "lighting", "materials", "in-view", "exposure"]
+
+
+def _gl_or_skip():
+    from tutor.lessons.scoring import Painter
+    from tutor.scene import load_scene
+
+    try:
+        p = Painter()
+        p.picture(load_scene("light"), (8, 8))
+        p.release()
+    except Exception as e:  # no EGL
+        pytest.skip(f"no headless GL: {e}")
+
+
+def _check(name, args, csv_path=None):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = programs.check(name, [str(a) for a in args], csv_path=None if csv_path is None else str(csv_path))
+    return rc, out.getvalue(), err.getvalue()
+
+
+def _source_line(program: Path, text: str) -> int:
+    return next(i for i, line in enumerate(program.read_text().splitlines(), 1) if text in line)
+
+
+@pytest.fixture(scope="module")
+def folder_graded(tmp_path_factory):
+    """The students' folder graded in one run, with a hostile program beside them and the CSV."""
+    _gl_or_skip()
+    d = tmp_path_factory.mktemp("class")
+    for p in STUDENTS.glob("*.c"):
+        shutil.copy(p, d / p.name)
+    (d / "hw5_z_loops.c").write_text("#include <GL/glut.h>\nvoid display(void) { glutSolidTeapot(1.0); }\n"
+                                     "int main(int argc, char **argv)\n{\n    glutInit(&argc, argv);\n    for (;;) { }\n"
+                                     "    glutDisplayFunc(display);\n    glutMainLoop();\n    return 0;\n}\n")
+    (d / "notes.txt").write_text("not a program")
+    rc, out, err = _check("hw5", [d], d / "grades.csv")
+    return d, rc, out, err
+
+
+def _criteria(out: str, program: str) -> dict[str, re.Match]:
+    found = {}
+    for line in out.splitlines():
+        m = LINE.match(line)
+        if m and Path(m["file"]).name == program:
+            found[m["name"]] = m
+    return found
+
+
+EXPECTED_FAILS = {
+    "hw5_complete.c": set(),
+    "hw5_no_teapot.c": {"teapot", "teapot-on-table"},
+    "hw5_floating_sphere.c": {"sphere-on-table"},
+    "hw5_too_dark.c": {"exposure"},
+    "hw5_camera_cuts.c": {"in-view"},
+}
+
+
+@pytest.mark.parametrize("program", sorted(EXPECTED_FAILS))
+def test_each_program_fails_exactly_the_right_criteria(folder_graded, program):
+    _, _, out, _ = folder_graded
+    found = _criteria(out, program)
+    assert list(found) == CRITERIA, out  # every criterion named, in the rubric's order
+    failed = {name for name, m in found.items() if m["verdict"] == "fail"}
+    assert failed == EXPECTED_FAILS[program], out
+    score = next(SCORE.match(line) for line in out.splitlines() if line.startswith(str(folder_graded[0] / program) + ": score"))
+    assert (score["verdict"] == "pass") == (not failed)
+    hints = {HINT.match(line)["name"] for line in out.splitlines() if HINT.match(line)}
+    assert EXPECTED_FAILS[program] <= hints
+
+
+def test_the_floating_sphere_is_named_at_its_line_with_the_gap(folder_graded):
+    d, _, out, _ = folder_graded
+    m = _criteria(out, "hw5_floating_sphere.c")["sphere-on-table"]
+    assert int(m["line"]) == _source_line(STUDENTS / "hw5_floating_sphere.c", "glutSolidSphere")
+    assert "floats 0.500 above the table top" in m["what"]
+    assert "move the sphere down by 0.500" in out
+    for kind in ("teapot", "cube"):  # the others rest on the top, to the tolerance stated
+        assert "rests on the table top (0.000 off, tolerance 0.060)" in _criteria(out, "hw5_floating_sphere.c")[f"{kind}-on-table"]["what"]
+
+
+def test_the_cut_objects_are_named_with_their_lines(folder_graded):
+    _, _, out, _ = folder_graded
+    m = _criteria(out, "hw5_camera_cuts.c")["in-view"]
+    teapot = _source_line(STUDENTS / "hw5_camera_cuts.c", "glutSolidTeapot")
+    assert f"(teapot, line {teapot})" in m["what"], m["what"]
+    assert "(sphere" not in m["what"] and "objects[7]" not in m["what"]  # the sphere and the cube are whole
+
+
+def test_a_program_that_does_not_import_is_a_row_with_its_error(folder_graded):
+    d, rc, out, err = folder_graded
+    line = _source_line(STUDENTS / "hw5_syntax_error.c", "glutSolidSphere") + 1  # pycparser stops at the next token
+    assert f"{d / 'hw5_syntax_error.c'}:{line}: syntax error before 'glPopMatrix'" in err
+    assert f"{d / 'hw5_z_loops.c'}:6: stopped after 1,000,000 evaluation steps (the limit)" in err
+    assert rc == 1
+
+
+def test_the_csv_has_one_row_per_program_in_sorted_order(folder_graded):
+    d, _, _, _ = folder_graded
+    with open(d / "grades.csv", encoding="utf-8-sig", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [Path(r["file"]).name for r in rows] == sorted(p.name for p in d.glob("*.c"))
+    assert set(rows[0]) == {"file", "exercise", "score", "result", "problems"}
+    by = {Path(r["file"]).name: r for r in rows}
+    assert by["hw5_complete.c"]["result"] == "pass" and by["hw5_complete.c"]["score"] == "1.0000"
+    assert by["hw5_complete.c"]["problems"] == ""
+    sphere = _source_line(STUDENTS / "hw5_floating_sphere.c", "glutSolidSphere")
+    assert by["hw5_floating_sphere.c"]["problems"].startswith(f"sphere-on-table: {d / 'hw5_floating_sphere.c'}:{sphere}: ")
+    assert by["hw5_syntax_error.c"]["result"] == "fail" and "syntax error" in by["hw5_syntax_error.c"]["problems"]
+    assert by["hw5_z_loops.c"]["result"] == "fail" and "evaluation steps" in by["hw5_z_loops.c"]["problems"]
+    for name in ("hw5_no_teapot.c", "hw5_too_dark.c", "hw5_camera_cuts.c"):
+        assert by[name]["result"] == "fail" and 0.0 < float(by[name]["score"]) < 1.0
+
+
+def test_all_passing_is_rc_0():
+    _gl_or_skip()
+    rc, out, _ = _check("hw5", [STUDENTS / "hw5_complete.c"])
+    assert rc == 0 and out.splitlines()[0].endswith("score 1.0000 (pass 1.00): pass")
+
+
+def test_an_exercise_grades_a_c_program_like_its_saved_scene(tmp_path):
+    """export-c of the exercise's target, read back through import-c, scores as the target does."""
+    _gl_or_skip()
+    from tutor.codegen import program_text
+    from tutor.lessons.exercises import load_exercise
+
+    ex = load_exercise("hw5-lights")
+    good = tmp_path / "good.c"
+    good.write_text(program_text(ex.target), encoding="utf-8")
+    rc, out, err = _check("hw5-lights", [good], tmp_path / "g.csv")
+    assert rc == 0, out + err
+    assert re.match(rf"^{re.escape(str(good))}: score 1\.0000 \(pass \d\.\d\d\): pass$", out.splitlines()[0])
+    bad = tmp_path / "bad.c"
+    bad.write_text(program_text(ex.start), encoding="utf-8")
+    rc, out, err = _check("hw5-lights", [bad])
+    assert rc == 1 and any(line.startswith("hint: ") for line in out.splitlines()), out
+
+
+def test_the_rubric_is_data_a_teacher_changes(tmp_path):
+    _gl_or_skip()
+    text = (ROOT / "presets" / "rubrics" / "hw5.toml").read_text(encoding="utf-8")
+    # the teacher forgives floating: the sphere's criterion weighs nothing, and a pass is 90%
+    lenient = text.replace('name = "sphere-on-table"\nkind = "on-table"\nweight = 1.0',
+                           'name = "sphere-on-table"\nkind = "on-table"\nweight = 0.0').replace("pass = 1.0", "pass = 0.9")
+    assert lenient != text
+    (tmp_path / "lenient.toml").write_text(lenient, encoding="utf-8")
+    rc, out, _ = _check(str(tmp_path / "lenient.toml"), [STUDENTS / "hw5_floating_sphere.c"])
+    assert rc == 0 and "score 1.0000 (pass 0.90): pass" in out.splitlines()[0]
+    # ... and adds a criterion of a known kind: two lights
+    strict = text + '\n[[criteria]]\nname = "two-lights"\nkind = "lighting"\nmin_lights = 2\n'
+    (tmp_path / "strict.toml").write_text(strict, encoding="utf-8")
+    rc, out, _ = _check(str(tmp_path / "strict.toml"), [STUDENTS / "hw5_complete.c"])
+    assert rc == 1 and _criteria(out, "hw5_complete.c")["two-lights"]["what"] == "1 lights enabled, fewer than 2"
+
+
+def test_a_wrong_rubric_names_the_file_the_field_and_what_is_allowed(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[rubric]\npass = 2.0\n[[criteria]]\nname = "x"\nkind = "glow"\n[[criteria]]\nname = "y"\n'
+                   'kind = "lighting"\nlights = 2\n', encoding="utf-8")
+    rc, out, err = _check(str(bad), [STUDENTS / "hw5_complete.c"])
+    assert rc == 1 and out == ""
+    assert f"{bad}: rubric.pass: 2.0 is outside 0..1" in err
+    assert f"{bad}: criteria[0].kind: 'glow' is not a criterion kind (kinds: table, present, on-table" in err
+    assert f"{bad}: criteria[1].lights: not a parameter of kind 'lighting' (allowed: name, kind, weight, min_lights)" in err
+
+
+def test_shapes_count_by_kind_from_the_rubric_s_data(tmp_path):
+    """Legs drawn with glutSolidCylinder stand the table up (hw5_no_teapot.c) because the rubric lists
+    "cylinder" as a leg kind; take it out of the kinds and the same table has no legs."""
+    _gl_or_skip()
+    text = (ROOT / "presets" / "rubrics" / "hw5.toml").read_text(encoding="utf-8")
+    no_cyl = text.replace('cylinder = ["cylinder", "cone", "glu_cylinder"]', 'cylinder = ["cone"]')
+    assert no_cyl != text
+    (tmp_path / "r.toml").write_text(no_cyl, encoding="utf-8")
+    _, out, _ = _check(str(tmp_path / "r.toml"), [STUDENTS / "hw5_no_teapot.c"])
+    assert _criteria(out, "hw5_no_teapot.c")["table"]["verdict"] == "fail"
+    _, out, _ = _check("hw5", [STUDENTS / "hw5_no_teapot.c"])
+    assert _criteria(out, "hw5_no_teapot.c")["table"]["what"] == "a top and 4 legs"
+
+
+def test_zh_cn_output_keeps_the_ascii_starts():
+    _gl_or_skip()
+    program = STUDENTS / "hw5_floating_sphere.c"
+    r = subprocess.run([sys.executable, "-m", "tutor", "exercise", "check", "--lang", "zh_CN", "hw5", str(program)],
+                       cwd=ROOT, capture_output=True, timeout=300, env={"PYTHONIOENCODING": "utf-8", "PATH": ""})
+    out = r.stdout.decode("utf-8")
+    assert r.returncode == 1, r.stderr.decode("utf-8")
+    lines = out.splitlines()
+    assert lines[0].startswith(f"{program}: score 0.9231 (pass 1.00): ") and not lines[0].endswith("fail")
+    sphere = _source_line(program, "glutSolidSphere")
+    line = next(x for x in lines if x.startswith(f"{program}:{sphere}: sphere-on-table: "))
+    assert re.search(r"[\u4e00-\u9fff]", line) and "0.500" in line, line
+    hint = next(x for x in lines if x.startswith("hint: sphere-on-table: "))
+    assert re.search(r"[\u4e00-\u9fff]", hint) and "0.500" in hint, hint
+
+
+# -- the real window: what the rubric judged is what gcc + freeglut show ----------------------------------
+
+
+@pytest.fixture(scope="module")
+def display():
+    missing = harness.missing_tools()
+    if missing:
+        pytest.skip(f"needs {', '.join(missing)}")
+    with harness.Xvfb() as d:
+        yield d
+
+
+def _window_and_ours(program: Path, display, tmp_path):
+    import c_grab
+
+    from tutor.cimport import import_c
+    from tutor.render.headless import render_scene
+
+    window = c_grab.grab(c_grab.build(program, tmp_path), display)
+    scene = import_c(program).scene
+    mine = render_scene(scene)
+    assert mine.shape == window.shape
+    close = (np.abs(window.astype(int) - mine.astype(int)).max(axis=2) <= 1).mean()
+    assert close >= 0.999, f"{program.name}: {close:.4%} of pixels within 1/255"
+    return window, scene
+
+
+def test_the_real_window_is_as_dark_as_judged(display, tmp_path):
+    from tutor.grading.criteria import exposure
+    from tutor.lessons.scoring import Painter
+    from tutor.grading.rubric import load_rubric, rubric_path
+
+    window, scene = _window_and_ours(STUDENTS / "hw5_too_dark.c", display, tmp_path)
+    limit = dict(next(c for c in load_rubric(rubric_path("hw5")).criteria if c.kind == "exposure").params)["min_mean"]
+    mean, _, count = exposure(Painter(), scene)
+    # the window's own pixels where objects are (it clears black: anything not black is an object's)
+    drawn = window.max(axis=2) > 0
+    luma = (window[drawn].astype(np.float64) @ np.array([0.2126, 0.7152, 0.0722])) / 255.0
+    assert drawn.sum() > 0.05 * drawn.size
+    assert mean < limit and luma.mean() < limit, (mean, luma.mean(), limit)
+
+
+def test_the_real_window_cuts_what_was_judged_cut(display, tmp_path):
+    for program, cut in (("hw5_camera_cuts.c", True), ("hw5_complete.c", False)):
+        window, scene = _window_and_ours(STUDENTS / program, display, tmp_path)
+        bg = np.round(np.array(scene.clear_color[:3]) * 255).astype(int)
+        drawn = np.abs(window.astype(int) - bg).max(axis=2) > 2
+        edges = np.concatenate([drawn[0], drawn[-1], drawn[:, 0], drawn[:, -1]])
+        assert bool(edges.any()) == cut, f"{program}: {edges.sum()} edge pixels drawn"
+
+
+def test_bench_grade_prints_programs_per_second():
+    _gl_or_skip()
+    r = subprocess.run([sys.executable, "-m", "tutor", "bench", "grade", "--programs", "4"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"^  \d+\.\d\d programs graded per second \(\d+\.\d\d s for the folder\)$", r.stdout, re.M), r.stdout
+    assert re.search(r"^  \d+ passed, \d+ failed a criterion, \d+ did not import$", r.stdout, re.M)
