@@ -88,6 +88,7 @@ EXPECTED_FAILS = {
     "hw5_floating_sphere.c": {"sphere-on-table"},
     "hw5_too_dark.c": {"exposure"},
     "hw5_camera_cuts.c": {"in-view"},
+    "hw5_quads_table.c": set(),
 }
 
 
@@ -145,6 +146,62 @@ def test_the_csv_has_one_row_per_program_in_sorted_order(folder_graded):
     assert by["hw5_z_loops.c"]["result"] == "fail" and "evaluation steps" in by["hw5_z_loops.c"]["problems"]
     for name in ("hw5_no_teapot.c", "hw5_too_dark.c", "hw5_camera_cuts.c"):
         assert by[name]["result"] == "fail" and 0.0 < float(by[name]["score"]) < 1.0
+
+
+HW5 = (ROOT / "presets" / "scenes" / "hw5.toml").read_text(encoding="utf-8")
+SCENE_CASES = {  # the shipped hw5 answer with one thing changed: (from, to), what fails and what it says
+    "cube-sunk": (("translate = [0.64, 1.25, -0.56]", "translate = [0.64, 1.15, -0.56]"), {"cube-on-table"},
+                  "the cube sinks 0.100 into the table top (tolerance 0.060)"),
+    "sphere-off-the-table": (("translate = [0.45, 1.3, 0.13]", "translate = [1.75, 1.3, 0.13]"), {"sphere-on-table"},
+                             "the sphere is not over the table top"),
+    "teapot-bare": (('material = "gold"', ""), {"materials"},
+                    "objects[5] (teapot) has no material or color of its own (1 objects without)"),
+    "too-bright": (("diffuse = [1.0, 0.88, 0.7, 1.0]", "diffuse = [9.0, 9.0, 9.0, 1.0]"), {"exposure"},
+                   "too bright: the objects' mean luma is 0.93, above 0.85"),
+    "lighting-off": (("lighting = true", "lighting = false"), {"lighting", "materials", "exposure"},
+                     "GL_LIGHTING is not enabled"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(SCENE_CASES))
+def test_saved_scenes_fail_the_criterion_they_break(case, tmp_path):
+    _gl_or_skip()
+    (old, new), fails, says = SCENE_CASES[case]
+    assert HW5.count(old) == 1
+    scene = tmp_path / f"{case}.toml"
+    scene.write_text(HW5.replace(old, new), encoding="utf-8")
+    rc, out, err = _check("hw5", [scene])
+    found = _criteria(out, scene.name)
+    assert rc == 1 and {n for n, m in found.items() if m["verdict"] == "fail"} == fails, out + err
+    assert any(found[f]["what"].startswith(says) for f in fails), out
+
+
+def test_a_round_table_top_is_a_flat_cylinder(tmp_path):
+    _gl_or_skip()
+    old = 'shape = "cube"\nsize = 1.0\ntransform = [{ translate = [0.0, 1.0, 0.0] }, { scale = [3.0, 0.1, 2.0] }]'
+    new = ('shape = "cylinder"\nradius = 0.5\nheight = 1.0\nslices = 48\nstacks = 1\ntransform = [{ translate = [0.0, 0.95, 0.0] }, '
+           '{ scale = [3.0, 0.1, 2.0] }, { rotate = [-90.0, 1.0, 0.0, 0.0] }]')
+    assert HW5.count(old) == 1
+    scene = tmp_path / "round.toml"
+    scene.write_text(HW5.replace(old, new), encoding="utf-8")
+    rc, out, _ = _check("hw5", [scene])
+    assert _criteria(out, "round.toml")["table"]["what"] == "a top and 4 legs", out
+    assert rc == 0, out
+
+
+def test_a_blown_out_picture_is_named_so():
+    """fails-normalize (scaled normals not renormalized): the mean is under the limit, the white pixels not."""
+    _gl_or_skip()
+    _, out, _ = _check("hw5", [ROOT / "presets" / "scenes" / "fails-normalize.toml"])
+    what = _criteria(out, "fails-normalize.toml")["exposure"]["what"]
+    assert re.fullmatch(r"blown out: (\d+)% of the objects' pixels are white, over 20%", what), what
+    assert int(re.match(r"blown out: (\d+)%", what)[1]) > 50
+
+
+def test_the_shipped_hw5_answer_passes_its_rubric():
+    _gl_or_skip()
+    rc, out, _ = _check("hw5", [ROOT / "presets" / "scenes" / "hw5.toml"])
+    assert rc == 0 and out.splitlines()[0].endswith("score 1.0000 (pass 1.00): pass"), out
 
 
 def test_all_passing_is_rc_0():

@@ -436,10 +436,25 @@ def _console_safe(streams=None) -> None:
                 pass
 
 
+def _csv_last(argv: list[str]) -> list[str]:
+    """``exercise check``'s ``--csv FILE`` moved to the end wherever it is given, for the reason of
+    :func:`_lang_first` (``exercise check --csv grades.csv hw5 FOLDER``)."""
+    if not argv or argv[0] != "exercise":
+        return argv
+    for i in range(1, len(argv)):
+        if argv[i] == "--":
+            break
+        if argv[i] == "--csv" and i + 1 < len(argv):
+            return [*argv[:i], *argv[i + 2:], *argv[i:i + 2]]
+        if argv[i].startswith("--csv="):
+            return [*argv[:i], *argv[i + 1:], argv[i]]
+    return argv
+
+
 def main(argv: list[str] | None = None) -> int:
     _console_safe()
     parser = build_parser()
-    args = parser.parse_args(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv)))))
+    args = parser.parse_args(_csv_last(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))))
     if args.command is None:
         parser.print_help()
         return 0
