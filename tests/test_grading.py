@@ -32,7 +32,7 @@ LINE = re.compile(r"^(?P<file>[^:\s]+)(?::(?P<line>\d+))?: (?P<name>[\w-]+): (?P
 SCORE = re.compile(r"^(?P<file>\S+): score (?P<score>\d\.\d{4}) \(pass (?P<pass>\d\.\d\d)\): (?P<verdict>\w+)$")
 HINT = re.compile(r"^hint: (?P<name>[\w-]+): (?P<what>.+)$")
 CRITERIA = ["table", "teapot", "sphere", "cube", "teapot-on-table", "sphere-on-table", "cube-on-table", "sizes",
-            "lighting", "materials", "in-view", "exposure"]
+            "lighting", "materials", "in-view", "visible", "exposure"]
 
 
 def _gl_or_skip():
@@ -150,26 +150,31 @@ def test_the_csv_has_one_row_per_program_in_sorted_order(folder_graded):
 
 HW5 = (ROOT / "presets" / "scenes" / "hw5.toml").read_text(encoding="utf-8")
 SCENE_CASES = {  # the shipped hw5 answer with one thing changed: (from, to), what fails and what it says
-    "cube-sunk": (("translate = [0.64, 1.25, -0.56]", "translate = [0.64, 1.15, -0.56]"), {"cube-on-table"},
+    "cube-sunk": ((("translate = [0.64, 1.25, -0.56]", "translate = [0.64, 1.15, -0.56]"),), {"cube-on-table"},
                   "the cube sinks 0.100 into the table top (tolerance 0.060)"),
-    "sphere-off-the-table": (("translate = [0.45, 1.3, 0.13]", "translate = [1.75, 1.3, 0.13]"), {"sphere-on-table"},
+    "sphere-off-the-table": ((("translate = [0.45, 1.3, 0.13]", "translate = [1.75, 1.3, 0.13]"),), {"sphere-on-table"},
                              "the sphere is not over the table top"),
-    "teapot-bare": (('material = "gold"', ""), {"materials"},
+    "teapot-bare": ((('material = "gold"', ""),), {"materials"},
                     "objects[5] (teapot) has no material or color of its own (1 objects without)"),
-    "too-bright": (("diffuse = [1.0, 0.88, 0.7, 1.0]", "diffuse = [9.0, 9.0, 9.0, 1.0]"), {"exposure"},
+    "too-bright": ((("diffuse = [1.0, 0.88, 0.7, 1.0]", "diffuse = [9.0, 9.0, 9.0, 1.0]"),), {"exposure"},
                    "too bright: the objects' mean luma is 0.93, above 0.85"),
-    "lighting-off": (("lighting = true", "lighting = false"), {"lighting", "materials", "exposure"},
+    "lighting-off": ((("lighting = true", "lighting = false"),), {"lighting", "materials", "exposure"},
                      "GL_LIGHTING is not enabled"),
+    "sphere-hidden": ((("radius = 0.25", "radius = 0.1"), ("translate = [0.45, 1.3, 0.13]", "translate = [0.39, 1.15, -0.96]")),
+                      {"visible"}, "only 0% of the sphere is seen, less than 50%: other objects hide the rest"),
 }
 
 
 @pytest.mark.parametrize("case", sorted(SCENE_CASES))
 def test_saved_scenes_fail_the_criterion_they_break(case, tmp_path):
     _gl_or_skip()
-    (old, new), fails, says = SCENE_CASES[case]
-    assert HW5.count(old) == 1
+    changes, fails, says = SCENE_CASES[case]
+    text = HW5
+    for old, new in changes:
+        assert text.count(old) == 1
+        text = text.replace(old, new)
     scene = tmp_path / f"{case}.toml"
-    scene.write_text(HW5.replace(old, new), encoding="utf-8")
+    scene.write_text(text, encoding="utf-8")
     rc, out, err = _check("hw5", [scene])
     found = _criteria(out, scene.name)
     assert rc == 1 and {n for n, m in found.items() if m["verdict"] == "fail"} == fails, out + err
@@ -278,7 +283,7 @@ def test_zh_cn_output_keeps_the_ascii_starts():
     out = r.stdout.decode("utf-8")
     assert r.returncode == 1, r.stderr.decode("utf-8")
     lines = out.splitlines()
-    assert lines[0].startswith(f"{program}: score 0.9231 (pass 1.00): ") and not lines[0].endswith("fail")
+    assert lines[0].startswith(f"{program}: score 0.9286 (pass 1.00): ") and not lines[0].endswith("fail")
     sphere = _source_line(program, "glutSolidSphere")
     line = next(x for x in lines if x.startswith(f"{program}:{sphere}: sphere-on-table: "))
     assert re.search(r"[\u4e00-\u9fff]", line) and "0.500" in line, line

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..i18n import N_
 from ..scene import Scene
-from . import placement
+from . import placement, visibility
 from .rubric import PARAMETERS, Criterion, Rubric
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -213,6 +213,28 @@ def _in_view(ctx: Context, c: Criterion) -> Verdict:
     return Verdict(c.name, True, (N_("every object is whole in the first frame"), {}), None)
 
 
+def _visible(ctx: Context, c: Criterion) -> Verdict:
+    whole = visibility.id_picture(ctx.painter, ctx.scene)
+    shares = []
+    for kind in c.param("shapes"):
+        i = ctx.on_table(kind)
+        if i is None:
+            continue
+        share, alone = visibility.visible_share(ctx.painter, ctx.scene, i, whole)
+        f = {"kind": kind, "share": f"{share:.0%}", "min": f"{c.param('min_share'):.0%}"}
+        if alone == 0:
+            return Verdict(c.name, False, (N_("the {kind} covers no pixel of the first frame"), f),
+                           (N_("move the camera or the {kind} so that it is seen"), f), ctx.line(i))
+        if share < c.param("min_share"):
+            return Verdict(c.name, False, (N_("only {share} of the {kind} is seen, less than {min}: other objects hide "
+                                              "the rest"), f),
+                           (N_("move the camera or the objects so that the {kind} is not hidden behind another"), f),
+                           ctx.line(i))
+        shares.append(share)
+    f = {"share": f"{min(shares):.0%}" if shares else "-"}
+    return Verdict(c.name, True, (N_("each is seen, at least {share} of it"), f), None)
+
+
 def _exposure(ctx: Context, c: Criterion) -> Verdict:
     mean, clipped, count = exposure(ctx.painter, ctx.scene)
     f = {"mean": f"{mean:.2f}", "lo": f"{c.param('min_mean'):.2f}", "hi": f"{c.param('max_mean'):.2f}",
@@ -258,7 +280,8 @@ def exposure(painter, scene: Scene) -> tuple[float, float, int]:
 
 
 KINDS = {"table": _table, "present": _present, "on-table": _on_table, "fits-table": _fits, "lighting": _lighting,
-         "materials": _materials, "in-view": _in_view, "exposure": _exposure}
+         "materials": _materials, "in-view": _in_view, "visible": _visible,
+         "exposure": _exposure}
 
 
 def judge(ctx: Context, c: Criterion) -> Verdict:

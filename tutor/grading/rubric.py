@@ -41,6 +41,7 @@ PARAMETERS: dict[str, dict[str, Any]] = {
     "lighting": {"min_lights": 1},
     "materials": {"shapes": []},
     "in-view": {"margin": 0.0},
+    "visible": {"shapes": [], "min_share": 0.5},
     "exposure": {"min_mean": 0.15, "max_mean": 0.85, "max_clipped": 0.2},
 }
 CRITERION_KINDS = tuple(PARAMETERS)
