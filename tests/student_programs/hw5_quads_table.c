@@ -1,6 +1,6 @@
 /* HW5  --  Student G
  * The table top is a box I draw myself with GL_QUADS (with normals), the legs are
- * glutSolidCube. Two lights, an orthographic camera, material arrays per object. */
+ * glutSolidCube, on a floor. Two lights, an orthographic camera, material arrays per object. */
 #include <GL/glut.h>
 
 static GLfloat wood_d[] = { 0.5, 0.3, 0.1, 1.0 };
@@ -10,6 +10,7 @@ static GLfloat gold_s[] = { 0.63, 0.56, 0.37, 1.0 };
 static GLfloat blue_d[] = { 0.1, 0.2, 0.8, 1.0 };
 static GLfloat pink_d[] = { 0.9, 0.4, 0.6, 1.0 };
 static GLfloat none[] = { 0.0, 0.0, 0.0, 1.0 };
+static GLfloat floor_d[] = { 0.35, 0.35, 0.4, 1.0 };
 
 /* a box from (x0,y0,z0) to (x1,y1,z1) */
 void drawBox(float x0, float y0, float z0, float x1, float y1, float z1)
@@ -28,6 +29,12 @@ void display(void)
 {
     int i, j;
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, floor_d);      /* a big floor, past the window's edges */
+    glBegin(GL_QUADS);
+    glNormal3f(0, 1, 0);
+    glVertex3f(-10, 0, -10); glVertex3f(-10, 0, 10); glVertex3f(10, 0, 10); glVertex3f(10, 0, -10);
+    glEnd();
 
     glMaterialfv(GL_FRONT, GL_DIFFUSE, wood_d);
     glMaterialfv(GL_FRONT, GL_AMBIENT, wood_a);

@@ -196,9 +196,19 @@ def _materials(ctx: Context, c: Criterion) -> Verdict:
     return Verdict(c.name, True, (N_("each object has its material or color ({n} objects)"), {"n": len(look)}), None)
 
 
+def graded_objects(ctx: Context, kinds) -> list[int]:
+    """The objects ``kinds`` names: "table" is the table's parts, a kind the object of that kind on the
+    table (as the other criteria take it); no kinds: every object."""
+    if not kinds:
+        return list(range(len(ctx.scene.objects)))
+    out = sorted(ctx.table.parts) if "table" in kinds and ctx.table is not None else []
+    out += [ctx.on_table(k) for k in kinds if k != "table"]
+    return [i for i in dict.fromkeys(out) if i is not None]
+
+
 def _in_view(ctx: Context, c: Criterion) -> Verdict:
     cut = []
-    for i in range(len(ctx.scene.objects)):
+    for i in graded_objects(ctx, c.param("shapes")):
         share, sides = placement.cut_sides(ctx.scene, i, c.param("margin"))
         if share > 0.0:
             cut.append((i, share, sides))
@@ -210,7 +220,8 @@ def _in_view(ctx: Context, c: Criterion) -> Verdict:
         return Verdict(c.name, False, (N_("the camera cuts {objects}; {share} of {first} is outside the window ({sides})"), f),
                        (N_("move the camera back (gluLookAt's eye) or widen gluPerspective's fovy until every object "
                            "is whole in the window"), f), ctx.line(i))
-    return Verdict(c.name, True, (N_("every object is whole in the first frame"), {}), None)
+    n = len(graded_objects(ctx, c.param("shapes")))
+    return Verdict(c.name, True, (N_("each of the {n} objects graded is whole in the first frame"), {"n": n}), None)
 
 
 def _visible(ctx: Context, c: Criterion) -> Verdict:

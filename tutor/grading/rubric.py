@@ -40,7 +40,7 @@ PARAMETERS: dict[str, dict[str, Any]] = {
     "fits-table": {"shapes": [], "min": 0.05, "max": 0.6, "together": 1.0},
     "lighting": {"min_lights": 1},
     "materials": {"shapes": []},
-    "in-view": {"margin": 0.0},
+    "in-view": {"shapes": [], "margin": 0.0},
     "visible": {"shapes": [], "min_share": 0.5},
     "exposure": {"min_mean": 0.15, "max_mean": 0.85, "max_clipped": 0.2},
 }
