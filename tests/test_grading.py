@@ -209,6 +209,20 @@ def test_the_shipped_hw5_answer_passes_its_rubric():
     assert rc == 0 and out.splitlines()[0].endswith("score 1.0000 (pass 1.00): pass"), out
 
 
+def test_import_warnings_go_to_stderr_and_beside_a_fail_in_the_csv(tmp_path):
+    _gl_or_skip()
+    text = (STUDENTS / "hw5_no_teapot.c").read_text()
+    program = tmp_path / "textured.c"
+    program.write_text(text.replace("    glEnable(GL_DEPTH_TEST);\n", "    glEnable(GL_DEPTH_TEST);\n    glEnable(GL_TEXTURE_2D);\n", 1))
+    line = _source_line(program, "GL_TEXTURE_2D")
+    rc, _, err = _check("hw5", [program], tmp_path / "g.csv")
+    warning = f"{program}:{line}: warning: glEnable(GL_TEXTURE_2D): the tutor does not model textures; ignored"
+    assert rc == 1 and warning in err.splitlines()
+    with open(tmp_path / "g.csv", encoding="utf-8-sig", newline="") as f:
+        (row,) = csv.DictReader(f)
+    assert row["problems"].split(" | ")[-1] == warning
+
+
 def test_all_passing_is_rc_0():
     _gl_or_skip()
     rc, out, _ = _check("hw5", [STUDENTS / "hw5_complete.c"])

@@ -12,6 +12,7 @@ others are still graded.  What it prints is in the current language, each line's
 from __future__ import annotations
 
 import csv
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -48,9 +49,10 @@ def expand(args: list[str]) -> list[str]:
     return out
 
 
-def read(path: str):
+def read(path: str, warnings: list | None = None):
     """(the scene, its source lines or None): a C program through import-c, anything else as a saved scene;
-    :class:`SceneError` (its source ``FILE:LINE``) for a program that does not import."""
+    :class:`SceneError` (its source ``FILE:LINE``) for a program that does not import.  import-c's warnings
+    (``FILE:LINE: warning: ...``: what the tutor does not model) go to ``warnings`` if given."""
     if Path(path).suffix.lower() not in C_SUFFIXES:
         return commands.read_student_scene(path), None
     try:
@@ -60,7 +62,18 @@ def read(path: str):
         raise SceneError(where, [Problem("", e.what)]) from None
     except Exception as e:  # noqa: BLE001 - one program never stops the others: its row says what happened
         raise SceneError(path, [Problem("", f"import-c failed ({type(e).__name__}: {e})")]) from None
+    if warnings is not None:
+        warnings += done.warnings
     return done.scene, done.lines
+
+
+def _read_warning(path: str):
+    """A scene for commands.check, import-c's warnings printed to stderr."""
+    said: list[str] = []
+    scene = read(path, said)[0]
+    for w in said:
+        print(w, file=sys.stderr)
+    return scene
 
 
 def check(name: str, args: list[str], problem=lambda line: line, csv_path: str | None = None) -> int:
@@ -69,7 +82,7 @@ def check(name: str, args: list[str], problem=lambda line: line, csv_path: str |
     rows: list[Graded] = []
     found = rubric_path(name)
     if found is None:
-        rc = commands.check(name, files, problem, read=lambda p: read(p)[0], rows=rows)
+        rc = commands.check(name, files, problem, read=_read_warning, rows=rows)
     else:
         try:
             rubric = load_rubric(found)
@@ -88,8 +101,9 @@ def grade_rubric(rubric: Rubric, files: list[str], problem, rows: list[Graded]) 
     painter = Painter()
     failed = 0
     for path in files:
+        warned: list[str] = []
         try:
-            scene, lines = read(path)
+            scene, lines = read(path, warned)
         except SceneError as e:
             failed += 1
             said = tuple(problem(f"{e.source}: {p}") for p in e.problems)
@@ -97,7 +111,11 @@ def grade_rubric(rubric: Rubric, files: list[str], problem, rows: list[Graded]) 
                 print(line, file=sys.stderr)
             rows.append(Graded(path, rubric.name, 0.0, False, said))
             continue
+        for w in warned:
+            print(w, file=sys.stderr)
         row = grade_scene(rubric, painter, path, scene, lines)
+        if not row.ok and warned:  # what the tutor did not model may be why: the teacher reads it beside the fails
+            row = dataclasses.replace(row, problems=row.problems + tuple(warned))
         failed += not row.ok
         rows.append(row)
     return 1 if failed else 0
@@ -141,7 +159,8 @@ def grade_scene(rubric: Rubric, painter, path: str, scene, lines) -> Graded:
 
 def write_csv(path: str, rows: list[Graded]) -> None:
     """One row per program: file, exercise, score, result (pass | fail: ASCII for scripts), problems (each
-    ``CRITERION: FILE:LINE: what``, joined by `` | ``).  UTF-8 with a byte-order mark, which spreadsheets
+    ``CRITERION: FILE:LINE: what``, then for a failed program import-c's ``FILE:LINE: warning: ...`` lines,
+    joined by `` | ``).  UTF-8 with a byte-order mark, which spreadsheets
     take as UTF-8 (Chinese text and names stay readable)."""
     with open(path, "w", encoding="utf-8-sig", newline="") as f:
         w = csv.writer(f)
