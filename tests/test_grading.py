@@ -264,6 +264,13 @@ def test_the_rubric_is_data_a_teacher_changes(tmp_path):
     assert rc == 1 and _criteria(out, "hw5_complete.c")["two-lights"]["what"] == "1 lights enabled, fewer than 2"
 
 
+def test_an_unknown_name_lists_the_rubrics_and_the_exercises():
+    rc, out, err = _check("hw6", [STUDENTS / "hw5_complete.c"])
+    assert rc == 1 and out == ""
+    assert err.startswith("hw6: no such exercise (exercises: ") and "hw5-lights" in err
+    assert err.splitlines()[-1] == "hw6: no such rubric either (rubrics: hw5)"
+
+
 def test_a_wrong_rubric_names_the_file_the_field_and_what_is_allowed(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('[rubric]\npass = 2.0\n[[criteria]]\nname = "x"\nkind = "glow"\n[[criteria]]\nname = "y"\n'

@@ -24,7 +24,8 @@ from ..lessons.scoring import Painter
 from ..scene import SceneError
 from ..scene.io import Problem
 from . import criteria
-from .rubric import Rubric, load_rubric, rubric_path
+from ..lessons.exercises import exercise_path
+from .rubric import Rubric, load_rubric, rubric_names, rubric_path
 
 C_SUFFIXES = (".c", ".cpp", ".cc", ".cxx")
 FOLDER_SUFFIXES = (".c", ".cpp")
@@ -32,6 +33,7 @@ CSV_COLUMNS = ("file", "exercise", "score", "result", "problems")
 NO_PROGRAMS = N_("{folder}: no .c or .cpp files in this folder")
 CANNOT_GRADE = N_("the grader cannot measure this ({error})")
 CSV_WRITTEN = N_("{csv}: {n} rows")
+NO_SUCH = N_("{name}: no such rubric either (rubrics: {rubrics})")
 
 
 def expand(args: list[str]) -> list[str]:
@@ -83,6 +85,9 @@ def check(name: str, args: list[str], problem=lambda line: line, csv_path: str |
     found = rubric_path(name)
     if found is None:
         rc = commands.check(name, files, problem, read=_read_warning, rows=rows)
+        if not exercise_path(name).is_file():  # the exercise loader said "no such exercise": nor a rubric
+            print(_(NO_SUCH).format(name=name, rubrics=", ".join(rubric_names())), file=sys.stderr)
+            return 1
     else:
         try:
             rubric = load_rubric(found)
