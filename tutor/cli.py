@@ -381,9 +381,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_lang_option(c)
     c.set_defaults(func=_cmd_lesson)
 
-    c = sub.add_parser("exercise", help="list the exercises; check NAME SCENE...: grade saved scenes (exit 1 on a fail)")
+    c = sub.add_parser("exercise", help="list the exercises; check NAME FILE...: grade saved scenes, C programs or "
+                                        "folders of them against an exercise or a rubric (hw5) (exit 1 on a fail)")
     c.add_argument("what", choices=["list", "check", "measure"])
-    c.add_argument("args", nargs="*", metavar="NAME SCENE")
+    c.add_argument("args", nargs="*", metavar="NAME FILE")
     c.add_argument("--per-field", type=int_arg(1, 100), default=2, help="measure: perturbations of each editable value (1..100)")
     c.add_argument("--seed", type=int_arg(0, 2**32 - 1), default=16, help="measure: the random seed (0..4294967295)")
     c.add_argument("--csv", metavar="FILE", default=None,
