@@ -160,6 +160,8 @@ SCENE_CASES = {  # the shipped hw5 answer with one thing changed: (from, to), wh
                    "too bright: the objects' mean luma is 0.93, above 0.85"),
     "lighting-off": ((("lighting = true", "lighting = false"),), {"lighting", "materials", "exposure"},
                      "GL_LIGHTING is not enabled"),
+    "teapot-too-big": ((("size = 0.35", "size = 0.8"), ("translate = [-0.52, 1.325625, 0.42]", "translate = [-0.52, 1.68, 0.42]")),
+                       {"sizes"}, "the teapot is 1.21 of the table's depth wide, larger than 0.75"),
     "sphere-hidden": ((("radius = 0.25", "radius = 0.1"), ("translate = [0.45, 1.3, 0.13]", "translate = [0.39, 1.15, -0.96]")),
                       {"visible"}, "only 0% of the sphere is seen, less than 50%: other objects hide the rest"),
 }

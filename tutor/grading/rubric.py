@@ -37,7 +37,7 @@ PARAMETERS: dict[str, dict[str, Any]] = {
     "table": {"top": ["box"], "legs": ["box", "cylinder"], "min_legs": 3, "flat": 0.5, "tall": 1.5, "tolerance": 0.03},
     "present": {"shapes": []},
     "on-table": {"shapes": [], "tolerance": 0.02},
-    "fits-table": {"shapes": [], "min": 0.05, "max": 0.6, "together": 1.0},
+    "fits-table": {"shapes": [], "min": 0.05, "max": 0.75, "together": 1.0},
     "lighting": {"min_lights": 1},
     "materials": {"shapes": []},
     "in-view": {"shapes": [], "margin": 0.0},
