@@ -33,10 +33,22 @@ class Verdict:
     line: int = 0                     # the program's line that says it (0: none)
 
     def text(self, tr=lambda s: s) -> str:
-        return tr(self.what[0]).format(**self.what[1])
+        return tr(self.what[0]).format(**_named(self.what[1], tr))
 
     def hint(self, tr=lambda s: s) -> str:
-        return "" if self.todo is None else tr(self.todo[0]).format(**self.todo[1])
+        return "" if self.todo is None else tr(self.todo[0]).format(**_named(self.todo[1], tr))
+
+
+#: The kind names of the shipped rubric, translated where a message names them (a rubric's own kinds stay as written).
+KIND_WORDS = {"teapot": N_("teapot"), "sphere": N_("sphere"), "cube": N_("cube"), "box": N_("box"),
+              "cylinder": N_("cylinder")}
+
+
+def _named(fields: dict, tr) -> dict:
+    if "kind" not in fields:
+        return fields
+    kinds = [tr(KIND_WORDS[k]) if k in KIND_WORDS else k for k in fields["kind"].split(", ")]
+    return {**fields, "kind": ", ".join(kinds)}
 
 
 class Context:
