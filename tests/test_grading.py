@@ -68,6 +68,7 @@ def folder_graded(tmp_path_factory):
     (d / "hw5_z_loops.c").write_text("#include <GL/glut.h>\nvoid display(void) { glutSolidTeapot(1.0); }\n"
                                      "int main(int argc, char **argv)\n{\n    glutInit(&argc, argv);\n    for (;;) { }\n"
                                      "    glutDisplayFunc(display);\n    glutMainLoop();\n    return 0;\n}\n")
+    shutil.copy(STUDENTS / "hw5_complete.c", d / "hw5_complete_as.cpp")  # a .cpp that is C is read as C
     (d / "notes.txt").write_text("not a program")
     rc, out, err = _check("hw5", [d], d / "grades.csv")
     return d, rc, out, err
@@ -135,11 +136,12 @@ def test_the_csv_has_one_row_per_program_in_sorted_order(folder_graded):
     d, _, _, _ = folder_graded
     with open(d / "grades.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.DictReader(f))
-    assert [Path(r["file"]).name for r in rows] == sorted(p.name for p in d.glob("*.c"))
+    assert [Path(r["file"]).name for r in rows] == sorted(p.name for p in [*d.glob("*.c"), *d.glob("*.cpp")])
     assert set(rows[0]) == {"file", "exercise", "score", "result", "problems"}
     by = {Path(r["file"]).name: r for r in rows}
     assert by["hw5_complete.c"]["result"] == "pass" and by["hw5_complete.c"]["score"] == "1.0000"
     assert by["hw5_complete.c"]["problems"] == ""
+    assert by["hw5_complete_as.cpp"]["result"] == "pass"
     sphere = _source_line(STUDENTS / "hw5_floating_sphere.c", "glutSolidSphere")
     assert by["hw5_floating_sphere.c"]["problems"].startswith(f"sphere-on-table: {d / 'hw5_floating_sphere.c'}:{sphere}: ")
     assert by["hw5_syntax_error.c"]["result"] == "fail" and "syntax error" in by["hw5_syntax_error.c"]["problems"]
