@@ -227,6 +227,23 @@ def test_import_warnings_go_to_stderr_and_beside_a_fail_in_the_csv(tmp_path):
     assert row["problems"].split(" | ")[-1] == warning
 
 
+def test_import_c_keeps_each_object_s_and_light_s_source_line():
+    from tutor.cimport import import_c
+
+    program = STUDENTS / "hw5_complete.c"
+    done = import_c(program)
+    at = lambda text: _source_line(program, text)  # noqa: E731
+    assert [o.shape for o in done.scene.objects] == ["cube"] * 5 + ["teapot", "sphere", "cube"]
+    lines = done.lines
+    cube_calls = [i for i, t in enumerate(program.read_text().splitlines(), 1) if "glutSolidCube(1.0)" in t]
+    assert [lines.object(i) for i in range(5)] == [cube_calls[0]] + [cube_calls[1]] * 4  # the legs' loop: one line
+    assert lines.object(5) == at("glutSolidTeapot") and lines.object(6) == at("glutSolidSphere")
+    assert lines.object(7) == at("glutSolidCube(0.4)") and lines.object(8) == 0
+    assert lines.light(0, "diffuse") == at("GL_LIGHT0, GL_DIFFUSE") and lines.light(0, "enabled") == at("glEnable(GL_LIGHT0)")
+    assert lines.light(0, "position") == at("GL_LIGHT0, GL_POSITION") and lines.light(0) == lines.light(0, "position")
+    assert lines.state["lighting"] == at("glEnable(GL_LIGHTING)") and lines.light(1) == 0
+
+
 def test_all_passing_is_rc_0():
     _gl_or_skip()
     rc, out, _ = _check("hw5", [STUDENTS / "hw5_complete.c"])
