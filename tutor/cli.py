@@ -218,6 +218,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from .bench import import_c
 
         return import_c.main(args.rest)
+    if args.what == "grade":
+        from .bench import grade
+
+        return grade.main(args.rest)
     if args.what == "fuzz":
         try:
             from .bench import fuzz
@@ -310,7 +314,9 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
     if len(args.args) < 2:
         print("tutor exercise check: " + _("give the exercise's NAME and at least one SCENE file"), file=sys.stderr)
         return 1
-    return commands.check(args.args[0], args.args[1:], _problem)
+    from .grading import programs
+
+    return programs.check(args.args[0], args.args[1:], _problem, args.csv)
 
 
 def _add_window_options(c: argparse.ArgumentParser) -> None:
@@ -352,9 +358,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=_cmd_render)
 
     c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits, "
-                                     "highlight, fuzz, import)")
+                                     "highlight, fuzz, import, grade)")
     c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "highlight", "fuzz",
-                                    "import"])
+                                    "import", "grade"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
 
@@ -379,11 +385,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_lang_option(c)
     c.set_defaults(func=_cmd_lesson)
 
-    c = sub.add_parser("exercise", help="list the exercises; check NAME SCENE...: grade saved scenes (exit 1 on a fail)")
+    c = sub.add_parser("exercise", help="list the exercises; check NAME FILE...: grade saved scenes, C programs or "
+                                        "folders of them against an exercise or a rubric (hw5) (exit 1 on a fail)")
     c.add_argument("what", choices=["list", "check", "measure"])
-    c.add_argument("args", nargs="*", metavar="NAME SCENE")
+    c.add_argument("args", nargs="*", metavar="NAME FILE")
     c.add_argument("--per-field", type=int_arg(1, 100), default=2, help="measure: perturbations of each editable value (1..100)")
     c.add_argument("--seed", type=int_arg(0, 2**32 - 1), default=16, help="measure: the random seed (0..4294967295)")
+    c.add_argument("--csv", metavar="FILE", default=None,
+                   help="check: also write one row per program (file, exercise, score, result, problems) to FILE")
     _add_lang_option(c)
     c.set_defaults(func=_cmd_exercise)
     return p
@@ -432,10 +441,25 @@ def _console_safe(streams=None) -> None:
                 pass
 
 
+def _csv_last(argv: list[str]) -> list[str]:
+    """``exercise check``'s ``--csv FILE`` moved to the end wherever it is given, for the reason of
+    :func:`_lang_first` (``exercise check --csv grades.csv hw5 FOLDER``)."""
+    if not argv or argv[0] != "exercise":
+        return argv
+    for i in range(1, len(argv)):
+        if argv[i] == "--":
+            break
+        if argv[i] == "--csv" and i + 1 < len(argv):
+            return [*argv[:i], *argv[i + 2:], *argv[i:i + 2]]
+        if argv[i].startswith("--csv="):
+            return [*argv[:i], *argv[i + 1:], argv[i]]
+    return argv
+
+
 def main(argv: list[str] | None = None) -> int:
     _console_safe()
     parser = build_parser()
-    args = parser.parse_args(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv)))))
+    args = parser.parse_args(_csv_last(_lang_first(_join_option_values(_window_argv(list(sys.argv[1:] if argv is None else argv))))))
     if args.command is None:
         parser.print_help()
         return 0
