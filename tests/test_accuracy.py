@@ -88,19 +88,19 @@ def test_ground_truth_honors_culling_clip_planes_and_two_sided_lighting(off):
     assert (rim != ct.covered).sum() <= 0.3 * ct.covered.sum()
 
 
-def test_teapot_has_no_exact_surface():
-    with pytest.raises(GroundTruthError, match="teapot"):
-        ground_truth(scene_of(Object(shape="teapot")))
+def test_teapot_is_traced():  # its exact patches: tests/test_truth.py
+    truth = ground_truth(scene_of(Object(shape="teapot")))
+    assert truth.covered.sum() > 2000
 
 
 def test_cannot_trace_names_the_first_object_it_cannot_draw_and_what_it_can():
     from tutor.scene import load_scene
 
     assert cannot_trace(scene_of(*SHAPES.values())) is None
-    why = cannot_trace(load_scene("hw5"))  # a table of cubes, a sphere, then the teapot
-    assert why.startswith('objects[5] has shape = "teapot", which the ray-cast ground truth cannot draw (it knows: ')
-    assert "sphere" in why and "triangles" in why and "obj," not in why
-    assert cannot_trace(load_scene("lightposition")).startswith('objects[0] has shape = "obj", ')
+    assert cannot_trace(load_scene("hw5")) is None  # a table of cubes, a sphere, then the teapot
+    why = cannot_trace(load_scene("lightposition"))
+    assert why.startswith('objects[0] has shape = "obj", which the ray-cast ground truth cannot draw (it knows: ')
+    assert "sphere" in why and "triangles" in why and "teapot" in why and "obj," not in why
     with pytest.raises(GroundTruthError) as e:
         ground_truth(load_scene("lightposition"), (8, 8))
     assert str(e.value) == cannot_trace(load_scene("lightposition"))
@@ -316,10 +316,10 @@ def run_cli(tmp_path, *argv: str) -> subprocess.CompletedProcess:
 def test_cli_says_in_one_line_each_scene_it_cannot_measure(tmp_path):
     from tutor.scene import load_scene
 
-    r = run_cli(tmp_path, "lightposition", "teapots")  # GLIBC_TUNABLES re-run included: its child prints
+    r = run_cli(tmp_path, "lightposition", "lightposition")  # GLIBC_TUNABLES re-run included: its child prints
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert r.stderr.splitlines() == [f"tutor bench accuracy: {name}: {cannot_trace(load_scene(name))}"
-                                     for name in ("lightposition", "teapots")]
+                                     for name in ("lightposition", "lightposition")]
     assert r.stdout == "" and not (tmp_path / "a.csv").exists()  # nothing measured, nothing written
 
 

@@ -399,14 +399,14 @@ def test_accuracy_sweep_says_why_it_cannot_measure():
     st = AccuracyState()
     AccuracySweep(load_scene("smooth"), st, None, size=(80, 60), levels=(4,), frames=1)
     assert not st.running and "no sphere" in st.error and not st.rows
-    # a teapot: the ray-cast ground truth cannot draw it; the sweep says so (the CLI's sentence) and stops
+    # an OBJ model: the ray-cast ground truth cannot draw it; the sweep says so (the CLI's sentence) and stops
     from tutor.accuracy.groundtruth import cannot_trace
 
     st = AccuracyState()
-    scene = load_scene("spotlight")
+    scene = load_scene("lightposition")
     sweep = AccuracySweep(scene, st, None, size=(80, 60), levels=(4,), frames=1)
     assert not st.running and not sweep.step() and not st.rows
-    assert st.error == f"cannot measure this scene: {cannot_trace(scene)}" and '"teapot"' in st.error
+    assert st.error == f"cannot measure this scene: {cannot_trace(scene)}" and '"obj"' in st.error
 
 
 @pytest.mark.parametrize("bad", ["lights[0]..", "lights[0].", ".lights", "lights..diffuse", "lights[0]diffuse",

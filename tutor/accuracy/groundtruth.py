@@ -7,7 +7,9 @@ near plane to the far plane), then into each object's coordinates through
 the inverse modelview.  The ray meets the *exact* surface the GLUT call
 approximates -- the sphere, the cube, the cone and its base, the cylinder
 and its caps, the torus (a quartic, solved per pixel through the eigenvalues
-of its companion matrix and polished by Newton steps) -- or, for a
+of its companion matrix and polished by Newton steps), the teapot (its
+bicubic Bezier patches: a fine tessellation's hit refined by Newton's method
+on the patch, :mod:`tutor.accuracy.teapot_truth`) -- or, for a
 ``triangles`` object and the platonic solids, their own flat triangles.  At
 the hit the analytic normal (what GLUT's vertex normals sample) goes into
 :func:`tutor.lighting.shade` with the object-space point: that *is* the
@@ -20,8 +22,8 @@ without it the objects in draw order, the last one on top, each object's own
 nearest hit), face culling (the window-space winding, including mirrors in
 the modelview and in the projection, and ``front_face``), user clip planes,
 near and far clipping, the clear color, GL's float -> 8-bit rounding.  What
-is not: the teapot and OBJ models (no exact surface here: :func:`cannot_trace`
-says so, and :func:`ground_truth` raises it as :class:`GroundTruthError`),
+is not: OBJ models (:func:`cannot_trace` says so, and :func:`ground_truth`
+raises it as :class:`GroundTruthError`),
 ``triangles`` objects with more than ``MAX_TRIANGLES`` triangles, and the
 order of triangles inside one object without a depth test.
 
@@ -44,7 +46,8 @@ MAX_TRIANGLES = 4096
 BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
-TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES
+MESH_SHAPES = ("teapot",)  # cast against a fine mesh, then exact: see teapot_truth.py
+TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES + MESH_SHAPES
 
 
 class GroundTruthError(ValueError):
@@ -334,6 +337,8 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
         cands = _cone(o_obj, d_obj, float(a["base"]), float(a["height"]))
     elif shape == "torus":
         cands = _torus(o_obj, d_obj, float(a["inner_radius"]), float(a["outer_radius"]))
+    elif shape in MESH_SHAPES:
+        return _mesh_candidates(scene, index, o_obj, d_obj)
     else:  # FLAT_SHAPES
         if shape == "triangles":
             mesh = mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
@@ -358,6 +363,16 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
             out.append((t, n, np.broadcast_to(cross, n.shape), c))
         return out
     return [(t, n, n, None) for t, n in cands]
+
+
+def _mesh_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.ndarray):
+    """The candidates of a shape in :data:`MESH_SHAPES`, as depth layers (a generator)."""
+    from . import teapot_truth
+
+    obj = scene.objects[index]
+    mv = np.ascontiguousarray(transforms.modelview(scene, obj), dtype=np.float64)
+    perspective = scene.camera.perspective is not None
+    return teapot_truth.candidates(float(obj.arg_dict["size"]), mv, perspective, o_obj, d_obj)
 
 
 def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray):
