@@ -93,17 +93,21 @@ def test_teapot_is_traced():  # its exact patches: tests/test_truth.py
     assert truth.covered.sum() > 2000
 
 
-def test_cannot_trace_names_the_first_object_it_cannot_draw_and_what_it_can():
+def test_cannot_trace_names_the_first_object_it_cannot_draw_and_what_it_can(monkeypatch):
+    from tutor.accuracy import groundtruth
     from tutor.scene import load_scene
 
     assert cannot_trace(scene_of(*SHAPES.values())) is None
-    assert cannot_trace(load_scene("hw5")) is None  # a table of cubes, a sphere, then the teapot
+    for name in ("hw5", "lightposition", "teapots"):  # every shape has a truth now (tests/test_truth.py)
+        assert cannot_trace(load_scene(name)) is None
+    # a shape it would not know (none is left): the first such object, named, and what it knows
+    monkeypatch.setattr(groundtruth, "TRACED_SHAPES", tuple(s for s in groundtruth.TRACED_SHAPES if s != "obj"))
     why = cannot_trace(load_scene("lightposition"))
     assert why.startswith('objects[0] has shape = "obj", which the ray-cast ground truth cannot draw (it knows: ')
     assert "sphere" in why and "triangles" in why and "teapot" in why and "obj," not in why
     with pytest.raises(GroundTruthError) as e:
         ground_truth(load_scene("lightposition"), (8, 8))
-    assert str(e.value) == cannot_trace(load_scene("lightposition"))
+    assert str(e.value) == why
 
 
 def test_errors_count_pixels_covered_in_either_image():
@@ -313,20 +317,30 @@ def run_cli(tmp_path, *argv: str) -> subprocess.CompletedProcess:
                           cwd=ROOT, capture_output=True, text=True, timeout=120, env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
-def test_cli_says_in_one_line_each_scene_it_cannot_measure(tmp_path):
-    from tutor.scene import load_scene
+def big_triangles_scene(tmp_path) -> Path:
+    """A scene file with one triangle list of 4,097 triangles, one over what the ray-cast truth draws."""
+    k = 4097
+    xs = np.linspace(-1.0, 1.0, k + 1)
+    verts = ", ".join(f"[{x0:.6f}, -0.5, 0.0], [{x1:.6f}, -0.5, 0.0], [{x0:.6f}, 0.5, 0.0]"
+                      for x0, x1 in zip(xs[:-1], xs[1:]))
+    path = tmp_path / "big.toml"
+    path.write_text(f'format = 1\nsize = [64, 48]\n[[objects]]\nshape = "triangles"\nvertices = [{verts}]\n')
+    return path
 
-    r = run_cli(tmp_path, "lightposition", "lightposition")  # GLIBC_TUNABLES re-run included: its child prints
+
+def test_cli_says_in_one_line_each_scene_it_cannot_measure(tmp_path):
+    big = str(big_triangles_scene(tmp_path))
+    r = run_cli(tmp_path, big, big)  # GLIBC_TUNABLES re-run included: its child prints
     assert r.returncode == 1 and "Traceback" not in r.stderr
-    assert r.stderr.splitlines() == [f"tutor bench accuracy: {name}: {cannot_trace(load_scene(name))}"
-                                     for name in ("lightposition", "lightposition")]
-    assert r.stdout == "" and not (tmp_path / "a.csv").exists()  # nothing measured, nothing written
+    assert r.stderr.splitlines() == [f"tutor bench accuracy: {big}: objects[0] has 4097 triangles; the ray-cast "
+                                     f"ground truth draws at most 4096"] * 2, r.stderr
 
 
 def test_cli_measures_the_other_scenes_and_exits_1_if_one_was_skipped(tmp_path, off):
-    r = run_cli(tmp_path, "--no-tunables", "lightposition", "light")
+    big = str(big_triangles_scene(tmp_path))
+    r = run_cli(tmp_path, "--no-tunables", big, "light")
     assert r.returncode == 1 and "Traceback" not in r.stderr
-    assert r.stderr.splitlines()[0].startswith('tutor bench accuracy: lightposition: objects[0] has shape = "obj", ')
+    assert r.stderr.splitlines()[0].startswith(f"tutor bench accuracy: {big}: objects[0] has 4097 triangles")
     rows = list(csv.DictReader(open(tmp_path / "a.csv")))
     assert len(rows) == 3 and {r["scene"] for r in rows} == {"light"}  # light: 3 shadings at level 4
     r = run_cli(tmp_path, "--no-tunables", "light")

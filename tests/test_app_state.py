@@ -392,16 +392,19 @@ def test_accuracy_sweep_steps_one_row_at_a_time():
     assert cur["ms"] > 0 and cur["mean"] >= 0 and st.fraction == 1.0
 
 
-def test_accuracy_sweep_says_why_it_cannot_measure():
+def test_accuracy_sweep_says_why_it_cannot_measure(monkeypatch):
     from tutor.app.measure import AccuracySweep
     from tutor.app.state import AccuracyState
 
     st = AccuracyState()
     AccuracySweep(load_scene("smooth"), st, None, size=(80, 60), levels=(4,), frames=1)
     assert not st.running and "no sphere" in st.error and not st.rows
-    # an OBJ model: the ray-cast ground truth cannot draw it; the sweep says so (the CLI's sentence) and stops
+    # a shape the ray-cast ground truth would not know (none is left; the obj model, taken out): the sweep
+    # says so (the CLI's sentence) and stops
+    from tutor.accuracy import groundtruth
     from tutor.accuracy.groundtruth import cannot_trace
 
+    monkeypatch.setattr(groundtruth, "TRACED_SHAPES", tuple(s for s in groundtruth.TRACED_SHAPES if s != "obj"))
     st = AccuracyState()
     scene = load_scene("lightposition")
     sweep = AccuracySweep(scene, st, None, size=(80, 60), levels=(4,), frames=1)

@@ -121,3 +121,92 @@ def test_two_sided_teapot_lights_its_inside_with_the_back_material():
     greenish = (two.image[..., 1].astype(int) > two.image[..., 0].astype(int) + 40) & two.covered
     assert greenish.sum() > 300
     assert not ((one.image[..., 1].astype(int) > one.image[..., 0].astype(int) + 40) & one.covered).any()
+
+
+# --- OBJ models -----------------------------------------------------------------------------------------
+
+TWO_GROUPS_OBJ = """mtllib two.mtl
+v -1 -1 0
+v 1 -1 0
+v 1 1 0
+v -1 1 0
+v 0 0 0.6
+g left
+usemtl red
+f 1 5 4
+f 1 2 5
+g right
+usemtl blue
+f 2 3 5
+f 3 4 5
+"""
+TWO_GROUPS_MTL = """newmtl red
+Kd 0.9 0.1 0.1
+Ka 0 0 0
+newmtl blue
+Kd 0.1 0.1 0.9
+Ka 0 0 0
+"""
+
+
+def obj_scene(tmp_path, materials="mtl", normals="facet", size=(80, 80), **state) -> Scene:
+    (tmp_path / "two.obj").write_text(TWO_GROUPS_OBJ)
+    (tmp_path / "two.mtl").write_text(TWO_GROUPS_MTL)
+    pyramid = Object(shape="obj", args=(("path", str(tmp_path / "two.obj")), ("normals", normals),
+                                        ("smoothing_angle", 90.0), ("unitize", True), ("materials", materials)),
+                     material=Material(diffuse=(0.1, 0.9, 0.1, 1.0), ambient=(0, 0, 0, 1)))
+    return Scene(size=size, clear_color=(0.0, 0.0, 0.0, 1.0),
+                 camera=Camera(look_at=LookAt((0.0, 0.0, 4.0), (0, 0, 0), (0, 1, 0)), perspective=Perspective(40, 1, 20)),
+                 state=State(**{"lighting": True, "depth_test": True, "shading": "per-pixel", **state}),
+                 lights=(Light(id=0, position=(0, 0, 1, 0)),), objects=(pyramid,))
+
+
+def test_obj_truth_lights_each_group_with_its_material(tmp_path):
+    """A pyramid of four faces seen from its apex: the two faces of group "left" red, of "right" blue (the
+    .mtl's Kd); with materials = "object", all green (the object's own)."""
+    truth = ground_truth(obj_scene(tmp_path))
+    img = truth.image.astype(int)
+    inner = truth.covered & ~truth.edge
+    red = inner & (img[..., 0] > 3 * img[..., 2] + 20)
+    blue = inner & (img[..., 2] > 3 * img[..., 0] + 20)
+    assert red.sum() > 500 and blue.sum() > 500 and (red | blue).sum() == inner.sum()
+    assert red[:, :30].sum() > red[:, 50:].sum()  # face 1-5-4 is on the left
+    own = ground_truth(obj_scene(tmp_path, materials="object"))
+    g = own.image.astype(int)
+    assert np.all(g[own.covered & ~own.edge][:, 1] > g[own.covered & ~own.edge][:, 0] + 20)
+
+
+def test_obj_truth_of_a_mesh_too_deep_for_a_band_is_refused_naming_the_limit(tmp_path, monkeypatch):
+    from tutor.accuracy import meshcast
+    from tutor.accuracy.groundtruth import GroundTruthError
+
+    monkeypatch.setattr(meshcast, "MAX_BAND_PAIRS", 100)
+    with pytest.raises(GroundTruthError, match=r"ray-triangle tests for one band of \d+ rays; the ground truth "
+                                               r"tests at most 100"):
+        ground_truth(obj_scene(tmp_path))
+
+
+def test_obj_truth_is_the_shipped_model_s_triangles(tmp_path):
+    """lightposition's soccer ball (7,680 triangles, smooth normals): every covered pixel's truth is on one of
+    the model's triangles, and the cast finds every pixel the brute-force test of all triangles finds."""
+    from tutor.accuracy import meshcast
+    from tutor.geometry import object_model
+
+    scene = dc.replace(load_scene("lightposition"), size=(16, 16))
+    truth = ground_truth(scene)
+    assert truth.covered.sum() > 150
+    from tutor.accuracy.groundtruth import eye_rays
+    from tutor.lighting import transforms
+
+    o, d = eye_rays(scene, 16, 16)
+    mv = transforms.modelview(scene, scene.objects[0])
+    inv = np.linalg.inv(mv)
+    o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
+    mesh = object_model(scene.objects[0]).mesh
+    prepared = meshcast.prepare(mesh.positions, mesh.indices, mv, True)
+    # brute force: every triangle against every ray, one grid cell holding all rays
+    everything = dc.replace(prepared, whole=np.ones(len(prepared.whole), dtype=bool))
+    ray_a, t_a, _, _, _ = meshcast.hits(prepared, o_obj, d_obj, meshcast.plane_points(o, True)[0])
+    ray_b, t_b, _, _, _ = meshcast.hits(everything, o_obj, d_obj, meshcast.plane_points(o, True)[0])
+    assert np.array_equal(ray_a, ray_b) and np.array_equal(t_a, t_b)
+    assert set(np.unique(ray_a)) == set(np.flatnonzero(truth.covered.ravel()))

@@ -46,7 +46,7 @@ MAX_TRIANGLES = 4096
 BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
-MESH_SHAPES = ("teapot",)  # cast against a fine mesh, then exact: see teapot_truth.py
+MESH_SHAPES = ("teapot", "obj")  # cast against a fine mesh, then exact (teapot_truth.py); the model's mesh (obj_truth.py)
 TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES + MESH_SHAPES
 
 
@@ -367,16 +367,20 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
 
 def _mesh_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.ndarray):
     """The candidates of a shape in :data:`MESH_SHAPES`, as depth layers (a generator)."""
-    from . import teapot_truth
+    from . import obj_truth, teapot_truth
 
     obj = scene.objects[index]
     mv = np.ascontiguousarray(transforms.modelview(scene, obj), dtype=np.float64)
     perspective = scene.camera.perspective is not None
+    if obj.shape == "obj":
+        return obj_truth.candidates(obj, mv, perspective, o_obj, d_obj)
     return teapot_truth.candidates(float(obj.arg_dict["size"]), mv, perspective, o_obj, d_obj)
 
 
 def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray):
-    """The object's visible hit per ray: (t, point_obj, normal_obj, front_facing, color or None)."""
+    """The object's visible hit per ray: (t, point_obj, normal_obj, front_facing, color or None, part or
+    None); ``part``: an OBJ model's material group hit (-1: the object's own material), from candidates
+    that name it as a fifth value."""
     obj = scene.objects[index]
     mv = transforms.modelview(scene, obj)
     if abs(np.linalg.det(mv[:3, :3])) < 1e-300:
@@ -395,8 +399,8 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
     best_t = np.full(n, np.inf)
     best_n = np.zeros((n, 3))
     best_front = np.ones(n, dtype=bool)
-    best_col = None
-    for t, normal, winding, color in _object_candidates(scene, index, o_obj, d_obj):
+    best_col = best_part = None
+    for t, normal, winding, color, *part in _object_candidates(scene, index, o_obj, d_obj):
         valid = np.isfinite(t) & (t >= 0.0) & (t <= 1.0) & (t < best_t)
         if not valid.any():
             continue
@@ -418,9 +422,11 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
             if best_col is None:
                 best_col = np.zeros((n, 4))
             best_col = np.where(valid[:, None], color, best_col)
+        if part:
+            best_part = np.where(valid, part[0], -1 if best_part is None else best_part)
     hit = np.isfinite(best_t)
     p_obj = o_obj + np.where(hit, best_t, 0.0)[:, None] * d_obj
-    return best_t, p_obj, best_n, best_front, best_col
+    return best_t, p_obj, best_n, best_front, best_col, best_part
 
 
 EDGE_STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))  # each pixel against its right, lower and two diagonal neighbours
@@ -513,13 +519,18 @@ def _cast_band(scene: Scene, o_eye, d_eye, band: slice, best_t, object_id, color
     """Cast the rays ``band`` of every object; the nearest hit's t, index and color into the arrays."""
     o, d = o_eye[band], d_eye[band]
     for index in range(len(scene.objects)):
-        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o, d)
+        t, p_obj, n_obj, front, col, part = _nearest_hit(scene, index, o, d)
         win = np.isfinite(t) & ((t < best_t[band]) if scene.state.depth_test else True)
         if not win.any():
             continue
         rows = np.nonzero(win)[0]
         colors = None if col is None else col[rows]
-        s = shade(scene, index, p_obj[rows], n_obj[rows], colors=colors)
+        if part is None:
+            s = shade(scene, index, p_obj[rows], n_obj[rows], colors=colors)
+        else:  # an OBJ model's .mtl groups, each lit with its material
+            from .obj_truth import shade_parts
+
+            s = shade_parts(scene, index, p_obj[rows], n_obj[rows], part[rows], colors)
         f = front[rows]
         prim = np.where(f[:, None], s.front, s.back)
         sec = np.where(f[:, None], s.front_secondary, s.back_secondary)

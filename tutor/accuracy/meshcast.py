@@ -38,8 +38,7 @@ RAYS_PER_CELL = 2
 BLOCK = 256  # consecutive triangles whose boxes are joined, to pass over a band's far triangles quickly
 
 
-class MeshCastError(ValueError):
-    """A mesh too deep for one band's budget of ray-triangle tests (the message names it)."""
+from .groundtruth import GroundTruthError as MeshCastError  # noqa: E402  (a mesh too deep for one band's budget)
 
 
 def cross3(a, b):
