@@ -210,3 +210,176 @@ def test_obj_truth_is_the_shipped_model_s_triangles(tmp_path):
     ray_b, t_b, _, _, _ = meshcast.hits(everything, o_obj, d_obj, meshcast.plane_points(o, True)[0])
     assert np.array_equal(ray_a, ray_b) and np.array_equal(t_a, t_b)
     assert set(np.unique(ray_a)) == set(np.flatnonzero(truth.covered.ravel()))
+
+
+# --- per-pixel shading against the drawn meshes' truth ---------------------------------------------------
+# The drawn truth (tutor/accuracy/drawn_truth.py) casts the very triangles the renderer draws and evaluates
+# the equation per pixel in numpy, so a per-pixel render must equal it but for rasterization at triangle
+# seams.  Measured (160 px on the long side, every preset): no interior pixel off by more than 1/255, but
+# one of 18,487 in lightposition (a ray through a seam of the model, 114/255); at this file's 96 px, none.
+# The bar: at most 0.05% of the interior pixels off by more than 1/255.
+
+PER_PIXEL_SHARE = 0.0005
+
+
+@pytest.fixture(scope="module")
+def gl():
+    from tutor.render.headless import NoGLError, Offscreen
+
+    try:
+        Offscreen(8, 8).release()
+    except NoGLError as e:
+        pytest.skip(f"headless GL: {e}")
+    return Offscreen
+
+
+def small(scene: Scene, longest: int = 96) -> tuple[int, int]:
+    w, h = scene.size
+    k = longest / max(w, h)
+    return max(8, round(w * k)), max(8, round(h * k))
+
+
+def per_pixel_against_drawn_truth(Offscreen, scene: Scene, size=None) -> dict:
+    from tutor.accuracy.drawn_truth import drawn_truth
+    from tutor.accuracy.tessellation import coverage, with_shading
+
+    scene = with_shading(scene, "per-pixel")
+    size = size or small(scene)
+    truth = drawn_truth(scene, size)
+    off = Offscreen(*size)
+    try:
+        image = off.render(scene)
+        ids = coverage(off, scene)
+    finally:
+        off.release()
+    diff = np.abs(image.astype(np.int16) - truth.image.astype(np.int16)).max(axis=2)
+    inner = ~truth.edge & ~creases(truth.image) & (truth.covered | (ids >= 0))
+    d = diff[inner]
+    return {"pixels": int(inner.sum()), "over1": float((d > 1).mean()) if d.size else 0.0,
+            "max": int(d.max(initial=0)), "creases": int((creases(truth.image) & ~truth.edge).sum())}
+
+
+def creases(ref: np.ndarray, jump: int = 24) -> np.ndarray:
+    """Pixels of the reference picture (alone) beside a jump of more than ``jump``/255 to a neighbour: an
+    object's crease (a cube's edge, a .mtl group's border) within 1 px, where GL's snapping of vertices
+    to 1/256 px can put a pixel's center on the other face."""
+    img = ref.astype(np.int16)
+    out = np.zeros(img.shape[:2], dtype=bool)
+    h, w = out.shape
+    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        a = img[dy:, max(dx, 0): w + min(dx, 0)]
+        b = img[: h - dy, max(-dx, 0): w - max(dx, 0)]
+        j = np.abs(a - b).max(axis=2) > jump
+        out[dy:, max(dx, 0): w + min(dx, 0)] |= j
+        out[: h - dy, max(-dx, 0): w - max(dx, 0)] |= j
+    return out
+
+
+@pytest.mark.parametrize("name", __import__("tutor.scene.presets", fromlist=["x"]).scene_names())
+def test_per_pixel_render_of_every_preset_is_the_equation_on_its_triangles(gl, name):
+    r = per_pixel_against_drawn_truth(gl, load_scene(name))
+    assert r["over1"] <= PER_PIXEL_SHARE, r
+
+
+def unnormalized_scene(**state) -> Scene:
+    """A flat strip of 4 quads whose corner normals turn from -60 to 60 degrees about y (a cylinder's, 30
+    degrees apart) and are 0.5 to 1.3 long, under a uniform scale of 1.5 (which shortens them by 1 / 1.5
+    more); a local light close by, specular 30: a wrong normal length or direction shows at once."""
+    xs = np.linspace(-1.0, 1.0, 5)
+    angles = np.radians(np.linspace(-60.0, 60.0, 5))
+    lengths = (0.5, 1.3, 0.8, 1.1, 0.6)
+    corner = [np.array([np.sin(a), 0.0, np.cos(a)]) * k for a, k in zip(angles, lengths)]
+    verts, norms = [], []
+    for i in range(4):
+        a, b = xs[i], xs[i + 1]
+        na, nb = corner[i], corner[i + 1]
+        for p, n in (((a, -1, 0), na), ((b, -1, 0), nb), ((b, 1, 0), nb), ((a, -1, 0), na), ((b, 1, 0), nb), ((a, 1, 0), na)):
+            verts.append(tuple(float(x) for x in p))
+            norms.append(tuple(float(x) for x in n))
+    strip = Object(shape="triangles", vertices=tuple(verts), normals=tuple(norms),
+                   material=Material(diffuse=(0.5, 0.4, 0.3, 1.0), specular=(0.3, 0.3, 0.3, 1.0), shininess=30.0,
+                                     ambient=(0.1, 0.1, 0.1, 1.0)),
+                   transform=(Transform("rotate", (-25, 1, 0, 0)), Transform("scale", (1.5, 1.5, 1.5))))
+    return Scene(size=(96, 96), clear_color=(0, 0, 0, 1),
+                 camera=Camera(look_at=LookAt((0.4, 0.6, 4.2), (0, 0, 0), (0, 1, 0)), perspective=Perspective(45, 1, 20)),
+                 state=State(**{"lighting": True, "depth_test": True, **state}),
+                 lights=(Light(id=0, position=(0.5, 0.6, 2.0, 1.0), diffuse=(0.8, 0.8, 0.8, 1.0)),), objects=(strip,))
+
+
+def back_faces_scene(two_side=True) -> Scene:
+    """An open cylinder seen from above at an angle: its inside shows back faces, a green back material."""
+    tube = Object(shape="cylinder", args=(("radius", 0.7), ("height", 1.4), ("slices", 24), ("stacks", 2)),
+                  material=GOLD, back_material=Material(diffuse=(0.1, 0.7, 0.3, 1.0), specular=(0.5, 0.5, 0.5, 1.0),
+                                                        shininess=20.0),
+                  transform=(Transform("rotate", (-70, 1, 0, 0)), Transform("translate", (0, 0, -0.7))))
+    scene = teapot_scene((96, 96))
+    return dc.replace(scene, objects=(tube,), state=dc.replace(scene.state, clip_planes=((0, -1, 0, 0.5),)),
+                      light_model=dc.replace(scene.light_model, two_side=two_side))
+
+
+EXTRA_SCENES = {
+    "unnormalized": lambda: unnormalized_scene(),
+    "unnormalized-normalize": lambda: unnormalized_scene(normalize=True),
+    "unnormalized-rescale": lambda: unnormalized_scene(rescale_normal=True),
+    "back-faces-two-sided": lambda: back_faces_scene(True),
+    "back-faces-one-sided": lambda: back_faces_scene(False),
+}
+
+
+@pytest.mark.parametrize("name", list(EXTRA_SCENES))
+def test_per_pixel_render_of_two_sided_and_unnormalized_scenes_is_the_equation_on_its_triangles(gl, name):
+    r = per_pixel_against_drawn_truth(gl, EXTRA_SCENES[name]())
+    assert r["pixels"] > 1000 and r["over1"] <= PER_PIXEL_SHARE, r
+
+
+def mutated_sources(monkeypatch, old: str, new: str) -> None:
+    """The renderer's fragment shader with ``old`` replaced by ``new`` (in memory; the file is untouched)."""
+    from tutor.shaders import variants
+
+    real = variants.sources.__wrapped__
+
+    def sources(key):
+        vs, fs = real(key)
+        assert old in fs
+        return vs, fs.replace(old, new)
+
+    monkeypatch.setattr(variants, "sources", sources)
+
+
+@pytest.mark.parametrize("old, new, names", [
+    # (a) the interpolated normal used as it comes (shorter than unit inside each triangle)
+    ("vec3 n = dot(v_n_eye, v_n_eye) > 0.0 ? normalize(v_n_eye) * v_n_len : v_n_eye;", "vec3 n = v_n_eye;",
+     ("light", "unnormalized", "unnormalized-normalize")),
+    # (b) the back face lit with the front's normal
+    ("shade_face(1, -n, v_p_eye", "shade_face(1, n, v_p_eye", ("two-side", "back-faces-two-sided")),
+])
+def test_the_comparison_catches_a_broken_fragment_shader(gl, monkeypatch, old, new, names):
+    mutated_sources(monkeypatch, old, new)
+    for name in names:
+        scene = EXTRA_SCENES[name]() if name in EXTRA_SCENES else load_scene(name)
+        r = per_pixel_against_drawn_truth(gl, scene)
+        assert r["over1"] > 20 * PER_PIXEL_SHARE, (name, r)
+
+
+# --- tutor render --truth --------------------------------------------------------------------------------
+
+
+def test_render_truth_writes_the_ground_truth(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from PIL import Image
+
+    root = Path(__file__).resolve().parent.parent
+    out = tmp_path / "truth.png"
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    r = subprocess.run([sys.executable, "-m", "tutor", "render", "hw5", "--truth", "--size", "60x50", "-o", str(out)],
+                       cwd=root, capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"{out}: 60 x 50, the ray-cast ground truth of hw5")
+    assert np.array_equal(np.asarray(Image.open(out).convert("RGB")), ground_truth(load_scene("hw5"), (60, 50)).image)
+    r = subprocess.run([sys.executable, "-m", "tutor", "render", "hw5", "--truth", "--view", "world", "-o", str(out)],
+                       cwd=root, capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 1 and r.stderr == "tutor render: --truth draws the screen view only (the camera's), not --view world\n"

@@ -170,7 +170,12 @@ def _cmd_render(args: argparse.Namespace) -> int:
     try:
         from .render.headless import png_bytes, render_scene
 
-        image = render_scene(scene, size=args.size, view=args.view)
+        if args.truth:
+            from .accuracy.render_truth import truth_image
+
+            image = truth_image(scene, args.size, args.view)
+        else:
+            image = render_scene(scene, size=args.size, view=args.view)
     except RenderError as e:
         print(f"tutor render: {e}", file=sys.stderr)
         return 1
@@ -178,6 +183,8 @@ def _cmd_render(args: argparse.Namespace) -> int:
         return 1
     h, w = image.shape[:2]
     about = f"{w} x {h}, {args.view} view of {_shown(scene.title or args.scene)}"
+    if args.truth:
+        about = f"{w} x {h}, the ray-cast ground truth of {_shown(scene.title or args.scene)}"
     if args.output == "-":
         print(f"tutor render: {about}", file=sys.stderr)
     else:
@@ -345,6 +352,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("-o", "--output", required=True, metavar="OUT.png", help="the PNG file, or - for stdout")
     c.add_argument("--size", type=parse_size, default=None, metavar="WxH", help="default: the scene's size")
     c.add_argument("--view", choices=["screen", "world"], default="screen")
+    c.add_argument("--truth", action="store_true",
+                   help="draw the ground truth instead: the lighting equation per pixel on the exact surfaces (no GL)")
     c.set_defaults(func=_cmd_render)
 
     c = sub.add_parser("bench", help="benchmarks that print figures (speed, window, lighting, geometry, accuracy, limits, "

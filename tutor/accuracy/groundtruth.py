@@ -41,6 +41,7 @@ from ..i18n import _
 from ..lighting import shade, transforms
 from ..scene import Scene
 from ..steps import finish
+from . import drawn_truth
 
 MAX_TRIANGLES = 4096
 BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
@@ -327,6 +328,8 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
     obj = scene.objects[index]
     a = obj.arg_dict
     shape = obj.shape
+    if drawn_truth.DRAWN.get():  # the meshes as drawn, not the exact surfaces: drawn_truth.py
+        return drawn_truth.candidates(scene, index, o_obj, d_obj)
     if shape == "sphere":
         cands = _sphere(o_obj, d_obj, float(a["radius"]))
     elif shape == "cube":
@@ -373,7 +376,7 @@ def _mesh_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.ndar
     mv = np.ascontiguousarray(transforms.modelview(scene, obj), dtype=np.float64)
     perspective = scene.camera.perspective is not None
     if obj.shape == "obj":
-        return obj_truth.candidates(obj, mv, perspective, o_obj, d_obj)
+        return obj_truth.candidates(obj, mv, perspective, o_obj, d_obj, scene)
     return teapot_truth.candidates(float(obj.arg_dict["size"]), mv, perspective, o_obj, d_obj)
 
 

@@ -35,6 +35,7 @@ import numpy as np
 CHUNK_PAIRS = 1 << 20  # ray-triangle tests per vectorized step (about 100 MB of temporaries)
 MAX_BAND_PAIRS = 64 << 20  # tests of one band of rays: a mesh whose layers need more is refused
 RAYS_PER_CELL = 2
+SEAM = 1e-9  # triangles are widened by this share of their size in the hit test: no crack between neighbours
 BLOCK = 256  # consecutive triangles whose boxes are joined, to pass over a band's far triangles quickly
 
 
@@ -230,7 +231,8 @@ def _chunk(mesh, o, d, order, per_cell, cell_start, ny, tris, c0, c1):
     qvec = cross3(tvec, e1)
     bv = dot3(dd, qvec) * inv
     t = dot3(qvec, e2) * inv
-    hit = ok & (bu >= 0.0) & (bv >= 0.0) & (bu + bv <= 1.0) & (t >= 0.0) & (t <= 1.0)
+    # SEAM: a ray along the edge two triangles share must not slip between them through rounding
+    hit = ok & (bu >= -SEAM) & (bv >= -SEAM) & (bu + bv <= 1.0 + SEAM) & (t >= 0.0) & (t <= 1.0)
     return ray[hit], t[hit], mesh.index[tri[hit]], bu[hit], bv[hit]
 
 

@@ -64,18 +64,37 @@ def triangle_parts(obj: Object, model) -> np.ndarray:
     return parts
 
 
-def blend_normals(n0, n1, n2, w0, w1, w2) -> np.ndarray:
-    """The normal at barycentric (w0, w1, w2) of a triangle with corner normals n0, n1, n2: the direction
-    of their blend, with the blend of their lengths (unit normals give a unit normal everywhere; a
-    file's too-long or too-short ones stay so between them, for GL_NORMALIZE or RESCALE to act on)."""
-    blend = w0[:, None] * n0 + w1[:, None] * n1 + w2[:, None] * n2
-    length = (w0 * np.sqrt(meshcast.dot3(n0, n0)) + w1 * np.sqrt(meshcast.dot3(n1, n1))
-              + w2 * np.sqrt(meshcast.dot3(n2, n2)))
+def blend_normals(scene: Scene, obj: Object, n0, n1, n2, w0, w1, w2) -> np.ndarray:
+    """The object-space normal at barycentric (w0, w1, w2) of a triangle with corner normals n0, n1, n2,
+    per pixel: in eye space (each corner's normal as GL transforms it: the inverse transpose, then
+    GL_NORMALIZE or RESCALE_NORMAL), the direction of the corners' blend with the blend of their lengths
+    (unit normals give a unit normal everywhere; too-long or too-short ones stay so between them), taken
+    back to object space so that :func:`tutor.lighting.shade`'s transform gives exactly that."""
+    from ..lighting import transforms
+    from ..lighting.equation import eye_space
+
+    m = transforms.modelview(scene, obj)
+    zero = np.zeros_like(n0)
+    e0, e1, e2 = (eye_space(scene, obj, zero, n)[1] for n in (n0, n1, n2))
+    blend = w0[:, None] * e0 + w1[:, None] * e1 + w2[:, None] * e2
+    length = (w0 * np.sqrt(meshcast.dot3(e0, e0)) + w1 * np.sqrt(meshcast.dot3(e1, e1))
+              + w2 * np.sqrt(meshcast.dot3(e2, e2)))
     size = np.sqrt(meshcast.dot3(blend, blend))
-    return np.where(size[:, None] > 0.0, blend * (length / np.where(size > 0.0, size, 1.0))[:, None], blend)
+    target = np.where(size[:, None] > 0.0, blend * (length / np.where(size > 0.0, size, 1.0))[:, None], blend)
+    if scene.state.rescale_normal and not scene.state.normalize:
+        from ..lighting.equation import normal_inverse
+
+        row = normal_inverse(m)[2]
+        factor = float(np.sqrt(row @ row))
+        target = target * (factor if factor > 0.0 else 1.0)
+    m3 = m[:3, :3]  # shade's n_eye = n_obj M3^-1, so n_obj = n_eye M3
+    out = np.empty_like(target)
+    for c in range(3):
+        out[:, c] = target[:, 0] * m3[0, c] + target[:, 1] * m3[1, c] + target[:, 2] * m3[2, c]
+    return out
 
 
-def candidates(obj: Object, modelview: np.ndarray, perspective: bool, o_obj, d_obj):
+def candidates(obj: Object, modelview: np.ndarray, perspective: bool, o_obj, d_obj, scene: Scene):
     """The model's hits of the rays ``o_obj + t d_obj`` as depth layers, nearest first: each (t, normal,
     winding normal, color or None, part) with t inf where a ray has no hit at that depth -- the
     candidates :mod:`tutor.accuracy.groundtruth` takes for an object, ``part`` as
@@ -83,7 +102,11 @@ def candidates(obj: Object, modelview: np.ndarray, perspective: bool, o_obj, d_o
     from ..geometry import object_model
 
     model = object_model(obj)
-    mesh = model.mesh
+    return mesh_candidates(scene, obj, model.mesh, triangle_parts(obj, model), modelview, perspective, o_obj, d_obj)
+
+
+def mesh_candidates(scene: Scene, obj: Object, mesh, parts, modelview: np.ndarray, perspective: bool, o_obj, d_obj):
+    """:func:`candidates` of any mesh (``parts``: per triangle, or None)."""
     prepared = _prepared(mesh, modelview, perspective)
     points, _ = meshcast.plane_points(meshcast.apply(modelview, o_obj), perspective)
     ray, t, tri, bu, bv = meshcast.hits(prepared, o_obj, d_obj, points)
@@ -93,24 +116,28 @@ def candidates(obj: Object, modelview: np.ndarray, perspective: bool, o_obj, d_o
     nor = np.asarray(mesh.normals, dtype=np.float64)
     pos = np.asarray(mesh.positions, dtype=np.float64)
     w0 = 1.0 - bu - bv
-    normal = blend_normals(nor[idx[:, 0]], nor[idx[:, 1]], nor[idx[:, 2]], w0, bu, bv)
+    normal = blend_normals(scene, obj, nor[idx[:, 0]], nor[idx[:, 1]], nor[idx[:, 2]], w0, bu, bv)
     winding = meshcast.cross3(pos[idx[:, 1]] - pos[idx[:, 0]], pos[idx[:, 2]] - pos[idx[:, 0]])
     color = None
     if mesh.colors is not None:
         col = np.asarray(mesh.colors, dtype=np.float64)
         color = w0[:, None] * col[idx[:, 0]] + bu[:, None] * col[idx[:, 1]] + bv[:, None] * col[idx[:, 2]]
-    part = triangle_parts(obj, model)[tri]
+    part = None if parts is None else parts[tri]
     n = len(o_obj)
     for sel, rays in meshcast.layers(n, ray, t):
         t_out = np.full(n, np.inf)
         n_out = np.zeros((n, 3))
         w_out = np.zeros((n, 3))
-        p_out = np.full(n, -1, dtype=np.int64)
-        t_out[rays], n_out[rays], w_out[rays], p_out[rays] = t[sel], normal[sel], winding[sel], part[sel]
+        t_out[rays], n_out[rays], w_out[rays] = t[sel], normal[sel], winding[sel]
         c_out = None
         if color is not None:
             c_out = np.zeros((n, 4))
             c_out[rays] = color[sel]
+        if part is None:
+            yield t_out, n_out, w_out, c_out
+            continue
+        p_out = np.full(n, -1, dtype=np.int64)
+        p_out[rays] = part[sel]
         yield t_out, n_out, w_out, c_out, p_out
 
 
