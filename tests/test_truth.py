@@ -123,6 +123,76 @@ def test_two_sided_teapot_lights_its_inside_with_the_back_material():
     assert not ((one.image[..., 1].astype(int) > one.image[..., 0].astype(int) + 40) & one.covered).any()
 
 
+# --- the teapot's truth against Mesa and freeglut ---------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def mesa_teapots(tmp_path_factory):
+    """tests/truth_capture.py under a private Xvfb: a teapot scene drawn by freeglut (glutSolidTeapot) and by
+    Mesa's evaluators at grids 8 to 64 a patch, Gouraud shaded by Mesa; with the scene and its truth."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import codegen_harness as ch
+    from tutor.scene import dumps_scene
+
+    missing = ch.missing_tools()
+    if missing:
+        if os.environ.get("CI"):
+            pytest.fail(f"the Mesa/freeglut oracle must run in CI; missing: {missing}")
+        pytest.skip(f"missing {missing}")
+    scene = teapot_scene((200, 150), shading="smooth")
+    tmp = tmp_path_factory.mktemp("truth")
+    (tmp / "teapot.toml").write_text(dumps_scene(scene))
+    here = Path(__file__).resolve().parent
+    with ch.Xvfb() as display:
+        env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
+        env["DISPLAY"] = display
+        env["PYTHONPATH"] = os.pathsep.join([str(here.parent), env.get("PYTHONPATH", "")])
+        run = subprocess.run([sys.executable, str(here / "truth_capture.py"), str(tmp / "teapot.toml"),
+                              str(tmp / "out.npz"), "8", "16", "32", "64"],
+                             env=env, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, f"truth capture failed:\n{run.stdout}\n{run.stderr}"
+    with np.load(tmp / "out.npz") as data:
+        images = {k: data[k] for k in data.files}
+    return scene, ground_truth(scene), images
+
+
+def against_truth(truth, image) -> dict:
+    inner = truth.covered & ~truth.edge
+    d = np.abs(image.astype(np.int16) - truth.image.astype(np.int16)).max(axis=2)[inner]
+    return {"mean": float(d.mean()), "over2": float((d > 2).mean()), "max": int(d.max())}
+
+
+def test_teapot_truth_is_what_mesa_s_evaluators_converge_to(mesa_teapots):
+    """Mesa's own evaluation of the 32 patches (glEvalMesh2 with GL_AUTO_NORMAL: its points and normals),
+    Gouraud shaded by Mesa, at grids 8, 16, 32, 64 a patch: the error against the truth falls about
+    fourfold a doubling (Gouraud's O(h^2)) toward zero.  Measured at 200 x 150 (inside the outline): mean
+    2.85, 0.98, 0.34, 0.11 / 255; share off by > 2/255: 32%, 6.3%, 0.91%, 0.16%."""
+    scene, truth, images = mesa_teapots
+    rows = [against_truth(truth, images[f"eval{n}"]) for n in (8, 16, 32, 64)]
+    means = [r["mean"] for r in rows]
+    assert all(b * 2.2 <= a for a, b in zip(means, means[1:])), rows
+    assert rows[-1]["mean"] <= 0.2 and rows[-1]["over2"] <= 0.005, rows
+    assert rows[0]["over2"] > 0.1  # a coarse grid is visibly off: the comparison can fail
+
+
+def test_glut_s_teapot_is_as_far_from_the_truth_as_its_8_x_8_grid(mesa_teapots):
+    """freeglut's glutSolidTeapot, lit by Mesa, is an 8 x 8 grid a patch: about as far from the truth as Mesa's
+    8 x 8 evaluation (measured: mean 3.44 against 2.85 / 255), and far farther than the 32 x 32 one."""
+    scene, truth, images = mesa_teapots
+    glut = against_truth(truth, images["glut"])
+    eval8 = against_truth(truth, images["eval8"])
+    eval32 = against_truth(truth, images["eval32"])
+    assert 0.6 * eval8["mean"] <= glut["mean"] <= 1.6 * eval8["mean"], (glut, eval8)
+    assert glut["mean"] > 4 * eval32["mean"], (glut, eval32)
+    # and the outline: freeglut's covers the truth's pixels but for the seam between its polygons
+    covered = (images["glut"] != images["glut"][0, 0]).any(axis=2)
+    assert (covered != truth.covered)[~truth.edge].mean() < 0.002
+
+
 # --- OBJ models -----------------------------------------------------------------------------------------
 
 TWO_GROUPS_OBJ = """mtllib two.mtl
