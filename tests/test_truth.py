@@ -453,3 +453,35 @@ def test_render_truth_writes_the_ground_truth(tmp_path):
     r = subprocess.run([sys.executable, "-m", "tutor", "render", "hw5", "--truth", "--view", "world", "-o", str(out)],
                        cwd=root, capture_output=True, text=True, timeout=120, env=env)
     assert r.returncode == 1 and r.stderr == "tutor render: --truth draws the screen view only (the camera's), not --view world\n"
+
+
+# --- tutor bench accuracy over the presets the truth could not draw before --------------------------------
+
+
+def test_bench_accuracy_charts_hw5_and_the_obj_model(gl, tmp_path, capsys):
+    import csv
+
+    from PIL import Image
+
+    from tutor.bench import accuracy
+
+    rc = accuracy.run(["hw5", "lightposition"], (4, 8), 1, (48, 36), tmp_path / "a.csv",
+                      tmp_path / "a.png", False, False)
+    out, err = capsys.readouterr()
+    assert rc == 0 and "tutor bench accuracy:" not in err, err
+    rows = list(csv.DictReader(open(tmp_path / "a.csv")))
+    per_scene = {name: [r for r in rows if r["scene"] == name] for name in ("hw5", "lightposition")}
+    assert len(per_scene["hw5"]) == 6  # its sphere: 3 shadings at each of 2 levels
+    assert len(per_scene["lightposition"]) == 3  # an OBJ model: nothing a level changes
+    assert all(int(r["pixels"]) > 0 for r in rows)
+    assert Image.open(tmp_path / "a.png").size[1] > 2 * 400  # a row of panels per scene
+
+
+def test_bench_accuracy_all_presets_names_every_preset(monkeypatch):
+    from tutor.bench import accuracy
+    from tutor.scene import presets
+
+    seen = {}
+    monkeypatch.setattr(accuracy, "run", lambda names, *a, **k: seen.setdefault("names", names) and 0)
+    accuracy.main(["--no-tunables", "--all-presets"])
+    assert seen["names"] == presets.scene_names() and "hw5" in seen["names"] and "teapots" in seen["names"]

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-CHUNK_PAIRS = 1 << 20  # ray-triangle tests per vectorized step (about 100 MB of temporaries)
+CHUNK_PAIRS = 1 << 18  # ray-triangle tests per vectorized step (about 60 MB of temporaries at most)
 MAX_BAND_PAIRS = 64 << 20  # tests of one band of rays: a mesh whose layers need more is refused
 RAYS_PER_CELL = 2
 SEAM = 1e-9  # triangles are widened by this share of their size in the hit test: no crack between neighbours

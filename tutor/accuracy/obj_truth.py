@@ -33,22 +33,29 @@ from ..scene import Object, Scene
 from . import meshcast
 
 _PREPARED: OrderedDict = OrderedDict()  # (id(mesh), modelview, perspective) -> (mesh, PreparedMesh)
-_KEEP = 8
+_SOLID: OrderedDict = OrderedDict()  # id(mesh) -> (mesh, solid_triangles)
+_KEEP = 4
+
+
+def _remember(cache: OrderedDict, key, make):
+    hit = cache.get(key)
+    if hit is not None:
+        cache.move_to_end(key)
+        return hit[1]
+    value = make()
+    cache[key] = value
+    while len(cache) > _KEEP:
+        cache.popitem(last=False)
+    return value[1]
 
 
 def _prepared(mesh, modelview: np.ndarray, perspective: bool) -> meshcast.PreparedMesh:
-    """The mesh cast-ready under ``modelview`` (the last few kept: the bands of one picture share it; the
-    entry holds the mesh, so its id cannot be reused while it is kept)."""
-    key = (id(mesh), modelview.tobytes(), perspective)
-    hit = _PREPARED.get(key)
-    if hit is not None:
-        _PREPARED.move_to_end(key)
-        return hit[1]
-    prepared = meshcast.prepare(mesh.positions, mesh.indices, modelview, perspective)
-    _PREPARED[key] = (mesh, prepared)
-    while len(_PREPARED) > _KEEP:
-        _PREPARED.popitem(last=False)
-    return prepared
+    """The mesh cast-ready under ``modelview`` (the last few kept: the bands of one picture share it; an
+    entry holds the mesh, so its id cannot be reused while it is kept; the object-space corners are
+    shared by every view of one mesh)."""
+    solid = _remember(_SOLID, id(mesh), lambda: (mesh, meshcast.solid_triangles(mesh.positions, mesh.indices)))
+    return _remember(_PREPARED, (id(mesh), modelview.tobytes(), perspective),
+                     lambda: (mesh, meshcast.prepare(mesh.positions, mesh.indices, modelview, perspective, solid)))
 
 
 def triangle_parts(obj: Object, model) -> np.ndarray:

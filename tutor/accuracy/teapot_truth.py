@@ -248,6 +248,7 @@ def convergence(scene, size=None, grids=CONVERGENCE_GRIDS) -> list[dict]:
     for g in grids:
         with seed_grid(g):
             truth = ground_truth(scene, size)
+        _prepared.cache_clear()  # a fine grid's views are big (65: 8.6 MB a teapot): keep none of them
         if prev is not None:
             diff = np.abs(truth.image.astype(np.int16) - prev.image.astype(np.int16)).max(axis=2)
             covered = truth.covered | prev.covered

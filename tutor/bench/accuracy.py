@@ -1,7 +1,8 @@
 """Benchmark: what flat, smooth (Gouraud) and per-pixel shading cost and what they get wrong (prints figures).
 
-    tutor bench accuracy [SCENE ...] [--levels 4,8,...,256] [--frames N] [--size WxH]
+    tutor bench accuracy [SCENE ...] [--all-presets] [--levels 4,8,...,256] [--frames N] [--size WxH]
                          [--csv OUT.csv] [--png OUT.png] [--no-auto] [--convergence]
+                         [--truth-convergence]
 
 For each scene (default: ``shiny-sphere``, a built-in 800 x 600 sphere of
 shininess 50 under a directional and a point light) and each tessellation
@@ -33,10 +34,18 @@ auto marked) is a PNG.  The measuring is :mod:`tutor.accuracy.sweep`, which
 the app uses too.  A sweep longer than a couple of seconds shows a progress bar on
 stderr; Ctrl+C stops it, keeping what was measured.
 
-A scene the ground truth cannot draw (a teapot, an OBJ model:
-:func:`tutor.accuracy.groundtruth.cannot_trace`, the check the app's tab makes
-too) is one line on stderr, and so is a scene that fails while it is measured;
-the other scenes go on, and the exit status is 1.
+``--all-presets`` measures every shipped preset (presets/scenes: hw5, the
+teapots and the OBJ model included; every shape has a ground truth).  A scene
+with no curved GLUT solid (only teapots, OBJ models, cubes...) has nothing a
+level changes, so it is measured at the first level only.
+``--truth-convergence`` prints, for a scene with a teapot, how much its truth
+changes as the seed grid of its patches doubles
+(:func:`tutor.accuracy.teapot_truth.convergence`).
+
+A scene the ground truth cannot draw (:func:`tutor.accuracy.groundtruth.cannot_trace`,
+the check the app's tab makes too; a triangle list over its limit) is one line on
+stderr, and so is a scene that fails while it is measured; the other scenes go on,
+and the exit status is 1.
 """
 
 from __future__ import annotations
@@ -152,9 +161,32 @@ def convergence(scene, size, levels=(16, 32, 64, 128, 256, 512), out=None) -> li
     return res
 
 
-def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows: list) -> None:
+def levels_for(scene, levels):
+    """The levels worth sweeping: all, or the first only for a scene with no curved GLUT solid."""
+    from ..accuracy.tessellation import CURVED
+
+    return levels if any(o.shape in CURVED for o in scene.objects) else levels[:1]
+
+
+def truth_convergence(scene, size, out=None) -> list[dict]:
+    """How the truth of a scene with a teapot changes as its seed grid doubles (prints it)."""
+    from ..accuracy.teapot_truth import convergence
+
+    out = out or sys.stdout
+    rows = convergence(scene, size)
+    print("truth convergence: the teapot's seed grid N -> 2N - 1, pixels whose truth changes (inside the outline)",
+          file=out)
+    print(f"{'grid':>9s} {'changed':>8s} {'> 2/255':>8s} {'max':>4s} {'inside':>7s} {'max in':>7s}", file=out)
+    for r in rows:
+        print(f"{r['from']:>3d} -> {r['to']:<3d} {r['changed']:8d} {r['over2']:8d} {r['max']:4d} "
+              f"{r['interior_changed']:7d} {r['interior_max']:7d}", file=out)
+    return rows
+
+
+def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows: list, truth_conv=False) -> None:
     """One scene: its rows (to the CSV and ``rows`` as they are measured), its table and verdicts."""
     print(f"\n{name}: {scene.title}" if scene.title and not scene.title.startswith(name) else f"\n{scene.title or name}")
+    levels = levels_for(scene, levels)
     prog = Progress()
     scene_rows = []
     try:
@@ -168,9 +200,12 @@ def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, row
     report_pareto(scene_rows)
     if conv:
         convergence(scene, size)
+    if truth_conv and any(o.shape == "teapot" for o in scene.objects):
+        truth_convergence(scene, size)
 
 
-def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: Path, auto: bool, conv: bool) -> int:
+def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: Path, auto: bool, conv: bool,
+        truth_conv: bool = False) -> int:
     """Measure each scene (see the module).  A scene the ray-cast ground truth cannot draw
     (:func:`tutor.accuracy.groundtruth.cannot_trace`) or that fails while measured is one line on
     stderr and the others go on.  0; 1 if a scene was skipped or failed; 130 if interrupted."""
@@ -203,7 +238,7 @@ def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: P
     try:
         for name, scene in scenes:
             try:
-                _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows)
+                _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows, truth_conv)
             except Exception as e:  # a triangle list too big to trace, a GL error: this scene stops, the others go on
                 print(f"tutor bench accuracy: {name}: {str(e) or type(e).__name__}", file=sys.stderr)
                 skipped += 1
@@ -271,7 +306,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-auto", action="store_true", help="skip auto")
     ap.add_argument("--convergence", action="store_true", help="also print per-pixel shading's convergence to the truth")
     ap.add_argument("--no-tunables", action="store_true", help="do not re-run with GLIBC_TUNABLES set")
+    ap.add_argument("--all-presets", action="store_true", help="also every shipped preset (hw5, teapots, OBJ models)")
+    ap.add_argument("--truth-convergence", action="store_true",
+                    help="also print how a teapot's truth changes as its seed grid doubles")
     args = ap.parse_args(argv)
+    if args.all_presets:
+        from ..scene import presets
+
+        args.scenes = list(args.scenes) + presets.scene_names()
     if not args.no_tunables and not os.environ.get("GLIBC_TUNABLES"):
         env = {**os.environ, "GLIBC_TUNABLES": TUNABLES}
         cmd = [sys.executable, "-m", "tutor.bench.accuracy", *(argv if argv is not None else sys.argv[1:])]
@@ -284,7 +326,8 @@ def main(argv: list[str] | None = None) -> int:
     from ..render import RenderError
 
     try:
-        return run(args.scenes, args.levels, args.frames, args.size, args.csv, args.png, not args.no_auto, args.convergence)
+        return run(args.scenes, args.levels, args.frames, args.size, args.csv, args.png, not args.no_auto, args.convergence,
+                   args.truth_convergence)
     except (OSError, RenderError) as e:  # the CSV cannot be written, no GL context
         print(f"tutor bench accuracy: {e}", file=sys.stderr)
         return 1
