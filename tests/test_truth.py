@@ -257,7 +257,7 @@ def test_obj_truth_of_a_mesh_too_deep_for_a_band_is_refused_naming_the_limit(tmp
 
 
 def test_obj_truth_is_the_shipped_model_s_triangles(tmp_path):
-    """lightposition's soccer ball (7,680 triangles, smooth normals): every covered pixel's truth is on one of
+    """lightposition's soccer ball (2,880 triangles, smooth normals): every covered pixel's truth is on one of
     the model's triangles, and the cast finds every pixel the brute-force test of all triangles finds."""
     from tutor.accuracy import meshcast
     from tutor.geometry import object_model

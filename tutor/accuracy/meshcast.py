@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 CHUNK_PAIRS = 1 << 18  # ray-triangle tests per vectorized step (about 60 MB of temporaries at most)
-MAX_BAND_PAIRS = 64 << 20  # tests of one band of rays: a mesh whose layers need more is refused
+MAX_BAND_PAIRS = 2 << 20  # tests of one band of rays (a 749,088-triangle sphere filling 250x250 needs 315,392 at most)
 RAYS_PER_CELL = 2
 SEAM = 1e-9  # triangles are widened by this share of their size in the hit test: no crack between neighbours
 BLOCK = 256  # consecutive triangles whose boxes are joined, to pass over a band's far triangles quickly
