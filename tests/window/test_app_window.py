@@ -459,10 +459,18 @@ def test_speed_vs_accuracy_chart_measures_one_setting_a_frame_and_plots(make_app
         out["rows"], out["current"], out["plotted"] = list(acc.rows), acc.current, dict(acc.plotted)
         out["error"], out["status"] = acc.error, app.ui.status
         out["scene"] = app.doc.scene
-        # a scene with a teapot: the ground truth refuses it; the message is shown, the app goes on
-        app.ui.request("open", "spotlight")
-        ctx.yield_(3)
-        _measure(app, ctx)
+        # a shape the ground truth does not know (none is left: the teapot taken out of what it knows, here):
+        # it refuses the scene; the message is shown, the app goes on
+        from tutor.accuracy import groundtruth
+
+        known = groundtruth.TRACED_SHAPES
+        groundtruth.TRACED_SHAPES = tuple(s for s in known if s != "teapot")
+        try:
+            app.ui.request("open", "spotlight")
+            ctx.yield_(3)
+            _measure(app, ctx)
+        finally:
+            groundtruth.TRACED_SHAPES = known
         out["teapot"] = (acc.error, list(acc.rows), dict(acc.plotted), app.sweep)
         # a scene without a curved solid: nothing to tessellate
         app.ui.request("open", "smooth")
