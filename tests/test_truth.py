@@ -112,7 +112,7 @@ def test_two_sided_teapot_lights_its_inside_with_the_back_material():
     """Seen through the gap under the lid from above, the inside is a back face: with two-sided lighting
     and a green back material it turns green, one-sided it is lit as the front (gold)."""
     green = dc.replace(GOLD, diffuse=(0.0, 0.8, 0.0, 1.0), ambient=(0.0, 0.2, 0.0, 1.0), specular=(0, 0, 0, 1))
-    scene = teapot_scene((120, 120))
+    scene = teapot_scene((80, 80))
     no_lid = dc.replace(scene, camera=dc.replace(scene.camera, look_at=LookAt((0.0, 3.0, 0.3), (0, 0, 0), (0, 1, 0))),
                         state=dc.replace(scene.state, clip_planes=((0.0, -1.0, 0.0, 0.55),)))
     obj = dc.replace(no_lid.objects[0], back_material=green)
