@@ -485,3 +485,25 @@ def test_bench_accuracy_all_presets_names_every_preset(monkeypatch):
     monkeypatch.setattr(accuracy, "run", lambda names, *a, **k: seen.setdefault("names", names) and 0)
     accuracy.main(["--no-tunables", "--all-presets"])
     assert seen["names"] == presets.scene_names() and "hw5" in seen["names"] and "teapots" in seen["names"]
+
+
+def test_truths_are_the_same_with_numpy_s_simd_kernels_off():
+    """The teapot's and the OBJ model's truths, float64 colors bit for bit, with numpy's AVX2 / FMA / AVX-512
+    kernels switched off in a second process (another CPU's code path): no number depends on the CPU."""
+    import hashlib
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = ("import hashlib; from tutor.scene import load_scene; from tutor.accuracy.groundtruth import ground_truth; "
+            "print(' '.join(hashlib.sha1(ground_truth(load_scene(n), (64, 64)).color.tobytes()).hexdigest() "
+            "for n in ('hw5', 'lightposition')))")
+    root = Path(__file__).resolve().parent.parent
+    env = {**os.environ, "PYTHONPATH": str(root),
+           "NPY_DISABLE_CPU_FEATURES": "AVX512F AVX512CD AVX512_SKX AVX512_CLX AVX512_CNL AVX512_ICL AVX512_SPR AVX2 FMA3"}
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120, cwd=root)
+    assert r.returncode == 0, r.stderr
+    here = " ".join(hashlib.sha1(ground_truth(load_scene(n), (64, 64)).color.tobytes()).hexdigest()
+                    for n in ("hw5", "lightposition"))
+    assert r.stdout.split() == here.split()
