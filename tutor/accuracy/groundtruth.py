@@ -10,7 +10,9 @@ and its caps, the torus (a quartic, solved per pixel through the eigenvalues
 of its companion matrix and polished by Newton steps), the teapot (its
 bicubic Bezier patches: a fine tessellation's hit refined by Newton's method
 on the patch, :mod:`tutor.accuracy.teapot_truth`) -- or, for a
-``triangles`` object and the platonic solids, their own flat triangles.  At
+``triangles`` object and the platonic solids, their own flat triangles, and
+for an OBJ model its own triangles as the reader prepares them
+(:mod:`tutor.accuracy.obj_truth`).  At
 the hit the analytic normal (what GLUT's vertex normals sample) goes into
 :func:`tutor.lighting.shade` with the object-space point: that *is* the
 equation per pixel on the exact surface, with every state the scene sets
@@ -22,8 +24,9 @@ without it the objects in draw order, the last one on top, each object's own
 nearest hit), face culling (the window-space winding, including mirrors in
 the modelview and in the projection, and ``front_face``), user clip planes,
 near and far clipping, the clear color, GL's float -> 8-bit rounding.  What
-is not: OBJ models (:func:`cannot_trace` says so, and :func:`ground_truth`
-raises it as :class:`GroundTruthError`),
+is not: a shape it would not know (:func:`cannot_trace` says so, and
+:func:`ground_truth` raises it as :class:`GroundTruthError`; every shape the
+scene format has is known),
 ``triangles`` objects with more than ``MAX_TRIANGLES`` triangles, and the
 order of triangles inside one object without a depth test.
 
@@ -52,12 +55,13 @@ TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES + MESH_SHAPES
 
 
 class GroundTruthError(ValueError):
-    """A scene the ray caster cannot trace (the teapot, an OBJ model, a huge triangle list)."""
+    """A scene the ray caster cannot trace (a huge triangle list, a mesh too deep for a band, a shape it
+    would not know)."""
 
 
 def cannot_trace(scene: Scene) -> str | None:
     """Why the ray caster cannot draw ``scene``: its first object of a shape with no surface here
-    (the teapot, an OBJ model), in one sentence; None when every shape is one it knows.
+    (none is left: every shape has a truth now), in one sentence; None when every shape is one it knows.
 
     The one check behind the app's Speed vs accuracy tab (which says so and
     measures nothing) and ``tutor bench accuracy`` (which skips the scene);
