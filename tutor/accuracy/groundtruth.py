@@ -7,8 +7,12 @@ near plane to the far plane), then into each object's coordinates through
 the inverse modelview.  The ray meets the *exact* surface the GLUT call
 approximates -- the sphere, the cube, the cone and its base, the cylinder
 and its caps, the torus (a quartic, solved per pixel through the eigenvalues
-of its companion matrix and polished by Newton steps) -- or, for a
-``triangles`` object and the platonic solids, their own flat triangles.  At
+of its companion matrix and polished by Newton steps), the teapot (its
+bicubic Bezier patches: a fine tessellation's hit refined by Newton's method
+on the patch, :mod:`tutor.accuracy.teapot_truth`) -- or, for a
+``triangles`` object and the platonic solids, their own flat triangles, and
+for an OBJ model its own triangles as the reader prepares them
+(:mod:`tutor.accuracy.obj_truth`).  At
 the hit the analytic normal (what GLUT's vertex normals sample) goes into
 :func:`tutor.lighting.shade` with the object-space point: that *is* the
 equation per pixel on the exact surface, with every state the scene sets
@@ -20,8 +24,9 @@ without it the objects in draw order, the last one on top, each object's own
 nearest hit), face culling (the window-space winding, including mirrors in
 the modelview and in the projection, and ``front_face``), user clip planes,
 near and far clipping, the clear color, GL's float -> 8-bit rounding.  What
-is not: the teapot and OBJ models (no exact surface here: :func:`cannot_trace`
-says so, and :func:`ground_truth` raises it as :class:`GroundTruthError`),
+is not: a shape it would not know (:func:`cannot_trace` says so, and
+:func:`ground_truth` raises it as :class:`GroundTruthError`; every shape the
+scene format has is known),
 ``triangles`` objects with more than ``MAX_TRIANGLES`` triangles, and the
 order of triangles inside one object without a depth test.
 
@@ -40,21 +45,24 @@ from ..lighting import shade, transforms
 from ..scene import Scene
 from ..scene.object_state import has_own_state
 from ..steps import finish
+from . import drawn_truth
 
 MAX_TRIANGLES = 4096
 BAND_RAYS = 4096  # rays cast per step of ground_truth_steps (a few ms to a few tens)
 EXACT_SHAPES = ("sphere", "cube", "cone", "cylinder", "torus")
 FLAT_SHAPES = ("triangles", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "rhombic_dodecahedron")
-TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES
+MESH_SHAPES = ("teapot", "obj")  # cast against a fine mesh, then exact (teapot_truth.py); the model's mesh (obj_truth.py)
+TRACED_SHAPES = EXACT_SHAPES + FLAT_SHAPES + MESH_SHAPES
 
 
 class GroundTruthError(ValueError):
-    """A scene the ray caster cannot trace (the teapot, an OBJ model, a huge triangle list)."""
+    """A scene the ray caster cannot trace (a huge triangle list, a mesh too deep for a band, a shape it
+    would not know)."""
 
 
 def cannot_trace(scene: Scene) -> str | None:
     """Why the ray caster cannot draw ``scene``: its first object of a shape with no surface here
-    (the teapot, an OBJ model), in one sentence; None when every shape is one it knows.
+    (none is left: every shape has a truth now), in one sentence; None when every shape is one it knows.
 
     The one check behind the app's Speed vs accuracy tab (which says so and
     measures nothing) and ``tutor bench accuracy`` (which skips the scene);
@@ -328,6 +336,8 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
     obj = scene.objects[index]
     a = obj.arg_dict
     shape = obj.shape
+    if drawn_truth.DRAWN.get():  # the meshes as drawn, not the exact surfaces: drawn_truth.py
+        return drawn_truth.candidates(scene, index, o_obj, d_obj)
     if shape == "sphere":
         cands = _sphere(o_obj, d_obj, float(a["radius"]))
     elif shape == "cube":
@@ -338,6 +348,8 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
         cands = _cone(o_obj, d_obj, float(a["base"]), float(a["height"]))
     elif shape == "torus":
         cands = _torus(o_obj, d_obj, float(a["inner_radius"]), float(a["outer_radius"]))
+    elif shape in MESH_SHAPES:
+        return _mesh_candidates(scene, index, o_obj, d_obj)
     else:  # FLAT_SHAPES
         if shape == "triangles":
             mesh = mesh_for("triangles", vertices=obj.vertices, normals=obj.normals, colors=obj.colors)
@@ -364,8 +376,22 @@ def _object_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.nd
     return [(t, n, n, None) for t, n in cands]
 
 
+def _mesh_candidates(scene: Scene, index: int, o_obj: np.ndarray, d_obj: np.ndarray):
+    """The candidates of a shape in :data:`MESH_SHAPES`, as depth layers (a generator)."""
+    from . import obj_truth, teapot_truth
+
+    obj = scene.objects[index]
+    mv = np.ascontiguousarray(transforms.modelview(scene, obj), dtype=np.float64)
+    perspective = scene.camera.perspective is not None
+    if obj.shape == "obj":
+        return obj_truth.candidates(obj, mv, perspective, o_obj, d_obj, scene)
+    return teapot_truth.candidates(float(obj.arg_dict["size"]), mv, perspective, o_obj, d_obj)
+
+
 def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray):
-    """The object's visible hit per ray: (t, point_obj, normal_obj, front_facing, color or None)."""
+    """The object's visible hit per ray: (t, point_obj, normal_obj, front_facing, color or None, part or
+    None); ``part``: an OBJ model's material group hit (-1: the object's own material), from candidates
+    that name it as a fifth value."""
     obj = scene.objects[index]
     mv = transforms.modelview(scene, obj)
     if abs(np.linalg.det(mv[:3, :3])) < 1e-300:
@@ -384,8 +410,8 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
     best_t = np.full(n, np.inf)
     best_n = np.zeros((n, 3))
     best_front = np.ones(n, dtype=bool)
-    best_col = None
-    for t, normal, winding, color in _object_candidates(scene, index, o_obj, d_obj):
+    best_col = best_part = None
+    for t, normal, winding, color, *part in _object_candidates(scene, index, o_obj, d_obj):
         valid = np.isfinite(t) & (t >= 0.0) & (t <= 1.0) & (t < best_t)
         if not valid.any():
             continue
@@ -407,9 +433,11 @@ def _nearest_hit(scene: Scene, index: int, o_eye: np.ndarray, d_eye: np.ndarray)
             if best_col is None:
                 best_col = np.zeros((n, 4))
             best_col = np.where(valid[:, None], color, best_col)
+        if part:
+            best_part = np.where(valid, part[0], -1 if best_part is None else best_part)
     hit = np.isfinite(best_t)
     p_obj = o_obj + np.where(hit, best_t, 0.0)[:, None] * d_obj
-    return best_t, p_obj, best_n, best_front, best_col
+    return best_t, p_obj, best_n, best_front, best_col, best_part
 
 
 EDGE_STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))  # each pixel against its right, lower and two diagonal neighbours
@@ -502,13 +530,18 @@ def _cast_band(scene: Scene, o_eye, d_eye, band: slice, best_t, object_id, color
     """Cast the rays ``band`` of every object; the nearest hit's t, index and color into the arrays."""
     o, d = o_eye[band], d_eye[band]
     for index in range(len(scene.objects)):
-        t, p_obj, n_obj, front, col = _nearest_hit(scene, index, o, d)
+        t, p_obj, n_obj, front, col, part = _nearest_hit(scene, index, o, d)
         win = np.isfinite(t) & ((t < best_t[band]) if scene.state.depth_test else True)
         if not win.any():
             continue
         rows = np.nonzero(win)[0]
         colors = None if col is None else col[rows]
-        s = shade(scene, index, p_obj[rows], n_obj[rows], colors=colors)
+        if part is None:
+            s = shade(scene, index, p_obj[rows], n_obj[rows], colors=colors)
+        else:  # an OBJ model's .mtl groups, each lit with its material
+            from .obj_truth import shade_parts
+
+            s = shade_parts(scene, index, p_obj[rows], n_obj[rows], part[rows], colors)
         f = front[rows]
         prim = np.where(f[:, None], s.front, s.back)
         sec = np.where(f[:, None], s.front_secondary, s.back_secondary)
