@@ -2,17 +2,21 @@
 
 The GL spec (1.5, section 2.9) defines ``glRect(x1, y1, x2, y2)`` as
 ``glBegin(GL_POLYGON)`` with the vertices (x1, y1), (x2, y1), (x2, y2),
-(x1, y2) at z = 0, then ``glEnd()``: the importer draws it as a triangle
-list of two triangles with the current normal and color.
+(x1, y2) at z = 0, then ``glEnd()``.  Mesa draws the same four vertices as
+``glBegin(GL_QUADS)`` (its ``_mesa_Rectf``), so a flat-shaded rectangle
+takes its color from the fourth corner, a GL_QUADS quad's provoking vertex,
+not from the first, a polygon's.  The importer draws what Mesa draws: a
+triangle list of the quad's two triangles (as its glBegin(GL_QUADS)), with
+the current normal and color.
 """
 from __future__ import annotations
 
 from ..scene.io import MAX_TRIANGLE_VERTICES
 from .values import EvalError, f32
 
-#: The polygon's two triangles, each ending on its last corner (x1, y2): flat shading takes the
-#: color of that corner for the whole rectangle, as Mesa 22.3 (llvmpipe) draws it; the spec's
-#: table says the first corner (tests/test_glu_shapes.py compares with the real window).
+#: The quad's two triangles, each ending on its last corner (x1, y2): flat shading takes the color
+#: of that corner for the whole rectangle, as Mesa 22.3 draws it (tests/test_glu_shapes.py compares
+#: with the real window); the spec's GL_POLYGON would take the first corner's.
 RECT_TRIANGLES = (0, 1, 3, 1, 2, 3)
 
 
