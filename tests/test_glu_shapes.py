@@ -197,6 +197,9 @@ void display(void)
     gluDisk(b, 0.0, 1.0, 1, 1);
     glNormal3f(1.0f, 0.0f, 0.0f);
     gluPartialDisk(a, 0.0, 1.0, 6, 1, 0.0, 90.0);
+    gluSphere(b, 0.0, 8, 4);
+    gluCylinder(b, 1.0, 1.0, 1.0, 500, 5000);
+    gluSphere(b, 1.0, 500, 300);
 }
 int main(int argc, char **argv)
 {
@@ -212,14 +215,18 @@ int main(int argc, char **argv)
 ''', encoding="utf-8")
     result = import_c(program, shown="q.c")
     objects = result.scene.objects
-    assert [o.shape for o in objects] == ["glu_sphere", "glu_cylinder", "glu_partial_disk"]
+    assert [o.shape for o in objects] == ["glu_sphere", "glu_cylinder", "glu_partial_disk", "glu_sphere"]
     assert [(o.arg("quadric_normals"), o.arg("orientation")) for o in objects] == [
-        ("none", "outside"), ("smooth", "inside"), ("none", "outside")]
+        ("none", "outside"), ("smooth", "inside"), ("none", "outside"), ("smooth", "inside")]
+    assert (objects[3].arg("slices"), objects[3].arg("stacks")) == (239, 239)  # what GLU draws
     assert result.warnings == (
         "q.c:7: warning: gluCylinder: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
         "q.c:8: warning: gluDisk: slices must be >= 2 (GLU draws nothing otherwise), got 1; not drawn",
         "q.c:10: warning: gluPartialDisk: with this quadric's normals GLU leaves vertices on the current normal "
         "(1.0, 0.0, 0.0); the scene takes GL's initial (0, 0, 1)",
+        "q.c:11: warning: gluSphere: radius 0 must be > 0; not drawn",
+        "q.c:12: warning: gluCylinder: stacks 5000 is over the scene's 4096; not drawn",
+        "q.c:13: warning: gluSphere: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
     )
 
 

@@ -11,14 +11,17 @@ shapes (tutor.scene.quadrics), drawn as libGLU draws them
 
 GLU's draw styles other than GLU_FILL (lines, silhouette, points) are
 drawn filled, with a warning.  Where GLU draws nothing (fewer than 2
-slices, a negative radius...), the call warns and nothing is drawn.  GL's
+slices, a negative radius...), or draws what a scene does not hold (a
+radius or height of 0), the call warns and nothing is drawn.  More than 239
+slices (and a sphere's stacks) are written as 239, what GLU draws.  GL's
 current normal after the call is the one GLU set last, as in GL.
 """
 from __future__ import annotations
 
 from ..geometry import GeometryError, mesh_for
 from ..geometry import glu as glu_geometry
-from ..scene.quadrics import GLU_SHAPE_ARGS
+from ..scene.model import MAX_TESSELLATION, SHAPE_ARG_INFO
+from ..scene.quadrics import GLU_MAX_SLICES, GLU_SHAPE_ARGS
 from .values import f32
 
 #: GLU 1.3's quadric enums (their values are in the importer's GL/glu.h).
@@ -26,6 +29,13 @@ _NORMALS = {"GLU_SMOOTH": "smooth", "GLU_FLAT": "flat", "GLU_NONE": "none"}
 _ORIENTATIONS = {"GLU_OUTSIDE": "outside", "GLU_INSIDE": "inside"}
 _STYLES = {"GLU_FILL": "fill", "GLU_LINE": "line", "GLU_SILHOUETTE": "silhouette", "GLU_POINT": "point"}
 _NEW = {"normals": "smooth", "orientation": "outside", "style": "fill"}
+
+
+def _as_glu_draws(shape: str, arg: str, value):
+    """GLU draws more than 239 slices (and a sphere's stacks) as 239: the scene holds what it draws."""
+    if arg == "slices" or (shape == "glu_sphere" and arg == "stacks"):
+        return min(value, GLU_MAX_SLICES)
+    return value
 
 
 class QuadricCalls:
@@ -86,6 +96,15 @@ class QuadricCalls:
             args.append((arg, int(value) if isinstance(default, int) else float(value)))
         if shape == "glu_partial_disk" and abs(args[-1][1]) > 360.0:
             args[-1] = ("sweep", 360.0)  # GLU takes a sweep past +-360 as 360
+        args = [(arg, _as_glu_draws(shape, arg, value)) for arg, value in args]
+        for arg, value in args:
+            rng = SHAPE_ARG_INFO[arg].range
+            problem = rng.problem(value) if rng is not None else None
+            if isinstance(value, int) and value > MAX_TESSELLATION:
+                problem = f"{value} is over the scene's {MAX_TESSELLATION}"
+            if problem is not None:
+                self.warn(line, f"{name}: {arg} {problem}; not drawn")
+                return
         args += [("quadric_normals", state["normals"]), ("orientation", state["orientation"])]
         try:
             mesh = mesh_for(shape, **dict(args))
