@@ -13,6 +13,7 @@ from __future__ import annotations
 import ctypes.util
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -145,13 +146,23 @@ def test_triangle_counts_agree_with_the_budget():
     ("glu_sphere", dict(slices=1), "slices must be >= 2"),
     ("glu_cylinder", dict(base_radius=-1.0), "base_radius must be >= 0"),
     ("glu_cylinder", dict(base_radius=1.0, top_radius=1.0, height=0.0), "no side"),
-    ("glu_disk", dict(inner=2.0, outer=1.0), ">= inner"),
+    ("glu_disk", dict(outer=0.0), "outer must be > 0"),
     ("glu_partial_disk", dict(loops=0), "loops must be >= 1"),
     ("glu_sphere", dict(quadric_normals="bumpy"), "quadric_normals must be one of smooth, flat, none"),
 ])
 def test_bad_arguments_name_what_is_wrong(shape, args, what):
     with pytest.raises(geo.GeometryError, match=what):
         geo.mesh_for(shape, **args)
+
+
+def test_a_disk_with_its_hole_wider_than_itself_draws_nothing_as_glu():
+    from tutor.render.headless import render_scene
+    from tutor.scene.io import parse_scene
+
+    mesh = geo.mesh_for("glu_partial_disk", inner=2.0, outer=1.0)
+    assert mesh.triangle_count == 1 and not mesh.positions.any()  # one zero-area triangle: no pixel
+    scene = parse_scene('format = 1\n[[objects]]\nshape = "glu_disk"\ninner = 2.0\nouter = 1.0\n')
+    assert not render_scene(scene, size=(16, 16)).any()
 
 
 def test_scene_file_round_trip_and_refusals():
@@ -181,7 +192,7 @@ sweep = -120.0
                          ('sweep = -120.0', "objects[1].sweep: -400 is outside -360..360")):
         broken = text.replace(bad, {"slices = 9": "slices = 1", 'orientation = "inside"': 'orientation = "out"',
                                     "sweep = -120.0": "sweep = -400.0"}[bad])
-        with pytest.raises(SceneError, match=message.replace("[", r"\[").replace("]", r"\]")):
+        with pytest.raises(SceneError, match=re.escape(message)):
             parse_scene(broken)
 
 
@@ -198,6 +209,7 @@ void display(void)
     glNormal3f(1.0f, 0.0f, 0.0f);
     gluPartialDisk(a, 0.0, 1.0, 6, 1, 0.0, 90.0);
     gluSphere(b, 0.0, 8, 4);
+    gluDisk(b, 1.5, 1.0, 8, 1);
     gluCylinder(b, 1.0, 1.0, 1.0, 500, 5000);
     gluSphere(b, 1.0, 500, 300);
 }
@@ -225,8 +237,9 @@ int main(int argc, char **argv)
         "q.c:10: warning: gluPartialDisk: with this quadric's normals GLU leaves vertices on the current normal "
         "(1.0, 0.0, 0.0); the scene takes GL's initial (0, 0, 1)",
         "q.c:11: warning: gluSphere: radius 0 must be > 0; not drawn",
-        "q.c:12: warning: gluCylinder: stacks 5000 is over the scene's 4096; not drawn",
-        "q.c:13: warning: gluSphere: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
+        "q.c:12: warning: gluDisk: inner 1.5 is more than outer 1 (GLU_INVALID_VALUE: GLU draws nothing); not drawn",
+        "q.c:13: warning: gluCylinder: stacks 5000 is over the scene's 4096; not drawn",
+        "q.c:14: warning: gluSphere: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
     )
 
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 from ..geometry import GeometryError, mesh_for
 from ..geometry import glu as glu_geometry
 from ..scene.model import MAX_TESSELLATION, SHAPE_ARG_INFO
-from ..scene.quadrics import GLU_MAX_SLICES, GLU_SHAPE_ARGS
+from ..scene.quadrics import GLU_MAX_SLICES, GLU_SHAPE_ARGS, nothing_drawn
 from .values import f32
 
 #: GLU 1.3's quadric enums (their values are in the importer's GL/glu.h).
@@ -106,6 +106,10 @@ class QuadricCalls:
                 self.warn(line, f"{name}: {arg} {problem}; not drawn")
                 return
         args += [("quadric_normals", state["normals"]), ("orientation", state["orientation"])]
+        why = nothing_drawn(shape, dict(args))
+        if why is not None:
+            self.warn(line, f"{name}: {why}; not drawn")
+            return
         try:
             mesh = mesh_for(shape, **dict(args))
         except GeometryError as e:

@@ -270,10 +270,15 @@ def build_partial_disk(inner: float, outer: float, slices: int, loops: int, star
     past +-360 is 360, a negative one is turned around.  A fan of
     ``slices`` triangles when ``inner == 0``, then one quad strip of ``2 *
     slices`` triangles per remaining loop, outermost first.  Normal ``(0,
-    0, 1)`` (``(0, 0, -1)`` inside) unless GLU_NONE.
+    0, 1)`` (``(0, 0, -1)`` inside) unless GLU_NONE.  When ``inner > outer`` GLU draws nothing:
+    the mesh is one zero-area triangle at the origin, which covers no pixel (a mesh is never empty).
     """
     slices = min(slices, CACHE_SIZE - 1)
     outside = orientation == "outside"
+    out = _Stream(current_normal)
+    if inner > outer:  # GLU_INVALID_VALUE: GLU draws nothing; a mesh is never empty: one zero-area triangle
+        out.fan(np.zeros((3, 3), dtype=_f32), np.broadcast_to(out.current, (3, 3)))
+        return out.mesh()
     if sweep < -360.0 or sweep > 360.0:
         sweep = 360.0
     if sweep < 0:
@@ -285,7 +290,6 @@ def build_partial_disk(inner: float, outer: float, slices: int, loops: int, star
     sin_c, cos_c = _sin_cos(angle)
     if sweep == 360.0:
         sin_c[slices], cos_c[slices] = sin_c[0], cos_c[0]
-    out = _Stream(current_normal)
     if normals != "none":
         out.current = np.array([0.0, 0.0, 1.0 if outside else -1.0], dtype=_f32)
 
@@ -363,9 +367,8 @@ def _cylinder_args(base_radius, top_radius, height, slices, stacks, normals, ori
 
 def _disk_numbers(shape, inner, outer, slices, loops):
     inner, outer = _non_negative("inner", inner), check_float("outer", outer)
-    if not 0.0 < outer or inner > outer:
-        raise GeometryError(f"{shape}: outer must be > 0 and >= inner (GLU draws nothing otherwise), "
-                            f"got inner {inner}, outer {outer}")
+    if not 0.0 < outer:
+        raise GeometryError(f"{shape}: outer must be > 0 (GLU draws nothing otherwise), got {outer}")
     slices, loops = _count("slices", slices, shape), _count("loops", loops, shape)
     check_triangle_budget(quadric_triangles(shape, {"slices": slices, "loops": loops, "inner": inner}),
                           f"{shape}(slices={slices}, loops={loops})")

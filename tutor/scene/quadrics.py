@@ -9,9 +9,10 @@ quadric's state the drawing depends on: ``quadric_normals``
 (gluQuadricOrientation: outside, inside).  GLU's draw styles other than
 GLU_FILL and its texture coordinates are not modelled.
 
-GLU's conditions (``src/libutil/quad.c``: slices >= 2, stacks >= 1, loops
->= 1, radii >= 0, a disk's outer radius > 0 and >= the inner) are the
-readers'; where GLU draws nothing the scene refuses the value.
+GLU's conditions on one argument (``src/libutil/quad.c``: slices >= 2,
+stacks >= 1, loops >= 1, radii >= 0, a disk's outer radius > 0) are the
+readers' ranges.  A disk's inner radius above its outer one is held, and
+drawn as GLU draws it: not at all (:func:`nothing_drawn`).
 
 This module imports nothing of the tutor but the field descriptions (the model imports it).
 """
@@ -88,5 +89,20 @@ def quadric_triangles(shape: str, args: dict) -> int:
         return 2 * slices * max(stacks - 1, 1)
     if shape == "glu_cylinder":
         return 2 * slices * int(args["stacks"])
+    if nothing_drawn(shape, args) is not None:
+        return 1  # tutor.geometry.glu's stand-in: one zero-area triangle
     loops = int(args["loops"])
     return slices + 2 * slices * (loops - 1) if float(args["inner"]) == 0.0 else 2 * slices * loops
+
+
+
+def nothing_drawn(shape: str, args: dict) -> str | None:
+    """Why GLU draws nothing for these arguments, each in its range (a disk's inner radius above
+    its outer one: GLU_INVALID_VALUE), or None.  The scene holds such an object and draws nothing,
+    as GL does; import-c leaves the call out with a warning."""
+    if shape in ("glu_disk", "glu_partial_disk"):
+        defaults = dict(GLU_SHAPE_ARGS[shape])
+        inner, outer = args.get("inner", defaults["inner"]), args.get("outer", defaults["outer"])
+        if inner > outer:
+            return f"inner {inner:g} is more than outer {outer:g} (GLU_INVALID_VALUE: GLU draws nothing)"
+    return None
