@@ -351,3 +351,28 @@ GLubyte c[] = {255, 0, 0,  0, 255, 0,  0, 0, 255};
     red, green, blue, grey = (1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0)
     assert [o.colors or (o.color,) * 3 for o in objects] == [(red, green, blue), (grey, grey, grey),
                                                              (red, green, blue), (blue, blue, blue)]
+
+
+def test_export_of_every_normals_mode_and_orientation_draws_what_the_tutor_draws(display, tmp_path):
+    """Scene -> export-c -> gcc -> window, against tutor render: GLU_NONE (under GL's initial
+    normal, which the export sets), a flat sphere's poles, GLU_INSIDE under two-sided lighting."""
+    from tutor.render.headless import render_scene
+    from tutor.scene.io import parse_scene
+
+    objects = []
+    for k, (shape, extra) in enumerate([
+            ("glu_sphere", 'quadric_normals = "none"'), ("glu_sphere", 'quadric_normals = "flat"\nslices = 7\nstacks = 5'),
+            ("glu_cylinder", 'orientation = "inside"\nslices = 9\nstacks = 2'),
+            ("glu_partial_disk", 'orientation = "inside"\nquadric_normals = "flat"\ninner = 0.2\nsweep = -250.0'),
+            ("glu_disk", 'quadric_normals = "none"\nloops = 3')]):
+        x, y = -1.2 + 1.2 * (k % 3), 0.7 - 1.4 * (k // 3)
+        objects.append(f'[[objects]]\nshape = "{shape}"\n{extra}\nmaterial = "gold"\n'
+                       f'transform = [{{ translate = [{x}, {y}, 0.0] }}, {{ rotate = [-50.0, 1.0, 0.3, 0.0] }}, '
+                       f'{{ scale = [0.5, 0.5, 0.5] }}]\n')
+    scene = parse_scene('format = 1\nsize = [240, 160]\n[camera]\northo = [-2.0, 2.0, -1.5, 1.5, -5.0, 5.0]\n'
+                        '[state]\nlighting = true\ndepth_test = true\n[light_model]\ntwo_side = true\n'
+                        '[[lights]]\nid = 0\nposition = [1.0, 2.0, 3.0, 1.0]\n' + "".join(objects))
+    mine = render_scene(scene)
+    exported = harness.compile_and_dump(scene, tmp_path / "export", display=display)
+    assert (np.abs(mine.astype(int) - 0).max(axis=2) > 8).mean() > 0.1, "almost nothing drawn"
+    assert _close(exported, mine) >= 0.999, f"{_close(exported, mine):.4%} of pixels within 1/255"
