@@ -236,8 +236,6 @@ def test_redbook_depthcue_imports_its_fog(display, tmp_path):
     assert scene.state.depth_func == "less" and scene.state.shading == "flat"
 
 
-@pytest.mark.xfail(strict=True, reason="depthcue.c draws glutWireIcosahedron, which the tutor draws solid (wire "
-                                       "solids are issue 22's Deliver 4, not modelled yet): 77% of pixels match")
 def test_redbook_depthcue_window_equals_tutor_render(display, tmp_path):
     window, mine, scene = window_and_render(CORPUS / "redbook_depthcue.c", display, tmp_path)
     assert within(window, mine)[0] >= 0.999
@@ -342,5 +340,5 @@ def test_scene_file_round_trip_and_a_file_without_fog_is_unchanged():
 
 def test_import_warns_where_objects_are_drawn_in_another_fog(tmp_path):
     result = imported(tmp_path, "    glEnable(GL_FOG);\n    glutSolidCube(1.0);\n    glFogf(GL_FOG_DENSITY, 0.5);")
-    assert any(w.split(":")[1] == "8" and "(fog)" in w and "one state" in w for w in result.warnings), result.warnings
+    assert any(w.split(":")[1] == "8" and "(fog)" in w and "one such state for every object" in w for w in result.warnings), result.warnings
     assert result.scene.fog == Fog(enabled=True)  # the first object's
