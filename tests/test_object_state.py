@@ -69,8 +69,10 @@ EXPECTED = {
     "wire_more": [{"wire": True}] * 5 + [{"wire": True, "lighting": False}],
     # unlit GL_LINES and GL_LINE_LOOP in per-vertex colors, a lit GL_LINE_STRIP with its normals
     "lines": [{"lighting": False}, {"lighting": False}, {}, {}],
+    # GL_QUADS and GL_POLYGON under glPolygonMode(GL_LINE): their outlines, as lines (no diagonals)
+    "quads_line": [{}, {"lighting": False}],
 }
-SHAPES = {"lines": ["lines", "lines", "lines", "sphere"]}
+SHAPES = {"lines": ["lines", "lines", "lines", "sphere"], "quads_line": ["lines", "lines"]}
 
 
 def test_depth_lequal_window_equals_tutor_render(display, tmp_path):
@@ -99,9 +101,12 @@ def test_program_window_equals_tutor_render(name, display, tmp_path):
     scene = result.scene
     assert [_own(o) for o in scene.objects] == EXPECTED[name]
     assert name not in SHAPES or [o.shape for o in scene.objects] == SHAPES[name]
+    if name == "quads_line":  # 6 quads' 4 edges and the hexagon's 6, two vertices each: no diagonal
+        assert [len(o.vertices) for o in scene.objects] == [48, 12]
     assert not [w for w in result.warnings if "differs from the scene" in w], result.warnings
     mine = render_scene(scene)
-    assert _drawn(window, scene.clear_color) > 0.02, f"{name}: the window shows almost nothing"  # lines are thin
+    # not a blank window: 1-pixel lines cover about 1% of it (quads_line), solids more
+    assert _drawn(window, scene.clear_color) > 0.005, f"{name}: the window shows almost nothing"
     close = _close(window, mine)
     assert close >= 0.999, f"{name}: {close:.4%} of pixels within 1/255"
     # the same scene drawn with one state for all objects is not the window: the test can fail

@@ -604,8 +604,12 @@ class GL:
             return
         if self.polygon_mode["front"] == self.polygon_mode["back"] == "line" and \
                 NAMES.get(mode, set()) & {"GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON"}:
-            self.warn(start, f"glBegin({enum_name(mode)}) under glPolygonMode(GL_LINE): the tutor draws the edges "
-                             "of its triangles, the diagonals GL leaves out (edge flags) included")
+            if self._outlines_are_lines():  # GL draws their outlines (edge flags): as a lines object
+                self._end_lines(mode, verts, start, color, polygon_edges(NAMES.get(mode, set()), len(verts)))
+                return
+            self.warn(start, f"glBegin({enum_name(mode)}) under glPolygonMode(GL_LINE) with flat shading, culling "
+                             "or two-sided lighting: the tutor draws the edges of its triangles, the diagonals GL "
+                             "leaves out (edge flags) included")
         self.triangle_vertices += 3 * len(tris)
         if self.triangle_vertices > MAX_TRIANGLE_VERTICES:
             raise EvalError(f"the triangle lists drawn have {self.triangle_vertices:,} vertices, over the scene's "
@@ -615,9 +619,17 @@ class GL:
         self.draw(start, "triangles", (), tuple(v[0] for v in chosen), tuple(v[1] for v in chosen),
                   tuple(v[2] for v in chosen), color)
 
-    def _end_lines(self, mode, verts, start, color):
-        """A glBegin of GL_LINES, GL_LINE_STRIP or GL_LINE_LOOP: a lines object of its segments."""
-        pairs = line_segments(NAMES.get(mode, set()), len(verts))
+    def _outlines_are_lines(self) -> bool:
+        """Whether polygons drawn with GL_LINE look as their edges drawn as lines do: smooth shading
+        (flat takes the polygon's color, not each edge's), no culling, one-sided lighting (lines are
+        lit as front faces)."""
+        return self.state.get("shading", "smooth") == "smooth" and "GL_CULL_FACE" not in self.enabled and \
+            not self.light_model.get("two_side", False)
+
+    def _end_lines(self, mode, verts, start, color, pairs=None):
+        """A glBegin of GL_LINES, GL_LINE_STRIP or GL_LINE_LOOP (or ``pairs``: polygons' edges): a
+        lines object of its segments."""
+        pairs = line_segments(NAMES.get(mode, set()), len(verts)) if pairs is None else pairs
         if not pairs:
             return
         self.triangle_vertices += 2 * len(pairs)
@@ -788,6 +800,18 @@ def line_segments(names: set[str], n: int) -> list[tuple[int, int]] | None:
     if "GL_LINE_LOOP" in names:
         return [(k, k + 1) for k in range(n - 1)] + ([(n - 1, 0)] if n >= 2 else [])
     return None
+
+
+def polygon_edges(names: set[str], n: int) -> list[tuple[int, int]]:
+    """The edges GL draws of ``n`` vertices of GL_QUADS, GL_QUAD_STRIP or GL_POLYGON under
+    glPolygonMode(GL_LINE): each polygon's outline, the diagonals that split it left out."""
+    if "GL_QUADS" in names:
+        return [e for k in range(0, n - 3, 4) for e in ((k, k + 1), (k + 1, k + 2), (k + 2, k + 3), (k + 3, k))]
+    if "GL_QUAD_STRIP" in names:  # quad j is 2j, 2j + 1, 2j + 3, 2j + 2
+        return [e for k in range(0, n - 3, 2) for e in ((k, k + 1), (k + 1, k + 3), (k + 3, k + 2), (k + 2, k))]
+    if "GL_POLYGON" in names and n >= 3:
+        return [(k, k + 1) for k in range(n - 1)] + [(n - 1, 0)]
+    return []
 
 
 def _checked(method, args: list, line: int):

@@ -80,7 +80,8 @@ def drawing(d: Draw, warn) -> dict:
     out: dict = {"wire": True} if d.wire else {}
     modes = d.polygon_mode or {"front": "fill", "back": "fill"}
     if modes["front"] == modes["back"] == "line":
-        out["polygon_mode"] = "line"
+        if d.shape != "lines":  # lines are no polygons (polygons drawn as their outlines are lines already)
+            out["polygon_mode"] = "line"
     elif modes != {"front": "fill", "back": "fill"}:
         warn(d.line, f"glPolygonMode: front faces {modes['front']}, back faces {modes['back']}; the tutor draws "
                      "both faces of an object alike, GL_LINE or GL_FILL: drawn filled")
