@@ -194,3 +194,17 @@ def test_object_scene_is_the_scene_where_nothing_is_overridden():
     assert seen.state.shading == "flat" and [(L.id, L.enabled) for L in seen.lights] == [(0, False), (2, True)]
     per_pixel = dataclasses.replace(scene, state=dataclasses.replace(scene.state, shading="per-pixel"))
     assert object_scene(per_pixel, Object(shading="smooth")) is per_pixel  # smooth per pixel stays per pixel
+
+
+def test_the_equation_lights_an_object_with_its_own_state():
+    """The "Why this color" panel's numbers (tutor.lighting.shade) take the object's own state: unlit,
+    its glColor as it is; its own lights, only those."""
+    from tutor.lighting import shade
+
+    scene = _state_scene()
+    p, n = np.array([[0.0, 0.0, 0.5]]), np.array([[0.0, 0.0, 1.0]])
+    unlit = shade(scene, 0, p, n)
+    assert unlit.front_terms is None and tuple(unlit.front[0]) == scene.objects[0].color
+    own = shade(scene, 1, p, n)
+    assert [lt.id for lt in own.front_terms.lights] == [2]
+    assert [lt.id for lt in shade(scene, 3, p, n).front_terms.lights] == [0]  # the scene's

@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..scene import Light, Material, Object, Scene, object_materials
+from ..scene.object_state import object_scene
 from . import transforms
 
 MIN_ATTENUATION_DENOMINATOR = 1e-12
@@ -535,8 +536,10 @@ def shade(
     ``positions`` and ``normals`` are (N, 3) in the object's own coordinates;
     ``colors`` (N, 4) are per-vertex glColor values (a ``triangles`` object's
     colors), defaulting to the object's ``color``.  See :class:`Shading`.
+    The object's own GL state (lighting, the lights on) is the one it is lit with.
     """
     obj = scene.objects[object_index]
+    scene = object_scene(scene, obj)  # its own lighting and lights on (tutor.scene.object_state)
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
     n = positions.shape[0]
