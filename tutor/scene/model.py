@@ -423,7 +423,8 @@ MAX_SIZE = 16384
 
 @dataclass(frozen=True)
 class Object:
-    """One glutSolid* call (or a triangle list, or an OBJ model) with its transforms and materials.
+    """One glutSolid* or glutWire* call (or a triangle or line list, or an OBJ model) with its transforms,
+    materials and the GL state it is drawn with where that is its own.
 
     ``args`` holds the GLUT arguments as ``(name, value)`` pairs in GLUT's
     order (see :data:`SHAPE_ARGS`), or an OBJ model's path and options
