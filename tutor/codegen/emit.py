@@ -32,7 +32,7 @@ import numpy as np
 from ..scene import Material, Object, Scene, presets
 from ..scene.fields import described, fmt_number, info
 from ..scene.model import ColorMaterial, Light, LightModel, State
-from .fog import fog_and_depth_lines
+from .fog import Floats, Number, fog_and_depth_calls
 from . import cfmt
 
 
@@ -115,6 +115,16 @@ def _call(name: str, *args) -> Line:
     """``name(args);`` where each arg is a str (plain text) or a Span."""
     items = [a if isinstance(a, Span) else _t(a) for a in args]
     return [_t(f"{name}(")] + _join(items) + [_t(");")]
+
+
+def _plain_call(name: str, args: tuple) -> Line:
+    """A call of tutor/codegen/fog.py's plain data: a Floats argument declares its array in a block."""
+    arrays = [a for a in args if isinstance(a, Floats)]
+    items = [a.name if isinstance(a, Floats) else _f(a.value, a.field) if isinstance(a, Number) else a for a in args]
+    if not arrays:
+        return _call(name, *items)
+    decls = [_t("{ ")] + [s for a in arrays for s in _array("GLfloat", a.name, a.values, a.field) + [_t(" ")]]
+    return decls + _call(name, *items) + [_t(" }")]
 
 
 def _bool(b: bool) -> str:
@@ -560,7 +570,7 @@ class _Gen:
             lines.append(_call("glColorMaterial", info(ColorMaterial, "face").gl_choice(cm.face),
                                info(ColorMaterial, "mode").gl_choice(cm.mode)))
             lines.append(_enable("GL_COLOR_MATERIAL", True))
-        lines += fog_and_depth_lines(self.scene)
+        lines += [_plain_call(name, args) for name, args in fog_and_depth_calls(self.scene)]
         return lines
 
 
