@@ -121,6 +121,13 @@ def test_mesa_color_material_waits_for_a_glcolor():
     GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (0.0, 0.0, 1.0, 0.0))
     GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0))
     GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
+    black = (0.0, 0.0, 0.0, 1.0)  # what an earlier test of this context left: no highlight, no glow
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_SPECULAR, black)
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, black)
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_EMISSION, black)
+    for i in range(1, 8):
+        GL.glDisable(GL.GL_LIGHT0 + i)
+    GL.glDisable(GL.GL_CULL_FACE)
     seen = {}
     try:
         for case, mode in (("enable", None), ("same", GL.GL_AMBIENT_AND_DIFFUSE), ("changed", GL.GL_DIFFUSE)):

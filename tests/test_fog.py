@@ -54,7 +54,10 @@ def pictures(gl, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
 
     from tutor.bench.fixed_function import FixedFunctionFrame
 
+    from tutor.bench.compat_gl import compat_context
+
     GL, GLU, ctx, fbo, renderer = gl
+    compat_context()  # current again, if a test between made another context current
     ff = FixedFunctionFrame(GL, GLU, scene, W, H)
     fbo.use()
     fbo.clear(*scene.clear_color, depth=1.0)

@@ -27,7 +27,8 @@ _CURRENT = None
 
 
 def compat_context():
-    """Create (once per process) and make current a compatibility context; return (GL, GLU)."""
+    """Create (once per process) and make current a compatibility context; return (GL, GLU). A later call
+    makes it current again where another context has become current."""
     global _CURRENT
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     try:
@@ -37,6 +38,9 @@ def compat_context():
             f"PyOpenGL with EGL is needed for this ({e}); install the test extra: pip install '.[test]'"
         ) from e
     if _CURRENT is not None:
+        dpy, surface, ctx = _CURRENT
+        if EGL.eglGetCurrentContext() != ctx:  # another context (moderngl's standalone one) was made current since
+            EGL.eglMakeCurrent(dpy, surface, surface, ctx)
         return GL, GLU
     dpy = EGL.eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None)
     major, minor = EGL.EGLint(), EGL.EGLint()
