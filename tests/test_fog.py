@@ -40,6 +40,11 @@ def gl():
     fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H))], depth_attachment=ctx.depth_renderbuffer((W, H)))
     renderer = Renderer(ctx)
     yield GL, GLU, ctx, fbo, renderer
+    from tutor.bench.fixed_function import unbind_shader_state
+
+    compat_context()
+    unbind_shader_state(GL)  # plain fixed function again for the next test module's oracle (gl_oracle)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
     renderer.release()
     fbo.release()
 
