@@ -352,3 +352,28 @@ def test_import_warns_where_objects_are_drawn_in_another_fog(tmp_path):
     result = imported(tmp_path, "    glEnable(GL_FOG);\n    glutSolidCube(1.0);\n    glFogf(GL_FOG_DENSITY, 0.5);")
     assert any(w.split(":")[1] == "8" and "(fog)" in w and "one state" in w for w in result.warnings), result.warnings
     assert result.scene.fog == Fog(enabled=True)  # the first object's
+
+
+def _print_measurements() -> None:
+    """`python tests/test_fog.py`: the share of pixels within 1/255 of Mesa's, per case."""
+    from tutor.bench.compat_gl import compat_context, moderngl_on_current
+    from tutor.render.renderer import Renderer
+
+    GL, GLU = compat_context()
+    ctx = moderngl_on_current()
+    fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H))], depth_attachment=ctx.depth_renderbuffer((W, H)))
+    gl = (GL, GLU, ctx, fbo, Renderer(ctx))
+    for mode in sorted(FOGS):
+        for lighting in (True, False):
+            for shading in ("smooth", "flat"):
+                mesa, ours = pictures(gl, fog_scene(FOGS[mode], lighting, shading))
+                share, worst = within(mesa, ours)
+                print(f"{mode:6s} lighting={lighting!s:5s} {shading:6s}: {share:.4%} of pixels within 1/255 of Mesa "
+                      f"(max {worst}/255)")
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+    _print_measurements()
