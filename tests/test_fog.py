@@ -355,7 +355,7 @@ def test_import_warns_where_objects_are_drawn_in_another_fog(tmp_path):
 
 
 def _print_measurements() -> None:
-    """`python tests/test_fog.py`: the share of pixels within 1/255 of Mesa's, per case."""
+    """`PYTHONPATH=. python tests/test_fog.py`: the share of pixels within 1/255 of Mesa's, per case."""
     from tutor.bench.compat_gl import compat_context, moderngl_on_current
     from tutor.render.renderer import Renderer
 
@@ -372,8 +372,5 @@ def _print_measurements() -> None:
                       f"(max {worst}/255)")
 
 
-if __name__ == "__main__":
-    import sys
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+if __name__ == "__main__":  # PYTHONPATH=. python tests/test_fog.py
     _print_measurements()
