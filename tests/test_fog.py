@@ -121,6 +121,19 @@ def test_fog_equals_mesa(gl, mode, lighting, shading):
     assert share >= 0.999, f"{mode} lighting={lighting} {shading}: {share:.4%} within 1/255 (max {worst})"
 
 
+@pytest.mark.parametrize("depth_func", ["lequal", "always", "notequal"])
+def test_depth_func_equals_mesa(gl, depth_func):
+    """glDepthFunc with the depth test on: the same picture as Mesa's (always: the last drawn wins, so the
+    floor, drawn first, is hidden behind nothing; the far spheres, drawn last, come in front)."""
+    scene = fog_scene(Fog(), True, "smooth")
+    scene = dc.replace(scene, state=dc.replace(scene.state, depth_func=depth_func))
+    mesa, ours = pictures(gl, scene)
+    if depth_func == "always":
+        assert within(mesa, pictures(gl, fog_scene(Fog(), True, "smooth"))[0])[0] < 0.99
+    share, worst = within(mesa, ours)
+    assert share >= 0.999, f"{depth_func}: {share:.4%} within 1/255 (max {worst})"
+
+
 def test_fog_in_ortho_with_points_behind_the_eye(gl):
     """glOrtho with a negative near plane draws points at z_eye > 0: the fog takes |z_eye|."""
     scene = fog_scene(dc.replace(FOGS["linear"], start=0.0, end=4.0), True, "smooth")
