@@ -40,6 +40,11 @@ def gl():
     fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H))], depth_attachment=ctx.depth_renderbuffer((W, H)))
     renderer = Renderer(ctx)
     yield GL, GLU, ctx, fbo, renderer
+    from tutor.bench.fixed_function import unbind_shader_state
+
+    compat_context()
+    unbind_shader_state(GL)  # plain fixed function again for the next test module's oracle (gl_oracle)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
     renderer.release()
     fbo.release()
 
@@ -54,7 +59,10 @@ def pictures(gl, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
 
     from tutor.bench.fixed_function import FixedFunctionFrame
 
+    from tutor.bench.compat_gl import compat_context
+
     GL, GLU, ctx, fbo, renderer = gl
+    compat_context()  # current again, if a test between made another context current
     ff = FixedFunctionFrame(GL, GLU, scene, W, H)
     fbo.use()
     fbo.clear(*scene.clear_color, depth=1.0)
@@ -111,6 +119,19 @@ def test_fog_equals_mesa(gl, mode, lighting, shading):
     assert within(mesa, clear)[0] < 0.9, "the fog changes Mesa's picture"  # the test sees the fog at all
     share, worst = within(mesa, ours)
     assert share >= 0.999, f"{mode} lighting={lighting} {shading}: {share:.4%} within 1/255 (max {worst})"
+
+
+@pytest.mark.parametrize("depth_func", ["lequal", "always", "notequal"])
+def test_depth_func_equals_mesa(gl, depth_func):
+    """glDepthFunc with the depth test on: the same picture as Mesa's (always: the last drawn wins, so the
+    floor, drawn first, is hidden behind nothing; the far spheres, drawn last, come in front)."""
+    scene = fog_scene(Fog(), True, "smooth")
+    scene = dc.replace(scene, state=dc.replace(scene.state, depth_func=depth_func))
+    mesa, ours = pictures(gl, scene)
+    if depth_func == "always":
+        assert within(mesa, pictures(gl, fog_scene(Fog(), True, "smooth"))[0])[0] < 0.99
+    share, worst = within(mesa, ours)
+    assert share >= 0.999, f"{depth_func}: {share:.4%} within 1/255 (max {worst})"
 
 
 def test_fog_in_ortho_with_points_behind_the_eye(gl):
@@ -342,3 +363,25 @@ def test_import_warns_where_objects_are_drawn_in_another_fog(tmp_path):
     result = imported(tmp_path, "    glEnable(GL_FOG);\n    glutSolidCube(1.0);\n    glFogf(GL_FOG_DENSITY, 0.5);")
     assert any(w.split(":")[1] == "8" and "(fog)" in w and "one such state for every object" in w for w in result.warnings), result.warnings
     assert result.scene.fog == Fog(enabled=True)  # the first object's
+
+
+def _print_measurements() -> None:
+    """`PYTHONPATH=. python tests/test_fog.py`: the share of pixels within 1/255 of Mesa's, per case."""
+    from tutor.bench.compat_gl import compat_context, moderngl_on_current
+    from tutor.render.renderer import Renderer
+
+    GL, GLU = compat_context()
+    ctx = moderngl_on_current()
+    fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H))], depth_attachment=ctx.depth_renderbuffer((W, H)))
+    gl = (GL, GLU, ctx, fbo, Renderer(ctx))
+    for mode in sorted(FOGS):
+        for lighting in (True, False):
+            for shading in ("smooth", "flat"):
+                mesa, ours = pictures(gl, fog_scene(FOGS[mode], lighting, shading))
+                share, worst = within(mesa, ours)
+                print(f"{mode:6s} lighting={lighting!s:5s} {shading:6s}: {share:.4%} of pixels within 1/255 of Mesa "
+                      f"(max {worst}/255)")
+
+
+if __name__ == "__main__":  # PYTHONPATH=. python tests/test_fog.py
+    _print_measurements()
