@@ -232,6 +232,15 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 1
 
 
+def _cmd_fit(args: argparse.Namespace) -> int:
+    from .accuracy.fit_cli import run_fit
+
+    scene = _load(args.scene)
+    if scene is None or not _model_warnings(scene, "fit"):
+        return 1
+    return run_fit(scene, args, _shown(args.scene), lambda path, data: _write_output("fit", path, data))
+
+
 def _cmd_export_c(args: argparse.Namespace) -> int:
     from .codegen import export_problem, program_text, snippet_text
 
@@ -336,6 +345,8 @@ def _add_lang_option(c: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .accuracy.fit_cli import tolerance_arg as fit_tolerance_arg
+
     p = Parser(prog="tutor", description="The OpenGL lighting tutor.")
     sub = p.add_subparsers(dest="command", parser_class=Parser)
 
@@ -361,6 +372,15 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("what", choices=["speed", "window", "lighting", "geometry", "accuracy", "limits", "highlight", "fuzz"])
     c.add_argument("rest", nargs=argparse.REMAINDER)
     c.set_defaults(func=_cmd_bench)
+
+    c = sub.add_parser("fit", help="the fewest triangles and the cheapest shading that keep the whole scene within "
+                                   "a tolerance of its ray-cast truth; writes the fitted scene")
+    c.add_argument("scene", metavar="SCENE")
+    c.add_argument("-o", "--output", required=True, metavar="FITTED.toml", help="the fitted scene (TOML), or - for stdout")
+    c.add_argument("--size", type=parse_size, default=None, metavar="WxH", help="default: the scene's size")
+    c.add_argument("--tolerance", type=fit_tolerance_arg, default=2.0, metavar="T",
+                   help="in 1/255, within 0.5..64 (default 2): at least 98%% of the object pixels within it")
+    c.set_defaults(func=_cmd_fit)
 
     c = sub.add_parser("export-c", help="write the scene as a C program (or, with --snippet, the command panel's code)")
     c.add_argument("scene", metavar="SCENE", help="a scene file or a preset name")

@@ -1,0 +1,298 @@
+"""``tutor fit``: a whole scene modelled no finer than it needs, for its window size.
+
+For each curved solid (sphere, cone, cylinder, torus) :func:`fit_steps` asks
+:func:`tutor.accuracy.tessellation.choose_tessellation` for its fewest slices
+and stacks (rings and sides) *alone*, once for Gouraud ("smooth") and once for
+per-pixel shading.  The other shapes keep their meshes: GLUT draws the cube,
+the platonic solids and the teapot with a fixed mesh (the teapot's patch grid
+is GLUT's own 8 x 8, which a scene cannot set), and an OBJ model is kept as
+it is (no decimation).  The shading is the whole scene's (``State.shading``),
+so each shading gives one candidate scene.
+
+Each candidate is then verified *whole*: its picture at the fitted size
+against the whole scene's ray-cast truth, over the pixels an object covers
+in either picture, those within 1 px of the truth's silhouettes left out (a
+polygon's outline differs from the exact one by a fraction of a pixel
+however fine).  It passes when at least ``share`` (98%) of them are within
+``tolerance`` (in 1/255).  When it fails, the curved object with the most
+pixels off is refined to the next level, and the whole is measured again,
+until it passes or no curved object can be refined further (then it says so).
+
+The candidates that pass, and the scene as given, are timed side by side
+(:meth:`tutor.accuracy.sweep.Bench.time_frames`: interleaved frame by frame,
+the median of each); the faster passing candidate is the fit.  Nothing here
+imports the UI; the window runs :func:`fit_steps` a slice of each frame.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..i18n import _
+from ..scene import Scene
+from .groundtruth import GroundTruthError, ground_truth_steps
+from .tessellation import (AUTO_LEVELS, CURVED, Step, alone_truth_steps, choose_tessellation_steps, coverage,
+                           level_args, with_shading)
+
+SHARE = 0.98  # the share of the scene's object pixels that must be within the tolerance
+TOLERANCE = 2.0  # in 1/255
+METHODS = ("smooth", "per-pixel")
+FRAMES = 15
+
+
+@dataclasses.dataclass
+class ObjectFit:
+    """One object's model before and after the fit."""
+
+    index: int
+    shape: str
+    args_before: tuple
+    args_after: tuple
+    triangles_before: int
+    triangles_after: int
+    note: str  # why it kept its mesh, or what decided its tessellation
+
+
+@dataclasses.dataclass
+class Candidate:
+    """One shading's fitted scene, verified whole (and refined where it had to be)."""
+
+    method: str
+    scene: Scene
+    within: float  # share of the object pixels within the tolerance
+    max_error: float  # the largest channel error over those pixels, in 1/255
+    passed: bool
+    refined: list  # (object index, args) for each refinement, in order
+    ms: float | None = None
+
+
+@dataclasses.dataclass
+class FitResult:
+    """What :func:`fit` chose, measured."""
+
+    original: Scene
+    scene: Scene  # the fit (the original when no candidate passed)
+    size: tuple
+    tolerance: float
+    share: float
+    method: str | None  # the shading chosen; None when nothing passed
+    objects: list  # ObjectFit, one per object
+    candidates: dict  # method -> Candidate
+    before: dict  # the original scene's within / max_error
+    ms_before: float
+    ms_after: float
+
+    @property
+    def passed(self) -> bool:
+        return self.method is not None
+
+    @property
+    def triangles_before(self) -> int:
+        return sum(o.triangles_before for o in self.objects)
+
+    @property
+    def triangles_after(self) -> int:
+        return sum(o.triangles_after for o in self.objects)
+
+    @property
+    def ratio(self) -> float:
+        """Draw time before / after (> 1: the fit draws faster), from the same interleaved run."""
+        return self.ms_before / self.ms_after if self.ms_after > 0 else float("nan")
+
+
+def triangles_of(obj) -> int:
+    from ..geometry import object_mesh
+
+    return int(object_mesh(obj).triangle_count)
+
+
+def whole_error(truth, image: np.ndarray, ids: np.ndarray, tolerance: float) -> dict:
+    """The whole picture against the truth: over the pixels an object covers in either (``ids`` the render's
+    coverage, :func:`tutor.accuracy.tessellation.coverage`), the truth's silhouettes left out.
+
+    ``within``: the share of them with every channel within ``tolerance`` (1/255); ``max_error``; ``pixels``;
+    ``off_by_object``: per object index, the pixels off (by the truth's object, else the render's)."""
+    diff = np.abs(truth.image.astype(np.int16) - image.astype(np.int16)).max(axis=2)
+    mask = (truth.covered | (ids >= 0)) & ~truth.edge
+    n = int(mask.sum())
+    if n == 0:
+        return {"within": 1.0, "max_error": 0.0, "pixels": 0, "off_by_object": {}}
+    off = mask & (diff > tolerance)
+    owner = np.where(truth.object_id >= 0, truth.object_id, ids)[off]
+    counts = np.bincount(owner[owner >= 0]) if owner.size else np.zeros(0, dtype=np.int64)
+    return {"within": float(1.0 - off.sum() / n), "max_error": float(diff[mask].max()), "pixels": n,
+            "off_by_object": {int(i): int(c) for i, c in enumerate(counts) if c}}
+
+
+def _level_of(obj) -> int:
+    return int(obj.arg(CURVED[obj.shape][0]))
+
+
+def _with_args(scene: Scene, index: int, args) -> Scene:
+    objs = list(scene.objects)
+    objs[index] = dataclasses.replace(objs[index], args=tuple(args))
+    return dataclasses.replace(scene, objects=tuple(objs))
+
+
+def _refined_args(obj):
+    """The object's arguments at the next level of AUTO_LEVELS above its own, or None at the finest."""
+    finer = [lv for lv in AUTO_LEVELS if lv > _level_of(obj)]
+    if not finer:
+        return None
+    return tuple({**obj.arg_dict, **level_args(obj.shape, finer[0])}.items())
+
+
+def fit(scene: Scene, size=None, tolerance: float = TOLERANCE, share: float = SHARE, frames: int = FRAMES,
+        offscreen=None, methods=METHODS) -> FitResult:
+    """:func:`fit_steps` run to its end."""
+    from ..steps import finish
+
+    return finish(fit_steps(scene, size, tolerance, share, frames, offscreen, methods))
+
+
+def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: float = SHARE, frames: int = FRAMES,
+              offscreen=None, methods=METHODS):
+    """The fit in steps (a generator yielding a :class:`tutor.accuracy.tessellation.Step` after each unit of
+    work: the truth's bands, each level measured, each whole verification, the timing) that returns a
+    :class:`FitResult`.  Raises :class:`tutor.accuracy.groundtruth.GroundTruthError` for a scene with no truth."""
+    from ..render.headless import Offscreen
+    from .sweep import Bench
+
+    size = tuple(size or scene.size)
+    if not scene.objects:
+        raise GroundTruthError(_("the scene has no objects: nothing to fit"))
+    steps = ground_truth_steps(scene, size)
+    while True:  # the whole scene's truth first: a scene with no truth fails before any other work
+        try:
+            done, total = next(steps)
+        except StopIteration as end:
+            truth = end.value
+            break
+        yield Step("truth", None, None, done, total)
+    own = offscreen is None
+    off = offscreen or Offscreen(*size)
+    limit = float(tolerance)
+    try:
+        curved = [i for i, o in enumerate(scene.objects) if o.shape in CURVED]
+        chosen = {m: {} for m in methods}  # method -> index -> args
+        for i in curved:
+            alone = yield from alone_truth_steps(scene, i, size)
+            for m in methods:
+                chosen[m][i] = yield from _fewest_steps(scene, i, limit, size, m, off, alone)
+        candidates = {}
+        for k, m in enumerate(methods):
+            cand = with_shading(scene, m)
+            for i, args in chosen[m].items():
+                cand = _with_args(cand, i, args)
+            candidates[m] = yield from _verify_steps(off, truth, cand, m, limit, share, k, len(methods))
+        before_img = off.render(scene)
+        before = whole_error(truth, before_img, coverage(off, scene), limit)
+        passing = [c for c in candidates.values() if c.passed]
+        bench = Bench.__new__(Bench)  # the same offscreen target, timed the sweep's way
+        bench.size, bench.off, bench.ctx = size, off, off.ctx
+        timed = [scene] + [c.scene for c in passing]
+        times = bench.time_frames(timed, frames)
+        meds = [float(np.median(t)) for t in times]
+        for c, ms in zip(passing, meds[1:]):
+            c.ms = ms
+        yield Step("timing", None, None, 1, 1)
+    finally:
+        if own:
+            off.release()
+    best = min(passing, key=lambda c: c.ms) if passing else None
+    fitted = best.scene if best else scene
+    objects = []
+    for i, (a, b) in enumerate(zip(scene.objects, fitted.objects)):
+        objects.append(ObjectFit(i, a.shape, a.args, b.args, triangles_of(a), triangles_of(b), _note(a, best, i)))
+    return FitResult(scene, fitted, size, limit, share, best.method if best else None, objects, candidates,
+                     before, meds[0], best.ms if best else meds[0])
+
+
+def _fewest_steps(scene: Scene, index: int, limit: float, size, method: str, off, alone):
+    """The object's fewest slices alone for ``method``: :func:`choose_tessellation_steps` over AUTO_LEVELS, then
+    again over the levels between the chosen one and the next coarser tried (every second one): AUTO_LEVELS
+    steps by up to a third, which would leave up to a third of the triangles unneeded."""
+    args, _text, meas = yield from choose_tessellation_steps(scene, index, limit / 255.0, size, method, off,
+                                                             AUTO_LEVELS, alone)
+    ok = [m for m in meas if m["ok"]]
+    if not ok or len(meas) < 2:
+        return tuple(args)
+    between = tuple(range(meas[-2]["level"] + 2, ok[0]["level"], 2))
+    if between:
+        finer, _text, fmeas = yield from choose_tessellation_steps(scene, index, limit / 255.0, size, method, off,
+                                                                   between, alone)
+        if fmeas and fmeas[-1]["ok"]:
+            return tuple(finer)
+    return tuple(args)
+
+
+def _note(obj, best, index: int) -> str:
+    if obj.shape == "obj":
+        return _("an OBJ model: kept as it is (no decimation)")
+    if obj.shape == "teapot":
+        return _("GLUT's teapot: its patch grid is fixed (8 x 8), nothing to choose")
+    if obj.shape not in CURVED:
+        return _("GLUT draws it with a fixed mesh, nothing to choose")
+    if best is not None and any(i == index for i, _a in best.refined):
+        return _("refined after the whole scene was measured")
+    return _("its fewest for {method} shading, measured alone").format(method=_(best.method) if best else "")
+
+
+def _verify_steps(off, truth, cand: Scene, method: str, limit: float, share: float, k: int, total: int):
+    """Measure ``cand`` whole; refine its worst curved object until it passes or none can be refined."""
+    refined = []
+    while True:
+        img = off.render(cand)
+        e = whole_error(truth, img, coverage(off, cand), limit)
+        yield Step("whole", method, None, k + 1, total)
+        if e["within"] >= share:
+            return Candidate(method, cand, e["within"], e["max_error"], True, refined)
+        fixed_off = sum(n for i, n in e["off_by_object"].items() if cand.objects[i].shape not in CURVED)
+        if fixed_off > (1.0 - share) * e["pixels"]:  # the fixed meshes alone are off by too much: no refinement helps
+            return Candidate(method, cand, e["within"], e["max_error"], False, refined)
+        worst = sorted(((n, i) for i, n in e["off_by_object"].items()
+                        if cand.objects[i].shape in CURVED and _refined_args(cand.objects[i]) is not None),
+                       reverse=True)
+        if not worst:
+            return Candidate(method, cand, e["within"], e["max_error"], False, refined)
+        i = worst[0][1]
+        args = _refined_args(cand.objects[i])
+        cand = _with_args(cand, i, args)
+        refined.append((i, args))
+
+
+def _args_text(obj_fit: ObjectFit, args) -> str:
+    names = CURVED[obj_fit.shape][:2] if obj_fit.shape in CURVED else ()
+    d = dict(args)
+    return " x ".join(f"{n} {d[n]}" for n in names if n in d)
+
+
+def report_lines(r: FitResult, name: str = "scene") -> list[str]:
+    """What ``tutor fit`` prints (English, as the benchmarks' figures): each object's triangles before and
+    after, the whole scene's, each shading's whole-scene error, the draw times side by side and their ratio."""
+    w, h = r.size
+    lines = [f"fit of {name} at {w} x {h}: within {r.tolerance:g}/255 of the ray-cast truth on at least "
+             f"{100 * r.share:g}% of the object pixels (the truth's 1 px silhouettes left out)"]
+    for o in r.objects:
+        change = ""
+        if o.args_before != o.args_after:
+            change = f" ({_args_text(o, o.args_before)} -> {_args_text(o, o.args_after)})"
+        lines.append(f"  objects[{o.index}] {o.shape}: triangles {o.triangles_before:,} -> {o.triangles_after:,}"
+                     f"{change}: {o.note}")
+    lines.append(f"  whole scene: triangles {r.triangles_before:,} -> {r.triangles_after:,}")
+    lines.append(f"  before ({r.original.state.shading}): {100 * r.before['within']:.2f}% of "
+                 f"{r.before['pixels']:,} pixels within {r.tolerance:g}/255, max {r.before['max_error']:.0f}/255")
+    for m, c in r.candidates.items():
+        verdict = "passes" if c.passed else "cannot pass (no curved object left to refine helps)"
+        ref = (", refined " + ", ".join(f"objects[{i}] to {_args_text(r.objects[i], a)}" for i, a in c.refined)
+               if c.refined else "")
+        lines.append(f"  {m}: {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: {verdict}{ref}")
+    if r.passed:
+        lines.append(f"  chosen: {r.method} shading (the faster that passes)")
+        lines.append(f"  draw time, median of interleaved frames in this run: before {r.ms_before:.2f} ms, "
+                     f"after {r.ms_after:.2f} ms, ratio before/after {r.ratio:.2f}x")
+    else:
+        lines.append("  no shading brings the whole scene within the tolerance: nothing written")
+    return lines
