@@ -66,6 +66,7 @@ class Candidate:
     passed: bool
     refined: list  # (object index, args) for each refinement, in order
     ms: float | None = None
+    alone_within: float | None = None  # ``within`` of the objects' choices made alone, before any refinement
 
 
 @dataclasses.dataclass
@@ -243,20 +244,22 @@ def _note(obj, best, index: int) -> str:
 def _verify_steps(off, truth, cand: Scene, method: str, limit: float, share: float, k: int, total: int):
     """Measure ``cand`` whole; refine its worst curved object until it passes or none can be refined."""
     refined = []
+    first = None
     while True:
         img = off.render(cand)
         e = whole_error(truth, img, coverage(off, cand), limit)
+        first = e["within"] if first is None else first
         yield Step("whole", method, None, k + 1, total)
         if e["within"] >= share:
-            return Candidate(method, cand, e["within"], e["max_error"], True, refined)
+            return Candidate(method, cand, e["within"], e["max_error"], True, refined, None, first)
         fixed_off = sum(n for i, n in e["off_by_object"].items() if cand.objects[i].shape not in CURVED)
         if fixed_off > (1.0 - share) * e["pixels"]:  # the fixed meshes alone are off by too much: no refinement helps
-            return Candidate(method, cand, e["within"], e["max_error"], False, refined)
+            return Candidate(method, cand, e["within"], e["max_error"], False, refined, None, first)
         worst = sorted(((n, i) for i, n in e["off_by_object"].items()
                         if cand.objects[i].shape in CURVED and _refined_args(cand.objects[i]) is not None),
                        reverse=True)
         if not worst:
-            return Candidate(method, cand, e["within"], e["max_error"], False, refined)
+            return Candidate(method, cand, e["within"], e["max_error"], False, refined, None, first)
         i = worst[0][1]
         args = _refined_args(cand.objects[i])
         cand = _with_args(cand, i, args)
@@ -286,7 +289,8 @@ def report_lines(r: FitResult, name: str = "scene") -> list[str]:
                  f"{r.before['pixels']:,} pixels within {r.tolerance:g}/255, max {r.before['max_error']:.0f}/255")
     for m, c in r.candidates.items():
         verdict = "passes" if c.passed else "cannot pass (no curved object left to refine helps)"
-        ref = (", refined " + ", ".join(f"objects[{i}] to {_args_text(r.objects[i], a)}" for i, a in c.refined)
+        ref = (f" (the choices made alone: {100 * c.alone_within:.2f}%), refined "
+               + ", ".join(f"objects[{i}] to {_args_text(r.objects[i], a)}" for i, a in c.refined)
                if c.refined else "")
         lines.append(f"  {m}: {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: {verdict}{ref}")
     if r.passed:
