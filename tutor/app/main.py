@@ -14,7 +14,7 @@ from .. import i18n
 from ..i18n import N_, _
 from ..geometry.mesh import GeometryError
 from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
-from . import commands, fonts, glcheck, hidpi, messages, settings, style
+from . import commands, fit_window, fonts, glcheck, hidpi, messages, settings, style
 from .panels.files import UNSAVED
 from .settings import config_dir
 from ..steps import SLICE_S, run_for
@@ -126,6 +126,7 @@ class App:
         self.painter = self.target_view = self.target_key = None  # the exercise's GL side (course_view)
         self.hint_job = None  # a hint being looked for, a slice a frame (course_view.step_hint)
         self.auto_job = None  # auto under way, a slice a frame (_step_auto)
+        self.fit_job = None  # Fit to truth under way, a slice a frame (tutor.app.fit_window)
         self.load_job = None  # a File > Open being read by a worker thread (tutor.app.loading)
         self.views = None
         self.ctx = None
@@ -478,6 +479,8 @@ class App:
                 self.sweep.cancel()
             elif cmd == "auto_tessellation":
                 self.auto_tessellation(args[0])
+            elif cmd == "fit_scene":
+                fit_window.start(self)
             elif cmd in course_view.COMMANDS:
                 course_view.do(self, cmd, *args)
             elif cmd == "pick":
@@ -639,10 +642,11 @@ class App:
         self._do_requests()
         course_view.step_hint(self)  # a slice of the hint's search, if one is under way
         self._step_auto()  # a slice of auto's measuring, if it is under way
+        fit_window.step(self)  # a slice of Fit to truth, if it is under way
         self._step_open()  # a file being read by the worker, if one is
         # frames keep coming while work goes on a slice a frame (or in the worker), input or none
         self._set_idling(self.sweep is None and self.auto_job is None and self.hint_job is None
-                         and self.load_job is None)
+                         and self.load_job is None and self.fit_job is None)
         self.ui.doc_path = self.doc.path
         self._autosave(time.monotonic())
         if self.views is None:
@@ -692,6 +696,7 @@ class App:
             self.sweep = None
         if self.auto_job is not None:
             self._end_auto()  # its framebuffer released while the context is there
+        fit_window.end(self)
         if self.views is not None:
             from . import course_view
 

@@ -17,6 +17,7 @@ from ...scene import Scene
 from ...accuracy.tessellation import CURVED
 from ..state import Edit, UiState
 from .widgets import DIM, ERROR
+from . import fit_panel
 
 MIN_ERROR = 1e-3  # log axis: a zero error is drawn here
 COLORS = {
@@ -118,6 +119,7 @@ def _current_verdict(rows: list, cur: dict) -> None:
 def show(scene: Scene, ui: UiState) -> list[Edit]:
     acc = ui.accuracy
     _controls(scene, ui)
+    fit_panel.controls(ui)
     plotted: dict[str, int] = {}
     rows = acc.rows
     if rows or acc.current is not None:
