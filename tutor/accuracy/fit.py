@@ -30,7 +30,6 @@ import dataclasses
 
 import numpy as np
 
-from ..i18n import _
 from ..scene import Scene
 from .groundtruth import GroundTruthError, ground_truth_steps
 from .tessellation import (AUTO_LEVELS, CURVED, Step, alone_truth_steps, choose_tessellation_steps, coverage,
@@ -163,7 +162,7 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
 
     size = tuple(size or scene.size)
     if not scene.objects:
-        raise GroundTruthError(_("the scene has no objects: nothing to fit"))
+        raise GroundTruthError("the scene has no objects: nothing to fit")
     steps = ground_truth_steps(scene, size)
     while True:  # the whole scene's truth first: a scene with no truth fails before any other work
         try:
@@ -231,14 +230,14 @@ def _fewest_steps(scene: Scene, index: int, limit: float, size, method: str, off
 
 def _note(obj, best, index: int) -> str:
     if obj.shape == "obj":
-        return _("an OBJ model: kept as it is (no decimation)")
+        return "an OBJ model: kept as it is (no decimation)"
     if obj.shape == "teapot":
-        return _("GLUT's teapot: its patch grid is fixed (8 x 8), nothing to choose")
+        return "GLUT's teapot: its patch grid is fixed (8 x 8), nothing to choose"
     if obj.shape not in CURVED:
-        return _("GLUT draws it with a fixed mesh, nothing to choose")
+        return "GLUT draws it with a fixed mesh, nothing to choose"
     if best is not None and any(i == index for i, _a in best.refined):
-        return _("refined after the whole scene was measured")
-    return _("its fewest for {method} shading, measured alone").format(method=_(best.method) if best else "")
+        return "refined after the whole scene was measured"
+    return f"its fewest for {best.method if best else ''} shading, measured alone"
 
 
 def _verify_steps(off, truth, cand: Scene, method: str, limit: float, share: float, k: int, total: int):
