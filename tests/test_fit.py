@@ -152,3 +152,32 @@ def test_cli_tolerance_out_of_range_is_refused(tmp_path, capsys):
         cli.main(["fit", "hw5", "--tolerance", "0.1", "-o", str(tmp_path / "f.toml")])
     assert e.value.code == 1
     assert "argument --tolerance: '0.1' is outside 0.5..64" in capsys.readouterr().err
+
+
+def test_bench_accuracy_fit_adds_the_fitted_row_the_chart_marks(tmp_path):
+    import csv
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from PIL import Image
+
+    from tutor.bench.accuracy_chart import save_chart
+
+    root = Path(__file__).resolve().parent.parent
+    r = subprocess.run([sys.executable, "-m", "tutor", "bench", "accuracy", "hw5", "--size", "96x96", "--levels", "8",
+                        "--frames", "1", "--no-auto", "--no-tunables", "--fit", "--csv", str(tmp_path / "a.csv"),
+                        "--png", str(tmp_path / "a.png")], cwd=root, capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "PYTHONPATH": str(root)})
+    assert r.returncode == 0, r.stdout + r.stderr
+    rows = list(csv.DictReader(open(tmp_path / "a.csv")))
+    fitted = [row for row in rows if row["label"] == "fit"]
+    assert len(fitted) == 1 and fitted[0]["method"] == "per-pixel", rows
+    assert "hw5: fit: per-pixel shading, 4,744 -> " in r.stdout
+    # the chart draws the fit row (a diamond): without it the picture differs
+    for row in rows:
+        for k in ("ms", "mean_interior", "max_interior", "over2_interior"):
+            row[k] = float(row[k])
+    save_chart([row for row in rows if row["label"] != "fit"], tmp_path / "without.png")
+    assert Image.open(tmp_path / "a.png").tobytes() != Image.open(tmp_path / "without.png").tobytes()

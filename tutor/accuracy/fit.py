@@ -83,6 +83,7 @@ class FitResult:
     before: dict  # the original scene's within / max_error
     ms_before: float
     ms_after: float
+    truth: object = None  # the whole scene's GroundTruth at ``size``
 
     @property
     def passed(self) -> bool:
@@ -207,7 +208,7 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
     for i, (a, b) in enumerate(zip(scene.objects, fitted.objects)):
         objects.append(ObjectFit(i, a.shape, a.args, b.args, triangles_of(a), triangles_of(b), _note(a, best, i)))
     return FitResult(scene, fitted, size, limit, share, best.method if best else None, objects, candidates,
-                     before, meds[0], best.ms if best else meds[0])
+                     before, meds[0], best.ms if best else meds[0], truth)
 
 
 def _fewest_steps(scene: Scene, index: int, limit: float, size, method: str, off, alone):

@@ -2,7 +2,7 @@
 
     tutor bench accuracy [SCENE ...] [--all-presets] [--levels 4,8,...,256] [--frames N] [--size WxH]
                          [--csv OUT.csv] [--png OUT.png] [--no-auto] [--convergence]
-                         [--truth-convergence]
+                         [--truth-convergence] [--fit]
 
 For each scene (default: ``shiny-sphere``, a built-in 800 x 600 sphere of
 shininess 50 under a directional and a point light) and each tessellation
@@ -38,6 +38,10 @@ stderr; Ctrl+C stops it, keeping what was measured.
 teapots and the OBJ model included; every shape has a ground truth).  A scene
 with no curved GLUT solid (only teapots, OBJ models, cubes...) has nothing a
 level changes, so it is measured at the first level only.
+``--fit`` adds, per scene, the row of ``tutor fit``'s choice
+(:mod:`tutor.accuracy.fit`: each curved solid's fewest slices and the cheaper
+shading that keep the whole scene within 2/255 of its truth on 98% of its
+pixels), labelled ``fit`` and drawn as a diamond on the chart.
 ``--truth-convergence`` prints, for a scene with a teapot, how much its truth
 changes as the seed grid of its patches doubles
 (:func:`tutor.accuracy.teapot_truth.convergence`).
@@ -183,7 +187,8 @@ def truth_convergence(scene, size, out=None) -> list[dict]:
     return rows
 
 
-def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows: list, truth_conv=False) -> None:
+def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows: list, truth_conv=False,
+                 fit=False) -> None:
     """One scene: its rows (to the CSV and ``rows`` as they are measured), its table and verdicts."""
     print(f"\n{name}: {scene.title}" if scene.title and not scene.title.startswith(name) else f"\n{scene.title or name}")
     levels = levels_for(scene, levels)
@@ -194,6 +199,13 @@ def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, row
             sink.write(row)
             rows.append(row)
             scene_rows.append(row)
+        if fit:  # tutor fit's choice, one more row: the chart marks it (tutor/bench/accuracy_fit.py)
+            from .accuracy_fit import fit_rows
+
+            for row in fit_rows(scene, name, size, frames, bench):
+                sink.write(row)
+                rows.append(row)
+                scene_rows.append(row)
     finally:
         prog.end()
     print_table(scene_rows)
@@ -205,7 +217,7 @@ def _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, row
 
 
 def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: Path, auto: bool, conv: bool,
-        truth_conv: bool = False) -> int:
+        truth_conv: bool = False, fit: bool = False) -> int:
     """Measure each scene (see the module).  A scene the ray-cast ground truth cannot draw
     (:func:`tutor.accuracy.groundtruth.cannot_trace`) or that fails while measured is one line on
     stderr and the others go on.  0; 1 if a scene was skipped or failed; 130 if interrupted."""
@@ -238,7 +250,7 @@ def run(names: list[str], levels, frames: int, size, csv_path: Path, png_path: P
     try:
         for name, scene in scenes:
             try:
-                _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows, truth_conv)
+                _sweep_scene(name, scene, levels, frames, size, auto, conv, bench, sink, rows, truth_conv, fit)
             except Exception as e:  # a triangle list too big to trace, a GL error: this scene stops, the others go on
                 print(f"tutor bench accuracy: {name}: {str(e) or type(e).__name__}", file=sys.stderr)
                 skipped += 1
@@ -309,6 +321,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--all-presets", action="store_true", help="also every shipped preset (hw5, teapots, OBJ models)")
     ap.add_argument("--truth-convergence", action="store_true",
                     help="also print how a teapot's truth changes as its seed grid doubles")
+    ap.add_argument("--fit", action="store_true",
+                    help="also tutor fit's choice for the whole scene, one row labelled fit (a diamond on the chart)")
     args = ap.parse_args(argv)
     if args.all_presets:
         from ..scene import presets
@@ -327,7 +341,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         return run(args.scenes, args.levels, args.frames, args.size, args.csv, args.png, not args.no_auto, args.convergence,
-                   args.truth_convergence)
+                   args.truth_convergence, args.fit)
     except (OSError, RenderError) as e:  # the CSV cannot be written, no GL context
         print(f"tutor bench accuracy: {e}", file=sys.stderr)
         return 1

@@ -5,7 +5,7 @@ in 1/255) and the share of interior pixels off by more than 2/255, each
 against the median ms per frame.  Points are colored by method and labeled
 by tessellation level; the Pareto front over all settings is the dark line
 (the step curve of settings no other one beats on both axes); auto's
-settings are stars.  Zero errors sit on the panel's floor (labeled "0").
+settings are stars, ``tutor fit``'s choice (``--fit``) a diamond.  Zero errors sit on the panel's floor (labeled "0").
 """
 
 from __future__ import annotations
@@ -111,6 +111,10 @@ def _panel(draw: ImageDraw.ImageDraw, x0: int, y0: int, rows, key, title, floor,
             draw.polygon(star, fill=c if chosen else (246, 246, 246), outline=(0, 0, 0) if chosen else c)
             draw.text((x + 9, y + 6), f"auto {r['level']}" if chosen else f"({r['level']})",
                       fill=(0, 0, 0) if chosen else c, font=small, anchor="lt")
+        elif r["label"] == "fit":  # tutor fit's choice for the whole scene: a diamond
+            rad = 9
+            draw.polygon([(x, y - rad), (x + rad, y), (x, y + rad), (x - rad, y)], fill=c, outline=(0, 0, 0))
+            draw.text((x + 10, y - 10), f"fit {r['level']}", fill=(0, 0, 0), font=small, anchor="lb")
         else:
             on = id(r) in front_ids.get(key, ())
             rad = 5 if on else 4
@@ -132,7 +136,8 @@ def save_chart(rows: list[dict], path) -> None:
         srows = [r for r in rows if r["scene"] == name]
         y0 = si * (PH + head)
         draw.text((10, y0 + 8), f"{name}: error against the ray-cast ground truth vs frame time; "
-                  f"dark line = Pareto front, filled star = auto, hollow = the other shading's fewest slices, numbers = slices", fill=(0, 0, 0), font=fonts[2])
+                  f"dark line = Pareto front, filled star = auto, hollow = the other shading's fewest slices, "
+                  f"diamond = tutor fit, numbers = slices", fill=(0, 0, 0), font=fonts[2])
         front_ids = {key: {id(r) for r in pareto_front(srows, key)} for key, _, _ in PANELS}
         for pi, (key, title, floor) in enumerate(PANELS):
             _panel(draw, pi * PW, y0 + head, srows, key, title, floor, fonts, front_ids)
