@@ -112,7 +112,7 @@ def test_two_sided_teapot_lights_its_inside_with_the_back_material():
     """Seen through the gap under the lid from above, the inside is a back face: with two-sided lighting
     and a green back material it turns green, one-sided it is lit as the front (gold)."""
     green = dc.replace(GOLD, diffuse=(0.0, 0.8, 0.0, 1.0), ambient=(0.0, 0.2, 0.0, 1.0), specular=(0, 0, 0, 1))
-    scene = teapot_scene((120, 120))
+    scene = teapot_scene((80, 80))
     no_lid = dc.replace(scene, camera=dc.replace(scene.camera, look_at=LookAt((0.0, 3.0, 0.3), (0, 0, 0), (0, 1, 0))),
                         state=dc.replace(scene.state, clip_planes=((0.0, -1.0, 0.0, 0.55),)))
     obj = dc.replace(no_lid.objects[0], back_material=green)
@@ -257,7 +257,7 @@ def test_obj_truth_of_a_mesh_too_deep_for_a_band_is_refused_naming_the_limit(tmp
 
 
 def test_obj_truth_is_the_shipped_model_s_triangles(tmp_path):
-    """lightposition's soccer ball (7,680 triangles, smooth normals): every covered pixel's truth is on one of
+    """lightposition's soccer ball (2,880 triangles, smooth normals): every covered pixel's truth is on one of
     the model's triangles, and the cast finds every pixel the brute-force test of all triangles finds."""
     from tutor.accuracy import meshcast
     from tutor.geometry import object_model
@@ -485,3 +485,25 @@ def test_bench_accuracy_all_presets_names_every_preset(monkeypatch):
     monkeypatch.setattr(accuracy, "run", lambda names, *a, **k: seen.setdefault("names", names) and 0)
     accuracy.main(["--no-tunables", "--all-presets"])
     assert seen["names"] == presets.scene_names() and "hw5" in seen["names"] and "teapots" in seen["names"]
+
+
+def test_truths_are_the_same_with_numpy_s_simd_kernels_off():
+    """The teapot's and the OBJ model's truths, float64 colors bit for bit, with numpy's AVX2 / FMA / AVX-512
+    kernels switched off in a second process (another CPU's code path): no number depends on the CPU."""
+    import hashlib
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = ("import hashlib; from tutor.scene import load_scene; from tutor.accuracy.groundtruth import ground_truth; "
+            "print(' '.join(hashlib.sha1(ground_truth(load_scene(n), (64, 64)).color.tobytes()).hexdigest() "
+            "for n in ('hw5', 'lightposition')))")
+    root = Path(__file__).resolve().parent.parent
+    env = {**os.environ, "PYTHONPATH": str(root),
+           "NPY_DISABLE_CPU_FEATURES": "AVX512F AVX512CD AVX512_SKX AVX512_CLX AVX512_CNL AVX512_ICL AVX512_SPR AVX2 FMA3"}
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120, cwd=root)
+    assert r.returncode == 0, r.stderr
+    here = " ".join(hashlib.sha1(ground_truth(load_scene(n), (64, 64)).color.tobytes()).hexdigest()
+                    for n in ("hw5", "lightposition"))
+    assert r.stdout.split() == here.split()
