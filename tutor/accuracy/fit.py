@@ -292,7 +292,8 @@ def report_lines(r: FitResult, name: str = "scene") -> list[str]:
         ref = (f" (the choices made alone: {100 * c.alone_within:.2f}%), refined "
                + ", ".join(f"objects[{i}] to {_args_text(r.objects[i], a)}" for i, a in c.refined)
                if c.refined else "")
-        lines.append(f"  {m}: {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: {verdict}{ref}")
+        tris = sum(triangles_of(o) for o in c.scene.objects)
+        lines.append(f"  {m}: {tris:,} triangles, {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: {verdict}{ref}")
     if r.passed:
         lines.append(f"  chosen: {r.method} shading (the faster that passes)")
         lines.append(f"  draw time, median of interleaved frames in this run: before {r.ms_before:.2f} ms, "
