@@ -159,7 +159,6 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
     work: the truth's bands, each level measured, each whole verification, the timing) that returns a
     :class:`FitResult`.  Raises :class:`tutor.accuracy.groundtruth.GroundTruthError` for a scene with no truth."""
     from ..render.headless import Offscreen
-    from .sweep import Bench
 
     size = tuple(size or scene.size)
     if not scene.objects:
@@ -191,8 +190,7 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
         before_img = off.render(scene)
         before = whole_error(truth, before_img, coverage(off, scene), limit)
         passing = [c for c in candidates.values() if c.passed]
-        bench = Bench.__new__(Bench)  # the same offscreen target, timed the sweep's way
-        bench.size, bench.off, bench.ctx = size, off, off.ctx
+        bench = _on_target(off)
         timed = [scene] + [c.scene for c in passing]
         times = bench.time_frames(timed, frames)
         meds = [float(np.median(t)) for t in times]
@@ -209,6 +207,17 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
         objects.append(ObjectFit(i, a.shape, a.args, b.args, triangles_of(a), triangles_of(b), _note(a, best, i)))
     return FitResult(scene, fitted, size, limit, share, best.method if best else None, objects, candidates,
                      before, meds[0], best.ms if best else meds[0], truth)
+
+
+def _on_target(off):
+    """:class:`tutor.accuracy.sweep.Bench` on an offscreen target that exists (timed the sweep's way)."""
+    from .sweep import Bench
+
+    class OnTarget(Bench):
+        def __init__(self) -> None:  # the target is the caller's: released by the caller
+            self.size, self.off, self.ctx = off.size, off, off.ctx
+
+    return OnTarget()
 
 
 def _fewest_steps(scene: Scene, index: int, limit: float, size, method: str, off, alone):
