@@ -22,9 +22,10 @@ from tutor.render.headless import Offscreen
 from tutor.scene import dumps_scene, load_scene, parse_scene
 
 
-def share_within(scene, size, tolerance: float = 2.0) -> float:
+def share_within(scene, size, tolerance: float = 2.0, whole_picture: bool = False) -> float:
     """The test's own measure: the share of object pixels (truth-covered, or not the clear color in the
-    render), outside the truth's silhouettes, whose every channel is within ``tolerance``/255."""
+    render), outside the truth's silhouettes, whose every channel is within ``tolerance``/255; with
+    ``whole_picture``, the share of all the picture's pixels, silhouettes and background included."""
     truth = ground_truth(scene, size)
     off = Offscreen(*size)
     try:
@@ -33,7 +34,7 @@ def share_within(scene, size, tolerance: float = 2.0) -> float:
         off.release()
     clear = np.floor(np.clip(np.asarray(scene.clear_color[:3]), 0, 1) * 255 + 0.5)
     drawn = np.any(image.astype(np.int16) != clear.astype(np.int16), axis=2)
-    mask = (truth.covered | drawn) & ~truth.edge
+    mask = np.ones_like(drawn) if whole_picture else (truth.covered | drawn) & ~truth.edge
     diff = np.abs(truth.image.astype(np.int16) - image.astype(np.int16)).max(axis=2)
     return float((diff[mask] <= tolerance).mean())
 
@@ -55,6 +56,7 @@ def test_fit_hw5_is_within_2_of_its_truth_on_98_percent_with_fewer_triangles(tmp
     fitted = load_scene(str(out_path))
     size = size or tuple(preset.size)
     assert share_within(fitted, size) >= 0.98
+    assert share_within(fitted, size, whole_picture=True) >= 0.98  # and of the whole picture, silhouettes included
     assert triangle_count(fitted) < triangle_count(preset)
     assert fitted.state.shading == "per-pixel"  # the spot light's pool on the table top: Gouraud cannot draw it
     assert share_within(preset, size) < 0.98  # the preset as given does not meet it (so the fit had work to do)
