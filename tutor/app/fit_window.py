@@ -84,8 +84,9 @@ def step(app, budget: float = SLICE_S) -> None:
     if done:
         end(app)
         _apply(app, job, value)
-    elif value is not None:
-        app.ui.fit_progress = (value,)
+    elif value is not None:  # the bar never goes back (each curved object casts its own truth alone)
+        shown = app.ui.fit_progress[1] if app.ui.fit_progress and len(app.ui.fit_progress) > 1 else 0.0
+        app.ui.fit_progress = (value, max(shown, progress(value)[0]))
 
 
 def _apply(app, job, result) -> None:

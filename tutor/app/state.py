@@ -407,7 +407,8 @@ class UiState:
     highlight: tuple[str, ...] = ()  # field paths whose widgets are outlined (a lesson's step)
     scroll_to: str | None = None  # a field the command panel scrolls into view once
     loading: tuple | None = None  # (path, stage, fraction or None) while a slow File > Open runs (tutor.app.loading)
-    fit_progress: tuple | None = None  # (the fit's last tutor.accuracy.tessellation.Step or None,) while Fit to truth runs
+    # while Fit to truth runs: (its last tutor.accuracy.tessellation.Step or None[, the fraction shown])
+    fit_progress: tuple | None = None
     fit_note: dict | None = None  # {"text", "error"}: what Fit to truth did (tutor.app.fit_window)
 
     def request(self, *cmd) -> None:

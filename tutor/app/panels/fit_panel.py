@@ -29,6 +29,7 @@ def controls(ui: UiState) -> None:
     if running:
         imgui.same_line()
         fraction, label = progress(ui.fit_progress[0])
+        fraction = max(fraction, ui.fit_progress[1]) if len(ui.fit_progress) > 1 else fraction
         imgui.progress_bar(fraction, imgui.ImVec2(-1, 0), label)
     note = ui.fit_note
     if note is not None:
