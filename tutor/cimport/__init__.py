@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import re
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from pycparser import c_ast, c_parser
@@ -27,7 +27,7 @@ from pycparser import c_ast, c_parser
 from ..scene.io import scene_from_dict, scene_to_dict
 from ..scene.model import Scene
 from ..scene.numtext import parse_int
-from . import libc
+from . import cplusplus, libc
 from .build import build
 from .errors import CImportError
 from .gl import GL, MainLoop, library
@@ -61,6 +61,8 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     pre = preprocess(path, shown)  # reads the program: a FIFO, device or folder is refused before it is opened
     raw = pre.source
     bounds.check_tokens(pre.text, shown)
+    if cplusplus.is_cplusplus(path.name):
+        pre = replace(pre, text=cplusplus.lower(pre.text, shown))
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:

@@ -42,6 +42,7 @@ from pathlib import Path
 from pcpp import Preprocessor
 from pcpp.parser import trigraph
 
+from . import cplusplus
 from .errors import CImportError
 from .sourcefile import read_bytes
 
@@ -183,6 +184,7 @@ class _Reader:
 
     folder: Path
     standins: dict[str, str] = field(default_factory=_standins)
+    cplusplus: bool = False  #: a C++ program: its standard headers are the stand-ins of include/cxx/
 
     def resolve(self, spelled: str, angle: bool, here: Path, shown: str, line: int) -> _Include:
         what = _spelling(spelled, angle)
@@ -193,6 +195,8 @@ class _Reader:
         name = self.standins.get(key) or GL_HEADER_NAMES.get(key.rsplit("/", 1)[-1])
         if name is not None:
             return _Include(INCLUDE_DIR / name, name)
+        if self.cplusplus and cplusplus.header(key) is not None:
+            return _Include(cplusplus.header(key), f"<{key}>")
         outside = False
         if not angle:
             local, outside = self._local(spelled, here)
@@ -408,7 +412,7 @@ def preprocess(path: Path, shown: str, *, fast: bool = True) -> Preprocessed:
     path = Path(path)
     source = read_source(path, shown)
     marker = shown.replace("\\", "/").replace('"', "")
-    pp = _Preprocessor(_Reader(path.resolve().parent), marker)
+    pp = _Preprocessor(_Reader(path.resolve().parent, cplusplus=cplusplus.is_cplusplus(path.name)), marker)
     pp.paths[marker] = path.resolve()
     sink = _Sink(shown)
     collecting = gc.isenabled()
