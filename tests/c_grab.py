@@ -44,3 +44,17 @@ def grab(exe: Path, display: str, timeout: float = 60) -> np.ndarray:
             raise harness.DumpError(f"{exe} (rc {proc.returncode}): {proc.stderr.strip()}")
         harness.retried.append((str(exe), attempt))
     raise harness.DumpError(f"{exe}: no frame")
+
+
+def build_cpp(program: Path, workdir: Path) -> Path:
+    """A C++ program built with g++ (``grab.c`` compiled as C by gcc, the whole linked by g++)."""
+    workdir = Path(workdir)
+    exe = workdir / program.stem
+    env = {**os.environ, "LC_ALL": "C"}
+    grab_o = workdir / "grab.o"
+    for cmd in (["gcc", "-std=gnu99", "-c", str(PROGRAMS / "grab.c"), "-o", str(grab_o)],
+                ["g++", "-std=c++17", str(program), str(grab_o), "-o", str(exe), *WRAP, *harness.LIBS]):
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env=env)
+        if proc.returncode != 0:
+            raise harness.CompileError(f"{cmd[0]} {program} (rc {proc.returncode}):\n{proc.stdout}{proc.stderr}")
+    return exe

@@ -12,8 +12,9 @@ so that a later message still names the program's own line:
 - ``bool``/``true``/``false``/``nullptr`` are ``_Bool``/``1``/``0``/``0``;
 - ``static_cast<T>(e)`` (and ``const_``/``reinterpret_cast``) and the
   functional cast ``float(e)`` are the C cast ``((T)(e))``;
-- ``cout << a << endl;`` (``cerr``, ``clog``) is ``(void)(a);``: its operands are
-  evaluated, the output ignored; ``cin`` is input and is refused;
+- ``cout << a << endl;`` (``cerr``, ``clog``) is ``(void)(a);``: the operands that
+  may change something (a call, ``++``, an assignment) are evaluated, the others
+  dropped, and the output is ignored; ``cin`` is input and is refused;
 - a reference ``T &x`` (a parameter or a local bound to an object) is a pointer
   ``T *x``: its uses are ``(*x)``, the argument bound to it is ``&(arg)``;
 - default arguments are dropped from the declaration and written into each
@@ -40,6 +41,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .bounds import MAX_NESTING
 from .errors import CImportError
 
 #: File names read as C++ (with the C++ header stand-ins and this lowering).
@@ -153,6 +155,7 @@ class _Lowering:
         self.typedefs: set[str] = set()
         self.methods: dict[str, list[str]] = {}
         self.variables: dict[str, str | None] = {}
+        self.temporaries: list[tuple[list[Tok], str, Tok]] = []  #: (type, variable, the token using it)
 
     def fail(self, t: Tok, what: str) -> CImportError:
         return CImportError(self.shown if t.file == self.marker else t.file, t.line, what)
@@ -312,14 +315,27 @@ def _cxx_cast(lo: _Lowering, toks: list[Tok], i: int) -> list[Tok]:
 def _output(operands: list[Tok], at: Tok) -> list[Tok]:
     """``cout << a << b`` (after ``cout <<``) as ``(void)(a), (void)(b)``: evaluated, the output ignored."""
     out: list[Tok] = []
-    for part in split_top(operands, "<<"):
-        if not part or part[0].text in _MANIPULATORS and (len(part) == 1 or part[1].text == "("):
+    plain = [t for k, t in enumerate(operands) if not (t.text == "std" and k + 1 < len(operands) and
+                                                         operands[k + 1].text == "::" or t.text == "::")]
+    for part in split_top(plain, "<<"):
+        if not part or part[0].text in _MANIPULATORS and (len(part) == 1 or part[1].text == "(") or \
+                not _side_effects(part):
             continue
         if out:
             out.append(_new(",", part[0]))
         out.extend([_new("(", part[0]), _new("void", part[0], "id"), _new(")", part[0]), _new("(", part[0]),
                     *part, _new(")", part[0])])
     return out
+
+
+_ASSIGNMENTS = {"=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>=", "++", "--"}
+
+
+def _side_effects(part: list[Tok]) -> bool:
+    """Whether an output operand may change something (an assignment, ``++``, a call): only those are
+    evaluated (``cout << argv[1]`` prints what the import cannot know and changes nothing)."""
+    return any(t.text in _ASSIGNMENTS or t.kind == "id" and k + 1 < len(part) and part[k + 1].text == "("
+               for k, t in enumerate(part))
 
 
 # -- pass 2: classes ------------------------------------------------------------------------------------
@@ -345,6 +361,13 @@ class _Class:
     @property
     def constructed(self) -> bool:
         return bool(self.ctors or self.field_inits)
+
+    @property
+    def trivial(self) -> bool:
+        """Whether making an object without arguments does nothing (no constructor, or an empty one)."""
+        empty = [c for c in self.ctors if _arity(c.params) == 0 and not c.inits and c.body is not None and
+                 len(c.body) == 2]
+        return not self.field_inits and (not self.ctors or bool(empty))
 
 
 def _classes(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
@@ -817,6 +840,20 @@ def _method_call(lo: _Lowering, toks: list[Tok], i: int, out: list[Tok], methods
     args = toks[i + 3 : close]
     at = toks[i]
     out.extend([_new(f"{cls}__{name.text}", name, "id"), _new("(", at)])
+    if at.text == "." and _is_call(receiver):
+        # a call's result has no address: it is kept in a variable of its own (one a call site)
+        temp = f"__temporary_{len(lo.temporaries)}"
+        first = _new(temp, at, "id")
+        lo.temporaries.append(([_new(cls, at, "id")], temp, first))
+        out[-2:-1] = [_new("(", at), first, _new("=", at), *receiver, _new(",", at), out[-2]]
+        out.extend([_new("&", at), _new(temp, at, "id")])
+        close = match(toks, i + 2)
+        args = toks[i + 3 : close]
+        if args:
+            out.append(_new(",", at))
+            out.extend(_objects_inside(lo, args, methods, variables))
+        out.extend([_new(")", toks[close] if close < len(toks) else at), _new(")", at)])
+        return close + 1
     if at.text == ".":
         out.extend([_new("&", at), _new("(", at), *receiver, _new(")", at)])
     else:
@@ -826,6 +863,63 @@ def _method_call(lo: _Lowering, toks: list[Tok], i: int, out: list[Tok], methods
         out.extend(_objects_inside(lo, args, methods, variables))
     out.append(_new(")", toks[close] if close < len(toks) else at))
     return close + 1
+
+
+def _is_call(receiver: list[Tok]) -> bool:
+    if not receiver or receiver[-1].text != ")":
+        return False
+    depth = 0
+    for k in range(len(receiver) - 1, -1, -1):
+        depth += receiver[k].text == ")"
+        depth -= receiver[k].text == "("
+        if depth == 0:
+            return k > 0 and receiver[k - 1].kind == "id"
+    return False
+
+
+def _temporaries(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
+    """The variables that hold the values a reference or a receiver is bound to (a call's result, a number):
+    each declared ``static`` just before the file-scope declaration or function that uses it."""
+    if not lo.temporaries:
+        return toks
+    uses = {id(at): (type_, name) for type_, name, at in lo.temporaries}
+    out: list[Tok] = []
+    start, depth = 0, 0
+    for t in toks:
+        found = uses.get(id(t))
+        if found is not None:
+            type_, name = found
+            out[start:start] = [_new("static", t, "id"), *type_, _new(name, t, "id"), _new(";", t)]
+        out.append(t)
+        depth += t.text in _OPEN
+        depth -= t.text in (")", "]", "}")
+        if depth == 0 and t.text in (";", "}"):
+            start = len(out)
+    return out
+
+
+def _is_lvalue(arg: list[Tok]) -> bool:
+    """Whether ``arg`` names an object (a name, ``*p``, ``a[i]``, ``s.f``, ``p->f``): one a reference binds to."""
+    if not arg:
+        return False
+    if arg[0].text == "(" and match(arg, 0) == len(arg) - 1:
+        return _is_lvalue(arg[1:-1])
+    if arg[0].text == "*":
+        return True
+    if arg[0].kind != "id" or arg[0].text in lo_keywords:
+        return False
+    k = 1
+    while k < len(arg):
+        if arg[k].text == "[":
+            k = match(arg, k) + 1
+        elif arg[k].text in (".", "->") and k + 1 < len(arg) and arg[k + 1].kind == "id":
+            k += 2
+        else:
+            return False
+    return True
+
+
+lo_keywords = {"sizeof"}
 
 
 def _objects_inside(lo: _Lowering, toks: list[Tok], methods, variables) -> list[Tok]:
@@ -847,6 +941,37 @@ def _objects_inside(lo: _Lowering, toks: list[Tok], methods, variables) -> list[
     return out
 
 
+def _array_of_objects(lo: _Lowering, cls: str, name: Tok, rest: list[Tok], out: list[Tok],
+                      hoisted: list[Tok] | None) -> None:
+    """``C a[N] = { {1, 2}, C(3, 4) };``: each element made by ``C__make`` (a global array's at the start of
+    main); ``C a[N];`` only when C's constructor without arguments does nothing."""
+    eq = _find(rest, 0, "=")
+    dims = rest[:eq]
+    if eq >= len(rest):
+        if not lo.classes[cls].trivial:
+            raise lo.refuse(name, f"an array of {cls} objects without initializers (its constructor runs "
+                                  "for each)")
+        out.extend([name, *dims])
+        return
+    init = rest[eq + 1 :]
+    if not init or init[0].text != "{" or match(init, 0) != len(init) - 1:
+        raise lo.refuse(name, f"this initializer of an array of {cls}")
+    values = []
+    for part in split_top(init[1:-1]):
+        if part and part[0].text == "{":
+            part = [_new(f"{cls}__make", part[0], "id"), _new("(", part[0]), *part[1:-1], _new(")", part[-1])]
+        values.append(_objects_inside(lo, part, lo.methods, lo.variables))
+    if len(dims) == 2:  # a[]: its size from the initializer
+        dims = [dims[0], _new(str(len(values)), dims[0], "num"), dims[1]]
+    out.extend([name, *dims])
+    if hoisted is None:
+        out.extend([_new("=", name), _new("{", init[0]), *joined(values, init[0]), _new("}", init[-1])])
+        return
+    for k, value in enumerate(values):
+        hoisted.extend([name, _new("[", name), _new(str(k), name, "num"), _new("]", name), _new("=", name),
+                        *value, _new(";", name)])
+
+
 def _declaration(lo: _Lowering, toks: list[Tok], i: int, out: list[Tok], hoisted: list[Tok] | None) -> int:
     """``C a(1), b, c = C(2);`` with C's constructors: each object made by ``C__make`` (a global one at the
     start of main)."""
@@ -862,7 +987,8 @@ def _declaration(lo: _Lowering, toks: list[Tok], i: int, out: list[Tok], hoisted
         name = part[0]
         rest = part[1:]
         if rest and rest[0].text == "[":
-            raise lo.refuse(name, f"an array of {cls} objects with a constructor")
+            _array_of_objects(lo, cls, name, rest, out, hoisted)
+            continue
         if not rest:
             value = _news(f"{cls}__make ( )", name)
         elif rest[0].text in ("(", "{") and match(rest, 0) == len(rest) - 1:
@@ -900,6 +1026,7 @@ class _Signature:
     count: int
     defaults: list[list[Tok] | None]
     refs: set[int]
+    types: dict[int, list[Tok]] = field(default_factory=dict)  #: a reference parameter -> the type it refers to
 
 
 def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
@@ -924,6 +1051,7 @@ def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
             else:
                 same.defaults = [a or b for a, b in zip(same.defaults, sig.defaults)]
                 same.refs |= sig.refs
+                same.types.update(sig.types)
             sites.append((len(out), t.text, sig.count))
             out.extend([t, toks[i + 1], *params, toks[close]])
             i = close + 1
@@ -952,6 +1080,7 @@ def _parameters(lo: _Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, 
         return _Signature(0, [], set()), params, set()
     defaults: list[list[Tok] | None] = []
     refs: set[int] = set()
+    types: dict[int, list[Tok]] = {}
     names: set[str] = set()
     kept: list[list[Tok]] = []
     for k, part in enumerate(parts):
@@ -965,6 +1094,7 @@ def _parameters(lo: _Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, 
         if amp is not None:
             decl = [*decl[:amp], _new("*", decl[amp]), *decl[amp + 1 :]]
             refs.add(k)
+            types[k] = [t for t in decl[:amp] if t.text not in ("const", "volatile")]
             ids = [t for t in decl[amp + 1 :] if t.kind == "id" and t.text != "const"]
             if ids:
                 names.add(ids[0].text)
@@ -972,7 +1102,7 @@ def _parameters(lo: _Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, 
         kept.append(decl)
     if any(d is None for d in defaults[next((k for k, d in enumerate(defaults) if d is not None), len(defaults)):]):
         raise lo.fail(at, f"{at.text}(): a parameter without a default after one with a default")
-    return _Signature(len(parts), defaults, refs), joined(kept, at), names
+    return _Signature(len(parts), defaults, refs, types), joined(kept, at), names
 
 
 def _references(lo: _Lowering, toks: list[Tok], bodies: dict[int, set[str]]) -> list[Tok]:
@@ -1020,8 +1150,11 @@ def _deref(toks: list[Tok], names: set[str]) -> list[Tok]:
     return out
 
 
-def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloaded, declarators) -> list[Tok]:
+def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloaded, declarators,
+           nesting: int = 0) -> list[Tok]:
     """Calls of the program's functions: defaults filled in, references bound by address, overloads chosen."""
+    if nesting > MAX_NESTING and start < end:
+        raise lo.fail(toks[start], f"calls nested over {MAX_NESTING} deep (the limit)")
     out: list[Tok] = []
     i = start
     while i < end:
@@ -1038,9 +1171,15 @@ def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloade
             lowered = []
             for k in range(sig.count):
                 arg = args[k] if k < len(args) else list(sig.defaults[k] or [])
-                arg = _calls(lo, arg, 0, len(arg), sigs, overloaded, declarators)
-                if k in sig.refs:
+                arg = _calls(lo, arg, 0, len(arg), sigs, overloaded, declarators, nesting + 1)
+                if k in sig.refs and _is_lvalue(arg):
                     arg = [_new("&", t), _new("(", t), *arg, _new(")", t)]
+                elif k in sig.refs:  # a value: bound to a variable that holds it, as C++ binds a const T &
+                    temp = f"__temporary_{len(lo.temporaries)}"
+                    first = _new(temp, t, "id")
+                    lo.temporaries.append((sig.types[k], temp, first))
+                    arg = [_new("(", t), first, _new("=", t), *arg, _new(",", t), _new("&", t),
+                           _new(temp, t, "id"), _new(")", t)]
                 lowered.append(arg)
             name = f"{t.text}__{sig.count}" if t.text in overloaded else t.text
             out.extend([_new(name, t, "id"), toks[i + 1], *joined(lowered, t), toks[close] if close < end else
@@ -1065,8 +1204,10 @@ def _typedefs(toks: list[Tok]) -> set[str]:
     return names
 
 
-def _casts(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
+def _casts(lo: _Lowering, toks: list[Tok], nesting: int = 0) -> list[Tok]:
     """``float(e)`` (a type named by one word, in an expression) as ``((float)(e))``."""
+    if nesting > MAX_NESTING and toks:
+        raise lo.fail(toks[0], f"casts nested over {MAX_NESTING} deep (the limit)")
     out: list[Tok] = []
     i, n = 0, len(toks)
     while i < n:
@@ -1075,7 +1216,7 @@ def _casts(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
                 toks[i + 1].text == "(" and out and out[-1].text in _EXPR_BEFORE and out[-1].text != "{" and \
                 i + 2 < n and toks[i + 2].text not in ("*", "&", ")"):
             close = match(toks, i + 1)
-            inner = _casts(lo, toks[i + 2 : close])
+            inner = _casts(lo, toks[i + 2 : close], nesting + 1)
             out.extend([_new("(", t), _new("(", t), t, _new(")", t), _new("(", t), *inner, _new(")", t),
                         _new(")", t)])
             i = close + 1
@@ -1113,6 +1254,16 @@ def _leftovers(lo: _Lowering, toks: list[Tok]) -> None:
 
 def lower(text: str, shown: str) -> str:
     """The preprocessed C++ ``text`` of program ``shown`` as C (see the module's docstring)."""
+    try:
+        return _lower(text, shown)
+    except RecursionError:
+        raise CImportError(shown, 0, "C++ nested too deeply to read") from None
+    except (IndexError, KeyError, ValueError, TypeError, AttributeError) as e:
+        # a shape of C++ the lowering does not expect: still one line, never a traceback
+        raise CImportError(shown, 0, f"the C++ lowering cannot read this program ({type(e).__name__})") from None
+
+
+def _lower(text: str, shown: str) -> str:
     marker = shown.replace("\\", "/").replace('"', "")
     toks = tokens(text, marker)
     lo = _Lowering(toks, shown, marker)
@@ -1123,5 +1274,6 @@ def lower(text: str, shown: str) -> str:
     toks = _into_main(lo, toks, hoisted)
     toks = _functions(lo, toks)
     toks = _casts(lo, toks)
+    toks = _temporaries(lo, toks)
     _leftovers(lo, toks)
     return text_of(toks)
