@@ -804,6 +804,11 @@ def _objects(lo: _Lowering, toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
         if t.text in (".", "->") and i + 2 < n and toks[i + 1].text in methods and toks[i + 2].text == "(":
             i = _method_call(lo, toks, i, out, methods, variables)
             continue
+        if t.text in ("struct", "union") and i + 2 < n and toks[i + 2].text == "{":
+            close = match(toks, i + 2)  # a structure's fields: declarations, never objects made
+            out.extend(toks[i : close + 1])
+            i = close + 1
+            continue
         if t.kind == "id" and t.text in lo.classes and lo.classes[t.text].constructed:
             if nxt in ("(", "{") and prev in _EXPR_BEFORE and prev != "{" or nxt == "(" and prev == "{":
                 out.extend([_new(f"{t.text}__make", t, "id"), _new("(", toks[i + 1])])
@@ -902,13 +907,16 @@ def _is_lvalue(arg: list[Tok]) -> bool:
     """Whether ``arg`` names an object (a name, ``*p``, ``a[i]``, ``s.f``, ``p->f``): one a reference binds to."""
     if not arg:
         return False
-    if arg[0].text == "(" and match(arg, 0) == len(arg) - 1:
-        return _is_lvalue(arg[1:-1])
     if arg[0].text == "*":
         return True
-    if arg[0].kind != "id" or arg[0].text in lo_keywords:
+    if arg[0].text == "(":
+        k = match(arg, 0) + 1
+        if not _is_lvalue(arg[1 : k - 1]):
+            return False
+    elif arg[0].kind != "id" or arg[0].text in lo_keywords:
         return False
-    k = 1
+    else:
+        k = 1
     while k < len(arg):
         if arg[k].text == "[":
             k = match(arg, k) + 1
@@ -1027,6 +1035,14 @@ class _Signature:
     defaults: list[list[Tok] | None]
     refs: set[int]
     types: dict[int, list[Tok]] = field(default_factory=dict)  #: a reference parameter -> the type it refers to
+    defined: bool = False  #: a definition (not only a prototype) was read
+
+
+def _body_follows(toks: list[Tok], close: int) -> bool:
+    k = close + 1
+    while k < len(toks) and toks[k].text in ("const", "noexcept"):
+        k += 1
+    return k < len(toks) and toks[k].text == "{"
 
 
 def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
@@ -1046,10 +1062,15 @@ def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
             close = match(toks, i + 1)
             sig, params, refs = _parameters(lo, toks[i + 2 : close], t)
             same = next((s for s in sigs.get(t.text, []) if s.count == sig.count), None)
+            body = _body_follows(toks, close)
+            if same is not None and same.defined and body:
+                raise lo.refuse(t, f"two functions {t.text}() with {sig.count} parameters (overloading by type)")
+            sig.defined = body
             if same is None:
                 sigs.setdefault(t.text, []).append(sig)
             else:
                 same.defaults = [a or b for a, b in zip(same.defaults, sig.defaults)]
+                same.defined |= body
                 same.refs |= sig.refs
                 same.types.update(sig.types)
             sites.append((len(out), t.text, sig.count))
@@ -1165,6 +1186,12 @@ def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloade
             args = split_top(toks[i + 2 : close])
             sig = next((s for s in sigs[t.text] if s.count - sum(d is not None for d in s.defaults) <= len(args)
                         <= s.count), None)
+            if sig is None and len(args) == 1 and t.text.endswith("__make"):
+                # C(other): the copy constructor, which copies the object as C's assignment does
+                out.extend([_new("(", t), *_calls(lo, args[0], 0, len(args[0]), sigs, overloaded, declarators,
+                                                  nesting + 1), _new(")", t)])
+                i = close + 1
+                continue
             if sig is None:
                 counts = " or ".join(str(s.count) for s in sigs[t.text])
                 raise lo.fail(t, f"{t.text}() takes {counts} arguments, called with {len(args)}")
