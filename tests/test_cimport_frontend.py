@@ -239,12 +239,14 @@ def test_a_preprocessor_error_is_one_line(name, tmp_path):
 def test_a_syntax_error_in_a_header_names_the_header_and_cpp_says_so(tmp_path):
     folder = tmp_path / "p"
     folder.mkdir()
-    (folder / "shape.h").write_text("#pragma once\nclass Shape {\npublic:\n  void draw();\n};\n", encoding="utf-8")
+    (folder / "shape.h").write_text("#pragma once\nclass Shape {\npublic:\n  void draw() { glFlush() }\n};\n",
+                                    encoding="utf-8")
     (folder / "hw5.cpp").write_text(LINUX.replace(INCLUDE, INCLUDE + '#include "shape.h"\n'), encoding="utf-8")
     with pytest.raises(CImportError) as caught:
         import_c(folder / "hw5.cpp", shown="hw5.cpp")
-    assert str(caught.value).startswith("shape.h:2: syntax error"), str(caught.value)
-    assert str(caught.value).endswith(" (the program is C++: import-c reads C)")
+    assert str(caught.value).startswith("shape.h:4: syntax error"), str(caught.value)
+    assert str(caught.value).endswith(" (the program is C++: import-c reads C and the C++ subset in "
+                                      "docs/import-c.md)")
 
 
 def test_a_windows_path_with_chinese_names_the_program_in_every_message(tmp_path):

@@ -90,7 +90,7 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
         what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
             f"syntax error: {what[0].lower() + what[1:]}"
         if shown.lower().endswith((".cpp", ".cc", ".cxx")):
-            what += " (the program is C++: import-c reads C)"
+            what += " (the program is C++: import-c reads C and the C++ subset in docs/import-c.md)"
         raise CImportError(where, line, what) from None
     except RecursionError:
         raise CImportError(shown, _parse_position(parser, raw), f"nested too deeply to parse (over {_RECURSION:,} "
