@@ -310,6 +310,20 @@ def test_a_cut_program_is_refused_in_one_line(tmp_path):
         assert "\n" not in str(e.value) and str(e.value).startswith("prog.cpp")
 
 
+# -- C is read the same through the lowering ------------------------------------------------------------------
+
+C_PROGRAMS = sorted((ROOT / "tests" / "c_programs").glob("*_style.c"))
+
+
+@pytest.mark.parametrize("program", C_PROGRAMS, ids=lambda p: p.stem)
+def test_a_c_program_saved_as_cpp_is_the_same_scene(program, tmp_path):
+    """Most homework in a .cpp file is C: the lowering must leave it as it is (all 38 C programs of
+    tests/c_programs and tests/c_corpus were checked so; these 7 stand for them here)."""
+    cpp = tmp_path / (program.stem + ".cpp")
+    cpp.write_bytes(program.read_bytes())
+    assert import_c(cpp, program.name) == import_c(program, program.name)
+
+
 # -- the real pipeline: g++ + freeglut + Mesa against tutor render ----------------------------------------------
 
 @pytest.fixture(scope="module")
