@@ -203,6 +203,20 @@ void display() { shape(); shape(0.5f); shape(0.5f, 2.0f); }
     assert [o.shape for o in _scene(tmp_path, text).objects] == ["cube", "sphere", "cone"]
 
 
+def test_a_variadic_function_is_what_it_is_in_c(tmp_path):
+    """``f(int, ...)`` called with more arguments than it names, and ``g()``: the lowering passes them on
+    as they are, so the .cpp file meets the interpreter exactly as the .c file does."""
+    text = HEAD + """#include <stdarg.h>
+int lines = 0;
+int slices() { return 6 + lines; }
+void say(int row, const char *fmt, ...) { lines += row; }
+void display() { glutSolidSphere(1.0, slices(), 4); say(2, "%d %d", 1, 2); }
+""" + MAIN
+    as_c = _refusal(tmp_path, text, "prog.c", check=False)
+    assert as_c == _refusal(tmp_path, text, "prog.cpp").replace("prog.cpp", "prog.c")
+    assert as_c.startswith("prog.c:5: variadic functions are not followed")
+
+
 def test_overloading_by_type_is_refused(tmp_path):
     text = HEAD + "void f(int a) {}\nvoid f(float a) {}\nvoid display() { f(1); }\n" + MAIN
     # both have one parameter: which one a call means depends on the type, which the lowering does not follow

@@ -1036,6 +1036,12 @@ class _Signature:
     refs: set[int]
     types: dict[int, list[Tok]] = field(default_factory=dict)  #: a reference parameter -> the type it refers to
     defined: bool = False  #: a definition (not only a prototype) was read
+    variadic: bool = False  #: ``...`` ends the parameters (``count`` includes it)
+
+    def takes(self, n: int) -> bool:
+        if self.variadic:
+            return n >= self.count - 1
+        return self.count - sum(d is not None for d in self.defaults) <= n <= self.count
 
 
 def _body_follows(toks: list[Tok], close: int) -> bool:
@@ -1097,7 +1103,7 @@ def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
 def _parameters(lo: _Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, list[Tok], set[str]]:
     """(the signature; the parameter list without defaults and with ``&`` as ``*``; the reference names)."""
     parts = split_top(params)
-    if len(parts) == 1 and [t.text for t in parts[0]] in (["void"], []):
+    if not parts or len(parts) == 1 and [t.text for t in parts[0]] in (["void"], []):
         return _Signature(0, [], set()), params, set()
     defaults: list[list[Tok] | None] = []
     refs: set[int] = set()
@@ -1123,7 +1129,8 @@ def _parameters(lo: _Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, 
         kept.append(decl)
     if any(d is None for d in defaults[next((k for k, d in enumerate(defaults) if d is not None), len(defaults)):]):
         raise lo.fail(at, f"{at.text}(): a parameter without a default after one with a default")
-    return _Signature(len(parts), defaults, refs, types), joined(kept, at), names
+    variadic = [t.text for t in parts[-1]] == ["..."]
+    return _Signature(len(parts), defaults, refs, types, variadic=variadic), joined(kept, at), names
 
 
 def _references(lo: _Lowering, toks: list[Tok], bodies: dict[int, set[str]]) -> list[Tok]:
@@ -1184,8 +1191,7 @@ def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloade
                 toks[i + 1].text == "(" and (not out or out[-1].text not in (".", "->")):
             close = match(toks, i + 1)
             args = split_top(toks[i + 2 : close])
-            sig = next((s for s in sigs[t.text] if s.count - sum(d is not None for d in s.defaults) <= len(args)
-                        <= s.count), None)
+            sig = next((s for s in sigs[t.text] if s.takes(len(args))), None)
             if sig is None and len(args) == 1 and t.text.endswith("__make"):
                 # C(other): the copy constructor, which copies the object as C's assignment does
                 out.extend([_new("(", t), *_calls(lo, args[0], 0, len(args[0]), sigs, overloaded, declarators,
@@ -1196,7 +1202,7 @@ def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloade
                 counts = " or ".join(str(s.count) for s in sigs[t.text])
                 raise lo.fail(t, f"{t.text}() takes {counts} arguments, called with {len(args)}")
             lowered = []
-            for k in range(sig.count):
+            for k in range(len(args) if sig.variadic else sig.count):
                 arg = args[k] if k < len(args) else list(sig.defaults[k] or [])
                 arg = _calls(lo, arg, 0, len(arg), sigs, overloaded, declarators, nesting + 1)
                 if k in sig.refs and _is_lvalue(arg):
