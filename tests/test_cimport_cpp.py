@@ -272,6 +272,22 @@ def test_classes_with_constructors_and_member_functions(tmp_path):
     assert _translation(spheres[1]) == (1.5, 2.0, 0.0)
 
 
+def test_a_call_with_the_wrong_count_names_the_member_function(tmp_path):
+    text = HEAD + """struct Ball {
+    float r;
+    Ball(float radius) { r = radius; }
+    void draw(int slices) { glutSolidSphere(r, slices, slices); }
+};
+void display() {
+    Ball b(1.0f);
+    b.draw();
+}
+""" + MAIN
+    assert _refusal(tmp_path, text, check=False) == "prog.cpp:9: Ball::draw() takes 1 arguments, called with 0"
+    wrong = text.replace("b.draw();", "b.draw(8);").replace("Ball b(1.0f);", "Ball b(1.0f, 2.0f);")
+    assert _refusal(tmp_path, wrong, check=False) == "prog.cpp:8: Ball::Ball() takes 1 arguments, called with 2"
+
+
 def test_a_global_object_is_made_before_main(tmp_path):
     text = HEAD + """float made = 0;
 struct Counter { int n; Counter(int start) { n = start; made += 1; } };
@@ -291,6 +307,13 @@ void display() { glutSolidSphere(made + counter.n, 10, 10); }
     ("class Shape { public: virtual void draw() {} };", 2, "C++ construct virtual functions is not read"),
     ("namespace solar { int n; }", 2, "C++ construct namespaces is not read"),
     ("#include <string>\nstd::string title = \"t\";", 3, "C++ construct std::string is not read"),
+    ("enum class Mode { solid, wire };", 2, "C++ construct enum class (a scoped enumeration) is not read"),
+    ("float r[3];\nfloat sum() {\n  float s = 0;\n  for (float x : r) s += x;\n  return s;\n}", 5,
+     "C++ construct a range-based for is not read"),
+    ("auto r = 1.0f;", 2, "C++ construct auto (type deduction) is not read"),
+    ("struct P { static int count; };", 2, "C++ construct a static member of P is not read"),
+    ("struct P { float r; float &ref() { return r; } };", 2,
+     "C++ construct a function returning a reference (P::ref) is not read"),
 ])
 def test_what_is_not_read_is_one_line_naming_it(tmp_path, text, line, what):
     program = HEAD + text + "\nvoid display() {}\n" + MAIN

@@ -160,6 +160,13 @@ class _Lowering:
     def fail(self, t: Tok, what: str) -> CImportError:
         return CImportError(self.shown if t.file == self.marker else t.file, t.line, what)
 
+    def cxx_name(self, name: str) -> str:
+        """A lowered function's name as the program wrote it: ``Planet::draw``, ``Planet::Planet``."""
+        cls, _, member = name.partition("__")
+        if cls in self.classes and member:
+            return f"{cls}::{cls if member == 'make' else member}"
+        return name
+
     def refuse(self, t: Tok, construct: str) -> CImportError:
         return self.fail(t, f"C++ construct {construct} is not read (import-c reads C and the C++ subset in "
                             "docs/import-c.md)")
@@ -382,6 +389,8 @@ def _classes(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
     depth = 0
     while i < n:
         t = toks[i]
+        if t.text in ("struct", "class") and out and out[-1].text == "enum":
+            raise lo.refuse(t, f"enum {t.text} (a scoped enumeration)")
         if t.text in ("struct", "class") and i + 2 < n and toks[i + 1].kind == "id" and \
                 toks[i + 2].text in ("{", ":"):
             if toks[i + 2].text == ":":
@@ -1064,13 +1073,14 @@ def _functions(lo: _Lowering, toks: list[Tok]) -> list[Tok]:
                 (out[-1].kind == "id" and out[-1].text not in ("return", "sizeof") or out[-1].text in ("*", "&")) \
                 and _is_function(lo, toks, i):
             if out[-1].text == "&":
-                raise lo.refuse(out[-1], f"a function returning a reference ({t.text})")
+                raise lo.refuse(out[-1], f"a function returning a reference ({lo.cxx_name(t.text)})")
             close = match(toks, i + 1)
             sig, params, refs = _parameters(lo, toks[i + 2 : close], t)
             same = next((s for s in sigs.get(t.text, []) if s.count == sig.count), None)
             body = _body_follows(toks, close)
             if same is not None and same.defined and body:
-                raise lo.refuse(t, f"two functions {t.text}() with {sig.count} parameters (overloading by type)")
+                raise lo.refuse(t, f"two functions {lo.cxx_name(t.text)}() with {sig.count} parameters "
+                                   "(overloading by type)")
             sig.defined = body
             if same is None:
                 sigs.setdefault(t.text, []).append(sig)
@@ -1199,8 +1209,9 @@ def _calls(lo: _Lowering, toks: list[Tok], start: int, end: int, sigs, overloade
                 i = close + 1
                 continue
             if sig is None:
-                counts = " or ".join(str(s.count) for s in sigs[t.text])
-                raise lo.fail(t, f"{t.text}() takes {counts} arguments, called with {len(args)}")
+                this = int(lo.cxx_name(t.text) != t.text and not t.text.endswith("__make"))  # this, not written
+                counts = " or ".join(str(s.count - this) for s in sigs[t.text])
+                raise lo.fail(t, f"{lo.cxx_name(t.text)}() takes {counts} arguments, called with {len(args) - this}")
             lowered = []
             for k in range(len(args) if sig.variadic else sig.count):
                 arg = args[k] if k < len(args) else list(sig.defaults[k] or [])
@@ -1283,6 +1294,10 @@ def _leftovers(lo: _Lowering, toks: list[Tok]) -> None:
         if t.text == "[" and i and toks[i - 1].text in ("=", "(", ",") and i + 1 < len(toks) and \
                 toks[i + 1].text in ("&", "=", "]"):
             raise lo.refuse(t, "a lambda")
+        if t.text == "for" and i + 1 < len(toks) and toks[i + 1].text == "(":
+            inside = toks[i + 2 : match(toks, i + 1)]
+            if _find(inside, 0, ";") == len(inside) and _find(inside, 0, ":") < len(inside):
+                raise lo.refuse(t, "a range-based for")
 
 
 def lower(text: str, shown: str) -> str:
