@@ -100,6 +100,12 @@ def test_cpp_header_in_a_c_program_is_still_refused(tmp_path):
     assert message.startswith("prog.c:1: #include <iostream>: refused (a C++ header")
 
 
+def test_a_cpp_header_the_importer_does_not_have(tmp_path):
+    message = _refusal(tmp_path, HEAD + "#include <memory>\nvoid display() {}\n" + MAIN)
+    assert message.startswith("prog.cpp:2: #include <memory>: refused (a C++ library header the importer does not "
+                              "have: docs/import-c.md lists those it reads)")
+
+
 # -- 2. output and input statements ----------------------------------------------------------------------------
 
 def test_cout_is_evaluated_for_its_side_effects_only(tmp_path):

@@ -202,7 +202,9 @@ class _Reader:
             local, outside = self._local(spelled, here)
             if local is not None:
                 return _Include(local, local.relative_to(self.folder).as_posix())
-        if key in _CPP_HEADERS:
+        if key in _CPP_HEADERS and self.cplusplus:
+            why = "a C++ library header the importer does not have: docs/import-c.md lists those it reads"
+        elif key in _CPP_HEADERS:
             why = "a C++ header: import-c reads C"
         elif angle:
             why = "the importer has no such header"
