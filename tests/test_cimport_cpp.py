@@ -278,6 +278,20 @@ def test_classes_with_constructors_and_member_functions(tmp_path):
     assert _translation(spheres[1]) == (1.5, 2.0, 0.0)
 
 
+def test_member_functions_overloaded_by_the_number_of_arguments(tmp_path):
+    text = HEAD + """struct Shape {
+    float size;
+    Shape(float s) : size(s) {}
+    void draw() { glutSolidCube(size); }
+    void draw(int slices);
+};
+void Shape::draw(int slices) { glutSolidSphere(size, slices, slices); }
+void display() { Shape s(2.0f); s.draw(); s.draw(6); }
+""" + MAIN
+    objects = _scene(tmp_path, text).objects
+    assert [o.shape for o in objects] == ["cube", "sphere"] and objects[1].arg_dict["slices"] == 6
+
+
 def test_a_call_with_the_wrong_count_names_the_member_function(tmp_path):
     text = HEAD + """struct Ball {
     float r;

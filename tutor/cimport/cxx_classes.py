@@ -26,6 +26,10 @@ class Class:
     field_inits: list[tuple[str, list[Tok]]] = field(default_factory=list)
     methods: dict[str, Method] = field(default_factory=dict)
     ctors: list[Method] = field(default_factory=list)
+    overloads: list[Method] = field(default_factory=list)  #: a member function's others, of other arities
+
+    def member_functions(self) -> list[Method]:
+        return [*self.methods.values(), *self.overloads]
 
     @property
     def constructed(self) -> bool:
@@ -229,13 +233,16 @@ def _add_method(lo: Lowering, cls: Class, m: Method, at: Tok) -> None:
         return
     if not m.ret:
         raise lo.fail(at, f"{cls.name}::{m.name} has no return type")
-    old = cls.methods.get(m.name)
-    if old is not None:
-        if old.body is None and arity(old.params) == arity(m.params):
-            old.body = m.body
-            return
-        raise lo.refuse(at, f"two member functions {cls.name}::{m.name} (overloaded member functions)")
-    cls.methods[m.name] = m
+    same = [o for o in cls.member_functions() if o.name == m.name and arity(o.params) == arity(m.params)]
+    if same and same[0].body is None:
+        same[0].body = m.body
+    elif same:
+        raise lo.refuse(at, f"two member functions {cls.name}::{m.name} with {arity(m.params)} parameters "
+                            "(overloading by type)")
+    elif m.name in cls.methods:
+        cls.overloads.append(m)  # renamed by the number of its parameters, as free functions are
+    else:
+        cls.methods[m.name] = m
 
 
 def _outside_method(lo: Lowering, toks: list[Tok], i: int, out: list[Tok]) -> int:
@@ -269,8 +276,8 @@ def _outside_method(lo: Lowering, toks: list[Tok], i: int, out: list[Tok]) -> in
         return end + 1
     ctor = name.text == cls.name
     m = Method(name.text, ret, params, toks[j : end + 1], inits, ctor=ctor)
-    target = next((c for c in cls.ctors if arity(c.params) == arity(params)), None) if ctor \
-        else cls.methods.get(name.text)
+    target = next((c for c in (cls.ctors if ctor else cls.member_functions())
+                   if c.name == name.text and arity(c.params) == arity(params)), None)
     if target is None:
         raise lo.fail(name, f"{cls.name}::{name.text} is not declared in {cls.name}")
     target.body, target.inits = m.body, m.inits
@@ -282,10 +289,10 @@ def _class_functions(lo: Lowering, cls: Class, out: list[Tok], at: Tok) -> None:
     """After the structure: a prototype of each member function and constructor, then those defined inside."""
     if cls.field_inits and not cls.ctors:
         cls.ctors.append(Method(cls.name, [], [], [tok("{", at), tok("}", at)], ctor=True))
-    for m in [*cls.ctors, *cls.methods.values()]:
+    for m in [*cls.ctors, *cls.member_functions()]:
         out.extend(_head(cls, m, m.params, at))
         out.append(tok(";", at))
-    for m in [*cls.ctors, *cls.methods.values()]:
+    for m in [*cls.ctors, *cls.member_functions()]:
         if m.body is not None:
             _emit_function(lo, cls, m, out, at)
 
