@@ -96,7 +96,7 @@ def measure_clang(paths: list[Path], repeat: int) -> dict:
 def measure_pcpp(paths: list[Path], repeat: int) -> dict:
     from pycparser import c_parser
 
-    from tutor.cimport import CImportError, import_c
+    from tutor.cimport import CImportError, cplusplus, import_c
     from tutor.cimport.preprocess import preprocess
 
     out = {}
@@ -105,7 +105,10 @@ def measure_pcpp(paths: list[Path], repeat: int) -> dict:
         for _ in range(repeat):
             t0 = time.perf_counter()
             try:
-                c_parser.CParser().parse(preprocess(path, path.name).text, filename=path.name)
+                text = preprocess(path, path.name).text
+                if cplusplus.is_cplusplus(path.name):  # the C++ subset lowered to C, as import_c does
+                    text = cplusplus.lower(text, path.name)
+                c_parser.CParser().parse(text, filename=path.name)
             except CImportError as e:
                 ok, first = False, str(e)
             except c_parser.ParseError as e:
