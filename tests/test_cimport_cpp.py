@@ -355,6 +355,13 @@ void display() { Star s; s.draw(); }
     assert _refusal(tmp_path, text).startswith("prog.cpp:7: rand: a value known only at run time")
 
 
+def test_an_unclosed_bracket_is_named_with_its_line(tmp_path):
+    text = HEAD + "struct Ball {\n    float r;\n    void draw() { glutSolidSphere(r, 8, 8);\n};\n"
+    assert _refusal(tmp_path, text, check=False) == "prog.cpp:2: syntax error: this '{' is never closed"
+    text = HEAD + "void display() {\n    glFlush());\n}\n" + MAIN
+    assert _refusal(tmp_path, text, check=False) == "prog.cpp:3: syntax error: ')' closes the '{' of line 2"
+
+
 def test_a_cut_program_is_refused_in_one_line(tmp_path):
     """Every prefix of a C++ program, cut at a token: imported or refused in one line, never a traceback."""
     text = PROGRAMS[0].read_text(encoding="utf-8")

@@ -127,6 +127,22 @@ def _leftovers(lo: Lowering, toks: list[Tok]) -> None:
                 raise lo.refuse(t, "a range-based for")
 
 
+def _balanced(lo: Lowering, toks: list[Tok]) -> None:
+    """Every bracket closed by its own kind (the passes rely on it); else one line naming the first that is
+    not."""
+    opened: list[Tok] = []
+    for t in toks:
+        if t.text in ("(", "[", "{"):
+            opened.append(t)
+        elif t.text in (")", "]", "}"):
+            if not opened or {"(": ")", "[": "]", "{": "}"}[opened[-1].text] != t.text:
+                raise lo.fail(t, f"syntax error: '{t.text}' closes nothing" if not opened else
+                              f"syntax error: '{t.text}' closes the '{opened[-1].text}' of line {opened[-1].line}")
+            opened.pop()
+    if opened:
+        raise lo.fail(opened[-1], f"syntax error: this '{opened[-1].text}' is never closed")
+
+
 def lower(text: str, shown: str) -> str:
     """The preprocessed C++ ``text`` of program ``shown`` as C (see the module's docstring)."""
     try:
@@ -142,6 +158,7 @@ def _lower(text: str, shown: str) -> str:
     marker = shown.replace("\\", "/").replace('"', "")
     toks = tokens(text, marker)
     lo = Lowering(toks, shown, marker)
+    _balanced(lo, toks)
     toks = words(lo, toks)
     lo.typedefs = _typedefs(toks)
     toks = classes(lo, toks)

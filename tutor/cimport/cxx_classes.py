@@ -142,6 +142,8 @@ def _member(lo: Lowering, cls: Class, toks: list[Tok], j: int, close_at: int, fi
     if paren is not None and (k >= close_at or toks[k].text != "=" or _is_function_head(head)):
         return _method(lo, cls, toks, j, paren, close_at)
     end = find(toks, j, ";")
+    if end >= close_at:
+        raise lo.fail(toks[j], f"syntax error: a member of {cls.name} without its ';'")
     decl = toks[j:end]
     if any(t.text == "static" for t in decl):
         raise lo.refuse(toks[j], f"a static member of {cls.name}")
@@ -171,6 +173,8 @@ def _field_declaration(lo: Lowering, cls: Class, decl: list[Tok]) -> list[Tok]:
     of_class = base[0] if base and base[0] in lo.classes else None
     out = list(decl[:type_end])
     for k, part in enumerate(split_top(decl[type_end:])):
+        if not part:
+            raise lo.fail(decl[0], f"a member of {cls.name} without a name")
         if k:
             out.append(tok(",", part[0]))
         eq = next((m for m, t in enumerate(part) if t.text == "="), None)
@@ -195,7 +199,9 @@ def _method(lo: Lowering, cls: Class, toks: list[Tok], j: int, paren: int, close
         end = match(toks, paren)
         k = end + 1
         return match(toks, k) + 1 if k < close_at and toks[k].text == "{" else find(toks, k, ";") + 1
-    name = head[-1].text if head else ""
+    if not head:
+        raise lo.refuse(toks[j], f"this member of {cls.name}")
+    name = head[-1].text
     ret = [t for t in head[:-1] if t.text not in ("inline", "explicit")]
     close = match(toks, paren)
     params = toks[paren + 1 : close]
