@@ -421,3 +421,14 @@ def test_the_window_programs_use_the_subset():
     for construct in ("class ", "using namespace std", "cout <<", "static_cast<", "float &", "const Vec3 &",
                       "= 0.0f)", "nullptr", "bool "):
         assert construct in text, construct
+
+
+def test_the_window_opens_a_cpp_program(tmp_path):
+    """File -> Open reads a .cpp file as import-c does (tutor/app/main.py's read_scene)."""
+    from tutor.app.main import is_c_program, read_scene
+    from tutor.cimport import cplusplus
+
+    assert all(is_c_program("hw" + s) for s in cplusplus.SUFFIXES) and is_c_program("HW5.CPP")
+    assert not is_c_program("scene.toml")
+    scene, problems = read_scene(str(PROGRAMS[0]))
+    assert scene is not None and problems == [] and scene == import_c(PROGRAMS[0]).scene

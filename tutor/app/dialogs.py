@@ -38,8 +38,8 @@ class Kind:
     filters: tuple[str, ...]
 
 
-OPEN = Kind(N_("Open scene"), N_("Open"), "open", "", (N_("Scene files (.toml)"), "*.toml", N_("GLUT programs (.c)"),
-                                                       "*.c", N_("All files"), "*"))
+OPEN = Kind(N_("Open scene"), N_("Open"), "open", "", (N_("Scene files (.toml)"), "*.toml",
+            N_("GLUT programs (.c, .cpp)"), "*.c *.cpp *.cc *.cxx", N_("All files"), "*"))
 SAVE_AS = Kind(N_("Save scene as"), N_("Save"), "save", ".toml", (N_("Scene files (.toml)"), "*.toml"))
 EXPORT = Kind(N_("Export C program"), N_("Export"), "export_c", ".c", (N_("C programs (.c)"), "*.c"))
 PNG = Kind(N_("Save screen view as PNG"), N_("Save"), "png", ".png", (N_("PNG images (.png)"), "*.png"))
@@ -125,7 +125,7 @@ def _folder_entries(folder: str, ext: str) -> list[str]:
     except OSError:
         return []
     dirs = [e.name + "/" for e in entries if e.is_dir() and not e.name.startswith(".")]
-    shown = (ext,) if ext else (".toml", ".c")  # Open reads scenes and GLUT programs (tutor import-c)
+    shown = (ext,) if ext else (".toml", ".c", ".cpp", ".cc", ".cxx")  # Open reads scenes and GLUT programs
     files = [e.name for e in entries if e.is_file() and e.name.endswith(shown)]
     return dirs + files
 

@@ -72,7 +72,7 @@ def _model_warnings(scene: Scene) -> list[str]:
 
 
 def is_c_program(path: str) -> bool:
-    return path.lower().endswith(".c")
+    return path.lower().endswith((".c", ".cpp", ".cc", ".cxx", ".c++"))  # C, and C++ (cimport.cplusplus.SUFFIXES)
 
 
 def _import_c(path: str) -> tuple[Scene | None, list[str]]:

@@ -48,7 +48,7 @@ from .cxx_words import words
 from .errors import CImportError
 
 #: File names read as C++ (with the C++ header stand-ins and this lowering).
-SUFFIXES = (".cpp", ".cc", ".cxx", ".c++", ".hpp")
+SUFFIXES = (".cpp", ".cc", ".cxx", ".c++")
 INCLUDE_DIR = Path(__file__).resolve().parent / "include" / "cxx"
 #: The C++ standard headers the importer answers (include/cxx/: the C ones are their C headers).
 HEADERS = ("iostream", "cmath", "cstdio", "cstdlib", "cstring", "cstddef", "cstdint", "ctime", "climits",
