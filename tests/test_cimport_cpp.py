@@ -131,6 +131,21 @@ int main(int argc, char **argv) {
     assert sphere.arg_dict["slices"] == 13  # 10, ++ -> 11, more() -> 13
 
 
+def test_the_programs_own_type_of_a_library_name_is_its_own(tmp_path):
+    """``struct list``, ``typedef ... stack``: the program's types, though std:: has classes of those names."""
+    text = HEAD + """struct list { float r; struct list *next; };
+typedef struct list stack;
+void display() {
+    struct list second = { 0.5f, 0 };
+    list first = { 1.0f, &second };
+    stack top = first;
+    glutSolidSphere(top.r + top.next->r, 10, 10);
+}
+""" + MAIN
+    (sphere,) = _spheres(_scene(tmp_path, text))
+    assert sphere.arg_dict["radius"] == 1.5
+
+
 def test_cin_is_refused_with_its_line(tmp_path):
     text = HEAD + "#include <iostream>\nusing namespace std;\nint n;\nvoid display() {}\n" \
                   "int main() {\n    cin >> n;\n    return 0;\n}\n"

@@ -43,7 +43,7 @@ from .bounds import MAX_NESTING
 from .cxx_classes import classes
 from .cxx_functions import functions
 from .cxx_objects import objects, temporaries
-from .cxx_tokens import EXPR_BEFORE, Lowering, Tok, find, match, text_of, tok, tokens, typeish
+from .cxx_tokens import EXPR_BEFORE, Lowering, Tok, find, match, text_of, tok, tokens, typedef_names, typeish
 from .cxx_words import words
 from .errors import CImportError
 
@@ -62,17 +62,6 @@ def is_cplusplus(name: str) -> bool:
 def header(key: str) -> Path | None:
     """The stand-in of a C++ standard header (``key``: its lower-case name), or None."""
     return INCLUDE_DIR / key if key in HEADERS else None
-
-
-def _typedefs(toks: list[Tok]) -> set[str]:
-    names: set[str] = set()
-    for i, t in enumerate(toks):
-        if t.text == "typedef":
-            end = find(toks, i, ";")
-            ids = [u for u in toks[i:end] if u.kind == "id"]
-            if ids:
-                names.add(ids[-1].text)
-    return names
 
 
 def _casts(lo: Lowering, toks: list[Tok], nesting: int = 0) -> list[Tok]:
@@ -160,7 +149,7 @@ def _lower(text: str, shown: str) -> str:
     lo = Lowering(toks, shown, marker)
     _balanced(lo, toks)
     toks = words(lo, toks)
-    lo.typedefs = _typedefs(toks)
+    lo.typedefs = typedef_names(toks)
     toks = classes(lo, toks)
     toks, hoisted = objects(lo, toks)
     toks = _into_main(lo, toks, hoisted)

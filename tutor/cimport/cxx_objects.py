@@ -116,7 +116,7 @@ def objects(lo: Lowering, toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
 def _method_call(lo: Lowering, toks: list[Tok], i: int, out: list[Tok], methods, variables) -> int:
     """``recv.m(args)`` (``toks[i]`` is the ``.``; ``recv`` already in ``out``) as ``C__m(&(recv), args)``."""
     name = toks[i + 1]
-    start = _receiver_start(out + [toks[i]], len(out))
+    start = _receiver_start(out, len(out))
     receiver = out[start:]
     classes = methods[name.text]
     cls = classes[0] if len(classes) == 1 else _class_of(lo, out, start, len(out), variables)

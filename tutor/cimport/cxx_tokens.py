@@ -207,3 +207,15 @@ def is_function(lo: Lowering, toks: list[Tok], k: int) -> bool:
 def arity(params: list[Tok]) -> int:
     parts = split_top(params)
     return 0 if not parts or len(parts) == 1 and [t.text for t in parts[0]] == ["void"] else len(parts)
+
+
+def typedef_names(toks: list[Tok]) -> set[str]:
+    """The names the program's typedefs declare."""
+    names: set[str] = set()
+    for i, t in enumerate(toks):
+        if t.text == "typedef":
+            end = find(toks, i, ";")
+            ids = [u for u in toks[i:end] if u.kind == "id"]
+            if ids:
+                names.add(ids[-1].text)
+    return names

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .cxx_tokens import Lowering, Tok, find, match, split_top, tok
+from .cxx_tokens import Lowering, Tok, find, match, split_top, tok, typedef_names
 
 
 #: The standard library's names that only C++ has (after ``std::`` is dropped): used as a type, refused.
@@ -25,6 +25,9 @@ def words(lo: Lowering, toks: list[Tok]) -> list[Tok]:
     out: list[Tok] = []
     i, n = 0, len(toks)
     drop_close: set[int] = set()
+    # the program's own types of a library name (a struct list, a typedef ... stack): never refused as std::'s
+    own = {toks[k + 1].text for k in range(n - 1) if toks[k].text in ("struct", "class", "union", "enum")}
+    own |= typedef_names(toks)
     while i < n:
         t = toks[i]
         x = t.text
@@ -54,7 +57,8 @@ def words(lo: Lowering, toks: list[Tok]) -> list[Tok]:
             if x == "cin" or x == "getline" and nxt == "(" and i + 2 < n and toks[i + 2].text == "cin":
                 raise lo.fail(t, "cin >> reads input at run time: refused (the scene must be known at start-up)")
             if x in _LIBRARY_TYPES and (nxt == "<" or i + 1 < n and toks[i + 1].kind == "id") and \
-                    (not out or out[-1].text not in (".", "->")):
+                    (not out or out[-1].text not in (".", "->", "struct", "class", "union", "enum")) and \
+                    x not in own:
                 raise lo.refuse(t, f"std::{x}")
             if x in ("static_cast", "const_cast", "reinterpret_cast"):
                 out.extend(_cxx_cast(lo, toks, i))
