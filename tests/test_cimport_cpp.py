@@ -95,6 +95,12 @@ void display() { glutSolidSphere(std::sqrt(4.0) + ::fabs(-0.5), (int)std::floor(
     assert sphere.arg_dict["radius"] == 2.5 and sphere.arg_dict["slices"] == 12
 
 
+def test_gccs_all_in_one_header(tmp_path):
+    text = "#include <bits/stdc++.h>\n" + HEAD + "void display() { glutSolidSphere(sqrt(2.25), abs(-7), 4); }\n" + MAIN
+    (sphere,) = _spheres(_scene(tmp_path, text))
+    assert sphere.arg_dict["radius"] == 1.5 and sphere.arg_dict["slices"] == 7
+
+
 def test_cpp_header_in_a_c_program_is_still_refused(tmp_path):
     message = _refusal(tmp_path, "#include <iostream>\nint main(void) { return 0; }\n", "prog.c", check=False)
     assert message.startswith("prog.c:1: #include <iostream>: refused (a C++ header")

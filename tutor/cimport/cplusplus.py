@@ -52,7 +52,8 @@ SUFFIXES = (".cpp", ".cc", ".cxx", ".c++")
 INCLUDE_DIR = Path(__file__).resolve().parent / "include" / "cxx"
 #: The C++ standard headers the importer answers (include/cxx/: the C ones are their C headers).
 HEADERS = ("iostream", "cmath", "cstdio", "cstdlib", "cstring", "cstddef", "cstdint", "ctime", "climits",
-           "cfloat", "cassert", "cctype", "string", "vector", "algorithm", "iomanip", "fstream", "sstream")
+           "cfloat", "cassert", "cctype", "string", "vector", "algorithm", "iomanip", "fstream", "sstream",
+           "bits/stdc++.h")
 
 
 def is_cplusplus(name: str) -> bool:
