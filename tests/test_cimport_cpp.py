@@ -329,6 +329,28 @@ void display() {
     assert _refusal(tmp_path, wrong, check=False) == "prog.cpp:8: Ball::Ball() takes 1 arguments, called with 2"
 
 
+def test_a_forward_declared_class_and_brace_initialized_aggregates(tmp_path):
+    text = HEAD + """class Ball;
+void drawBall(const Ball *b);
+struct Place { float x, y, z; };
+class Ball {
+public:
+    float r;
+    Place at;
+};
+void drawBall(const Ball *b) {
+    glPushMatrix();
+    glTranslatef(b->at.x, b->at.y, b->at.z);
+    glutSolidSphere(b->r, 10, 10);
+    glPopMatrix();
+}
+Ball ball{0.5f, {1.0f, 2.0f, 3.0f}};
+void display() { Place p{4, 5, 6}; ball.at = p; drawBall(&ball); }
+""" + MAIN
+    (sphere,) = _spheres(_scene(tmp_path, text))
+    assert sphere.arg_dict["radius"] == 0.5 and _translation(sphere) == (4.0, 5.0, 6.0)
+
+
 def test_a_global_object_is_made_before_main(tmp_path):
     text = HEAD + """float made = 0;
 struct Counter { int n; Counter(int start) { n = start; made += 1; } };

@@ -63,6 +63,16 @@ def classes(lo: Lowering, toks: list[Tok]) -> list[Tok]:
                 raise lo.refuse(toks[i + 2], f"{t.text} {toks[i + 1].text} : base (inheritance)")
             i = _class(lo, toks, i, out, typedef=bool(out) and out[-1].text == "typedef")
             continue
+        if t.text in ("struct", "class") and i + 2 < n and toks[i + 1].kind == "id" and toks[i + 2].text == ";" \
+                and (not out or out[-1].text not in ("typedef", "friend")):
+            name = toks[i + 1].text  # class Planet; : in C++ the name is a type from here on
+            out.extend(toks_of(f"typedef struct {name} {name}", t))  # (the interpreter reads no bare struct B;)
+            i += 2
+            continue
+        if t.text == "class" and i + 1 < n and toks[i + 1].kind == "id":
+            out.append(tok("struct", t, "id"))  # class Planet *p: the structure's tag
+            i += 1
+            continue
         if t.text == "class":
             raise lo.refuse(t, "class (this form)")
         if depth == 0 and t.kind == "id" and t.text in lo.classes and i + 2 < n and toks[i + 1].text == "::":

@@ -106,6 +106,11 @@ def objects(lo: Lowering, toks: list[Tok]) -> tuple[list[Tok], list[Tok]]:
                     continue
                 i = _declaration(lo, toks, i, out, hoisted if depth == 0 else None)
                 continue
+        if t.kind == "id" and t.text in lo.classes and prev in (";", "{", "}", "const", "static") and \
+                i + 2 < n and toks[i + 1].kind == "id" and toks[i + 2].text == "{":
+            out.extend([t, toks[i + 1], tok("=", toks[i + 2])])  # Vec3 v{1, 2, 3}: the aggregate's initializer
+            i += 2
+            continue
         depth += t.text == "{"
         depth -= t.text == "}"
         out.append(t)
