@@ -351,6 +351,26 @@ void display() { Place p{4, 5, 6}; ball.at = p; drawBall(&ball); }
     assert sphere.arg_dict["radius"] == 0.5 and _translation(sphere) == (4.0, 5.0, 6.0)
 
 
+def test_functions_returning_references(tmp_path):
+    text = HEAD + """struct Vec3 {
+    float x, y, z;
+    Vec3 &scale(float s) { x *= s; y *= s; z *= s; return *this; }
+    float &at(int i) { if (i == 0) return x; if (i == 1) return y; return z; }
+    float sum() const { return x + y + z; }
+};
+float radii[3] = { 0.5f, 1.0f, 1.5f };
+float &radius(int i) { return radii[i]; }
+void display() {
+    Vec3 v = { 1, 2, 3 };
+    v.scale(2).scale(0.5f).at(2) = 0.25f;   // both scales on v itself, then its z set
+    radius(1) += v.scale(1).sum();          // 1 + (1 + 2 + 0.25)
+    glutSolidSphere(radius(1), 10, 10);
+    glutSolidSphere(v.at(2), 10, 10);
+}
+""" + MAIN
+    assert [s.arg_dict["radius"] for s in _spheres(_scene(tmp_path, text))] == [4.25, 0.25]
+
+
 def test_a_global_object_is_made_before_main(tmp_path):
     text = HEAD + """float made = 0;
 struct Counter { int n; Counter(int start) { n = start; made += 1; } };
@@ -375,8 +395,6 @@ void display() { glutSolidSphere(made + counter.n, 10, 10); }
      "C++ construct a range-based for is not read"),
     ("auto r = 1.0f;", 2, "C++ construct auto (type deduction) is not read"),
     ("struct P { static int count; };", 2, "C++ construct a static member of P is not read"),
-    ("struct P { float r; float &ref() { return r; } };", 2,
-     "C++ construct a function returning a reference (P::ref) is not read"),
 ])
 def test_what_is_not_read_is_one_line_naming_it(tmp_path, text, line, what):
     program = HEAD + text + "\nvoid display() {}\n" + MAIN

@@ -17,6 +17,7 @@ class _Signature:
     types: dict[int, list[Tok]] = field(default_factory=dict)  #: a reference parameter -> the type it refers to
     defined: bool = False  #: a definition (not only a prototype) was read
     variadic: bool = False  #: ``...`` ends the parameters (``count`` includes it)
+    returns_ref: bool = False  #: ``T &f(...)``: lowered to return a pointer, each call dereferenced
 
     def takes(self, n: int) -> bool:
         if self.variadic:
@@ -36,6 +37,7 @@ def functions(lo: Lowering, toks: list[Tok]) -> list[Tok]:
     sigs: dict[str, list[_Signature]] = {}
     sites: list[tuple[int, str, int]] = []  # (index in out of a declarator's name, name, count)
     bodies: dict[int, set[str]] = {}  # index in out of a definition's '{' -> its reference parameters
+    ref_returns: set[int] = set()  # index in out of the '{' of a function that returns a reference
     depth = 0
     i, n = 0, len(toks)
     while i < n:
@@ -43,10 +45,12 @@ def functions(lo: Lowering, toks: list[Tok]) -> list[Tok]:
         if depth == 0 and t.kind == "id" and i + 1 < n and toks[i + 1].text == "(" and out and \
                 (out[-1].kind == "id" and out[-1].text not in ("return", "sizeof") or out[-1].text in ("*", "&")) \
                 and is_function(lo, toks, i):
-            if out[-1].text == "&":
-                raise lo.refuse(out[-1], f"a function returning a reference ({lo.cxx_name(t.text)})")
+            returns_ref = out[-1].text == "&"
+            if returns_ref:  # T &f(): a pointer returned (return &(e);), each call (*f(...))
+                out[-1] = tok("*", out[-1])
             close = match(toks, i + 1)
             sig, params, refs = _parameters(lo, toks[i + 2 : close], t)
+            sig.returns_ref = returns_ref
             same = next((s for s in sigs.get(t.text, []) if s.count == sig.count), None)
             body = _body_follows(toks, close)
             if same is not None and same.defined and body:
@@ -60,6 +64,7 @@ def functions(lo: Lowering, toks: list[Tok]) -> list[Tok]:
                 same.defined |= body
                 same.refs |= sig.refs
                 same.types.update(sig.types)
+                same.returns_ref |= returns_ref
             sites.append((len(out), t.text, sig.count))
             out.extend([t, toks[i + 1], *params, toks[close]])
             i = close + 1
@@ -67,6 +72,8 @@ def functions(lo: Lowering, toks: list[Tok]) -> list[Tok]:
                 i += 1
             if i < n and toks[i].text == "{":
                 bodies[len(out)] = refs
+                if returns_ref:
+                    ref_returns.add(len(out))
             continue
         depth += t.text == "{"
         depth -= t.text == "}"
@@ -77,7 +84,7 @@ def functions(lo: Lowering, toks: list[Tok]) -> list[Tok]:
         if name in overloaded:
             out[k] = tok(f"{name}__{count}", out[k], "id")
     declarators = {id(out[k]) for k, _, _ in sites}
-    out = _references(lo, out, bodies)
+    out = _references(lo, out, bodies, ref_returns)
     return _calls(lo, out, 0, len(out), sigs, overloaded, declarators)
 
 
@@ -114,10 +121,12 @@ def _parameters(lo: Lowering, params: list[Tok], at: Tok) -> tuple[_Signature, l
     return _Signature(len(parts), defaults, refs, types, variadic=variadic), joined(kept, at), names
 
 
-def _references(lo: Lowering, toks: list[Tok], bodies: dict[int, set[str]]) -> list[Tok]:
-    """Uses of reference parameters and locals as ``(*x)``; a local ``T &r = e;`` as ``T *r = &(e);``."""
+def _references(lo: Lowering, toks: list[Tok], bodies: dict[int, set[str]], ref_returns: set[int]) -> list[Tok]:
+    """Uses of reference parameters and locals as ``(*x)``; a local ``T &r = e;`` as ``T *r = &(e);``; in a
+    function returning a reference, ``return e;`` as ``return &(e);``."""
     out: list[Tok] = []
     active: list[tuple[str, int]] = []
+    returning = 0  # the depth of the body of a function returning a reference (0: not in one)
     depth = 0
     i, n = 0, len(toks)
     while i < n:
@@ -127,9 +136,17 @@ def _references(lo: Lowering, toks: list[Tok], bodies: dict[int, set[str]]) -> l
             depth += 1
             for name in sorted(bodies.get(i, ())):
                 active.append((name, depth))
+            if i in ref_returns:
+                returning = depth
         elif x == "}":
             active = [(a, d) for a, d in active if d < depth]
+            returning = 0 if returning == depth else returning
             depth -= 1
+        elif x == "return" and returning:
+            end = find(toks, i + 1, ";")
+            out.extend([t, tok("&", t), tok("(", t), *_deref(toks[i + 1 : end], {a for a, _ in active}), tok(")", t)])
+            i = end
+            continue
         elif x == "&" and depth > 0 and i + 2 < n and toks[i + 1].kind == "id" and toks[i + 2].text == "=" and \
                 out and (typeish(lo, out[-1]) or out[-1].kind == "id" and out[-1].text in lo.classes):
             end = find_any(toks, i + 3, (",", ";"))
@@ -197,8 +214,8 @@ def _calls(lo: Lowering, toks: list[Tok], start: int, end: int, sigs, overloaded
                            tok(temp, t, "id"), tok(")", t)]
                 lowered.append(arg)
             name = f"{t.text}__{sig.count}" if t.text in overloaded else t.text
-            out.extend([tok(name, t, "id"), toks[i + 1], *joined(lowered, t), toks[close] if close < end else
-                        tok(")", t)])
+            call = [tok(name, t, "id"), toks[i + 1], *joined(lowered, t), toks[close] if close < end else tok(")", t)]
+            out.extend([tok("(", t), tok("*", t), *call, tok(")", t)] if sig.returns_ref else call)
             i = close + 1
             continue
         out.append(t)

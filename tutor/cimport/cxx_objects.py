@@ -132,7 +132,7 @@ def _method_call(lo: Lowering, toks: list[Tok], i: int, out: list[Tok], methods,
     args = toks[i + 3 : close]
     at = toks[i]
     out.extend([tok(f"{cls}__{name.text}", name, "id"), tok("(", at)])
-    if at.text == "." and _is_call(receiver):
+    if at.text == "." and _is_call(receiver) and not _returns_reference(lo, receiver):
         # a call's result has no address: it is kept in a variable of its own (one a call site)
         temp = f"__temporary_{len(lo.temporaries)}"
         first = tok(temp, at, "id")
@@ -155,6 +155,14 @@ def _method_call(lo: Lowering, toks: list[Tok], i: int, out: list[Tok], methods,
         out.extend(_objects_inside(lo, args, methods, variables))
     out.append(tok(")", toks[close] if close < len(toks) else at))
     return close + 1
+
+
+def _returns_reference(lo: Lowering, receiver: list[Tok]) -> bool:
+    """Whether ``receiver`` calls a member function that returns a reference (``v.normalize().length()``: an
+    object, as ``*this``, not a value to keep)."""
+    cls, _, member = receiver[0].text.partition("__")
+    m = lo.classes[cls].methods.get(member) if cls in lo.classes else None
+    return m is not None and any(t.text == "&" for t in m.ret)
 
 
 def _is_call(receiver: list[Tok]) -> bool:
