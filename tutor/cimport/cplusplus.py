@@ -16,7 +16,9 @@ so that a later message still names the program's own line:
   may change something (a call, ``++``, an assignment) are evaluated, the others
   dropped, and the output is ignored; ``cin`` is input and is refused;
 - a reference ``T &x`` (a parameter or a local bound to an object) is a pointer
-  ``T *x``: its uses are ``(*x)``, the argument bound to it is ``&(arg)``;
+  ``T *x``: its uses are ``(*x)``, the argument bound to it is ``&(arg)`` (a value
+  bound to a ``const T &`` is kept in a variable of its own); a function returning
+  ``T &`` returns ``&(e)`` and each call is ``(*f(...))``;
 - default arguments are dropped from the declaration and written into each
   call that leaves them out; functions overloaded by the number of their
   parameters are renamed ``f__N`` and each call picks by its count;
@@ -27,6 +29,12 @@ so that a later message still names the program's own line:
   initializers and the member-initializer list included); a global object's
   constructor runs at the start of ``main`` (before it, as in C++); a
   destructor is dropped (the first frame ends before any object dies).
+
+The passes, one module each: :mod:`.cxx_words` (names, keywords, casts, output),
+:mod:`.cxx_classes`, :mod:`.cxx_objects` (constructors, temporaries, member calls),
+:mod:`.cxx_functions` (references, defaults, overloads), then this module's last
+pass (functional casts, global constructors into ``main``, what is left);
+:mod:`.cxx_tokens` holds the tokens and what the passes share.
 
 Anything else that C lacks (templates, ``new``, operators, inheritance,
 ``std::vector``/``string``/streams, exceptions, namespaces, lambdas) stops the
