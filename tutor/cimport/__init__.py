@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import re
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from pycparser import c_ast, c_parser
@@ -27,7 +27,7 @@ from pycparser import c_ast, c_parser
 from ..scene.io import scene_from_dict, scene_to_dict
 from ..scene.model import Scene
 from ..scene.numtext import parse_int
-from . import libc
+from . import cplusplus, libc
 from .build import build
 from .errors import CImportError
 from .gl import GL, MainLoop, library
@@ -63,6 +63,8 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     pre = preprocess(path, shown)  # reads the program: a FIFO, device or folder is refused before it is opened
     raw = pre.source
     bounds.check_tokens(pre.text, shown)
+    if cplusplus.is_cplusplus(path.name):
+        pre = replace(pre, text=cplusplus.lower(pre.text, shown))
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION))
     try:
@@ -90,7 +92,7 @@ def _parse(text: str, shown: str, raw: str) -> c_ast.FileAST:
         what = f"syntax error before '{what[len('before:'):].strip()}'" if what.startswith("before:") else \
             f"syntax error: {what[0].lower() + what[1:]}"
         if shown.lower().endswith((".cpp", ".cc", ".cxx")):
-            what += " (the program is C++: import-c reads C)"
+            what += " (the program is C++: import-c reads C and the C++ subset in docs/import-c.md)"
         raise CImportError(where, line, what) from None
     except RecursionError:
         raise CImportError(shown, _parse_position(parser, raw), f"nested too deeply to parse (over {_RECURSION:,} "
