@@ -37,7 +37,7 @@ from .values import CArray, EvalError, Ptr, f32
 
 def _read_enums() -> dict[str, int]:
     out: dict[str, int] = {}
-    for header in ("GL/gl.h", "GL/glu.h", "GL/glut.h"):
+    for header in ("GL/gl.h", "GL/glu.h", "GL/freeglut_std.h", "GL/freeglut_ext.h"):
         for m in re.finditer(r"^#define (\w+) (0x[0-9A-Fa-f]+|\d+)$", (INCLUDE_DIR / header).read_text(), re.M):
             out[m.group(1)] = parse_c_uint(m.group(2))
     return out
