@@ -253,6 +253,7 @@ def _cmd_import_c(args: argparse.Namespace) -> int:
         return 1
     for warning in result.warnings:
         print(warning, file=sys.stderr)
+    print(f"{args.program}: {result.summary}", file=sys.stderr)
     data = dumps_scene(result.scene).encode("utf-8")
     if args.output is None:
         sys.stdout.flush()

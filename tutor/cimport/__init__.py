@@ -32,6 +32,7 @@ from .build import build
 from .errors import CImportError
 from .gl import GL, MainLoop, library
 from .interp import Evaluator
+from .numeric import numeric_guard
 from . import bounds
 from .preprocess import preprocess
 from .values import CArray, EvalError, FuncRef, Ptr
@@ -50,6 +51,8 @@ _RECURSION = 20_000
 class Imported:
     scene: Scene
     warnings: tuple[str, ...]
+    #: How much of the picture the scene holds: "modelled: 12 of 14 draws; not modelled: blending (line 42), ..."
+    summary: str = ""
 
 
 def import_c(path: str | Path, shown: str | None = None) -> Imported:
@@ -66,8 +69,9 @@ def import_c(path: str | Path, shown: str | None = None) -> Imported:
     try:
         ast = _parse(pre.text, shown, raw)
         depths = bounds.nesting(ast, shown)
-        done = _evaluate(ast, shown, raw, depths)
-        return Imported(done.scene, pre.warnings + done.warnings)
+        with numeric_guard(shown) as at:  # a numpy RuntimeWarning never reaches the student (numeric.py)
+            done = _evaluate(ast, shown, raw, depths, at)
+        return Imported(done.scene, pre.warnings + done.warnings, done.summary)
     except (ArithmeticError, ValueError, TypeError, IndexError, KeyError, AttributeError, EvalError) as e:
         # a program that reaches a case the importer does not handle: still one line, never a traceback
         raise CImportError(shown, 0, f"the importer cannot follow this program ({type(e).__name__}: {e})") from None
@@ -115,7 +119,7 @@ def _parse_position(parser: c_parser.CParser, raw: str) -> int:
     return token.lineno if token is not None else max(1, raw.count("\n"))
 
 
-def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int]) -> Imported:
+def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int], at: dict | None = None) -> Imported:
     warnings: dict[str, None] = {}  # in order, each once
 
     def warn(line: int, what: str) -> None:
@@ -131,6 +135,8 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int]) 
     gl_functions = library(gl)
     ev = Evaluator(ast, shown, _Both(functions, gl_functions, gl), depths)
     ev.array_names = names
+    if at is not None:
+        at["line"] = lambda: gl.line or ev.line  # where a numeric problem is named
     gl.charge = ev.charge
     ev.load()
     if "main" not in ev.functions:
@@ -150,7 +156,8 @@ def _evaluate(ast: c_ast.FileAST, shown: str, raw: str, depths: dict[str, int]) 
                                            "the limit)") from None
     if gl.begin is not None:
         warn(gl.begin[2], "glBegin without glEnd; not drawn")
-    return Imported(_checked(build(gl, shown, raw, warn), gl, shown), tuple(warnings))
+    scene = _checked(build(gl, shown, raw, warn), gl, shown)
+    return Imported(scene, tuple(warnings), gl.unmodelled.summary(len(gl.draws)))
 
 
 def _checked(scene: Scene, gl: GL, shown: str) -> Scene:

@@ -32,6 +32,7 @@ from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
 from . import matrices
 from .preprocess import INCLUDE_DIR
+from .unmodelled import ANIMATING, Unmodelled
 from .values import CArray, EvalError, Ptr, f32
 
 
@@ -61,9 +62,6 @@ UNMODELLED = {"GL_FOG": "fog", "GL_TEXTURE_1D": "textures", "GL_TEXTURE_2D": "te
               "GL_MAP2_NORMAL": "evaluators", "GL_POLYGON_OFFSET_FILL": "polygon offset"}
 _MODES = ("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
 _HARMLESS_CAPS = {"GL_DITHER", "GL_MULTISAMPLE"}
-_UNMODELLED_CALLS = re.compile(r"gl(Fog|Tex|BindTexture|GenTextures|DeleteTextures|BlendFunc|AlphaFunc|Map[12]|MapGrid|"
-                               r"EvalMesh|EvalCoord|Accum|Stencil|PolygonStipple|LineStipple|ColorMask|DepthMask|"
-                               r"RasterPos|Bitmap|DrawPixels|PolygonOffset|CopyPixels)\w*$|glutBitmap\w*|glutStroke\w*")
 _IGNORED = {"gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture",
             "gluDeleteQuadric", "glClear", "glFlush", "glFinish", "glutSwapBuffers", "glutPostRedisplay", "glHint", "glClearDepth",
             "glPixelStorei", "glReadBuffer", "glDrawBuffer", "glLineWidth", "glPointSize", "glutInit",
@@ -183,6 +181,7 @@ class GL:
         self.line = 0
         self.charge = lambda n: None  # the evaluator's: work of n steps (display lists, copies)
         self.triangle_vertices = 0  # of all glBegin/glEnd objects drawn
+        self.unmodelled = Unmodelled(self.warn)  # what the picture leaves out, for the import's summary
 
     # -- applying or recording -------------------------------------------------------------
     def do(self, fn, *values) -> None:
@@ -488,6 +487,7 @@ class GL:
         what = next((UNMODELLED[n] for n in names if n in UNMODELLED), None)
         if what is not None:
             if on:
+                self.unmodelled.note(what, line)
                 self.warn(line, f"glEnable({enum_name(cap)}): the tutor does not model {what}; ignored")
             return
         if not names & _HARMLESS_CAPS and on:
@@ -584,6 +584,7 @@ class GL:
         self.begin = None
         tris = triangulate(NAMES.get(mode, set()), len(verts))
         if tris is None:
+            self.unmodelled.note("points and lines", start, draws=True)
             self.warn(start, f"glBegin({enum_name(mode)}): points and lines are not modelled; not drawn")
             return
         if not tris:
@@ -694,6 +695,8 @@ class GL:
             return h
         if names & {"GLUT_SCREEN_WIDTH", "GLUT_SCREEN_HEIGHT"}:
             raise EvalError("the screen's size is known only at run time")
+        if "GLUT_ELAPSED_TIME" in names:
+            self.unmodelled.taken_at_zero(line, "glutGet(GLUT_ELAPSED_TIME) is 0")
         return 0
 
     def c_glutGetWindow(self, line):
@@ -782,10 +785,8 @@ class _Library(dict):
         for pattern, fn in self.families:
             if pattern.fullmatch(name):
                 return lambda args, line, fn=fn: fn(name, args, line)
-        if name in _IGNORED or _CALLBACKS.fullmatch(name):
+        if (name in _IGNORED or _CALLBACKS.fullmatch(name)) and not ANIMATING.fullmatch(name):
             return lambda args, line: 0
-        if _UNMODELLED_CALLS.fullmatch(name):
-            return lambda args, line: self.gl.warn(line, f"{name}: not modelled by the tutor; ignored")
-        if re.match(r"(gl|glu|glut)[A-Z]", name):
-            return lambda args, line: self.gl.warn(line, f"{name} is not followed by the importer; ignored")
+        if re.match(r"(gl|glu|glut)[A-Z]", name):  # declared and not modelled: one table (unmodelled.py)
+            return lambda args, line: self.gl.unmodelled.call(name, args, line)
         return default
