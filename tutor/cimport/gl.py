@@ -30,8 +30,9 @@ from ..scene.fields import described, info
 from ..scene.io import MAX_OBJECTS, MAX_TRANSFORM_STEPS, MAX_TRIANGLE_VERTICES
 from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
-from . import matrices
+from . import matrices, queries
 from .preprocess import INCLUDE_DIR
+from .plainc import padded_color
 from .unmodelled import ANIMATING, Unmodelled
 from .values import CArray, EvalError, Ptr, f32
 
@@ -373,7 +374,8 @@ class GL:
             return
         n = _SIZES[d.info.kind]
         if name.endswith("v"):
-            values = self.vector(value, n, f"{name}({enum_name(pname)})")
+            shown = f"{name}({enum_name(pname)})"
+            values = self.vector(padded_color(self, value, n if d.info.kind == "color" else 0, shown, line), n, shown)
         elif n == 1:
             values = [self.number(value, name)]
         else:
@@ -435,7 +437,8 @@ class GL:
             targets = [d.name]
         n = _SIZES[info(Material, targets[0]).kind]
         if name.endswith("v"):
-            values = tuple(f32(v) for v in self.vector(value, n, f"{name}({enum_name(pname)})"))
+            shown = f"{name}({enum_name(pname)})"
+            values = tuple(f32(v) for v in self.vector(padded_color(self, value, n, shown, line), n, shown))
         elif n == 1:
             values = (f32(self.number(value, name)),)
         else:
@@ -768,6 +771,7 @@ def library(gl: GL) -> dict:
         (r"gl(Color|Normal|Vertex)[234](b|s|i|f|d|ub|us|ui)v?", gl.vertex_attribute),
         (r"glut(Solid|Wire)(" + "|".join(_GLUT_SHAPE) + ")", gl.glut_shape),
     ]
+    out.update({k: v for k, v in queries.library(gl).items() if k not in out})  # glGet*, glIsEnabled (queries.py)
     return _Library(out, families, gl)
 
 

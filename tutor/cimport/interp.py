@@ -26,6 +26,7 @@ from pycparser import c_ast
 from ..scene import progress
 from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
+from .plainc import array_type, function_address
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
 #: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
@@ -329,7 +330,7 @@ class Evaluator:
                 if not isinstance(n, int) or n < 0:
                     raise self.fail(f"array size {describe(n)} is not a known positive integer", t)
                 dims.append(n)
-            t = t.type
+            t = array_type(self, t.type)  # an element that is a typedef'd array is that array (plainc.py)
         kind = self.kind_of(t)
         if kind in ("array", "func", "void"):
             kind = "ptr"
@@ -380,7 +381,7 @@ class Evaluator:
         self.declare_storage(decl, scope)
 
     def declare_storage(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
-        t = decl.type
+        t = array_type(self, decl.type)  # ``point p;`` of ``typedef float point[4];`` is an array
         if isinstance(t, c_ast.ArrayDecl):
             dims, kind = self._array_shape(t, decl.init)
             arr = self._new_array(dims, kind, decl)
@@ -654,6 +655,9 @@ class Evaluator:
         if op == "sizeof":
             return self._sizeof(node.expr)
         if op == "&":
+            ref = function_address(self, node.expr)  # &display: the function (plainc.py)
+            if ref is not None:
+                return ref
             arr, k = self.lvalue(node.expr)
             return Ptr(arr, k)
         if op in ("++", "--", "p++", "p--"):
