@@ -40,8 +40,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pcpp import Preprocessor
-from pcpp.parser import trigraph
+from pcpp.parser import Macro, trigraph
 
+from . import standins
 from .errors import CImportError
 from .sourcefile import read_bytes
 
@@ -286,6 +287,7 @@ class _Preprocessor(Preprocessor):
         self.opened = 1
         self.paths: dict[str, Path] = {}  # shown name of each file read -> its path
         self.line_directive = "#line"
+        self.standins_fast = True  # the GL/GLU/freeglut stand-ins read by standins.py (False: by pcpp, for tests)
         self.rewrite_paths = []  # files are named as the importer names them, never by the working folder
         for name in ("__DATE__", "__TIME__", "__PCPP__"):
             self.macros.pop(name, None)
@@ -356,10 +358,34 @@ class _Preprocessor(Preprocessor):
             raise CImportError(shown, line, f"over {MAX_INCLUDES} files included (the preprocessor's include limit)")
         if target.notice and target.notice not in self.notices:
             self.notices.append(target.notice)
+        fast = standins.read(target.path) if self.standins_fast and target.path.parent == INCLUDE_DIR / "GL" else None
+        if fast is not None:  # a generated GL/GLU/freeglut stand-in: read without pcpp's per-token work
+            yield from self._standin(target.shown, fast)
+            return
         what = _spelling(spelled, angle)
         text = _prepared(read_source(target.path, shown, line, what))
         self.paths[target.shown] = target.path
         yield from self.parsegen(text, target.shown, target.shown)
+
+    def _standin(self, name: str, fast: standins.StandIn):
+        """A generated stand-in (standins.py): its macros defined, its types passed on, its includes followed,
+        in its order; nothing when its guard is defined (it was included)."""
+        if fast.guard in self.macros:
+            return
+        self.macros[fast.guard] = Macro(fast.guard, [])
+        for kind, value in fast.items:
+            if kind == "macros":
+                self.macros.update(standins.macros(self, value, name))
+            elif kind == "text":
+                yield from self.parsegen(value, name, name)
+            else:
+                path = INCLUDE_DIR / value
+                sub = standins.read(path) if path.parent == INCLUDE_DIR / "GL" else None
+                if sub is not None:
+                    yield from self._standin(value, sub)
+                elif value not in self.include_once:
+                    self.paths[value] = path
+                    yield from self.parsegen(_prepared(read_source(path, name, 0, f"#include <{value}>")), value, value)
 
 
 _IDENTIFIER = re.compile(r"\b[A-Za-z_]\w*")
@@ -399,16 +425,18 @@ def _plain_tail(pp: "_Preprocessor", tail: list[str], first_line: int, marker: s
     return "\n".join(out) + "\n"
 
 
-def preprocess(path: Path, shown: str, *, fast: bool = True) -> Preprocessed:
+def preprocess(path: Path, shown: str, *, fast: bool = True, standins_fast: bool = True) -> Preprocessed:
     """The program after preprocessing (``#line`` markers name ``shown``), read only as the module says.
 
     pcpp reads the program up to its last directive; after it, the lines pcpp would give back as they are
     (most of a generated program's arrays) are passed on by :func:`_plain_tail` (pcpp costs about 8 us a
-    token).  ``fast=False`` has pcpp read all of it (the tests compare the two)."""
+    token).  ``fast=False`` has pcpp read all of it (the tests compare the two); ``standins_fast=False`` has pcpp
+    read the GL/GLU/freeglut stand-ins too, prototypes and all (standins.py; the tests compare the two)."""
     path = Path(path)
     source = read_source(path, shown)
     marker = shown.replace("\\", "/").replace('"', "")
     pp = _Preprocessor(_Reader(path.resolve().parent), marker)
+    pp.standins_fast = standins_fast
     pp.paths[marker] = path.resolve()
     sink = _Sink(shown)
     collecting = gc.isenabled()
