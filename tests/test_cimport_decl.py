@@ -256,3 +256,21 @@ def test_the_stand_ins_read_fast_give_the_program_pcpp_gives(name):
     slow = preprocess(path, path.name, standins_fast=False).text
     assert "void glAccum(" in slow and "void glAccum(" not in fast  # the prototypes pcpp passes on
     assert _declarations(fast, path.name) == _declarations(slow, path.name)
+
+
+def test_a_variadic_function_and_glut_get_proc_address(tmp_path):
+    head = ("#include <stdio.h>\n#include <stdarg.h>\ntypedef void (*proc)(void);\n"
+            "void say(const char *fmt, ...) {\n  char buf[64];\n  va_list ap;\n  va_start(ap, fmt);\n"
+            "  vsnprintf(buf, sizeof buf, fmt, ap);\n  va_end(ap);\n}")
+    body = "  proc p = (proc) glutGetProcAddress(\"glUseProgram\");\n  say(\"%d %f\", 1, 2.0);\n" \
+           "  if (p != 0) glutSolidCube(1.0);"
+    result = _import(tmp_path, _program(body, head=head))
+    assert [o.shape for o in result.scene.objects] == ["cube"]
+
+
+@pytest.mark.parametrize("name", ["redbook_quadric.c", "redbook_polyoff.c", "freeglut_shapes/shapes.c"])
+def test_corpus_programs_the_declarations_let_through(name):
+    """Refused before the declarations were complete (GLU_ERROR, GL_POLYGON_OFFSET_LINE, glutSetOption's
+    GLUT_ACTION_ON_WINDOW_CLOSE, a variadic text helper): they import, with their summary."""
+    result = import_c(ROOT / "tests" / "c_corpus" / name)
+    assert result.scene.objects and result.summary.startswith("modelled: ")

@@ -26,7 +26,7 @@ from pycparser import c_ast
 from ..scene import progress
 from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
-from .plainc import array_type, function_address
+from .plainc import array_type, function_address, variadic
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
 #: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
@@ -145,7 +145,8 @@ class Evaluator:
             raise self.fail(f"calls nested too deeply: {self.depth + 1} calls whose statements and expressions "
                             f"nest over {MAX_CALL_NESTING:,} levels in all (the limit), in {name}", node)
         params = self._params(fn)
-        if len(params) != len(args) and not (fn.decl.type.args is None and not args):
+        if len(params) != len(args) and not (fn.decl.type.args is None and not args) \
+                and not (variadic(fn) and len(args) > len(params)):
             raise self.fail(f"{name}() takes {len(params)} arguments, called with {len(args)}", node)
         scope: dict[str, CArray] = {}
         for (pname, kind), value in zip(params, args):
@@ -190,7 +191,7 @@ class Evaluator:
         out = []
         for p in (plist.params if plist is not None else []):
             if isinstance(p, c_ast.EllipsisParam):
-                raise self.fail("variadic functions are not followed", p)
+                continue  # the arguments after it are read by va_arg, which gives 0 (the stdarg.h stand-in)
             kind = self.kind_of(p.type)
             if kind == "void" and p.name is None:
                 continue

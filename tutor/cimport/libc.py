@@ -45,7 +45,7 @@ _INPUT = ("scanf", "fscanf", "sscanf", "getchar", "gets", "fgets", "fgetc", "get
           "getline", "getenv")
 _RUNTIME = ("rand", "random", "drand48", "time", "clock", "gettimeofday", "clock_gettime")
 _SILENT = ("printf", "fprintf", "puts", "fputs", "putchar", "fputc", "fflush", "perror", "free", "srand",
-           "srandom", "srand48", "fclose", "sprintf", "snprintf",
+           "srandom", "srand48", "fclose", "sprintf", "snprintf", "vsprintf", "vsnprintf", "vprintf", "vfprintf",
            "Sleep", "sleep", "usleep",  # <windows.h>, <unistd.h>: nothing to wait for in the first frame
            "glewInit")  # <GL/glew.h>: GLEW_OK (0), there is nothing to load
 

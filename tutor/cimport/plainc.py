@@ -50,3 +50,9 @@ def padded_color(gl, p, n: int, what: str, line: int):
     gl.warn(line, f"{what}: the array holds 3 numbers and GL reads 4; C leaves the 4th undefined (the memory "
                   "after the array); the tutor takes 1.0")
     return Ptr(CArray(arr.kind, [*items, convert(1.0, arr.kind)]), 0)
+
+
+def variadic(fn: c_ast.FuncDef) -> bool:
+    """Whether the program's function takes ``...`` (its extra arguments are passed and not read: va_arg gives 0)."""
+    plist = fn.decl.type.args
+    return plist is not None and any(isinstance(p, c_ast.EllipsisParam) for p in plist.params)

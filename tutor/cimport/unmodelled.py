@@ -26,7 +26,7 @@ import re
 from dataclasses import dataclass, field
 
 from .preprocess import INCLUDE_DIR
-from .values import Ptr
+from .values import FuncRef, Ptr
 
 #: (kind, the functions, whether a call draws), first match wins.  The kind is the warning's words.
 KINDS: list[tuple[str, re.Pattern, bool]] = [(kind, re.compile(pattern), draws) for kind, pattern, draws in [
@@ -170,6 +170,8 @@ class Unmodelled:
 
     def result(self, name: str, args: list):
         """GL's value for what an unmodelled call returns: a fresh name for New/Gen/Create, else zero."""
+        if name == "glutGetProcAddress" and args and isinstance(args[0], str):
+            return FuncRef(args[0])  # the function of that name: a call of it is answered as any other
         if name.startswith("glGen") and len(args) == 2 and isinstance(args[1], Ptr):  # glGenTextures(n, names)
             n, p = args
             if isinstance(n, int) and 0 <= n <= len(p.arr.items) - p.idx:
