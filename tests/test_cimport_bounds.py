@@ -198,8 +198,9 @@ def test_a_warning_in_every_pass_of_a_loop_is_shown_50_times(tmp_path):
                     encoding="utf-8")
     rc, out, err, wall, peak = run_import(path)
     assert rc == 0, err[-2000:]
-    lines = err.splitlines()
-    assert len(lines) == 51 and lines[-1] == f"{path}: warning: more warnings left out (50 shown, the limit)", lines[-3:]
+    lines = err.splitlines()  # 50 warnings, the line saying more were left out, the import's summary
+    assert len(lines) == 52 and lines[-2] == f"{path}: warning: more warnings left out (50 shown, the limit)", lines[-3:]
+    assert lines[-1] == f"{path}: modelled: 1 of 1 draw"
     assert wall <= BUDGET_S and (peak is None or peak <= BUDGET_BYTES), (wall, peak)
 
 
