@@ -274,3 +274,12 @@ def test_corpus_programs_the_declarations_let_through(name):
     GLUT_ACTION_ON_WINDOW_CLOSE, a variadic text helper): they import, with their summary."""
     result = import_c(ROOT / "tests" / "c_corpus" / name)
     assert result.scene.objects and result.summary.startswith("modelled: ")
+
+
+def test_a_string_walked_by_a_pointer(tmp_path):
+    """freeglut's one.c prints its text a character at a time: ``for (p = s; *p; p++)``."""
+    head = "int count(const char *s) {\n  const char *p;\n  int n = 0;\n  for (p = s; *p; p++)\n" \
+           "    if (*p == 'l') n++;\n  return n + (s[1] == 'e');\n}"
+    body = "  glutSolidSphere(count(\"hello\"), 8, 8);"
+    result = _import(tmp_path, _program(body, head=head))
+    assert dict(result.scene.objects[0].args)["radius"] == 3.0

@@ -26,7 +26,7 @@ from pycparser import c_ast
 from ..scene import progress
 from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
-from .plainc import array_type, function_address, variadic
+from .plainc import array_type, function_address, string_array, variadic
 from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
 
 #: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
@@ -626,6 +626,8 @@ class Evaluator:
     def _pointer(self, value, node) -> Ptr:
         if isinstance(value, CArray):
             return Ptr(value, 0)
+        if isinstance(value, str):
+            return Ptr(string_array(value), 0)  # *s, s[k] of a string: its characters (plainc.py)
         if not isinstance(value, Ptr):
             raise self.fail(f"{describe(value)} is used as a pointer", node)
         return value

@@ -56,3 +56,9 @@ def variadic(fn: c_ast.FuncDef) -> bool:
     """Whether the program's function takes ``...`` (its extra arguments are passed and not read: va_arg gives 0)."""
     plist = fn.decl.type.args
     return plist is not None and any(isinstance(p, c_ast.EllipsisParam) for p in plist.params)
+
+
+def string_array(text: str) -> CArray:
+    """A string's characters as C has them, the terminating 0 included (``for (p = s; *p; p++)``); a fresh
+    array each time: nothing a program writes into a string constant (undefined in C) outlives the access."""
+    return CArray("char", [ord(c) for c in text] + [0])

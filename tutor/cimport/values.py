@@ -162,6 +162,8 @@ def binary(op: str, a, b):
         if isinstance(a, (Ptr, str, FuncRef)) or a is None or isinstance(b, (Ptr, str, FuncRef)) or b is None:
             return int(_COMPARE[op](_ptr_key(a), _ptr_key(b))) if op in ("==", "!=") else _ptr_cmp(op, a, b)
         return int(_COMPARE[op](a, b))
+    if isinstance(a, str) and isinstance(b, int) and op in "+-":  # s + 1, p++ of a string: into its characters
+        a = Ptr(CArray("char", [ord(c) for c in a] + [0]), 0)
     if isinstance(a, Ptr) and isinstance(b, int) and op in "+-":
         return Ptr(a.arr, a.idx + b if op == "+" else a.idx - b)
     if isinstance(b, Ptr) and isinstance(a, int) and op == "+":
