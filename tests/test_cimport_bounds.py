@@ -98,7 +98,8 @@ CASES = {
                                       "does not fit 64 bits"),
     "integer-incremented-past-64-bits": (program(main="{ long x = 9223372036854775807; x++; x++; x = x * 4; }"), MAIN,
                                          "beyond C's 64 (the limit)"),
-    "string-incremented": (program(main='{ char *s = "abc"; s++; }'), MAIN, "++: a number was expected, not a string"),
+    # s++ of a string is followed since issue 22 (its characters: tests/test_cimport_decl.py); s * 2 is not C
+    "string-multiplied": (program(main='{ char *s = "abc"; long x = s * 2; }'), MAIN, "a number was expected, not a string"),
     "translate-past-float64": (program(main="{ glTranslated(1e308, 1e308, 1e308); glTranslated(1e308, 1e308, 1e308); }"),
                                DISPLAY + 1, "is outside float32's range"),
     "structure-copied-in-a-loop": (program(top="struct Big { float a[900000]; }; struct Big b, c;",
