@@ -26,8 +26,9 @@ from pycparser import c_ast
 from ..scene import progress
 from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
-from .plainc import array_type, function_address, string_array, variadic
-from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
+from .plainc import array_type, function_address, variadic
+from .values import (SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32,
+                     string_array, truth)
 
 #: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
 #: lets in, about 7,000 vertices, 240,000 steps); a 64 x 64 grid of quads computed with sin and cos,
@@ -627,7 +628,7 @@ class Evaluator:
         if isinstance(value, CArray):
             return Ptr(value, 0)
         if isinstance(value, str):
-            return Ptr(string_array(value), 0)  # *s, s[k] of a string: its characters (plainc.py)
+            return Ptr(string_array(value), 0)  # *s, s[k] of a string: its characters (values.py)
         if not isinstance(value, Ptr):
             raise self.fail(f"{describe(value)} is used as a pointer", node)
         return value

@@ -1,5 +1,6 @@
 """Plain C the evaluator follows beyond its first cases (issue 22): a typedef'd array (``typedef float
-point[4]; point v[] = {{...}, ...};``) and a function's address (``glutDisplayFunc(&display)``)."""
+point[4]; point v[] = {{...}, ...};``), a function's address (``glutDisplayFunc(&display)``), a variadic
+function, and a 3-number color array where GL reads 4.  (A string walked by a pointer: values.string_array.)"""
 
 from __future__ import annotations
 
@@ -57,8 +58,3 @@ def variadic(fn: c_ast.FuncDef) -> bool:
     plist = fn.decl.type.args
     return plist is not None and any(isinstance(p, c_ast.EllipsisParam) for p in plist.params)
 
-
-def string_array(text: str) -> CArray:
-    """A string's characters as C has them, the terminating 0 included (``for (p = s; *p; p++)``); a fresh
-    array each time: nothing a program writes into a string constant (undefined in C) outlives the access."""
-    return CArray("char", [ord(c) for c in text] + [0])

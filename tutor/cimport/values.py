@@ -58,6 +58,12 @@ class CStruct:
         return CStruct({name: copy_array(arr) for name, arr in self.fields.items()})
 
 
+def string_array(text: str) -> CArray:
+    """A string's characters as C has them, the terminating 0 included (``for (p = s; *p; p++)``); a fresh
+    array each time: nothing a program writes into a string constant (undefined in C) outlives the access."""
+    return CArray("char", [ord(c) for c in text] + [0])
+
+
 def copy_array(arr: CArray) -> CArray:
     items = [copy_array(x) if isinstance(x, CArray) else (x.copy() if isinstance(x, CStruct) else x) for x in arr.items]
     return CArray(arr.kind, items, arr.scalar)
@@ -163,7 +169,7 @@ def binary(op: str, a, b):
             return int(_COMPARE[op](_ptr_key(a), _ptr_key(b))) if op in ("==", "!=") else _ptr_cmp(op, a, b)
         return int(_COMPARE[op](a, b))
     if isinstance(a, str) and isinstance(b, int) and op in "+-":  # s + 1, p++ of a string: into its characters
-        a = Ptr(CArray("char", [ord(c) for c in a] + [0]), 0)
+        a = Ptr(string_array(a), 0)
     if isinstance(a, Ptr) and isinstance(b, int) and op in "+-":
         return Ptr(a.arr, a.idx + b if op == "+" else a.idx - b)
     if isinstance(b, Ptr) and isinstance(a, int) and op == "+":
