@@ -283,3 +283,29 @@ def test_a_string_walked_by_a_pointer(tmp_path):
     body = "  glutSolidSphere(count(\"hello\"), 8, 8);"
     result = _import(tmp_path, _program(body, head=head))
     assert dict(result.scene.objects[0].args)["radius"] == 3.0
+
+
+def test_every_declared_function_with_any_arguments_answers_or_refuses_in_one_line():
+    """Each GL/GLU/GLUT function, called with no arguments, numbers, an array, a string or NULL: a value, or an
+    EvalError (which the evaluator reports as ``FILE:LINE: what``); nothing else escapes."""
+    from tutor.cimport.values import CArray, EvalError, Ptr
+
+    from tutor.cimport import _Both
+    from tutor.cimport.gl import MainLoop
+
+    shown: list[str] = []
+    gl = GL(lambda line, what: shown.append(what), lambda p: None)
+    table = _Both({}, library(gl), gl)  # as the evaluator calls them
+    arguments = [[], [0], [1, 2], [0x1200, 0x1200, Ptr(CArray("float", [0.5] * 16), 0)], ["text", None, 3.5],
+                 [0x0404, 0x1602, Ptr(CArray("float", [1.0, 2.0]), 0)], [Ptr(CArray("int", [0] * 4), 0)] * 4]
+    escaped = []
+    for name in sorted(DECLARED):
+        for args in arguments:
+            try:
+                table.get(name)(list(args), 7)
+            except (EvalError, MainLoop):  # a one-line refusal; glutMainLoop hands over to GLUT
+                pass
+            except Exception as e:  # noqa: BLE001 - what the test looks for
+                escaped.append(f"{name}{tuple(args)}: {type(e).__name__}: {e}")
+    assert escaped == []
+    assert all("\n" not in w for w in shown)

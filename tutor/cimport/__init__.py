@@ -33,6 +33,7 @@ from .errors import CImportError
 from .gl import GL, MainLoop, library
 from .interp import Evaluator
 from .numeric import numeric_guard
+from .unmodelled import check_arguments
 from . import bounds
 from .preprocess import preprocess
 from .values import CArray, EvalError, FuncRef, Ptr
@@ -217,6 +218,7 @@ class _Both(dict):
         def call(args, line):
             gl.line = line
             gl.charge(GL_CALL_COST)
+            check_arguments(name, args)  # as many as its declaration says (unmodelled.py)
             return gl_fn(args, line)
 
         return call

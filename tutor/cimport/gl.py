@@ -551,6 +551,8 @@ class GL:
         elif what == "Normal":
             self.do(setattr, self, "normal", tuple(f32(x) for x in values))
         else:
+            if n == 4 and values[3] == 0:
+                raise EvalError("a vertex with w = 0 (a point at infinity) is not followed")
             values = [f32(x) for x in values] + [f32(0.0)] * (3 - n) if n < 4 else [f32(x / values[3]) for x in values[:3]]
             self.do(self._vertex, tuple(values[:3]), line)
 

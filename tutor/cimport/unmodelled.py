@@ -26,7 +26,7 @@ import re
 from dataclasses import dataclass, field
 
 from .preprocess import INCLUDE_DIR
-from .values import FuncRef, Ptr
+from .values import EvalError, FuncRef, Ptr
 
 #: (kind, the functions, whether a call draws), first match wins.  The kind is the warning's words.
 KINDS: list[tuple[str, re.Pattern, bool]] = [(kind, re.compile(pattern), draws) for kind, pattern, draws in [
@@ -99,16 +99,37 @@ _HANDLES = re.compile(r"(gl|glu|glut)(New|Gen|Create)\w*$")
 _PROTOTYPE = re.compile(r"^([\w *]+?)\b((?:gl|glu|glut)[A-Z]\w*)\((.*)\);$", re.M)
 
 
-def _declared() -> dict[str, str]:
-    """name -> declared return type of every GL, GLU and GLUT function of the stand-ins."""
+def _declared() -> tuple[dict[str, str], dict[str, int]]:
+    """(name -> declared return type, name -> number of parameters) of every GL, GLU and GLUT function of the
+    stand-ins."""
     out: dict[str, str] = {}
+    arity: dict[str, int] = {}
     for path in sorted((INCLUDE_DIR / "GL").glob("*.h")):
         for m in _PROTOTYPE.finditer(path.read_text()):
             out.setdefault(m.group(2), " ".join(m.group(1).split()))
-    return out
+            arity.setdefault(m.group(2), _count_parameters(m.group(3)))
+    return out, arity
 
 
-DECLARED = _declared()
+def _count_parameters(params: str) -> int:
+    """``GLenum a, void (*f)(int, int)`` -> 2; ``void`` -> 0."""
+    if params.strip() in ("", "void"):
+        return 0
+    depth, n = 0, 1
+    for c in params:
+        depth += (c == "(") - (c == ")")
+        n += c == "," and depth == 0
+    return n
+
+
+DECLARED, ARITY = _declared()
+
+
+def check_arguments(name: str, args: list) -> None:
+    """A declared function called with another number of arguments: refused, as a C compiler refuses it."""
+    n = ARITY.get(name)
+    if n is not None and len(args) != n:
+        raise EvalError(f"takes {n} argument{'s' if n != 1 else ''} (its declaration in <GL/...>), not {len(args)}")
 
 
 def kind_of(name: str) -> tuple[str, bool] | None:
