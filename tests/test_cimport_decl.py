@@ -309,3 +309,9 @@ def test_every_declared_function_with_any_arguments_answers_or_refuses_in_one_li
                 escaped.append(f"{name}{tuple(args)}: {type(e).__name__}: {e}")
     assert escaped == []
     assert all("\n" not in w for w in shown)
+
+
+def test_glext_h_is_gl_h(tmp_path):
+    head = "#include <GL/glext.h>\n"
+    result = _import(tmp_path, _program("  glutSolidSphere(GL_ARRAY_BUFFER == 0x8892 ? 1.0 : 2.0, 8, 8);", head=head))
+    assert dict(result.scene.objects[0].args)["radius"] == 1.0

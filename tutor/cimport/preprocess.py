@@ -65,7 +65,8 @@ PREDEFINED = {
 #: GL's, GLU's, GLUT's and GLEW's headers by file name: found in whatever folder a program names them
 #: (``<glut.h>``, ``"Dependencies\\glew\\glew.h"``, a copy beside the program); the importer's own answer them.
 GL_HEADER_NAMES = {"gl.h": "GL/gl.h", "glu.h": "GL/glu.h", "glut.h": "GL/glut.h", "freeglut.h": "GL/freeglut.h",
-                   "freeglut_std.h": "GL/freeglut_std.h", "freeglut_ext.h": "GL/freeglut_ext.h", "glew.h": "GL/glew.h"}
+                   "freeglut_std.h": "GL/freeglut_std.h", "freeglut_ext.h": "GL/freeglut_ext.h", "glew.h": "GL/glew.h",
+                   "glext.h": "GL/glext.h", "freeglut_ucall.h": "GL/freeglut_ucall.h"}
 #: Headers read as empty, with a notice: Visual Studio's precompiled headers.
 EMPTY_WITH_NOTICE = ("stdafx.h", "pch.h")
 _CPP_HEADERS = {"iostream", "cmath", "cstdlib", "cstdio", "cstring", "string", "vector", "fstream", "sstream",
