@@ -30,19 +30,21 @@ from ..scene.fields import described, info
 from ..scene.io import MAX_OBJECTS, MAX_TRANSFORM_STEPS, MAX_TRIANGLE_VERTICES
 from ..scene.numtext import parse_c_uint
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, SHAPE_ARGS, ColorMaterial, Light, LightModel, Material, Object, State
-from . import matrices
+from . import matrices, queries
 from .colormat_notice import ColorMaterialNotice
 from .fog import FogCalls
 from .preprocess import INCLUDE_DIR
 from .arrays import ArrayCalls
+from .plainc import padded_color
 from .quadrics import QuadricCalls
 from .rect import RectCalls
+from .unmodelled import ANIMATING, Unmodelled
 from .values import CArray, EvalError, Ptr, f32
 
 
 def _read_enums() -> dict[str, int]:
     out: dict[str, int] = {}
-    for header in ("GL/gl.h", "GL/glu.h", "GL/glut.h"):
+    for header in ("GL/gl.h", "GL/glu.h", "GL/freeglut_std.h", "GL/freeglut_ext.h"):
         for m in re.finditer(r"^#define (\w+) (0x[0-9A-Fa-f]+|\d+)$", (INCLUDE_DIR / header).read_text(), re.M):
             out[m.group(1)] = parse_c_uint(m.group(2))
     return out
@@ -66,9 +68,6 @@ UNMODELLED = {"GL_TEXTURE_1D": "textures", "GL_TEXTURE_2D": "textures", "GL_BLEN
               "GL_MAP2_NORMAL": "evaluators", "GL_POLYGON_OFFSET_FILL": "polygon offset"}
 _MODES = ("GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
 _HARMLESS_CAPS = {"GL_DITHER", "GL_MULTISAMPLE"}
-_UNMODELLED_CALLS = re.compile(r"gl(Fog|Tex|BindTexture|GenTextures|DeleteTextures|BlendFunc|AlphaFunc|Map[12]|MapGrid|"
-                               r"EvalMesh|EvalCoord|Accum|Stencil|PolygonStipple|LineStipple|ColorMask|DepthMask|"
-                               r"RasterPos|Bitmap|DrawPixels|PolygonOffset|CopyPixels)\w*$|glutBitmap\w*|glutStroke\w*")
 _IGNORED = {"gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture",
             "gluDeleteQuadric", "glClear", "glFlush", "glFinish", "glutSwapBuffers", "glutPostRedisplay", "glHint", "glClearDepth",
             "glPixelStorei", "glReadBuffer", "glDrawBuffer", "glPointSize", "glutInit",
@@ -193,6 +192,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         self.charge = lambda n: None  # the evaluator's: work of n steps (display lists, copies)
         self.triangle_vertices = 0  # of all glBegin/glEnd objects drawn
         self.lines: dict[tuple, int] = {}  # ("light", k, field) / ("state", field) -> the line that last set it
+        self.unmodelled = Unmodelled(self.warn)  # what the picture leaves out, for the import's summary
 
     # -- applying or recording -------------------------------------------------------------
     def do(self, fn, *values) -> None:
@@ -384,7 +384,8 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
             return
         n = _SIZES[d.info.kind]
         if name.endswith("v"):
-            values = self.vector(value, n, f"{name}({enum_name(pname)})")
+            shown = f"{name}({enum_name(pname)})"
+            values = self.vector(padded_color(self, value, n if d.info.kind == "color" else 0, shown, line), n, shown)
         elif n == 1:
             values = [self.number(value, name)]
         else:
@@ -447,7 +448,8 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
             targets = [d.name]
         n = _SIZES[info(Material, targets[0]).kind]
         if name.endswith("v"):
-            values = tuple(f32(v) for v in self.vector(value, n, f"{name}({enum_name(pname)})"))
+            shown = f"{name}({enum_name(pname)})"
+            values = tuple(f32(v) for v in self.vector(padded_color(self, value, n, shown, line), n, shown))
         elif n == 1:
             values = (f32(self.number(value, name)),)
         else:
@@ -503,6 +505,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         what = next((UNMODELLED[n] for n in names if n in UNMODELLED), None)
         if what is not None:
             if on:
+                self.unmodelled.note(what, line)
                 self.warn(line, f"glEnable({enum_name(cap)}): the tutor does not model {what}; ignored")
             return
         if not names & _HARMLESS_CAPS and on:
@@ -570,6 +573,8 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         elif what == "Normal":
             self.do(setattr, self, "normal", tuple(f32(x) for x in values))
         else:
+            if n == 4 and values[3] == 0:
+                raise EvalError("a vertex with w = 0 (a point at infinity) is not followed")
             values = [f32(x) for x in values] + [f32(0.0)] * (3 - n) if n < 4 else [f32(x / values[3]) for x in values[:3]]
             self.do(self._vertex, tuple(values[:3]), line)
 
@@ -610,6 +615,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
             self._end_lines(mode, verts, start, color)
             return
         if tris is None:
+            self.unmodelled.note("points", start, draws=True)
             self.warn(start, f"glBegin({enum_name(mode)}): points are not modelled; not drawn")
             return
         if not tris:
@@ -755,6 +761,8 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
             return h
         if names & {"GLUT_SCREEN_WIDTH", "GLUT_SCREEN_HEIGHT"}:
             raise EvalError("the screen's size is known only at run time")
+        if "GLUT_ELAPSED_TIME" in names:
+            self.unmodelled.taken_at_zero(line, "glutGet(GLUT_ELAPSED_TIME) is 0")
         return 0
 
     def c_glutGetWindow(self, line):
@@ -844,6 +852,7 @@ def library(gl: GL) -> dict:
         (r"gl(Color|Normal|Vertex)[234](b|s|i|f|d|ub|us|ui)v?", gl.vertex_attribute),
         (r"glut(Solid|Wire)(" + "|".join(_GLUT_SHAPE) + ")", gl.glut_shape),
     ]
+    out.update({k: v for k, v in queries.library(gl).items() if k not in out})  # glGet*, glIsEnabled (queries.py)
     return _Library(out, families, gl)
 
 
@@ -861,10 +870,8 @@ class _Library(dict):
         for pattern, fn in self.families:
             if pattern.fullmatch(name):
                 return lambda args, line, fn=fn: fn(name, args, line)
-        if name in _IGNORED or _CALLBACKS.fullmatch(name):
+        if (name in _IGNORED or _CALLBACKS.fullmatch(name)) and not ANIMATING.fullmatch(name):
             return lambda args, line: 0
-        if _UNMODELLED_CALLS.fullmatch(name):
-            return lambda args, line: self.gl.warn(line, f"{name}: not modelled by the tutor; ignored")
-        if re.match(r"(gl|glu|glut)[A-Z]", name):
-            return lambda args, line: self.gl.warn(line, f"{name} is not followed by the importer; ignored")
+        if re.match(r"(gl|glu|glut)[A-Z]", name):  # declared and not modelled: one table (unmodelled.py)
+            return lambda args, line: self.gl.unmodelled.call(name, args, line)
         return default

@@ -26,7 +26,9 @@ from pycparser import c_ast
 from ..scene import progress
 from ..scene.numtext import NumberTextError, parse_c_uint, parse_float, shown
 from .errors import CImportError
-from .values import SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32, truth
+from .plainc import array_type, function_address, variadic
+from .values import (SIZEOF, CArray, CStruct, EvalError, F32, FuncRef, Ptr, binary, convert, describe, f32,
+                     string_array, truth)
 
 #: An exported triangle list costs about 34 steps a vertex (the largest program :data:`.bounds.MAX_TOKENS`
 #: lets in, about 7,000 vertices, 240,000 steps); a 64 x 64 grid of quads computed with sin and cos,
@@ -144,7 +146,8 @@ class Evaluator:
             raise self.fail(f"calls nested too deeply: {self.depth + 1} calls whose statements and expressions "
                             f"nest over {MAX_CALL_NESTING:,} levels in all (the limit), in {name}", node)
         params = self._params(fn)
-        if len(params) != len(args) and not (fn.decl.type.args is None and not args):
+        if len(params) != len(args) and not (fn.decl.type.args is None and not args) \
+                and not (variadic(fn) and len(args) > len(params)):
             raise self.fail(f"{name}() takes {len(params)} arguments, called with {len(args)}", node)
         scope: dict[str, CArray] = {}
         for (pname, kind), value in zip(params, args):
@@ -189,7 +192,7 @@ class Evaluator:
         out = []
         for p in (plist.params if plist is not None else []):
             if isinstance(p, c_ast.EllipsisParam):
-                raise self.fail("variadic functions are not followed", p)
+                continue  # the arguments after it are read by va_arg, which gives 0 (the stdarg.h stand-in)
             kind = self.kind_of(p.type)
             if kind == "void" and p.name is None:
                 continue
@@ -329,7 +332,7 @@ class Evaluator:
                 if not isinstance(n, int) or n < 0:
                     raise self.fail(f"array size {describe(n)} is not a known positive integer", t)
                 dims.append(n)
-            t = t.type
+            t = array_type(self, t.type)  # an element that is a typedef'd array is that array (plainc.py)
         kind = self.kind_of(t)
         if kind in ("array", "func", "void"):
             kind = "ptr"
@@ -380,7 +383,7 @@ class Evaluator:
         self.declare_storage(decl, scope)
 
     def declare_storage(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
-        t = decl.type
+        t = array_type(self, decl.type)  # ``point p;`` of ``typedef float point[4];`` is an array
         if isinstance(t, c_ast.ArrayDecl):
             dims, kind = self._array_shape(t, decl.init)
             arr = self._new_array(dims, kind, decl)
@@ -624,6 +627,8 @@ class Evaluator:
     def _pointer(self, value, node) -> Ptr:
         if isinstance(value, CArray):
             return Ptr(value, 0)
+        if isinstance(value, str):
+            return Ptr(string_array(value), 0)  # *s, s[k] of a string: its characters (values.py)
         if not isinstance(value, Ptr):
             raise self.fail(f"{describe(value)} is used as a pointer", node)
         return value
@@ -654,6 +659,9 @@ class Evaluator:
         if op == "sizeof":
             return self._sizeof(node.expr)
         if op == "&":
+            ref = function_address(self, node.expr)  # &display: the function (plainc.py)
+            if ref is not None:
+                return ref
             arr, k = self.lvalue(node.expr)
             return Ptr(arr, k)
         if op in ("++", "--", "p++", "p--"):
