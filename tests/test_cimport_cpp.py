@@ -239,9 +239,10 @@ int slices() { return 6 + lines; }
 void say(int row, const char *fmt, ...) { lines += row; }
 void display() { glutSolidSphere(1.0, slices(), 4); say(2, "%d %d", 1, 2); }
 """ + MAIN
-    as_c = _refusal(tmp_path, text, "prog.c", check=False)
-    assert as_c == _refusal(tmp_path, text, "prog.cpp").replace("prog.cpp", "prog.c")
-    assert as_c.startswith("prog.c:5: variadic functions are not followed")
+    as_c = import_c(_program(tmp_path, text, "prog.c", False), "prog.c").scene
+    as_cpp = _scene(tmp_path, text)
+    assert as_c.objects == as_cpp.objects  # the interpreter follows variadic functions (tests/test_cimport_decl.py)
+    assert [(o.shape, o.arg("slices")) for o in as_c.objects] == [("sphere", 6)]
 
 
 def test_overloading_by_type_is_refused(tmp_path):

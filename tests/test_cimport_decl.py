@@ -14,6 +14,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 import warnings
@@ -52,7 +53,35 @@ def test_stand_ins_are_the_transcription_of_the_system_headers():
         pytest.skip(f"needs the GL headers of freeglut3-dev (missing {', '.join(missing)})")
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "make_gl_headers.py"), "--check"],
                        capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0, r.stderr
+    if r.returncode == 0:
+        return
+    # Another machine's headers may be another release of libgl-dev/freeglut (their sha256 differ from the
+    # ones the stand-ins name): then the transcription cannot be compared byte for byte, but every value
+    # the stand-ins define must still be the system's (GL's enum values never change between releases).
+    named = _recorded_sources()
+    assert named != _system_sources(), f"the system headers are the ones the stand-ins name, yet:\n{r.stderr}"
+    system = _defines("\n".join(h.read_text(errors="replace") for h in SYSTEM_HEADERS if h.is_file()))
+    ours = _defines("\n".join(p.read_text() for p in (ROOT / "tutor" / "cimport" / "include" / "GL").glob("*.h")))
+    differ = sorted(k for k, v in ours.items() if k in system and system[k] != v)
+    assert not differ, f"stand-in values differ from this machine's headers: {differ[:10]}"
+
+
+def _defines(text: str) -> dict[str, str]:
+    """``#define NAME VALUE`` of a header text, VALUE a number (hex made decimal)."""
+    out = {}
+    for m in re.finditer(r"^\s*#\s*define\s+(GLU?T?_\w+)\s+(0x[0-9A-Fa-f]+|\d+)\b", text, re.M):
+        out[m.group(1)] = str(int(m.group(2), 0))
+    return out
+
+
+def _recorded_sources() -> set[str]:
+    text = (ROOT / "tutor" / "cimport" / "include" / "GL" / "gl.h").read_text()
+    return set(re.findall(r"sha256 ([0-9a-f]{16})", text))
+
+
+def _system_sources() -> set[str]:
+    import hashlib
+    return {hashlib.sha256(h.read_bytes()).hexdigest()[:16] for h in SYSTEM_HEADERS[:2] if h.is_file()}
 
 
 def test_stand_ins_name_their_sources():

@@ -610,7 +610,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
             return
         mode, verts, start, color = self.begin
         self.begin = None
-        tris = triangulate(NAMES.get(mode, set()), len(verts))
+        tris = triangulate(NAMES.get(mode, set()), len(verts), flat=self.state.get("shading", "smooth") == "flat")
         if tris is None and line_segments(NAMES.get(mode, set()), 0) is not None:
             self._end_lines(mode, verts, start, color)
             return
@@ -784,9 +784,15 @@ def _attribute_form(name: str) -> tuple[str, int, str, str]:
     return m.group(1), "234".index(m.group(2)) + 2, m.group(3), m.group(4)
 
 
-def triangulate(names: set[str], n: int) -> list[tuple[int, ...]] | None:
+def triangulate(names: set[str], n: int, flat: bool = False) -> list[tuple[int, ...]] | None:
     """The triangles GL draws for ``n`` vertices of a glBegin mode (``names``: the mode's enum names;
-    None: points or lines), each ending on the vertex whose color flat shading takes."""
+    None: points or lines), each ending on the vertex whose color flat shading takes.
+
+    A quad of GL_QUADS ``(a, b, c, d)`` is split as Mesa's llvmpipe splits it in its window: smoothly
+    shaded on the diagonal a-c, ``(a, b, c), (a, c, d)``; flat shaded into ``(a, b, d), (b, c, d)``,
+    both ending on d, whose color GL takes (``flat``; the diagonal does not show then).  The other
+    diagonal differs by up to 3/255 on a large lit quad (tests/test_cimport.py compares both with
+    the window)."""
     mode = next((m for m in _MODES if m in names), "")
     if mode == "GL_TRIANGLES":
         return [(k, k + 1, k + 2) for k in range(0, n - 2, 3)]
@@ -795,6 +801,8 @@ def triangulate(names: set[str], n: int) -> list[tuple[int, ...]] | None:
     if mode == "GL_TRIANGLE_FAN":
         return [(0, k, k + 1) for k in range(1, n - 1)]
     if mode == "GL_QUADS":
+        if not flat:
+            return [t for k in range(0, n - 3, 4) for t in ((k, k + 1, k + 2), (k, k + 2, k + 3))]
         return [t for k in range(0, n - 3, 4) for t in ((k, k + 1, k + 3), (k + 1, k + 2, k + 3))]
     if mode == "GL_QUAD_STRIP":
         return [t for k in range(0, n - 3, 2) for t in ((k, k + 1, k + 3), (k + 2, k, k + 3))]
