@@ -280,14 +280,17 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
     def c_gluLookAt(self, *args):
         *values, line = args
         self.op("look_at", values, 9, "gluLookAt")
+        self.lines[("camera", "view")] = line
 
     def c_gluPerspective(self, *args):
         *values, line = args
         self.op("perspective", values, 4, "gluPerspective")
+        self.lines[("camera", "projection")] = line
 
     def c_glOrtho(self, *args):
         *values, line = args
         self.op("ortho", values, 6, "glOrtho")
+        self.lines[("camera", "projection")] = line
 
     def c_gluOrtho2D(self, *args):
         *values, line = args
@@ -296,6 +299,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
     def c_glFrustum(self, *args):
         *values, line = args
         self.op("frustum", values, 6, "glFrustum")
+        self.lines[("camera", "projection")] = line
 
     def load_or_mult(self, name: str, args: list, line: int):
         values = tuple(float(v) for v in self.vector(args[0], 16, name))

@@ -4,7 +4,7 @@
 A side table beside the scene (the scene format has no place for source lines): ``objects[i]`` of the
 imported scene was drawn at ``objects[i]``'s line; ``lights[id]`` maps a light field (``diffuse``,
 ``position``, ``enabled``...) to the line that last set it; ``state`` maps a state field (``lighting``)
-the same way.  A line 0 means the program does not say it (a GL default).
+the same way, ``camera`` its ``view`` (gluLookAt) and ``projection`` (gluPerspective, glOrtho, glFrustum).  A line 0 means the program does not say it (a GL default).
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ class SourceLines:
     objects: tuple[int, ...] = ()
     lights: dict[int, dict[str, int]] = field(default_factory=dict)
     state: dict[str, int] = field(default_factory=dict)
+    camera: dict[str, int] = field(default_factory=dict)   # "view" (gluLookAt), "projection" (gluPerspective...)
 
     def object(self, index: int) -> int:
         """The line of the call that drew ``objects[index]`` (0: unknown)."""
@@ -39,4 +40,5 @@ def source_lines(gl) -> SourceLines:
             lights.setdefault(key[1], {})[key[2]] = line
         elif key[0] == "state":
             state[key[1]] = line
-    return SourceLines(objects=tuple(d.line for d in gl.draws), lights=lights, state=state)
+    camera = {key[1]: line for key, line in gl.lines.items() if key[0] == "camera"}
+    return SourceLines(objects=tuple(d.line for d in gl.draws), lights=lights, state=state, camera=camera)

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..i18n import N_
 from ..scene import Scene
-from . import placement, visibility
+from . import camera_steps, hints, pieces, placement, visibility
 from .rubric import PARAMETERS, Criterion, Rubric
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -56,11 +56,14 @@ class Context:
 
     def __init__(self, scene: Scene, lines, rubric: Rubric, painter) -> None:
         self.scene, self.lines, self.rubric, self.painter = scene, lines, rubric, painter
-        self.boxes = placement.boxes(scene, rubric.up)
+        rows = camera_steps.axes(scene, placement.frame(rubric.up))
+        self.boxes = placement.boxes(scene, rubric.up, rows)
         table = next((c for c in rubric.criteria if c.kind == "table"), None)
         p = {**PARAMETERS["table"], **(dict(table.params) if table is not None else {})}
-        self.table = placement.find_table(scene, self.boxes, rubric.shapes(p["top"]), rubric.shapes(p["legs"]),
-                                          p["flat"], p["tall"], p["tolerance"])
+        self.table, top_box = pieces.find_table(scene, self.boxes, rows, rubric.shapes(p["top"]), rubric.shapes(p["legs"]),
+                                                p["flat"], p["tall"], p["tolerance"])
+        if self.table is not None:  # a table drawn as one object: its box is its top's (tutor.grading.pieces)
+            self.boxes[self.table.top] = top_box
 
     def line(self, index: int) -> int:
         return self.lines.object(index) if self.lines is not None else 0
@@ -195,6 +198,12 @@ def _own_look(scene: Scene, o) -> bool:
     return o.material is not None
 
 
+def _look(scene: Scene, o):
+    """What decides an object's colors: its material, and its color where GL uses it."""
+    uses_color = not scene.state.lighting or scene.state.color_material is not None
+    return (o.material, tuple(o.color) if uses_color else None)
+
+
 def _materials(ctx: Context, c: Criterion) -> Verdict:
     chosen = [ctx.on_table(k) for k in c.param("shapes")]
     parts = sorted(ctx.table.parts) if ctx.table is not None else []
@@ -205,6 +214,13 @@ def _materials(ctx: Context, c: Criterion) -> Verdict:
         f = {"what": f"objects[{i}] ({ctx.scene.objects[i].shape})", "n": len(bare)}
         return Verdict(c.name, False, (N_("{what} has no material or color of its own ({n} objects without)"), f),
                        (N_("set glMaterialfv (or glColor with GL_COLOR_MATERIAL) before drawing it"), f), ctx.line(i))
+    looks = {_look(ctx.scene, ctx.scene.objects[i]) for i in look}
+    if len(looks) < c.param("min_looks"):
+        i = next((j for j in chosen if j is not None), look[0] if look else None)
+        f = {"n": len(look), "looks": len(looks), "need": c.param("min_looks")}
+        return Verdict(c.name, False, (N_("the {n} objects have {looks} material or color among them, fewer than {need}"), f),
+                       (N_("give each object its own material: call glMaterialfv (or glColor with GL_COLOR_MATERIAL) "
+                           "again before drawing each one"), f), ctx.line(i) if i is not None else 0)
     return Verdict(c.name, True, (N_("each object has its material or color ({n} objects)"), {"n": len(look)}), None)
 
 
@@ -231,7 +247,7 @@ def _in_view(ctx: Context, c: Criterion) -> Verdict:
         f = {"objects": names, "share": f"{share:.0%}", "sides": ", ".join(sides), "first": f"objects[{i}]"}
         return Verdict(c.name, False, (N_("the camera cuts {objects}; {share} of {first} is outside the window ({sides})"), f),
                        (N_("move the camera back (gluLookAt's eye) or widen gluPerspective's fovy until every object "
-                           "is whole in the window"), f), ctx.line(i))
+                           "is whole in the window"), f), _camera_line(ctx) or ctx.line(i))
     n = len(graded_objects(ctx, c.param("shapes")))
     return Verdict(c.name, True, (N_("each of the {n} objects graded is whole in the first frame"), {"n": n}), None)
 
@@ -272,16 +288,32 @@ def _exposure(ctx: Context, c: Criterion) -> Verdict:
         return Verdict(c.name, False, (N_("too bright: the objects' mean luma is {mean}, above {hi}"), f),
                        (N_("dim the lights or the materials' GL_AMBIENT and GL_DIFFUSE"), f), line)
     if clipped > c.param("max_clipped"):
+        scaled = hints.scaled_unnormalized(ctx.scene)
+        if scaled is not None:  # the usual cause in students' programs: glScalef without GL_NORMALIZE
+            f = {**f, "what": f"objects[{scaled}] ({ctx.scene.objects[scaled].shape})"}
+            return Verdict(c.name, False, (N_("blown out: {clipped} of the objects' pixels are white, over {max}"), f),
+                           (N_("call glEnable(GL_NORMALIZE): glScalef also scales the normals of {what}, which makes "
+                               "the lighting too bright"), f), ctx.line(scaled))
         return Verdict(c.name, False, (N_("blown out: {clipped} of the objects' pixels are white, over {max}"), f),
                        (N_("dim the lights or the materials' GL_SPECULAR and GL_DIFFUSE"), f), line)
     return Verdict(c.name, True, (N_("the objects' mean luma is {mean}, {clipped} of their pixels white"), f), None)
 
 
 def _light_line(ctx: Context) -> int:
+    """The line of the first enabled light's GL_DIFFUSE, else of any call that set it, else glEnable(GL_LIGHTING)."""
     if ctx.lines is None:
         return 0
     on = [light for light in ctx.scene.lights if light.enabled]
-    return ctx.lines.light(on[0].id, "diffuse") if on else 0
+    found = (ctx.lines.light(on[0].id, "diffuse") or ctx.lines.light(on[0].id)) if on else 0
+    return found or ctx.lines.state.get("lighting", 0)
+
+
+def _camera_line(ctx: Context) -> int:
+    """The line of the program's gluLookAt, else of its projection call (0: none, or not a program)."""
+    if ctx.lines is None:
+        return 0
+    camera = getattr(ctx.lines, "camera", {})
+    return camera.get("view", 0) or camera.get("projection", 0)
 
 
 def exposure(painter, scene: Scene) -> tuple[float, float, int]:

@@ -64,9 +64,10 @@ def world_points(scene: Scene, index: int) -> np.ndarray:
     return p @ m[:3, :3].T + m[:3, 3]
 
 
-def boxes(scene: Scene, up) -> list[Box | None]:
-    """Each object's box in the rubric's frame (None for an object with no vertices)."""
-    f = frame(up)
+def boxes(scene: Scene, up, rows: np.ndarray | None = None) -> list[Box | None]:
+    """Each object's box in the rubric's frame (None for an object with no vertices); ``rows``: that
+    frame's axes if not ``frame(up)``'s (tutor.grading.camera_steps)."""
+    f = frame(up) if rows is None else rows
     out: list[Box | None] = []
     for i in range(len(scene.objects)):
         p = world_points(scene, i) @ f.T

@@ -39,7 +39,7 @@ PARAMETERS: dict[str, dict[str, Any]] = {
     "on-table": {"shapes": [], "tolerance": 0.02},
     "fits-table": {"shapes": [], "min": 0.05, "max": 0.75, "together": 1.0},
     "lighting": {"min_lights": 1},
-    "materials": {"shapes": []},
+    "materials": {"shapes": [], "min_looks": 1},
     "in-view": {"shapes": [], "margin": 0.0},
     "visible": {"shapes": [], "min_share": 0.5},
     "exposure": {"min_mean": 0.15, "max_mean": 0.85, "max_clipped": 0.2},
