@@ -63,7 +63,7 @@ def folder_graded(tmp_path_factory):
     """The students' folder graded in one run, with a hostile program beside them and the CSV."""
     _gl_or_skip()
     d = tmp_path_factory.mktemp("class")
-    for p in STUDENTS.glob("*.c"):
+    for p in [*STUDENTS.glob("*.c"), *STUDENTS.glob("*.cpp")]:
         shutil.copy(p, d / p.name)
     (d / "hw5_z_loops.c").write_text("#include <GL/glut.h>\nvoid display(void) { glutSolidTeapot(1.0); }\n"
                                      "int main(int argc, char **argv)\n{\n    glutInit(&argc, argv);\n    for (;;) { }\n"
@@ -90,6 +90,18 @@ EXPECTED_FAILS = {
     "hw5_too_dark.c": {"exposure"},
     "hw5_camera_cuts.c": {"in-view"},
     "hw5_quads_table.c": set(),
+    # written as real students write hw5, in other styles (tests/student_programs/README.md)
+    "hw5_s01_windows_dlist.cpp": set(),
+    "hw5_s02_glu_quadrics.c": {"exposure"},          # glScalef'd top without GL_NORMALIZE: white, as in its window
+    "hw5_s03_quads_box_rotate_camera.c": set(),      # was: no table (the camera's rotation tilted the world's up)
+    "hw5_s04_sunk_on_purpose.c": set(),              # 0.01 into the top, within the tolerance
+    "hw5_s05_idle_rotated_teapot.c": set(),
+    "hw5_s06_ortho_wide.c": set(),
+    "hw5_s07_nested_wire_teapot.c": set(),
+    "hw5_s08_one_quads_table.c": set(),              # was: a top with 0 legs (top and legs in one glBegin)
+    "hw5_s09_no_lighting.c": {"lighting"},
+    "hw5_s10_one_material.c": {"materials"},         # was: a pass (one material set once counted for each)
+    "hw5_s11_cube_on_floor.c": {"cube-on-table"},
 }
 
 
@@ -122,6 +134,57 @@ def test_the_cut_objects_are_named_with_their_lines(folder_graded):
     teapot = _source_line(STUDENTS / "hw5_camera_cuts.c", "glutSolidTeapot")
     assert f"(teapot, line {teapot})" in m["what"], m["what"]
     assert "(sphere" not in m["what"] and "objects[7]" not in m["what"]  # the sphere and the cube are whole
+
+
+def _fail_line(out: str, program: str, name: str) -> tuple[int, str, str]:
+    """(the line the criterion names, what it says, its hint)."""
+    m = _criteria(out, program)[name]
+    hint = next(HINT.match(x)["what"] for x in out.splitlines() if x.startswith(f"hint: {name}: ")
+                and _after(out, program, x))
+    return int(m["line"] or 0), m["what"], hint
+
+
+def _after(out: str, program: str, hint_line: str) -> bool:
+    """Whether ``hint_line`` is among ``program``'s lines (the hints follow the program's score line)."""
+    lines = out.splitlines()
+    start = next(i for i, x in enumerate(lines) if SCORE.match(x) and Path(SCORE.match(x)["file"]).name == program)
+    end = next((i for i, x in enumerate(lines) if i > start and SCORE.match(x)), len(lines))
+    return hint_line in lines[start:end]
+
+
+def test_the_styles_that_were_misjudged_are_read_as_students_mean(folder_graded):
+    _, _, out, _ = folder_graded
+    # the camera as glTranslatef + glRotatef: the table stands up in the camera's tilted frame
+    assert _criteria(out, "hw5_s03_quads_box_rotate_camera.c")["table"]["what"] == "a top and 4 legs"
+    # top and legs in one glBegin(GL_QUADS): its five pieces
+    assert _criteria(out, "hw5_s08_one_quads_table.c")["table"]["what"] == "a top and 4 legs"
+    # sunk 0.01 on purpose: within the tolerance, and said so
+    for kind in ("teapot", "sphere", "cube"):
+        assert _criteria(out, "hw5_s04_sunk_on_purpose.c")[f"{kind}-on-table"]["what"] == (
+            f"the {kind} rests on the table top (0.010 off, tolerance 0.040)")
+
+
+def test_each_fail_names_its_line_and_a_fix(folder_graded):
+    _, _, out, _ = folder_graded
+    s02 = STUDENTS / "hw5_s02_glu_quadrics.c"
+    line, what, hint = _fail_line(out, s02.name, "exposure")
+    assert line == _source_line(s02, "glutSolidCube(1.0)") and what.startswith("blown out: ")
+    assert hint.startswith("call glEnable(GL_NORMALIZE): glScalef also scales the normals of objects[0] (cube)")
+    s10 = STUDENTS / "hw5_s10_one_material.c"
+    line, what, hint = _fail_line(out, s10.name, "materials")
+    assert line == _source_line(s10, "glutSolidTeapot")
+    assert what == "the 8 objects have 1 material or color among them, fewer than 2"
+    assert hint.startswith("give each object its own material")
+    cuts = STUDENTS / "hw5_camera_cuts.c"
+    line, _, hint = _fail_line(out, cuts.name, "in-view")
+    assert line == _source_line(cuts, "gluLookAt") and "gluLookAt's eye" in hint
+    dark = STUDENTS / "hw5_too_dark.c"
+    assert _fail_line(out, dark.name, "exposure")[0] == _source_line(dark, "GL_LIGHT0, GL_DIFFUSE")
+    s09 = STUDENTS / "hw5_s09_no_lighting.c"
+    assert _fail_line(out, s09.name, "lighting")[2] == "call glEnable(GL_LIGHTING)"
+    s11 = STUDENTS / "hw5_s11_cube_on_floor.c"
+    line, what, _ = _fail_line(out, s11.name, "cube-on-table")
+    assert line == _source_line(s11, "glutSolidCube(0.4)") and what == "the cube is not over the table top"
 
 
 def test_a_program_that_does_not_import_is_a_row_with_its_error(folder_graded):
@@ -376,7 +439,8 @@ def test_the_real_window_is_as_dark_as_judged(display, tmp_path):
 
 
 def test_the_real_window_cuts_what_was_judged_cut(display, tmp_path):
-    for program, cut in (("hw5_camera_cuts.c", True), ("hw5_complete.c", False)):
+    for program, cut in (("hw5_camera_cuts.c", True), ("hw5_complete.c", False), ("hw5_s03_quads_box_rotate_camera.c", False),
+                         ("hw5_s06_ortho_wide.c", False), ("hw5_s05_idle_rotated_teapot.c", False)):
         window, scene = _window_and_ours(STUDENTS / program, display, tmp_path)
         bg = np.round(np.array(scene.clear_color[:3]) * 255).astype(int)
         drawn = np.abs(window.astype(int) - bg).max(axis=2) > 2
@@ -391,3 +455,26 @@ def test_bench_grade_prints_programs_per_second():
     assert r.returncode == 0, r.stderr
     assert re.search(r"^  \d+\.\d\d programs graded per second \(\d+\.\d\d s for the folder\)$", r.stdout, re.M), r.stdout
     assert re.search(r"^  \d+ passed, \d+ failed a criterion, \d+ did not import$", r.stdout, re.M)
+
+
+def test_the_real_window_is_as_blown_out_as_judged(display, tmp_path):
+    """hw5_s02: the table top scaled 0.1 high without GL_NORMALIZE is white in the program's own window too."""
+    from tutor.grading.criteria import exposure
+    from tutor.lessons.scoring import Painter
+
+    window, scene = _window_and_ours(STUDENTS / "hw5_s02_glu_quadrics.c", display, tmp_path)
+    _, clipped, _ = exposure(Painter(), scene)
+    drawn = window.max(axis=2) > 0  # it clears black
+    white = (window[drawn].min(axis=1) >= 250).mean()
+    assert clipped > 0.2 and white > 0.2, (clipped, white)
+
+
+def test_a_table_in_one_glbegin_splits_into_its_pieces():
+    from tutor.grading.pieces import piece_labels
+
+    quad = np.array([[0, 1, 2], [0, 2, 3]])
+    p = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [5, 0, 0], [6, 0, 0], [6, 1, 0], [5, 1, 0]], dtype=np.float32)
+    labels = piece_labels(np.concatenate([quad, quad + 4]), p)
+    assert labels.tolist() == [0, 0, 1, 1]
+    p[4] = p[2]  # the second quad now touches the first at a corner: one piece
+    assert piece_labels(np.concatenate([quad, quad + 4]), p).tolist() == [0, 0, 0, 0]

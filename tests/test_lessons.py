@@ -189,7 +189,10 @@ def test_cli_lists_lessons_and_exercises():
     r = _tutor("lesson", "list")
     assert r.returncode == 0 and len(r.stdout.splitlines()) == len(LESSONS)
     r = _tutor("exercise", "list")
-    assert r.returncode == 0 and [line.split()[0] for line in r.stdout.splitlines()] == NAMES
+    rubrics = sorted(p.stem for p in (ROOT / "presets" / "rubrics").glob("*.toml"))
+    assert rubrics == ["hw5"]  # the exercises, then the rubrics `exercise check` also grades against
+    assert r.returncode == 0 and [line.split()[0] for line in r.stdout.splitlines()] == NAMES + rubrics
+    assert r.stdout.splitlines()[-1].split()[1:4] == ["rubric", "pass", "1.00"]
     r = _tutor("lesson", "99")
     assert r.returncode == 1 and "lesson number 1.." in r.stderr
     import os

@@ -324,7 +324,9 @@ def _cmd_exercise(args: argparse.Namespace) -> int:
     from .lessons import commands
 
     if args.what == "list":
-        return commands.list_exercises()
+        from .grading.programs import list_rubrics
+
+        return commands.list_exercises() or list_rubrics()
     if args.what == "measure":
         return commands.measure(args.per_field, args.seed)
     if len(args.args) < 2:

@@ -34,6 +34,16 @@ NO_PROGRAMS = N_("{folder}: no .c or .cpp files in this folder")
 CANNOT_GRADE = N_("the grader cannot measure this ({error})")
 CSV_WRITTEN = N_("{csv}: {n} rows")
 NO_SUCH = N_("{name}: no such rubric either (rubrics: {rubrics})")
+RUBRIC_LINE = N_("{name} rubric    pass {score}  {title}  (criteria: {criteria})")
+
+
+def list_rubrics() -> int:
+    """`tutor exercise list`'s rubric lines, after the exercises': name, pass score, title, criteria."""
+    for name in rubric_names():
+        r = load_rubric(rubric_path(name))
+        print(_(RUBRIC_LINE).format(name=f"{name:16s}", score=f"{r.pass_score:.2f}", title=r.title,
+                                    criteria=", ".join(c.name for c in r.criteria)))
+    return 0
 
 
 def expand(args: list[str]) -> list[str]:
