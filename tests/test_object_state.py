@@ -208,3 +208,71 @@ def test_the_equation_lights_an_object_with_its_own_state():
     own = shade(scene, 1, p, n)
     assert [lt.id for lt in own.front_terms.lights] == [2]
     assert [lt.id for lt in shade(scene, 3, p, n).front_terms.lights] == [0]  # the scene's
+
+
+PER_PIXEL = """format = 1
+size = [128, 96]
+clear_color = [0.0, 0.0, 0.0, 1.0]
+[camera]
+look_at = { eye = [0.0, 0.0, 5.0], center = [0.0, 0.0, 0.0], up = [0.0, 1.0, 0.0] }
+perspective = { fovy = 40.0, near = 0.5, far = 20.0 }
+[state]
+lighting = true
+shading = "smooth"
+depth_test = true
+[[lights]]
+id = 0
+position = [0.0, 0.3, 2.0, 1.0]
+specular = [1.0, 1.0, 1.0, 1.0]
+spot_direction = [0.0, 0.0, -1.0]
+spot_cutoff = 50.0
+spot_exponent = 4.0
+[[objects]]
+shape = "sphere"
+radius = 0.8
+slices = 10
+stacks = 6
+transform = [{ translate = [-0.9, 0.0, 0.0] }]
+material = { specular = [0.9, 0.9, 0.9, 1.0], shininess = 60.0 }
+[[objects]]
+shape = "cube"
+size = 1.2
+transform = [{ translate = [0.9, 0.0, 0.0] }, { rotate = [30.0, 1.0, 1.0, 0.0] }]
+material = { specular = [0.9, 0.9, 0.9, 1.0], shininess = 60.0 }
+"""
+
+
+def test_an_object_of_its_own_per_pixel_shading_draws_as_in_a_per_pixel_scene():
+    """An object's own shading = "per-pixel" in a smooth scene draws its pixels exactly as the same object in
+    the scene-wide per-pixel scene, and the others exactly as the smooth scene; the coarse sphere and the
+    spot's pool make smooth and per-pixel differ (else the test could not fail)."""
+    from tutor.render.headless import Offscreen
+
+    smooth = parse_scene(PER_PIXEL)
+    per_pixel = dataclasses.replace(smooth, state=dataclasses.replace(smooth.state, shading="per-pixel"))
+    assert parse_scene(dumps_scene(per_pixel)) == per_pixel
+    off = Offscreen(*smooth.size)
+    try:
+        for k in range(2):
+            own = dataclasses.replace(smooth, objects=tuple(dataclasses.replace(o, shading="per-pixel") if i == k
+                                                            else o for i, o in enumerate(smooth.objects)))
+            assert parse_scene(dumps_scene(own)) == own  # read and written
+            assert 'shading = "per-pixel"' in dumps_scene(own).split("[[objects]]")[k + 1]
+            a, b, c = off.render(own), off.render(per_pixel), off.render(smooth)
+            ids = harness_ids(off, smooth)
+            mine = ids == k
+            assert mine.sum() > 500
+            assert np.abs(b.astype(int) - c.astype(int))[mine].max() > 8  # the shadings differ on this object
+            assert np.array_equal(a[mine], b[mine])
+            assert np.array_equal(a[~mine], c[~mine])
+            text = program_text(own)
+            assert text.count("GL 1.x cannot light per pixel") == 1  # before the object, as the scene-wide one
+            assert f'shading = "per-pixel" in objects[{k}]' in text and "glShadeModel(GL_FLAT)" not in text
+    finally:
+        off.release()
+
+
+def harness_ids(off, scene):
+    from tutor.accuracy.tessellation import coverage
+
+    return coverage(off, scene)

@@ -418,6 +418,8 @@ class _Gen:
         lines.append(_call("glFrontFace", info(Object, "front_face").gl_choice(obj.front_face)))
         own_state, scene_state = object_state.calls(self.scene, obj)  # the object's own GL state, then the scene's
         lines += [_call(*c) for c in own_state]
+        if object_state.own_per_pixel(self.scene, obj):  # its own shading = "per-pixel", drawn smooth
+            lines.append(_comment(_PER_PIXEL_COMMENT.replace("in the scene", f"in {base}", 1)))
         if obj.shape == "triangles":
             d, body = self._triangles(i, obj)
             decls += d
@@ -569,10 +571,7 @@ class _Gen:
         ]
         if s.shading == "per-pixel":
             lines.append(
-                _comment(
-                    'shading = "per-pixel" in the scene: GL 1.x cannot light per pixel (Phong shading); '
-                    "this program lights per vertex (Gouraud), the per-vertex equivalent"
-                )
+                _comment(_PER_PIXEL_COMMENT)
             )
         if s.specular_model == "phong":
             lines.append(
@@ -662,6 +661,8 @@ def _about(scene: Scene) -> list:
     return lines
 
 
+_PER_PIXEL_COMMENT = ('shading = "per-pixel" in the scene: GL 1.x cannot light per pixel (Phong shading); '
+                      "this program lights per vertex (Gouraud), the per-vertex equivalent")
 _PER_PIXEL_NOTE = (
     " *",
     ' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:',
@@ -748,7 +749,9 @@ def program_spans(scene: Scene) -> list[Span]:
     holes["ABOUT"] = about
     freeglut = any(o.shape in _FREEGLUT_ONLY for o in scene.objects)
     holes["FREEGLUT_NOTE"] = _lines_text(_FREEGLUT_NOTE if freeglut else ())
-    holes["SHADING_NOTE"] = _lines_text((_PER_PIXEL_NOTE if scene.state.shading == "per-pixel" else ())
+    holes["SHADING_NOTE"] = _lines_text((_PER_PIXEL_NOTE if scene.state.shading == "per-pixel"
+                                                        or any(object_state.own_per_pixel(scene, o) for o in scene.objects)
+                                                        else ())
                                         + (_PHONG_NOTE if scene.state.specular_model == "phong" else ()))
     holes["GLUT_INCLUDE"] = _lines_text(_FREEGLUT_INCLUDE if freeglut else _GLUT_INCLUDE)
     w, h = scene.size

@@ -43,3 +43,9 @@ def calls(scene: Scene, obj: Object) -> tuple[list[tuple], list[tuple]]:
     on_here = {L.id: L.enabled for L in seen.lights}
     return (_state_calls(seen.state, on_here, scene.state, on) + line,
             fill + _state_calls(scene.state, on, seen.state, on_here))
+
+
+def own_per_pixel(scene: Scene, obj: Object) -> bool:
+    """Whether ``obj`` is shaded per pixel by its own shading in a scene that is not (the exported C draws it
+    smooth, as the scene-wide per-pixel, and says so)."""
+    return obj.shading == "per-pixel" and scene.state.shading != "per-pixel"

@@ -468,9 +468,11 @@ class Object:
              "of the scene's lights. The others add nothing to it."))
     shading: str | None = gl_field(
         None, kind="choice", gl="glShadeModel", call="glShadeModel", label=N_("shading"),
-        choices=((N_("flat"), "GL_FLAT"), (N_("smooth"), "GL_SMOOTH")), no_default=N_("(the scene's)"),
+        choices=((N_("flat"), "GL_FLAT"), (N_("smooth"), "GL_SMOOTH"), (N_("per-pixel"), "GL_SMOOTH")),
+        no_default=N_("(the scene's)"),
         help=N_("glShadeModel while this object is drawn: flat gives each triangle its last vertex's color; "
-             "smooth interpolates the vertices' colors."))
+             "smooth interpolates the vertices' colors. per-pixel evaluates the equation at each of this "
+             "object's pixels (Phong shading), which GL 1.x cannot: the exported C draws it smooth."))
     cull_face: str | None = gl_field(
         None, kind="choice", gl="GL_CULL_FACE", call="glCullFace", label=N_("cull face"),
         choices=((N_("none"), ""), (N_("back"), "GL_BACK"), (N_("front"), "GL_FRONT"), (N_("front_and_back"), "GL_FRONT_AND_BACK")),
