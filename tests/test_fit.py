@@ -58,15 +58,58 @@ def test_fit_hw5_is_within_2_of_its_truth_on_98_percent_with_fewer_triangles(tmp
     assert share_within(fitted, size) >= 0.98
     assert share_within(fitted, size, whole_picture=True) >= 0.98  # and of the whole picture, silhouettes included
     assert triangle_count(fitted) < triangle_count(preset)
-    assert fitted.state.shading == "per-pixel"  # the spot light's pool on the table top: Gouraud cannot draw it
+    # per object: the scene smooth, the table top per pixel (the spot light's pool lies between its corners:
+    # Gouraud cannot draw it), some objects (the legs, the cube) left smooth
+    assert fitted.state.shading == "smooth"
+    own = [o.shading for o in fitted.objects]
+    assert own[0] == "per-pixel" and None in own and set(own) == {None, "per-pixel"}, own
+    # measured again here: each per-pixel object is needed, the top for sure (smooth again, it fails)
+    assert share_within(_smooth_again(fitted, 0), size) < 0.98
     assert share_within(preset, size) < 0.98  # the preset as given does not meet it (so the fit had work to do)
     # the report: each object's triangles before and after, the whole scene's, the error, the time ratio
     assert "objects[6] sphere: triangles 1,536 -> " in out
     assert f"whole scene: triangles {triangle_count(preset):,} -> {triangle_count(fitted):,}" in out
     assert "objects[5] teapot: triangles 3,136 -> 3,136" in out
     assert "before (smooth): " in out and "per-pixel: " in out and "% within, max " in out
+    assert "objects[0] cube: triangles 12 -> 12, smooth -> per-pixel: " in out
+    assert "chosen: per-object shading (each object the cheaper way the whole allows)" in out
+    assert "the other passing candidates, same run: per-pixel " in out  # the scene-wide fit, timed beside it
     assert "draw time, median of interleaved frames in this run: before " in out and "ratio before/after " in out
     assert "tutor fit: casting the ray-cast truth..." in err  # progress
+
+
+def _smooth_again(scene, index):
+    import dataclasses
+
+    objs = list(scene.objects)
+    objs[index] = dataclasses.replace(objs[index], shading=None)
+    return dataclasses.replace(scene, objects=tuple(objs))
+
+
+def test_per_object_fit_of_hw5_against_the_scene_wide_fit():
+    """hw5 at 160 x 120: the per-object fit draws fewer objects per pixel than the scene-wide per-pixel fit,
+    both re-measured here within 2/255 on 98%; their draw times side by side are printed, not asserted
+    (a 2-core software GL machine shared with other work)."""
+    from tutor.accuracy.fit import PER_OBJECT, _on_target, shading_of_object
+
+    scene = load_scene("hw5")
+    size = (160, 120)
+    r = fit(scene, size, frames=2)
+    assert r.passed and r.method == PER_OBJECT
+    wide = r.candidates["per-pixel"].scene
+    assert wide.state.shading == "per-pixel" and r.candidates["per-pixel"].passed
+    per_pixel = [i for i, o in enumerate(r.scene.objects) if shading_of_object(r.scene, o) == "per-pixel"]
+    assert 0 in per_pixel and len(per_pixel) < len(scene.objects), per_pixel
+    assert [o.shading_after for o in r.objects] == [shading_of_object(r.scene, o) for o in r.scene.objects]
+    for s in (r.scene, wide):
+        assert share_within(parse_scene(dumps_scene(s)), size) >= 0.98
+    off = Offscreen(*size)
+    try:
+        t_obj, t_wide, t_preset = (float(np.median(t)) for t in _on_target(off).time_frames([r.scene, wide, scene], 30))
+    finally:
+        off.release()
+    print(f"\nhw5 at 160 x 120, median ms: per-object {t_obj:.2f}, scene-wide per-pixel {t_wide:.2f}, preset "
+          f"{t_preset:.2f}; scene-wide / per-object {t_wide / t_obj:.2f}x, preset / per-object {t_preset / t_obj:.2f}x")
 
 
 def test_fitted_scene_round_trips_and_renders_the_same(tmp_path):
@@ -175,8 +218,8 @@ def test_bench_accuracy_fit_adds_the_fitted_row_the_chart_marks(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     rows = list(csv.DictReader(open(tmp_path / "a.csv")))
     fitted = [row for row in rows if row["label"] == "fit"]
-    assert len(fitted) == 1 and fitted[0]["method"] == "per-pixel", rows
-    assert "hw5: fit: per-pixel shading, 4,744 -> " in r.stdout
+    assert len(fitted) == 1 and fitted[0]["method"] == "per-object", rows
+    assert "hw5: fit: per-object shading, 4,744 -> " in r.stdout
     # the chart draws the fit row (a diamond): without it the picture differs
     for row in rows:
         for k in ("ms", "mean_interior", "max_interior", "over2_interior"):

@@ -6,8 +6,10 @@ and stacks (rings and sides) *alone*, once for Gouraud ("smooth") and once for
 per-pixel shading.  The other shapes keep their meshes: GLUT draws the cube,
 the platonic solids and the teapot with a fixed mesh (the teapot's patch grid
 is GLUT's own 8 x 8, which a scene cannot set), and an OBJ model is kept as
-it is (no decimation).  The shading is the whole scene's (``State.shading``),
-so each shading gives one candidate scene.
+it is (no decimation).  Each scene-wide shading (``State.shading``) gives one
+candidate scene; a third, "per-object", shades each object the cheapest way
+it can (:func:`_verify_per_object_steps`): smooth, per pixel (its own
+``Object.shading = "per-pixel"``) only where the whole scene needs it.
 
 Each candidate is then verified *whole*: its picture at the fitted size
 against the whole scene's ray-cast truth, over the pixels an object covers
@@ -20,7 +22,8 @@ until it passes or no curved object can be refined further (then it says so).
 
 The candidates that pass, and the scene as given, are timed side by side
 (:meth:`tutor.accuracy.sweep.Bench.time_frames`: interleaved frame by frame,
-the median of each); the faster passing candidate is the fit.  Nothing here
+the median of each).  The per-object candidate is the fit when it passes,
+else the faster scene-wide one that passes.  Nothing here
 imports the UI; the window runs :func:`fit_steps` a slice of each frame.
 """
 
@@ -38,6 +41,8 @@ from .tessellation import (AUTO_LEVELS, CURVED, Step, alone_truth_steps, choose_
 SHARE = 0.98  # the share of the scene's object pixels that must be within the tolerance
 TOLERANCE = 2.0  # in 1/255
 METHODS = ("smooth", "per-pixel")
+PER_OBJECT = "per-object"  # the candidate whose objects each have their own shading (with both METHODS)
+SMOOTH_GAIN = 0.75  # per-object: a smooth refinement must leave at most this share of the object's pixels off
 FRAMES = 15
 
 
@@ -52,6 +57,8 @@ class ObjectFit:
     triangles_before: int
     triangles_after: int
     note: str  # why it kept its mesh, or what decided its tessellation
+    shading_before: str = ""  # the shading it is drawn with (its own, else the scene's)
+    shading_after: str = ""
 
 
 @dataclasses.dataclass
@@ -66,6 +73,7 @@ class Candidate:
     refined: list  # (object index, args) for each refinement, in order
     ms: float | None = None
     alone_within: float | None = None  # ``within`` of the objects' choices made alone, before any refinement
+    switched: list = dataclasses.field(default_factory=list)  # per-object: the indices made per-pixel, in order
 
 
 @dataclasses.dataclass
@@ -177,16 +185,21 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
     try:
         curved = [i for i, o in enumerate(scene.objects) if o.shape in CURVED]
         chosen = {m: {} for m in methods}  # method -> index -> args
+        alone_ok = {m: {} for m in methods}  # method -> index -> whether its fewest passed alone
         for i in curved:
             alone = yield from alone_truth_steps(scene, i, size)
             for m in methods:
-                chosen[m][i] = yield from _fewest_steps(scene, i, limit, size, m, off, alone)
+                chosen[m][i], alone_ok[m][i] = yield from _fewest_steps(scene, i, limit, size, m, off, alone)
         candidates = {}
         for k, m in enumerate(methods):
             cand = with_shading(scene, m)
             for i, args in chosen[m].items():
                 cand = _with_args(cand, i, args)
             candidates[m] = yield from _verify_steps(off, truth, cand, m, limit, share, k, len(methods))
+        if all(m in methods for m in METHODS):
+            cheaper = yield from _cheaper_alone_steps(off, scene, chosen, alone_ok, frames)
+            candidates[PER_OBJECT] = yield from _verify_per_object_steps(off, truth, scene, chosen, cheaper, limit,
+                                                                         share)
         before_img = off.render(scene)
         before = whole_error(truth, before_img, coverage(off, scene), limit)
         passing = [c for c in candidates.values() if c.passed]
@@ -200,11 +213,15 @@ def fit_steps(scene: Scene, size=None, tolerance: float = TOLERANCE, share: floa
     finally:
         if own:
             off.release()
-    best = min(passing, key=lambda c: c.ms) if passing else None
+    # the per-object candidate when it passes (each object drawn the cheaper way that the whole allows: its
+    # per-pixel objects are the ones that need it); else the faster scene-wide shading that passes
+    per_object = [c for c in passing if c.method == PER_OBJECT]
+    best = per_object[0] if per_object else min(passing, key=lambda c: c.ms) if passing else None
     fitted = best.scene if best else scene
     objects = []
     for i, (a, b) in enumerate(zip(scene.objects, fitted.objects)):
-        objects.append(ObjectFit(i, a.shape, a.args, b.args, triangles_of(a), triangles_of(b), _note(a, best, i)))
+        objects.append(ObjectFit(i, a.shape, a.args, b.args, triangles_of(a), triangles_of(b), _note(a, best, i),
+                                 shading_of_object(scene, a), shading_of_object(fitted, b)))
     return FitResult(scene, fitted, size, limit, share, best.method if best else None, objects, candidates,
                      before, meds[0], best.ms if best else meds[0], truth)
 
@@ -223,19 +240,20 @@ def _on_target(off):
 def _fewest_steps(scene: Scene, index: int, limit: float, size, method: str, off, alone):
     """The object's fewest slices alone for ``method``: :func:`choose_tessellation_steps` over AUTO_LEVELS, then
     again over the levels between the chosen one and the next coarser tried (every second one): AUTO_LEVELS
-    steps by up to a third, which would leave up to a third of the triangles unneeded."""
+    steps by up to a third, which would leave up to a third of the triangles unneeded.  Returns (the args,
+    whether any level passed alone)."""
     args, _text, meas = yield from choose_tessellation_steps(scene, index, limit / 255.0, size, method, off,
                                                              AUTO_LEVELS, alone)
     ok = [m for m in meas if m["ok"]]
     if not ok or len(meas) < 2:
-        return tuple(args)
+        return tuple(args), bool(ok)
     between = tuple(range(meas[-2]["level"] + 2, ok[0]["level"], 2))
     if between:
         finer, _text, fmeas = yield from choose_tessellation_steps(scene, index, limit / 255.0, size, method, off,
                                                                    between, alone)
         if fmeas and fmeas[-1]["ok"]:
-            return tuple(finer)
-    return tuple(args)
+            return tuple(finer), True
+    return tuple(args), True
 
 
 def _note(obj, best, index: int) -> str:
@@ -247,7 +265,107 @@ def _note(obj, best, index: int) -> str:
         return "GLUT draws it with a fixed mesh, nothing to choose"
     if best is not None and any(i == index for i, _a in best.refined):
         return "refined after the whole scene was measured"
+    if best is not None and best.method == PER_OBJECT:
+        how = "per-pixel" if shading_of_object(best.scene, best.scene.objects[index]) == "per-pixel" else "smooth"
+        return f"its fewest for {how} shading, measured alone"
     return f"its fewest for {best.method if best else ''} shading, measured alone"
+
+
+def shading_of_object(scene: Scene, obj) -> str:
+    """The shading ``obj`` is drawn with: its own, else the scene's (:func:`tutor.scene.object_state.object_scene`)."""
+    from ..scene.object_state import object_scene
+
+    return object_scene(scene, obj).state.shading
+
+
+def _with_shading(scene: Scene, index: int, shading) -> Scene:
+    objs = list(scene.objects)
+    objs[index] = dataclasses.replace(objs[index], shading=shading)
+    return dataclasses.replace(scene, objects=tuple(objs))
+
+
+def _alone(scene: Scene, index: int, args, shading) -> Scene:
+    """The smooth scene with only its object ``index``, at ``args`` and its own ``shading``."""
+    obj = dataclasses.replace(scene.objects[index], args=tuple(args), shading=shading)
+    return dataclasses.replace(with_shading(scene, "smooth"), objects=(obj,))
+
+
+def _cheaper_alone_steps(off, scene: Scene, chosen: dict, alone_ok: dict, frames: int):
+    """Per curved object, "smooth" or "per-pixel": the one that draws it faster alone at its fewest for that
+    shading (timed side by side, interleaved, the medians); "per-pixel" where its smooth fewest did not pass
+    alone.  Yields a step after each object timed."""
+    out = {}
+    bench = _on_target(off)
+    for i in chosen["smooth"]:
+        if not alone_ok["smooth"][i]:
+            out[i] = "per-pixel"
+            continue
+        own = scene.objects[i].shading
+        pair = [_alone(scene, i, chosen["smooth"][i], own), _alone(scene, i, chosen["per-pixel"][i], "per-pixel")]
+        smooth_ms, pixel_ms = (float(np.median(t)) for t in bench.time_frames(pair, frames))
+        out[i] = "smooth" if smooth_ms <= pixel_ms else "per-pixel"
+        yield Step("cost", PER_OBJECT, None, 1, 1)
+    return out
+
+
+def _verify_per_object_steps(off, truth, scene: Scene, chosen: dict, cheaper: dict, limit: float, share: float):
+    """The per-object candidate: the scene smooth, each curved object at the fewest of its cheaper shading
+    (:func:`_cheaper_alone_steps`; per pixel is its own ``shading = "per-pixel"``); then measured whole.
+    While it fails, the object with the most pixels off is made per-pixel (a curved one at its per-pixel
+    fewest) when it is smooth and is not a curved object whose smooth fewest passed alone; such a curved
+    object, or one already per pixel, is refined one level; an object that is per pixel at its finest (or
+    has a fixed mesh) is left, and the next worst is taken.  A smooth refinement that leaves more than
+    :data:`SMOOTH_GAIN` of that object's pixels off is undone and the object made per-pixel instead (finer
+    facets do not bring a Gouraud picture nearer where the light varies inside a facet).  Each step switches
+    or refines one object, so it ends: passing, or with no object left that can change."""
+    cand = with_shading(scene, "smooth")
+    for i, args in chosen["smooth"].items():
+        if cheaper[i] == "smooth":
+            cand = _with_args(cand, i, args)
+        else:
+            cand = _with_shading(_with_args(cand, i, chosen["per-pixel"][i]), i, "per-pixel")
+    switched = [i for i in chosen["smooth"] if cheaper[i] == "per-pixel"]
+    refined, first, last = [], None, None  # last: (index, its pixels off, the scene) before its smooth refinement
+    while True:
+        img = off.render(cand)
+        e = whole_error(truth, img, coverage(off, cand), limit)
+        first = e["within"] if first is None else first
+        yield Step("whole", PER_OBJECT, None, 1, 1)
+        if e["within"] >= share:
+            return Candidate(PER_OBJECT, cand, e["within"], e["max_error"], True, refined, None, first, switched)
+        if last is not None and e["off_by_object"].get(last[0], 0) > SMOOTH_GAIN * last[1]:
+            # refining it smooth did not take a quarter of its pixels off away: per pixel instead, at its fewest
+            i, cand, last = last[0], last[2], None
+            refined.pop()
+            cand = _with_shading(_with_args(cand, i, chosen["per-pixel"][i]), i, "per-pixel")
+            switched.append(i)
+            continue
+        last = None
+        change = None
+        for _n, i in sorted(((n, i) for i, n in e["off_by_object"].items()), reverse=True):
+            obj = cand.objects[i]
+            curved = obj.shape in CURVED
+            smooth_ok = curved and cheaper.get(i) == "smooth"
+            if shading_of_object(cand, obj) != "per-pixel" and not (smooth_ok and _refined_args(obj) is not None):
+                change = ("switch", i)
+            elif curved and _refined_args(obj) is not None:
+                change = ("refine", i)
+            if change:
+                break
+        if change is None:
+            return Candidate(PER_OBJECT, cand, e["within"], e["max_error"], False, refined, None, first, switched)
+        what, i = change
+        if what == "switch":
+            if cand.objects[i].shape in CURVED:
+                cand = _with_args(cand, i, chosen["per-pixel"][i])
+            cand = _with_shading(cand, i, "per-pixel")
+            switched.append(i)
+        else:
+            if shading_of_object(cand, cand.objects[i]) != "per-pixel":
+                last = (i, e["off_by_object"][i], cand)
+            args = _refined_args(cand.objects[i])
+            cand = _with_args(cand, i, args)
+            refined.append((i, args))
 
 
 def _verify_steps(off, truth, cand: Scene, method: str, limit: float, share: float, k: int, total: int):
@@ -291,22 +409,31 @@ def report_lines(r: FitResult, name: str = "scene") -> list[str]:
         change = ""
         if o.args_before != o.args_after:
             change = f" ({_args_text(o, o.args_before)} -> {_args_text(o, o.args_after)})"
+        shade = f", {o.shading_before} -> {o.shading_after}" if o.shading_before != o.shading_after else ""
         lines.append(f"  objects[{o.index}] {o.shape}: triangles {o.triangles_before:,} -> {o.triangles_after:,}"
-                     f"{change}: {o.note}")
+                     f"{change}{shade}: {o.note}")
     lines.append(f"  whole scene: triangles {r.triangles_before:,} -> {r.triangles_after:,}")
     lines.append(f"  before ({r.original.state.shading}): {100 * r.before['within']:.2f}% of "
                  f"{r.before['pixels']:,} pixels within {r.tolerance:g}/255, max {r.before['max_error']:.0f}/255")
     for m, c in r.candidates.items():
-        verdict = "passes" if c.passed else "cannot pass (no curved object left to refine helps)"
+        verdict = "passes" if c.passed else ("cannot pass (no curved object left to refine helps)" if m != PER_OBJECT
+                                             else "cannot pass (every object per pixel or at its finest)")
         ref = (f" (the choices made alone: {100 * c.alone_within:.2f}%), refined "
                + ", ".join(f"objects[{i}] to {_args_text(r.objects[i], a)}" for i, a in c.refined)
                if c.refined else "")
         tris = sum(triangles_of(o) for o in c.scene.objects)
-        lines.append(f"  {m}: {tris:,} triangles, {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: {verdict}{ref}")
+        pp = (", per-pixel: " + ", ".join(f"objects[{i}]" for i in c.switched)) if m == PER_OBJECT else ""
+        lines.append(f"  {m}: {tris:,} triangles, {100 * c.within:.2f}% within, max {c.max_error:.0f}/255: "
+                     f"{verdict}{ref}{pp}")
     if r.passed:
-        lines.append(f"  chosen: {r.method} shading (the faster that passes)")
+        lines.append(f"  chosen: {r.method} shading" + (" (each object the cheaper way the whole allows)"
+                                                         if r.method == PER_OBJECT else " (the faster that passes)"))
         lines.append(f"  draw time, median of interleaved frames in this run: before {r.ms_before:.2f} ms, "
                      f"after {r.ms_after:.2f} ms, ratio before/after {r.ratio:.2f}x")
+        others = [(m, c.ms) for m, c in r.candidates.items() if c.passed and c.ms and m != r.method]
+        if others:
+            lines.append("  the other passing candidates, same run: " + ", ".join(
+                f"{m} {ms:.2f} ms (ratio to the chosen {ms / r.ms_after:.2f}x)" for m, ms in others))
     else:
         lines.append("  no shading brings the whole scene within the tolerance: nothing written")
     return lines

@@ -38,6 +38,7 @@ class _Progress:
         self.last = key
         what = {"truth": "casting the ray-cast truth", "level": f"choosing each curved object's fewest, {step.method}",
                 "whole": f"verifying the whole scene, {step.method}",
+                "cost": "timing each curved object smooth and per pixel, alone",
                 "timing": "timing the scene and the fit side by side"}.get(step.stage, step.stage)
         print(f"tutor fit: {what}...", file=self.stream, flush=True)
 

@@ -36,7 +36,7 @@ Nothing here needs GL.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -72,7 +72,8 @@ def cannot_trace(scene: Scene) -> str | None:
         if obj.shape not in TRACED_SHAPES:
             return _('objects[{index}] has shape = "{shape}", which the ray-cast ground truth cannot draw '
                      '(it knows: {known})').format(index=index, shape=obj.shape, known=", ".join(TRACED_SHAPES))
-        if has_own_state(obj) or obj.wire or obj.polygon_mode == "line":
+        # its own shading alone is no matter: the truth is the exact surface shaded exactly, whatever the shading
+        if has_own_state(replace(obj, shading=None)) or obj.wire or obj.polygon_mode == "line":
             return _("objects[{index}] has GL state of its own or is drawn as lines, which the ray-cast ground "
                      "truth does not draw").format(index=index)
     return None

@@ -15,9 +15,11 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..i18n import _
+from ..i18n import N_, _
 from ..steps import SLICE_S, run_for
 from .state import WHOLE_SCENE, Edit
+
+N_("per-object")  # tutor fit's candidate with each object's own shading (result.method, step.method)
 
 FRAMES = 6  # frames timed per scene: the timing step is one unit (three scenes, interleaved)
 
@@ -124,6 +126,8 @@ def progress(step) -> tuple[float, str]:
     if step.stage == "level":
         return 0.4 + 0.4 * step.done / max(step.total, 1), _("Fit to truth: measuring {shading} at level {level}").format(
             shading=_(step.method), level=step.level)
+    if step.stage == "cost":  # per-object: each curved object's two shadings timed alone
+        return 0.8, _("Fit to truth: timing each object smooth and per pixel")
     if step.stage == "whole":
         return 0.8 + 0.15 * step.done / max(step.total, 1), _("Fit to truth: checking the whole scene, {shading}").format(
             shading=_(step.method))

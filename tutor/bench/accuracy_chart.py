@@ -99,7 +99,7 @@ def _panel(draw: ImageDraw.ImageDraw, x0: int, y0: int, rows, key, title, floor,
         draw.line(pts, fill=(60, 60, 60), width=2)
     for r in rows:
         x, y = X(r["ms"]), Y(r[key])
-        c = COLORS[r["method"]]
+        c = COLORS.get(r["method"], (150, 60, 160))  # "per-object" (tutor fit): purple
         if r["label"].startswith("auto"):
             chosen = r["label"] == "auto"
             star = []
