@@ -226,3 +226,20 @@ def test_bench_accuracy_fit_adds_the_fitted_row_the_chart_marks(tmp_path):
             row[k] = float(row[k])
     save_chart([row for row in rows if row["label"] != "fit"], tmp_path / "without.png")
     assert Image.open(tmp_path / "a.png").tobytes() != Image.open(tmp_path / "without.png").tobytes()
+
+
+def test_the_truth_draws_an_object_whose_own_state_is_only_its_shading():
+    """The ray-cast truth is the exact surface shaded exactly: an object's own shading does not change it (the
+    fit's per-object scenes are measured against it); other own state is still refused."""
+    import dataclasses
+
+    from tutor.accuracy.groundtruth import GroundTruthError, cannot_trace
+
+    scene = parse_scene(TWINS)
+    own = dataclasses.replace(scene, objects=(dataclasses.replace(scene.objects[0], shading="per-pixel"),
+                                              scene.objects[1]))
+    assert cannot_trace(own) is None
+    assert np.array_equal(ground_truth(own, (40, 30)).image, ground_truth(scene, (40, 30)).image)
+    unlit = dataclasses.replace(own, objects=(dataclasses.replace(own.objects[0], lighting=False), own.objects[1]))
+    with pytest.raises(GroundTruthError, match=r"objects\[0\] has GL state of its own"):
+        ground_truth(unlit, (40, 30))

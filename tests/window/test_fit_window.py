@@ -62,8 +62,8 @@ def test_fit_to_truth_is_one_undoable_edit_and_the_window_draws_meanwhile(make_a
     assert out["frames"] < 4000 and out["shown"] >= 10  # frames drawn while it measured, its progress on them
     assert out["entries1"] == out["entries0"] + 1  # one undo entry
     assert sync.passed and after == sync.scene != before  # the same fit as tutor fit's
-    assert after.state.shading == "per-pixel"
+    assert after.state.shading == "smooth" and after.objects[0].shading == "per-pixel"  # per object: the top per pixel
     note = out["note"]
     assert not note.get("error"), note
-    assert note["text"].startswith(f"Fit to truth: per-pixel shading, 4,744 -> {sync.triangles_after:,} triangles;")
+    assert note["text"].startswith(f"Fit to truth: per-object shading, 4,744 -> {sync.triangles_after:,} triangles;")
     assert out["undone"] == before
