@@ -308,6 +308,23 @@ def _cheaper_alone_steps(off, scene: Scene, chosen: dict, alone_ok: dict, frames
     return out
 
 
+def _smooth_again_steps(off, truth, scene: Scene, cand: Scene, e: dict, switched: list, limit: float,
+                        share: float):
+    """Each fixed-mesh object made per-pixel for the whole scene's sake, last first, given its own shading
+    back (``scene``'s) where the whole still passes without it (a later switch may have done its work): per
+    pixel only where needed.  ``switched`` loses the ones put back.  Returns (the scene, its whole error)."""
+    for i in reversed(list(switched)):
+        if cand.objects[i].shape in CURVED:  # per pixel at its per-pixel fewest (faster, or smooth could not)
+            continue
+        trial = _with_shading(cand, i, scene.objects[i].shading)
+        t = whole_error(truth, off.render(trial), coverage(off, trial), limit)
+        yield Step("whole", PER_OBJECT, None, 1, 1)
+        if t["within"] >= share:
+            cand, e = trial, t
+            switched.remove(i)
+    return cand, e
+
+
 def _verify_per_object_steps(off, truth, scene: Scene, chosen: dict, cheaper: dict, limit: float, share: float):
     """The per-object candidate: the scene smooth, each curved object at the fewest of its cheaper shading
     (:func:`_cheaper_alone_steps`; per pixel is its own ``shading = "per-pixel"``); then measured whole.
@@ -332,6 +349,7 @@ def _verify_per_object_steps(off, truth, scene: Scene, chosen: dict, cheaper: di
         first = e["within"] if first is None else first
         yield Step("whole", PER_OBJECT, None, 1, 1)
         if e["within"] >= share:
+            cand, e = yield from _smooth_again_steps(off, truth, scene, cand, e, switched, limit, share)
             return Candidate(PER_OBJECT, cand, e["within"], e["max_error"], True, refined, None, first, switched)
         if last is not None and e["off_by_object"].get(last[0], 0) > SMOOTH_GAIN * last[1]:
             # refining it smooth did not take a quarter of its pixels off away: per pixel instead, at its fewest
