@@ -276,3 +276,16 @@ def harness_ids(off, scene):
     from tutor.accuracy.tessellation import coverage
 
     return coverage(off, scene)
+
+
+def test_export_of_an_own_per_pixel_object_draws_it_smooth_as_mesa_does(display, tmp_path):
+    """export-c of a smooth scene with one per-pixel object: gcc -Wall -Wextra builds it without a word, and its
+    window equals `tutor render` of the same scene with that object smooth (GL 1.x's per-vertex equivalent)."""
+    from tutor.render.headless import render_scene
+
+    smooth = parse_scene(PER_PIXEL)
+    own = dataclasses.replace(smooth, objects=(dataclasses.replace(smooth.objects[0], shading="per-pixel"),
+                                               smooth.objects[1]))
+    window = harness.compile_and_dump(own, tmp_path, display=display)
+    assert _close(window, render_scene(smooth)) >= 0.999
+    assert _close(window, render_scene(own)) < 0.999  # the tutor's own picture of it is per pixel
