@@ -289,3 +289,6 @@ def test_export_of_an_own_per_pixel_object_draws_it_smooth_as_mesa_does(display,
     window = harness.compile_and_dump(own, tmp_path, display=display)
     assert _close(window, render_scene(smooth)) >= 0.999
     assert _close(window, render_scene(own)) < 0.999  # the tutor's own picture of it is per pixel
+    # the object's comment is not the scene-wide note: import-c reads the scene back smooth, not per pixel
+    back = import_c(tmp_path / "scene.c").scene
+    assert back.state.shading == "smooth" and [o.shading for o in back.objects] == [None, None]

@@ -749,9 +749,7 @@ def program_spans(scene: Scene) -> list[Span]:
     holes["ABOUT"] = about
     freeglut = any(o.shape in _FREEGLUT_ONLY for o in scene.objects)
     holes["FREEGLUT_NOTE"] = _lines_text(_FREEGLUT_NOTE if freeglut else ())
-    holes["SHADING_NOTE"] = _lines_text((_PER_PIXEL_NOTE if scene.state.shading == "per-pixel"
-                                                        or any(object_state.own_per_pixel(scene, o) for o in scene.objects)
-                                                        else ())
+    holes["SHADING_NOTE"] = _lines_text((_PER_PIXEL_NOTE if scene.state.shading == "per-pixel" else ())
                                         + (_PHONG_NOTE if scene.state.specular_model == "phong" else ()))
     holes["GLUT_INCLUDE"] = _lines_text(_FREEGLUT_INCLUDE if freeglut else _GLUT_INCLUDE)
     w, h = scene.size
