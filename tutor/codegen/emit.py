@@ -418,6 +418,8 @@ class _Gen:
         lines.append(_call("glFrontFace", info(Object, "front_face").gl_choice(obj.front_face)))
         own_state, scene_state = object_state.calls(self.scene, obj)  # the object's own GL state, then the scene's
         lines += [_call(*c) for c in own_state]
+        if object_state.own_per_pixel(self.scene, obj):  # its own shading = "per-pixel", drawn smooth
+            lines.append(_comment(_PER_PIXEL_COMMENT.replace("in the scene", f"in {base}", 1)))
         if obj.shape == "triangles":
             d, body = self._triangles(i, obj)
             decls += d
@@ -569,10 +571,7 @@ class _Gen:
         ]
         if s.shading == "per-pixel":
             lines.append(
-                _comment(
-                    'shading = "per-pixel" in the scene: GL 1.x cannot light per pixel (Phong shading); '
-                    "this program lights per vertex (Gouraud), the per-vertex equivalent"
-                )
+                _comment(_PER_PIXEL_COMMENT)
             )
         if s.specular_model == "phong":
             lines.append(
@@ -662,6 +661,8 @@ def _about(scene: Scene) -> list:
     return lines
 
 
+_PER_PIXEL_COMMENT = ('shading = "per-pixel" in the scene: GL 1.x cannot light per pixel (Phong shading); '
+                      "this program lights per vertex (Gouraud), the per-vertex equivalent")
 _PER_PIXEL_NOTE = (
     " *",
     ' * The scene asks for per-pixel lighting (shading = "per-pixel"), which OpenGL 1.x cannot do:',
