@@ -1,21 +1,9 @@
-"""The GL matrix calls as numpy 4 x 4 matrices (float64, column vectors).
+"""The scene's matrices: its projection, viewing transform and modelview (float64, column vectors).
 
-Each function returns the matrix that the GL call of the same name multiplies
-onto the current matrix, as the OpenGL 2.1 specification (section 2.11.2) and
-GLU 1.3 define them: ``M @ [x, y, z, 1]`` transforms a point.  A transform list
-applies in order, like the GL calls that follow gluLookAt.
-
-These stay hand-written rather than pyrr's (which the app uses for its view
-spin, world-camera orbit and picking rays): they must match GL's and GLU's
-arithmetic to the last bit, since the renderer's pictures are checked against
-Mesa running the same calls (the fixed-function oracle, the exported C
-program) and against golden pictures.  pyrr computes the same matrices in
-another order of operations: on 20,000 random inputs its axis rotation
-(transposed) differs from :func:`rotate` by up to 4 ulp of the largest entry,
-``create_look_at`` from :func:`look_at` by up to 9 ulp and
-``create_perspective_projection`` from :func:`perspective` by up to 7 ulp
-(only its orthogonal projection is bit-equal to :func:`ortho`).  None of that
-changed a pixel of the presets' pictures, but bit-equality is the contract.
+GL's matrix calls themselves (translate, rotate, scale, look_at, ortho,
+perspective) are written once, in tutor.scene.matrices, and are named here
+too for the callers of ``transforms.translate`` and the like.  A transform
+list applies in order, like the GL calls that follow gluLookAt.
 """
 
 from __future__ import annotations
@@ -25,74 +13,8 @@ import math
 
 import numpy as np
 
+from ..scene.matrices import look_at, ortho, perspective, rotate, scale, translate  # noqa: F401 (GL's calls, kept here by name)
 from ..scene.model import Camera, Object, Scene, Transform
-
-
-def translate(x: float, y: float, z: float) -> np.ndarray:
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
-
-
-def scale(x: float, y: float, z: float) -> np.ndarray:
-    return np.diag([x, y, z, 1.0])
-
-
-def rotate(angle_deg: float, x: float, y: float, z: float) -> np.ndarray:
-    """glRotate: ``angle_deg`` about the axis (x, y, z), normalized as GL does.
-
-    A zero axis gives the identity (GL leaves it undefined; Mesa does this).
-    """
-    length = math.sqrt(x * x + y * y + z * z)
-    m = np.eye(4)
-    if length == 0.0:
-        return m
-    x, y, z = x / length, y / length, z / length
-    a = math.radians(angle_deg)
-    c, s = math.cos(a), math.sin(a)
-    ic = 1.0 - c
-    m[:3, :3] = (
-        (x * x * ic + c, x * y * ic - z * s, x * z * ic + y * s),
-        (y * x * ic + z * s, y * y * ic + c, y * z * ic - x * s),
-        (x * z * ic - y * s, y * z * ic + x * s, z * z * ic + c),
-    )
-    return m
-
-
-def look_at(eye, center, up) -> np.ndarray:
-    """gluLookAt."""
-    eye = np.asarray(eye, dtype=np.float64)
-    f = np.asarray(center, dtype=np.float64) - eye
-    f /= np.linalg.norm(f)
-    up = np.asarray(up, dtype=np.float64)
-    s = np.cross(f, up)
-    s /= np.linalg.norm(s)
-    u = np.cross(s, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
-    return m @ translate(*(-eye))
-
-
-def ortho(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
-    """glOrtho."""
-    m = np.eye(4)
-    m[0, 0] = 2.0 / (right - left)
-    m[1, 1] = 2.0 / (top - bottom)
-    m[2, 2] = -2.0 / (far - near)
-    m[:3, 3] = (-(right + left) / (right - left), -(top + bottom) / (top - bottom), -(far + near) / (far - near))
-    return m
-
-
-def perspective(fovy_deg: float, aspect: float, near: float, far: float) -> np.ndarray:
-    """gluPerspective."""
-    f = 1.0 / math.tan(math.radians(fovy_deg) / 2.0)
-    m = np.zeros((4, 4))
-    m[0, 0] = f / aspect
-    m[1, 1] = f
-    m[2, 2] = (far + near) / (near - far)
-    m[2, 3] = 2.0 * far * near / (near - far)
-    m[3, 2] = -1.0
-    return m
 
 
 def widened_ortho(box, width: int, height: int) -> tuple[float, ...]:
