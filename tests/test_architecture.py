@@ -214,3 +214,41 @@ def test_what_the_rules_allow(tmp_path):
         "tutor/scene/io.py": "from . import presets\nfrom .model import Material\n",
     })
     assert violations(graph) == [], _show(violations(graph))
+
+
+# --- GL's matrix calls are written once ---------------------------------------------------------------------
+
+#: GL's and GLU's matrix calls: only tutor.scene.matrices defines them (at a module's top level; a helper
+#: nested in a function, like export-c's ortho() line builder, writes no matrix).
+MATRIX_CALLS = {"translate", "rotate", "scale", "frustum", "ortho", "perspective", "look_at"}
+MATRIX_MODULE = "tutor.scene.matrices"
+
+
+def matrix_writers(root: Path, package: str = "tutor") -> list[tuple[str, str, int]]:
+    """(module, function, line) for each top-level function named like a GL matrix call outside the matrix module."""
+    found = []
+    for path in sorted((root / package).rglob("*.py")):
+        me = module_name(path, root)
+        if me == MATRIX_MODULE:
+            continue
+        for node in ast.parse(path.read_text(encoding="utf-8"), str(path)).body:
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name in MATRIX_CALLS:
+                found.append((me, node.name, node.lineno))
+    return found
+
+
+def test_only_the_matrix_module_writes_gl_matrices():
+    assert (ROOT / "tutor" / "scene" / "matrices.py").is_file()
+    assert not matrix_writers(ROOT), "\n".join(f"{m} line {n}: def {f}() (GL's matrix calls live in {MATRIX_MODULE})"
+                                               for m, f, n in matrix_writers(ROOT))
+
+
+def test_matrix_rule_fails_when_broken(tmp_path):
+    _tree(tmp_path, {
+        "tutor/scene/matrices.py": "def look_at(eye, center, up):\n    pass\n",
+        "tutor/cimport/matrices.py": "from ..scene.matrices import look_at\n\ndef look_at(eye, center, up):\n    pass\n",
+        "tutor/lighting/transforms.py": "import numpy\n\ndef perspective(fovy, aspect, near, far):\n    pass\n",
+        "tutor/codegen/emit.py": "def emit():\n    def ortho(a, b):\n        return a\n    return ortho\n",
+    })
+    assert matrix_writers(tmp_path) == [("tutor.cimport.matrices", "look_at", 3),
+                                        ("tutor.lighting.transforms", "perspective", 3)]
