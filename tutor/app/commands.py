@@ -10,7 +10,8 @@
 labels beside their items.  A key acts only while nothing takes typing, no
 item is being dragged and no popup is open (Esc then closes the popup, as
 imgui does).  Panels ask for a command with ``ui.request(name, ...)``;
-:func:`run` does it.
+:func:`run` does it, through :func:`table`, the one table from a command's name to its handler
+(tutor.app.command_table).
 """
 
 from __future__ import annotations
@@ -63,33 +64,40 @@ def handle_keys(app) -> None:
             run(app, command)
 
 
-def run(app, command: str, *args) -> bool:
-    """Do ``command`` (a key's, or a menu's request); False if it is none of these."""
+def reset_opened(app, *args) -> None:
     doc, ui = app.doc, app.ui
-    if command == "reset_opened":
-        ui.status = (_("reset to the scene as it was opened (Ctrl+Z undoes it)") if doc.reset()
-                     else _("the scene is as it was opened"))
-        ui.error = doc.error
-    elif command == "swap_frame":
-        index = args[0] if args else selected_light(doc.scene, ui)
-        if index is None or index >= len(doc.scene.lights):
-            ui.status = _("no light to swap")
-            return True
-        ui.selected_light = index
-        app.apply([swap_frame_edit(doc.scene, index)])
-        light = doc.scene.lights[index]
-        where = (_("after gluLookAt (fixed in the world)") if light.frame == "world"
-                 else _("before gluLookAt (moves with the eye)"))
-        ui.status = _("GL_LIGHT{n}: glLightfv(GL_POSITION) is now {where}").format(n=light.id, where=where)
-    elif command == "quit":
-        if doc.dirty:
-            ui.popup = QUIT
-        else:
-            exit_now()
-    elif command == "quit_answer":
-        answer_quit(app, *args)
+    ui.status = (_("reset to the scene as it was opened (Ctrl+Z undoes it)") if doc.reset()
+                 else _("the scene is as it was opened"))
+    ui.error = doc.error
+
+
+def swap_frame(app, *args) -> None:
+    doc, ui = app.doc, app.ui
+    index = args[0] if args else selected_light(doc.scene, ui)
+    if index is None or index >= len(doc.scene.lights):
+        ui.status = _("no light to swap")
+        return
+    ui.selected_light = index
+    app.apply([swap_frame_edit(doc.scene, index)])
+    light = doc.scene.lights[index]
+    where = (_("after gluLookAt (fixed in the world)") if light.frame == "world"
+             else _("before gluLookAt (moves with the eye)"))
+    ui.status = _("GL_LIGHT{n}: glLightfv(GL_POSITION) is now {where}").format(n=light.id, where=where)
+
+
+def quit_asking(app, *args) -> None:
+    if app.doc.dirty:
+        app.ui.popup = QUIT
     else:
+        exit_now()
+
+
+def run(app, command: str, *args) -> bool:
+    """Do ``command`` (a key's, a menu's or a panel's ``ui.request``); False if it is none of :func:`table`'s."""
+    handler = table().get(command)
+    if handler is None:
         return False
+    handler(app, *args)
     return True
 
 
@@ -103,6 +111,13 @@ def answer_quit(app, choice: str, path: str = "") -> None:
         exit_now()
     elif choice == "save":
         app.ui.popup = QUIT  # not saved (the status says why): ask again
+
+
+def table() -> dict:
+    """Every command by name: the keys', the menus' and the panels' (built once, on first use)."""
+    from .command_table import commands
+
+    return commands()
 
 
 def dialogs(app) -> None:

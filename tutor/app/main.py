@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -12,13 +11,14 @@ from imgui_bundle import hello_imgui, imgui, immapp  # before glfw/moderngl (pit
 
 from .. import i18n
 from ..i18n import N_, _
-from ..geometry.mesh import GeometryError
-from ..scene import Light, LightModel, Material, Scene, SceneError, State, atomic_write, load_scene, save_scene
+from ..scene import Scene, load_scene, save_scene
 from . import commands, fit_window, fonts, glcheck, hidpi, messages, settings, style
-from .panels.files import UNSAVED
+from .documents import Files
+from .gl_work import GlWork
+from .panels.files import UNSAVED  # noqa: F401 (tutor.app.main.UNSAVED, as before)
+from .reading import one_line as _one_line, read_scene
 from .settings import config_dir
-from ..steps import SLICE_S, run_for
-from .state import WHOLE_SCENE, Document, Edit, UiState, display_scene, structure_key
+from .state import Document, Edit, UiState, display_scene
 
 AUTOSAVE_DELAY = 2.0
 NO_CJK_FONT = ("No CJK font found (Noto Sans CJK or WenQuanYi on Linux, Microsoft YaHei or SimHei on Windows, "
@@ -30,77 +30,8 @@ def window_label(name: str) -> str:
     return f"{_(name)}###{name}"
 
 
-def _one_line(text: str, limit: int = 300) -> str:
-    text = " ".join(str(text).split())
-    return text if len(text) <= limit else text[:limit] + "..."
-
-
-def read_scene(path: str) -> tuple[Scene | None, list[str]]:
-    """A scene file or preset read for the window: the scene, or one line per problem, each naming the file.
-
-    The problems are worded as the CLI words them (``tutor render``, ``tutor
-    import-c``): the loaders refuse a FIFO, a device or a folder without
-    blocking; whatever a hostile file provokes in a loader is reported, so the
-    window keeps the scene it has.  Never raises (but for a Cancel,
-    :class:`tutor.scene.progress.Cancelled`, in the worker of :mod:`.loading`).
-    """
-    try:
-        exists = os.path.exists(path)
-    except (OSError, ValueError):  # a NUL in the name (the loader says so)
-        exists = False
-    if exists and is_c_program(path):
-        return _import_c(path)  # a FIFO or a folder: import-c's own "not a regular file"
-    try:
-        scene = load_scene(path)
-        return scene, _model_warnings(scene)
-    except SceneError as e:
-        return None, [_one_line(f"{path}: {p}") for p in e.problems] or [_one_line(e)]
-    except GeometryError as e:  # an OBJ model of the scene: its FILE:LINE: what, as `tutor render` says it
-        return None, [_one_line(e)]
-    except OSError as e:
-        return None, [_one_line(f"{path}: {e.strerror or e}")]
-    except Exception as e:  # RecursionError, MemoryError, ...: the window says so and stays open
-        return None, [_one_line(_("{path}: cannot be read ({error})").format(path=path, error=f"{type(e).__name__}: {e}"))]
-
-
-def _model_warnings(scene: Scene) -> list[str]:
-    """The scene's OBJ models read (and cached for the views), as `tutor render` reads them: their
-    warnings, one line each; GeometryError if one cannot be read."""
-    from ..geometry import model_warnings
-
-    return [_one_line(w) for w in model_warnings(scene)]
-
-
-def is_c_program(path: str) -> bool:
-    return path.lower().endswith(".c")
-
-
-def _import_c(path: str) -> tuple[Scene | None, list[str]]:
-    """A C program read as `tutor import-c` reads it: the scene and its warnings, or the one line why not."""
-    from ..cimport import CImportError, import_c
-
-    try:
-        result = import_c(path)
-    except CImportError as e:
-        return None, [_one_line(e)]
-    except Exception as e:  # whatever a hostile program provokes: the window says so and stays open
-        error = f"{type(e).__name__}: {e}"
-        return None, [_one_line(_("{path}: cannot be read ({error})").format(path=path, error=error))]
-    return result.scene, [_one_line(w) for w in result.warnings]
-
-
-def gl_defaults(scene: Scene) -> Scene:
-    """The scene's lighting state reset to OpenGL's defaults (objects, transforms, camera kept)."""
-    import dataclasses
-
-    lights = tuple(Light(id=L.id, enabled=L.enabled) for L in scene.lights)
-    objects = tuple(dataclasses.replace(o, material=Material(), back_material=None) for o in scene.objects)
-    state = State(lighting=scene.state.lighting, depth_test=scene.state.depth_test)
-    return dataclasses.replace(scene, lights=lights, light_model=LightModel(), state=state, objects=objects, materials=())
-
-
-class App:
-    """One window on one document."""
+class App(Files, GlWork):
+    """One window on one document (its files: tutor.app.documents; its measuring: tutor.app.gl_work)."""
 
     def __init__(self, scene: Scene, path: str | None, size: tuple[int, int] = (1280, 800),
                  config: Path | None = None, use_ini: bool = True, offer_autosave: bool = True,
@@ -203,185 +134,6 @@ class App:
         self.ui.error = self.doc.error
         return ok
 
-    # -- files -----------------------------------------------------------------
-    def _load_recent(self) -> list[str]:
-        text = settings.read_settings_text(self.config / "recent.json")
-        try:
-            data = json.loads(text) if text is not None else []
-        except Exception:  # not JSON, nested too deep: no recent files
-            return []
-        return [p for p in data if isinstance(p, str)][:10] if isinstance(data, list) else []
-
-    def _remember(self, path: str) -> None:
-        if not (os.path.exists(path)):
-            return
-        path = os.path.abspath(path)
-        self.ui.recent = [path] + [p for p in self.ui.recent if p != path][:9]
-        try:
-            atomic_write(self.config / "recent.json", json.dumps(self.ui.recent).encode("utf-8"))
-        except OSError:
-            pass
-
-    def open(self, path: str) -> bool:
-        """Open a file or preset: a bad one shows its problems and changes nothing; over unsaved edits, ask first."""
-        return self._opened(path, *read_scene(path))
-
-    def start_open(self, path: str) -> None:
-        """File > Open: ``path`` read by a worker (:mod:`.loading`) while the window draws; a quick
-        one opens now, a slow one shows its progress and Cancel.  Another Open cancels this one."""
-        from .loading import QUICK_S, LoadJob
-
-        self.cancel_open(quiet=True)
-        job = LoadJob.start(path, read_scene)
-        if job.wait(QUICK_S):
-            self._end_open(job)
-        else:
-            self.load_job = job
-
-    def cancel_open(self, quiet: bool = False) -> None:
-        """Stop the Open under way (its worker stops at its next check); the scene stays as it is."""
-        job, self.load_job = self.load_job, None
-        self.ui.loading = None
-        if job is not None:
-            job.cancel()
-            if not quiet:
-                self.ui.status = _("open of {path} cancelled; the scene is unchanged").format(path=job.path)
-
-    def _step_open(self) -> None:
-        """Once a frame: the Open under way, shown (after a moment) or, once done, opened or refused."""
-        job = self.load_job
-        if job is None:
-            return
-        if job.done:
-            self.load_job = None
-            self.ui.loading = None
-            self._end_open(job)
-        else:
-            self.ui.loading = job.shown()
-
-    def _end_open(self, job) -> None:
-        if job.cancelled or job.result is None:
-            self.ui.status = _("open of {path} cancelled; the scene is unchanged").format(path=job.path)
-            return
-        self._opened(job.path, *job.result)
-
-    def _opened(self, path: str, scene: Scene | None, problems: list[str]) -> bool:
-        if scene is None:
-            self.ui.file_problems = problems
-            self.ui.popup = "Cannot open"
-            return False
-        self.ui.notices += problems  # an imported C program's warnings
-        if self.doc.dirty:
-            has_file = bool(self.doc.path) and os.path.isfile(self.doc.path)
-            self.ui.pending_open = {"path": path, "scene": scene, "save_to": self.doc.path if has_file else ""}
-            self.ui.popup = UNSAVED
-            return False
-        return self.open_scene(scene, path)
-
-    def answer_unsaved(self, choice: str, save_path: str | None = None) -> bool:
-        """The answer to :data:`UNSAVED`: "save" (to ``save_path`` or the open file), "discard" or "cancel"."""
-        pending, self.ui.pending_open = self.ui.pending_open, None
-        if pending is None or choice == "cancel":
-            self.ui.status = _("open cancelled; the scene is unchanged")
-            return False
-        if choice == "save" and not self.save(save_path or pending["save_to"] or None, ask=False):
-            self.ui.pending_open = pending  # not saved: ask again
-            self.ui.popup = UNSAVED
-            return False
-        return self.open_scene(pending["scene"], pending["path"])
-
-    def open_scene(self, scene: Scene, path: str) -> bool:
-        # an imported C program is never the file Save writes: Save asks, offering PROGRAM.toml
-        self.doc.open(scene, None if is_c_program(path) else path)
-        self._autosaved_changes = self.doc.changes
-        self._new_scene_view()
-        self.ui.status = _("opened {path}").format(path=path)
-        self.ui.save_path = path[:-2] + ".toml" if is_c_program(path) else (path if os.path.exists(path) else "")
-        self._remember(path)
-        return True
-
-    def _new_scene_view(self) -> None:
-        """Views, pick and notes reset for a scene that was opened (or an Open undone)."""
-        from ..render import world_camera
-
-        self.ui.pick = None
-        self.ui.auto_note = None
-        self.ui.light_drag = None
-        self.ui.reset_view()
-        self.ui.world_camera = world_camera(self.doc.scene)
-        if self.views is not None:
-            self.views.forget_unused(self.doc.scene)
-
-    def undo(self, redo: bool = False) -> bool:
-        """Undo (or redo) one step; an Open undone brings back the previous scene and its file."""
-        path = self.doc.path
-        ok = self.doc.redo() if redo else self.doc.undo()
-        if ok and self.doc.path != path:
-            self._new_scene_view()
-            self.ui.status = _("back to {path}").format(path=self.doc.path or _("(untitled)"))
-        return ok
-
-    def save(self, path: str | None, ask: bool = True) -> bool:
-        """Save to ``path`` or the open file; with neither, ask for a file (``ask``) or say one is needed."""
-        path = path or (self.doc.path if self.doc.path and os.path.isfile(self.doc.path) else None)
-        if not path:
-            if ask:
-                self.ui.popup = "Save scene as"
-            else:
-                self.ui.status = _("cannot save: give a file to save to")
-            return False
-        try:
-            save_scene(self.doc.scene, path)
-        except (OSError, SceneError) as e:
-            self.ui.status = _("cannot save {path}: {error}").format(path=os.path.abspath(path), error=e)
-            return False
-        self.doc.path = path
-        self.doc.saved_scene = self.doc.scene
-        self.ui.status = _("saved {path}").format(path=os.path.abspath(path))
-        self._remember(path)
-        return True
-
-    def export_c(self, path: str) -> None:
-        from ..codegen import ExportError, program_text
-        from ..geometry import GeometryError
-
-        try:
-            atomic_write(path, program_text(self.doc.scene).encode("utf-8"))
-            self.ui.status = _("wrote {path}").format(path=os.path.abspath(path))
-        except OSError as e:
-            self.ui.status = _("cannot write {path}: {error}").format(path=os.path.abspath(path), error=e.strerror or e)
-        except (GeometryError, ExportError) as e:  # a model that can no longer be read, or too large a one
-            self.ui.status = _("not exported: {error}").format(error=e)
-
-    def import_model(self, path: str) -> bool:
-        """File > Import model: the .obj at ``path`` as the selected object (undoable); a file
-        that cannot be read is a notice and the scene stays."""
-        from ..geometry import GeometryError
-        from .models import use_model
-
-        try:
-            edit, warnings = use_model(self.doc.scene, self.ui.selected_object, path)
-        except GeometryError as e:
-            self.ui.notices.append(_("The model was not imported: {error}").format(error=e))
-            return False
-        if not self.apply([edit]):
-            return False
-        self.ui.status = _("imported {path}").format(path=path) + "".join(
-            _("; warning: {warning}").format(warning=w) for w in warnings)
-        return True
-
-    def save_png(self, path: str) -> None:
-        from ..render.headless import save_png
-
-        if self.views is None or "screen" not in self.views.targets:
-            self.ui.status = _("no screen view yet")
-            return
-        try:
-            save_png(self.views.targets["screen"].read(), path)
-            self.ui.status = _("wrote {path}").format(path=os.path.abspath(path))
-        except OSError as e:
-            self.ui.status = _("cannot write {path}: {error}").format(path=os.path.abspath(path), error=e.strerror or e)
-
     # -- autosave --------------------------------------------------------------
     def _autosave_off(self, reason: str) -> None:
         """Autosave stops; the window says why (a modal now, the status bar for as long as it lasts)."""
@@ -431,174 +183,10 @@ class App:
 
     # -- requests from panels --------------------------------------------------
     def _do_requests(self) -> None:
-        from . import course_view
-
+        """This frame's requests, each through the one command table (tutor.app.command_table)."""
         reqs, self.ui.requests = self.ui.requests, []
         for cmd, *args in reqs:
-            if commands.run(self, cmd, *args):
-                continue
-            if cmd == "open":
-                self.start_open(args[0])
-            elif cmd == "open_cancel":
-                self.cancel_open()
-            elif cmd == "save":
-                self.save(args[0])
-            elif cmd == "export_c":
-                self.export_c(args[0])
-            elif cmd == "png":
-                self.save_png(args[0])
-            elif cmd == "import_model":
-                self.import_model(args[0])
-            elif cmd == "unsaved":
-                self.answer_unsaved(*args)
-            elif cmd == "language":
-                self.set_language(args[0])
-            elif cmd == "undo":
-                self.undo()
-            elif cmd == "redo":
-                self.undo(redo=True)
-            elif cmd == "reset_defaults":
-                self.apply([Edit(WHOLE_SCENE, self.doc.scene, gl_defaults(self.doc.scene))])
-            elif cmd == "restore_autosave" and self.ui.autosave_offer is not None:
-                self.apply([Edit(WHOLE_SCENE, self.doc.scene, self.ui.autosave_offer)])
-                self.ui.autosave_offer = None
-            elif cmd == "discard_autosave":
-                self.ui.autosave_offer = None
-                try:
-                    if self.autosave_path is not None:
-                        self.autosave_path.unlink()
-                except OSError:
-                    pass
-            elif cmd == "frame_world":
-                from ..render import world_camera
-
-                self.ui.world_camera = world_camera(self.doc.scene)
-            elif cmd == "measure":
-                self.start_measure()
-            elif cmd == "measure_stop" and self.sweep is not None:
-                self.sweep.cancel()
-            elif cmd == "auto_tessellation":
-                self.auto_tessellation(args[0])
-            elif cmd == "fit_scene":
-                fit_window.start(self)
-            elif cmd in course_view.COMMANDS:
-                course_view.do(self, cmd, *args)
-            elif cmd == "pick":
-                from .picking import pick
-
-                self.ui.pick = pick(self.display_scene(), args[0], args[1])
-                if self.ui.pick is None:
-                    self.ui.status = _("no object there")
-
-    # -- GL work beside the views: the speed/accuracy sweep, auto --------------
-    def start_measure(self, size=None, levels=None, frames=None) -> None:
-        """Start measuring the current scene (one setting a frame, see :mod:`tutor.app.measure`)."""
-        from . import measure
-
-        if self.sweep is not None:
-            self.sweep.cancel()
-        self.sweep = measure.AccuracySweep(self.doc.scene, self.ui.accuracy, self.ctx, size or measure.SIZE,
-                                           levels or measure.LEVELS, frames or measure.FRAMES)
-
-    def _set_idling(self, on: bool) -> None:
-        """hello_imgui's idling (one frame a second after a few idle seconds) off while work runs a
-        slice a frame (the sweep, auto, a hint), as the user had it otherwise; set once a frame."""
-        try:
-            fps = hello_imgui.get_runner_params().fps_idling
-        except Exception:  # no runner yet
-            fps = self.runner_params.fps_idling
-        if not on:
-            if self._idling is None:
-                self._idling = fps.enable_idling
-            fps.enable_idling = False
-        elif self._idling is not None:
-            fps.enable_idling = self._idling
-            self._idling = None
-
-    def _step_measure(self) -> None:
-        sweep = self.sweep
-        if sweep is None or self.ctx is None:
-            return
-        try:
-            more = sweep.step()
-        finally:
-            self.restore_gl()
-        if not more:
-            self.sweep = None
-            acc = self.ui.accuracy
-            self.ui.status = acc.error or _("measured {n} settings and the current one").format(n=len(acc.rows))
-
-    def restore_gl(self) -> None:
-        import moderngl
-
-        self.ctx.screen.use()
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
-
-    def auto_tessellation(self, index: int) -> None:
-        """Start ``auto`` for ``objects[index]``: measured a slice of each frame (:meth:`_step_auto`),
-        then applied as one undoable edit with the note saying what it chose and why.  While one runs,
-        another request is ignored (the status says so; the panel's buttons are disabled)."""
-        from ..accuracy.tessellation import CURVED
-        from .measure import AutoJob, auto_steps
-
-        scene = self.doc.scene
-        if self.ctx is None or not 0 <= index < len(scene.objects) or scene.objects[index].shape not in CURVED:
-            return
-        if self.auto_job is not None:
-            self.ui.status = _("auto is still measuring objects[{index}]").format(index=self.auto_job.index)
-            return
-        self.auto_job = AutoJob(auto_steps(scene, index, self.ctx), scene, index)
-        self.ui.auto_progress = (index, None)
-
-    def _step_auto(self, budget: float = SLICE_S) -> None:
-        """Go on with ``auto`` for up to ``budget`` seconds (each unit whole); apply it when done.  An edit
-        of the scene meanwhile (or another scene opened) drops it: it measured a scene that is gone."""
-        job = self.auto_job
-        if job is None:
-            return
-        if self.doc.scene is not job.scene:
-            self._end_auto()
-            self.ui.status = _("the scene changed while auto measured objects[{index}]: click auto again").format(
-                index=job.index)
-            return
-        try:
-            done, value = run_for(job.steps, budget)
-        except Exception as e:  # the ground truth or GL refused: say why
-            self._end_auto()
-            text = _("auto: {error}").format(error=e)
-            self.ui.auto_note = {"index": job.index, "structure": structure_key(job.scene), "text": text, "error": True}
-            self.ui.status = text
-            return
-        finally:
-            self.restore_gl()
-        if done:
-            self._end_auto()
-            self._apply_auto(job, *value)
-        elif value is not None:
-            self.ui.auto_progress = (job.index, value)
-
-    def _end_auto(self) -> None:
-        job, self.auto_job = self.auto_job, None
-        self.ui.auto_progress = None
-        job.steps.close()  # its offscreen framebuffer is released
-
-    def _apply_auto(self, job, new, state, text: str) -> None:
-        """``auto``'s choice for ``objects[job.index]`` as one undoable edit, the note and the status line."""
-        from ..accuracy.tessellation import CURVED
-
-        index, scene = job.index, job.scene
-        obj = scene.objects[index]
-        edits = [Edit(f"objects[{index}]", obj, new)]
-        if state != scene.state:
-            edits.append(Edit("state", scene.state, state))
-        ok = self.apply(edits)
-        if ok and new == obj and state == scene.state:
-            text += " " + _("(The object was already tessellated and shaded so: nothing changed.)")
-        self.ui.auto_note = {"index": index, "structure": structure_key(self.doc.scene), "error": not ok,
-                             "text": text if ok else _("auto chose {args}, but {error}").format(args=dict(new.args), error=self.ui.error)}
-        shading = state.shading
-        chosen = ", ".join([_(shading)] + [f"{k} {v}" for k, v in new.args if k in CURVED[obj.shape]])
-        self.ui.status = _("auto: {chosen}").format(chosen=chosen) if ok else self.ui.error
+            commands.run(self, cmd, *args)
 
     # -- per frame -------------------------------------------------------------
     def display_scene(self) -> Scene:
