@@ -113,3 +113,49 @@ def test_the_world_view_kept_in_the_scene_gives_back_the_same_camera_and_saves()
     assert back.pitch == f32(cam.pitch) and back.distance == f32(cam.distance)
     assert back.center == tuple(f32(c) for c in cam.center)
     assert -180.0 <= back.yaw < 180.0 and (back.yaw - cam.yaw) % 360.0 == 0.0
+
+
+# -- the one command table: every command the window asks for has its handler there -------------------
+
+
+def _requested_names() -> set[str]:
+    """The command names the app's sources pass to ``ui.request("name", ...)`` as a literal, read with ``ast``."""
+    import ast
+    from pathlib import Path
+
+    names = set()
+    for path in sorted((Path(__file__).resolve().parent.parent / "tutor" / "app").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr == "request"
+                    and node.args and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str)):
+                names.add(node.args[0].value)
+    return names
+
+
+def test_every_command_the_window_asks_for_is_in_the_one_table():
+    from tutor.app import course_view, dialogs
+    from tutor.app.commands import table
+
+    asked = _requested_names() | set(KEYS) | {k.command for k in dialogs.KINDS.values()} | set(course_view.COMMANDS)
+    assert {"open", "undo", "pick", "lesson", "swap_frame"} <= asked  # the scan sees the panels' requests
+    missing = sorted(asked - set(table()))
+    assert not missing, f"requested but in no table: {missing}"
+
+
+def test_run_dispatches_through_the_table_and_refuses_an_unknown_name():
+    from tutor.app.commands import run
+
+    class FakeApp:
+        def __init__(self):
+            self.calls = []
+
+        def undo(self, redo=False):
+            self.calls.append(("undo", redo))
+
+        def save(self, path):
+            self.calls.append(("save", path))
+
+    app = FakeApp()
+    assert run(app, "redo") and run(app, "undo") and run(app, "save", "x.toml")
+    assert app.calls == [("undo", True), ("undo", False), ("save", "x.toml")]
+    assert not run(app, "no_such_command") and len(app.calls) == 3
