@@ -85,7 +85,8 @@ def test_cancel_stops_reading_a_large_obj_model(tmp_path):
     stage = job.progress.stage
     latency, _checks = _cancel_after(job, 0.0)
     assert job.cancelled and job.result is None
-    assert stage.startswith(("reading", "preparing", "checking")), stage
+    # a loaded machine may still be counting the faces (scene/budget.py) at 0.3 s: that is the same read
+    assert stage.startswith(("counting the model's faces", "reading", "preparing", "checking")), stage
     assert latency < 5.0  # it stops at its next check (every 4,096 lines), not at the end of the file
 
 
