@@ -24,6 +24,8 @@ from .state import Pick
 def _mesh(obj: Object):
     if obj.shape == "lines":  # no surface to hit
         raise ValueError("lines")
+    if obj.draw_style not in (None, "fill"):  # a quadric drawn as lines: its solid
+        obj = dataclasses.replace(obj, draw_style=None)
     return object_mesh(dataclasses.replace(obj, wire=None) if obj.wire else obj)  # a wire shape: its solid
 
 

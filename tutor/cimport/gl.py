@@ -136,6 +136,7 @@ class Draw:
     world: dict = field(default_factory=dict)  # lights, light model, state, projection... (shared snapshot)
     wire: bool = False  # glutWire*
     polygon_mode: dict = field(default_factory=dict)  # face -> "fill" | "line" | "point" (glPolygonMode)
+    draw_style: str = "fill"  # a GLU quadric's gluQuadricDrawStyle (tutor.cimport.quadrics)
 
 
 def _field(cls: type, enum: int, calls: tuple[str, ...]):

@@ -78,6 +78,8 @@ def drawing(d: Draw, warn) -> dict:
     """The Object fields of how ``d`` is drawn: glutWire* (``wire``) and glPolygonMode (``polygon_mode``,
     where both faces are drawn as lines; other modes warn and are drawn filled)."""
     out: dict = {"wire": True} if d.wire else {}
+    if d.draw_style != "fill":
+        out["draw_style"] = d.draw_style
     modes = d.polygon_mode or {"front": "fill", "back": "fill"}
     if modes["front"] == modes["back"] == "line":
         if d.shape != "lines":  # lines are no polygons (polygons drawn as their outlines are lines already)

@@ -9,8 +9,9 @@ display list keeps what GLU sent then) and become the scene's ``glu_*``
 shapes (tutor.scene.quadrics), drawn as libGLU draws them
 (tutor.geometry.glu).
 
-GLU's draw styles other than GLU_FILL (lines, silhouette, points) are
-drawn filled, with a warning.  Where GLU draws nothing (fewer than 2
+GLU_LINE and GLU_SILHOUETTE become the object's ``draw_style``, drawn as
+the lines libGLU draws (tutor.geometry.glu_lines); GLU_POINT is drawn
+filled, with a warning.  Where GLU draws nothing (fewer than 2
 slices, a negative radius...), or draws what a scene does not hold (a
 radius or height of 0), the call warns and nothing is drawn.  More than 239
 slices (and a sphere's stacks) are written as 239, what GLU draws.  GL's
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 from ..geometry import GeometryError, mesh_for
 from ..geometry import glu as glu_geometry
+from ..geometry import glu_lines
 from ..scene.model import MAX_TESSELLATION, SHAPE_ARG_INFO
 from ..scene.quadrics import GLU_MAX_SLICES, GLU_SHAPE_ARGS, nothing_drawn
 from .values import f32
@@ -115,15 +117,26 @@ class QuadricCalls:
         except GeometryError as e:
             self.warn(line, f"{name}: {e}; not drawn")
             return
-        if state["style"] != "fill":
-            self.warn(line, f"{name}: GLU_{state['style'].upper()} is not modelled; the tutor draws it filled "
+        style = state["style"]
+        if style in glu_lines.LINE_STYLES:
+            why = glu_lines.undefined(shape, style, state["normals"])
+            if why is not None:
+                self.warn(line, f"{name}: {why}; the tutor draws GLU_SMOOTH's normals")
+                args = [(a, "smooth" if a == "quadric_normals" else v) for a, v in args]
+            mesh = glu_lines.quadric_lines(shape, tuple(v for _, v in args), style)
+        elif style != "fill":
+            self.warn(line, f"{name}: GLU_{style.upper()} is not modelled; the tutor draws it filled "
                             "(GLU_FILL)")
-        if state["normals"] == "none" or (state["normals"] == "flat" and shape == "glu_sphere"):
+        if state["normals"] == "none" or (state["normals"] == "flat" and shape == "glu_sphere" and style == "fill"):
             self.do(self._check_current_normal, name, line)
-        self.do(self.draw, line, shape, tuple(args))
-        if state["normals"] != "none" and mesh.vertex_count:
+        self.do(self._draw_styled, line, shape, tuple(args), style if style in glu_lines.LINE_STYLES else "fill")
+        if state["normals"] != "none" and len(mesh.normals):
             last = tuple(f32(float(x)) for x in mesh.normals[-1])
             self.do(setattr, self, "normal", last)
+
+    def _draw_styled(self, line, shape: str, args: tuple, style: str) -> None:
+        self.draw(line, shape, args)
+        self.draws[-1].draw_style = style
 
     def _check_current_normal(self, name: str, line) -> None:
         if tuple(float(x) for x in self.normal) != glu_geometry.INITIAL_NORMAL:

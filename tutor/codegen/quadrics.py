@@ -53,5 +53,11 @@ def quadric_lines(gen, i: int, obj: Object) -> tuple[list, list]:
         fld = f"{base}.{arg}"
         is_int = isinstance(value, int) and not isinstance(value, bool)
         args.append(Span(cfmt.c_int(value) if is_int else cfmt.c_double(value), fld))
+    style = obj.draw_style if obj.draw_style not in (None, "fill") else None
+    if style is not None:  # gluQuadricDrawStyle, then GLU_FILL again for the objects after it
+        lines.append(_call("gluQuadricDrawStyle", name, Span(Object.__dataclass_fields__["draw_style"]
+                                                            .metadata["gl"].gl_choice(style), f"{base}.draw_style")))
     lines.append(_call(GLU_CALLS[obj.shape], *args))
+    if style is not None:
+        lines.append(_call("gluQuadricDrawStyle", name, "GLU_FILL"))
     return decls, lines

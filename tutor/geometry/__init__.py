@@ -29,6 +29,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from . import glu, glut, obj, platonic, teapot_bezier as _teapot, wire
+from . import glu_lines
 from ..scene.model import MIN_TESSELLATION, SHAPE_ARGS, Object, Scene
 from .mesh import MAX_TRIANGLES, GeometryError, Mesh, check_float, check_int, check_triangle_budget
 from .obj import ObjError, ObjGroup, ObjModel, shipped_models
@@ -223,6 +224,9 @@ def object_mesh(o: Object) -> Mesh:
         return wire.lines(o.vertices, o.normals, o.colors)
     if o.shape == "obj":
         return object_model(o).mesh
+    if o.draw_style in glu_lines.LINE_STYLES and o.shape in glu.NORMALIZE:  # gluQuadricDrawStyle (glu_lines)
+        return _glu_lines_cached(o.shape, glu.NORMALIZE[o.shape](*(o.arg_dict[n] for n in DEFAULTS[o.shape])),
+                                 o.draw_style)
     if o.wire:  # glutWire*: freeglut's lines over the solid's vertices (tutor.geometry.wire)
         return _wire_cached(o.shape, _NORMALIZE[o.shape](*(o.arg_dict[name] for name in DEFAULTS[o.shape])))
     return mesh_for(o.shape, **o.arg_dict)
@@ -231,6 +235,11 @@ def object_mesh(o: Object) -> Mesh:
 @lru_cache(maxsize=64)
 def _wire_cached(shape: str, key: tuple) -> wire.LineMesh:
     return wire.wire_mesh(shape, key)
+
+
+@lru_cache(maxsize=64)
+def _glu_lines_cached(shape: str, key: tuple, style: str) -> wire.LineMesh:
+    return glu_lines.quadric_lines(shape, key, style)
 
 
 def cache_info():

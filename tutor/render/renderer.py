@@ -52,6 +52,8 @@ def _mesh_inputs(obj: Object) -> tuple:
         return obj.shape, obj.args + (("stamp", obj_file.file_stamp(obj.arg("path"))),)
     if obj.wire:
         return obj.shape, obj.args + (("wire", True),)
+    if obj.draw_style not in (None, "fill"):
+        return obj.shape, obj.args + (("draw_style", obj.draw_style),)
     return obj.shape, obj.args
 
 

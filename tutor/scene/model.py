@@ -487,6 +487,14 @@ class Object:
         choices=((N_("fill"), "GL_FILL"), (N_("line"), "GL_LINE")), no_default=N_("fill"),
         help=N_("glPolygonMode(GL_FRONT_AND_BACK, mode) while this object is drawn: line draws only the "
              "edges of its triangles, as lines."))
+    # GLU quadrics (shape glu_*) only: gluQuadricDrawStyle (None: GLU_FILL); tutor/geometry/glu_lines.py draws it
+    draw_style: str | None = gl_field(
+        None, kind="choice", gl="gluQuadricDrawStyle", call="gluQuadricDrawStyle", label=N_("draw style"),
+        choices=((N_("fill"), "GLU_FILL"), (N_("line"), "GLU_LINE"), (N_("silhouette"), "GLU_SILHOUETTE")),
+        no_default=N_("fill (GLU_FILL)"),
+        help=N_("gluQuadricDrawStyle for a GLU quadric: line draws GLU's lines (a sphere's rings and meridians), "
+             "silhouette only its outline (a cylinder's end rings and side lines, a disk's rims), lit at each "
+             "vertex as GL lights lines."))
 
     def __post_init__(self) -> None:
         if self.front_face is None:

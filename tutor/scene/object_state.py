@@ -68,8 +68,25 @@ def check(scene: Scene) -> list[tuple[str, str]]:
         if obj.wire and obj.shape in ("triangles", "obj"):
             out.append((f"objects[{i}].wire", f"a {obj.shape} object has no glutWire form (the GLUT shapes have); "
                                               "polygon_mode = \"line\" draws its edges"))
+        problem = draw_style_problem(obj)
+        if problem is not None:
+            out.append((f"objects[{i}].draw_style", problem))
         for light_id in obj.lights or ():
             if light_id not in ids:
                 have = ", ".join(str(k) for k in ids) if ids else "none"
                 out.append((f"objects[{i}].lights", f"{light_id} is not one of the scene's lights (their ids: {have})"))
     return out
+
+
+def draw_style_problem(obj: Object) -> str | None:
+    """What is wrong with the object's gluQuadricDrawStyle (draw_style), or None: only GLU's quadrics have
+    one, and GLU_SILHOUETTE with GLU_FLAT normals is undefined for a sphere and a cylinder."""
+    if obj.draw_style in (None, "fill"):
+        return None
+    if not obj.shape.startswith("glu_"):
+        return f"only GLU's quadrics (glu_*) have a draw style; a {obj.shape} object is drawn by its own shape"
+    if obj.draw_style == "silhouette" and obj.arg("quadric_normals") == "flat" and \
+            obj.shape in ("glu_sphere", "glu_cylinder"):
+        return ("silhouette with quadric_normals = \"flat\": GLU reads normal tables it never fills (undefined); "
+                "take smooth or none")
+    return None
