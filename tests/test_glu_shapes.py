@@ -231,15 +231,14 @@ int main(int argc, char **argv)
     assert [(o.arg("quadric_normals"), o.arg("orientation")) for o in objects] == [
         ("none", "outside"), ("smooth", "inside"), ("none", "outside"), ("smooth", "inside")]
     assert (objects[3].arg("slices"), objects[3].arg("stacks")) == (239, 239)  # what GLU draws
+    assert [o.draw_style for o in objects] == [None, "line", None, "line"]  # drawn as GLU's lines
     assert result.warnings == (
-        "q.c:7: warning: gluCylinder: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
         "q.c:8: warning: gluDisk: slices must be >= 2 (GLU draws nothing otherwise), got 1; not drawn",
         "q.c:10: warning: gluPartialDisk: with this quadric's normals GLU leaves vertices on the current normal "
         "(1.0, 0.0, 0.0); the scene takes GL's initial (0, 0, 1)",
         "q.c:11: warning: gluSphere: radius 0 must be > 0; not drawn",
         "q.c:12: warning: gluDisk: inner 1.5 is more than outer 1 (GLU_INVALID_VALUE: GLU draws nothing); not drawn",
         "q.c:13: warning: gluCylinder: stacks 5000 is over the scene's 4096; not drawn",
-        "q.c:14: warning: gluSphere: GLU_LINE is not modelled; the tutor draws it filled (GLU_FILL)",
     )
 
 
