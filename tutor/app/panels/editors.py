@@ -216,7 +216,7 @@ def _objects(scene: Scene, ui: UiState, edits: list[Edit]) -> None:
             _add(edits, drag(_(WORDS.get(name, name)), scene, ui, f"{p}.{name}"))
         if obj.shape in CURVED:
             _auto(scene, ui, i)
-    edits += described_widgets(scene, ui, Object, p)
+    edits += described_widgets(scene, ui, Object, p, skip=() if obj.shape.startswith("glu_") else ("draw_style",))
     imgui.text(_("transforms (applied in this order, as in the code):"))
     for j, t in enumerate(obj.transform):
         _add(edits, drag_vec(_(WORDS.get(t.kind, t.kind)), scene, ui, f"{p}.transform[{j}].values", speed=0.5 if t.kind == "rotate" else 0.02))
