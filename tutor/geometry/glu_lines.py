@@ -29,11 +29,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from .glu import _PI, CACHE_SIZE, INITIAL_NORMAL, _sin_cos, _xyz
+from .glu import CACHE_SIZE, INITIAL_NORMAL
 from .mesh import GeometryError
 from .wire import LineMesh
 
 _f32 = np.float32
+_PI = 3.14159265358979323846  # quad.c's PI
+
+
+def _sin_cos(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """SIN/COS of float angles, in double, stored as float (as GLU's caches)."""
+    a = angle.astype(np.float64)
+    return np.sin(a).astype(_f32), np.cos(a).astype(_f32)
+
+
+def _xyz(x, y, z) -> np.ndarray:
+    x, y, z = np.broadcast_arrays(np.asarray(x, dtype=_f32), np.asarray(y, dtype=_f32), np.asarray(z, dtype=_f32))
+    return np.stack([x, y, z], axis=-1).reshape(-1, 3)
 
 #: gluQuadricDrawStyle's styles drawn as lines (GLU_FILL is tutor.geometry.glu's; GLU_POINT is not modelled).
 LINE_STYLES = ("line", "silhouette")
