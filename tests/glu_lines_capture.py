@@ -5,10 +5,11 @@ Run as a subprocess under an X display::
     DISPLAY=:N python tests/glu_lines_capture.py cases.json out.npz
 
 ``cases.json`` is a list of ``{"key", "shape", "args": [numbers..., normals, orientation], "style"}``
-(``style``: ``"line"`` or ``"silhouette"``).  Each case is drawn by libGLU in GL feedback mode
+(``style``: ``"line"``, ``"silhouette"`` or ``"points"``).  Each case is drawn by libGLU in GL feedback mode
 (``GL_3D_COLOR``) on freeglut_capture.py's setup (an FBO, window coordinates equal to NDC, an
 exact power-of-two ortho box); the output holds, per case, ``<key>/pos`` and ``<key>/nrm``
-float64 (S, 2, 3): each line segment GL emitted (GL_LINE_TOKEN or GL_LINE_RESET_TOKEN), in order,
+float64 (S, 2, 3): each line segment GL emitted (GL_LINE_TOKEN or GL_LINE_RESET_TOKEN; for points
+(S, 1, 3), each GL_POINT_TOKEN), in order,
 its two vertices' object positions and the normals recovered by lighting (freeglut_capture's two
 passes), and ``<key>/reset`` (S,) bool: the segment starts a new strip.
 """
@@ -25,7 +26,7 @@ from OpenGL.raw.GL.VERSION import GL_1_0 as rawgl
 import freeglut_capture as fc
 import glu_capture as gc
 
-_STYLES = {"line": 100011, "silhouette": 100013}  # GLU_LINE, GLU_SILHOUETTE (Mesa's GL/glu.h)
+_STYLES = {"line": 100011, "silhouette": 100013, "points": 100010}  # GLU_LINE, _SILHOUETTE, _POINT (GL/glu.h)
 _N = fc._FLOATS_PER_VERTEX
 
 
@@ -53,6 +54,11 @@ def _feedback(case: dict, scale: float, capacity: int):
             i += 2
         elif token == GL.GL_POLYGON_TOKEN:
             i += 2 + int(buf[i + 1]) * _N
+        elif token == GL.GL_POINT_TOKEN:
+            if seen_mark == 2:
+                segs.append(buf[i + 1: i + 1 + _N].reshape(1, _N).copy())
+                resets.append(True)
+            i += 1 + _N
         elif token in (GL.GL_LINE_TOKEN, GL.GL_LINE_RESET_TOKEN):
             if seen_mark == 2:
                 segs.append(buf[i + 1: i + 1 + 2 * _N].reshape(2, _N).copy())
@@ -60,7 +66,8 @@ def _feedback(case: dict, scale: float, capacity: int):
             i += 1 + 2 * _N
         else:
             raise SystemExit(f"unexpected feedback token {token:#x} for {case['key']}")
-    return np.array(segs, dtype=np.float32).reshape(-1, 2, _N), np.array(resets, bool), capacity
+    k = 1 if case["style"] == "points" else 2
+    return np.array(segs, dtype=np.float32).reshape(-1, k, _N), np.array(resets, bool), capacity
 
 
 def _draw_marked(case: dict) -> None:

@@ -1,8 +1,10 @@
-"""GLU's quadrics drawn as lines (gluQuadricDrawStyle GLU_LINE / GLU_SILHOUETTE) against the real thing.
+"""GLU's quadrics drawn as lines and points (gluQuadricDrawStyle GLU_LINE / GLU_SILHOUETTE / GLU_POINT)
+against the real thing.
 
-* tutor.geometry.glu_lines against libGLU in GL feedback (tests/glu_lines_capture.py, under a
-  private Xvfb): every line segment GL emits, in order, its two vertices' positions and the normals
-  GL lit them with within 1e-5, for the four quadrics, each normals mode, both orientations.
+* tutor.geometry.glu_lines and glu_points against libGLU in GL feedback (tests/glu_lines_capture.py,
+  under a private Xvfb): every line segment (every point) GL emits, in order, its vertices' positions
+  and the normals GL lit them with within 1e-5, for the four quadrics, each normals mode, both
+  orientations.
 * A C program compiled with gcc + freeglut + libGLU, run under Xvfb: its window against ``tutor
   render`` of its import (99.9% of pixels within 1/255), and the export of that import compiled and
   run against the same render.
@@ -46,7 +48,7 @@ CASES = [dict(key=f"{key}-{normals}-{orientation}-{style}", shape=shape, args=ar
               style=style)
          for key, (shape, args) in _SHAPES.items()
          for normals in ("smooth", "flat", "none") for orientation in ("outside", "inside")
-         for style in glu_lines.LINE_STYLES
+         for style in glu_lines.STYLES
          if glu_lines.undefined(shape, style, normals) is None]
 
 
@@ -79,8 +81,9 @@ def capture(tmp_path_factory):
 
 
 def _problems(mesh: LineMesh, pos: np.ndarray, nrm: np.ndarray) -> list[str]:
-    ours_p = mesh.positions[mesh.indices].astype(np.float64)
-    ours_n = mesh.normals[mesh.indices].astype(np.float64)
+    idx = mesh.indices.reshape(len(mesh.indices), -1)  # (segments, 2) or (points, 1)
+    ours_p = mesh.positions[idx].astype(np.float64)
+    ours_n = mesh.normals[idx].astype(np.float64)
     if ours_p.shape != pos.shape:
         return [f"{len(ours_p)} segments, libGLU drew {len(pos)}"]
     out = []
@@ -101,7 +104,7 @@ def test_every_segment_is_libglus(capture):
         if problems:
             failed[case["key"]] = problems
     assert not failed, failed
-    assert len(CASES) >= 90
+    assert len(CASES) >= 130
 
 
 def test_the_comparison_catches_the_other_style_and_lost_normals(capture):
@@ -131,10 +134,10 @@ draw_style = "silhouette"
     assert "draw_style" not in dumps_scene(parse_scene('format = 1\n[[objects]]\nshape = "glu_sphere"\n'))
     for bad, message in (
             ('shape = "glu_disk"', "objects[1].draw_style: only GLU's quadrics (glu_*) have a draw style"),
-            ('draw_style = "line"', "objects[0].draw_style: 'points' is not one of"),
+            ('draw_style = "line"', "objects[0].draw_style: 'dots' is not one of"),
             ('shape = "glu_sphere"', "objects[0].draw_style: silhouette with quadric_normals = \"flat\"")):
         broken = text.replace(bad, {'shape = "glu_disk"': 'shape = "sphere"',
-                                    'draw_style = "line"': 'draw_style = "points"',
+                                    'draw_style = "line"': 'draw_style = "dots"',
                                     'shape = "glu_sphere"': 'shape = "glu_sphere"\nquadric_normals = "flat"\n'
                                                             'draw_style = "silhouette"'}[bad], 1)
         if bad == 'shape = "glu_sphere"':
@@ -143,7 +146,7 @@ draw_style = "silhouette"
             parse_scene(broken)
 
 
-def test_import_warns_of_points_and_of_glus_undefined_normals(tmp_path):
+def test_import_keeps_points_and_warns_of_glus_undefined_normals(tmp_path):
     program = tmp_path / "q.c"
     program.write_text(r'''#include <GL/glut.h>
 GLUquadric *a;
@@ -168,9 +171,8 @@ int main(int argc, char **argv)
     result = import_c(program, shown="q.c")
     objects = result.scene.objects
     assert [(o.shape, o.draw_style, o.arg("quadric_normals")) for o in objects] == [
-        ("glu_sphere", None, "smooth"), ("glu_cylinder", "silhouette", "smooth"), ("glu_disk", "silhouette", "flat")]
+        ("glu_sphere", "points", "smooth"), ("glu_cylinder", "silhouette", "smooth"), ("glu_disk", "silhouette", "flat")]
     assert result.warnings == (
-        "q.c:6: warning: gluSphere: GLU_POINT is not modelled; the tutor draws it filled (GLU_FILL)",
         "q.c:9: warning: gluCylinder: glu_cylinder with GLU_SILHOUETTE and GLU_FLAT: GLU reads normal tables it "
         "never fills (undefined); the tutor draws GLU_SMOOTH's normals",
     )
@@ -200,7 +202,7 @@ def test_program_window_equals_render_of_its_import_and_of_its_export(display, t
     scene = result.scene
     assert [(o.shape, o.draw_style) for o in scene.objects] == [
         ("glu_sphere", "line"), ("glu_cylinder", "silhouette"), ("glu_partial_disk", "silhouette"),
-        ("glu_disk", "line"), ("glu_sphere", None)]
+        ("glu_disk", "line"), ("glu_sphere", "points"), ("glu_cylinder", "points"), ("glu_sphere", None)]
     mine = render_scene(scene)
     drawn = np.any(window.astype(int) > 8, axis=2).mean()
     assert drawn > 0.02, f"the window shows almost nothing ({drawn:.1%} drawn)"

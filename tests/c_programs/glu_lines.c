@@ -1,5 +1,5 @@
 /* The tutor's own test program (tests/test_lines_points.py): GLU quadrics drawn with gluQuadricDrawStyle
-   GLU_LINE and GLU_SILHOUETTE, lit, beside a filled one (the style goes back to GLU_FILL). */
+   GLU_LINE, GLU_SILHOUETTE and GLU_POINT, lit, beside a filled one (the style goes back to GLU_FILL). */
 #include <GL/glut.h>
 GLUquadric *q, *q2, *q3;
 void display(void)
@@ -22,6 +22,19 @@ void display(void)
     glPushMatrix();
     glTranslatef(0.45f, -0.5f, 0.0f);
     gluDisk(q3, 0.0, 0.35, 12, 3);
+    glPopMatrix();
+    glPushMatrix();
+    glTranslatef(0.0f, 0.6f, 0.2f);
+    gluQuadricDrawStyle(q3, GLU_POINT);
+    gluQuadricNormals(q3, GLU_SMOOTH);
+    gluSphere(q3, 0.25, 14, 9);
+    gluQuadricDrawStyle(q3, GLU_LINE);
+    gluQuadricNormals(q3, GLU_NONE);
+    glTranslatef(0.0f, -0.3f, 0.0f);
+    glRotatef(-60.0f, 1.0f, 0.0f, 0.0f);
+    gluQuadricDrawStyle(q2, GLU_POINT);
+    gluCylinder(q2, 0.1, 0.15, 0.2, 9, 2);
+    gluQuadricDrawStyle(q2, GLU_SILHOUETTE);
     glPopMatrix();
     glPushMatrix();
     glTranslatef(0.0f, -0.05f, 0.0f);

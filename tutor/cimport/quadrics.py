@@ -9,9 +9,9 @@ display list keeps what GLU sent then) and become the scene's ``glu_*``
 shapes (tutor.scene.quadrics), drawn as libGLU draws them
 (tutor.geometry.glu).
 
-GLU_LINE and GLU_SILHOUETTE become the object's ``draw_style``, drawn as
-the lines libGLU draws (tutor.geometry.glu_lines); GLU_POINT is drawn
-filled, with a warning.  Where GLU draws nothing (fewer than 2
+GLU_LINE, GLU_SILHOUETTE and GLU_POINT become the object's ``draw_style``,
+drawn as the lines and points libGLU draws (tutor.geometry.glu_lines,
+glu_points).  Where GLU draws nothing (fewer than 2
 slices, a negative radius...), or draws what a scene does not hold (a
 radius or height of 0), the call warns and nothing is drawn.  More than 239
 slices (and a sphere's stacks) are written as 239, what GLU draws.  GL's
@@ -29,7 +29,7 @@ from .values import f32
 #: GLU 1.3's quadric enums (their values are in the importer's GL/glu.h).
 _NORMALS = {"GLU_SMOOTH": "smooth", "GLU_FLAT": "flat", "GLU_NONE": "none"}
 _ORIENTATIONS = {"GLU_OUTSIDE": "outside", "GLU_INSIDE": "inside"}
-_STYLES = {"GLU_FILL": "fill", "GLU_LINE": "line", "GLU_SILHOUETTE": "silhouette", "GLU_POINT": "point"}
+_STYLES = {"GLU_FILL": "fill", "GLU_LINE": "line", "GLU_SILHOUETTE": "silhouette", "GLU_POINT": "points"}
 _NEW = {"normals": "smooth", "orientation": "outside", "style": "fill"}
 
 
@@ -118,18 +118,15 @@ class QuadricCalls:
             self.warn(line, f"{name}: {e}; not drawn")
             return
         style = state["style"]
-        if style in glu_lines.LINE_STYLES:
+        if style in glu_lines.STYLES:
             why = glu_lines.undefined(shape, style, state["normals"])
             if why is not None:
                 self.warn(line, f"{name}: {why}; the tutor draws GLU_SMOOTH's normals")
                 args = [(a, "smooth" if a == "quadric_normals" else v) for a, v in args]
             mesh = glu_lines.quadric_lines(shape, tuple(v for _, v in args), style)
-        elif style != "fill":
-            self.warn(line, f"{name}: GLU_{style.upper()} is not modelled; the tutor draws it filled "
-                            "(GLU_FILL)")
         if state["normals"] == "none" or (state["normals"] == "flat" and shape == "glu_sphere" and style == "fill"):
             self.do(self._check_current_normal, name, line)
-        self.do(self._draw_styled, line, shape, tuple(args), style if style in glu_lines.LINE_STYLES else "fill")
+        self.do(self._draw_styled, line, shape, tuple(args), style if style in glu_lines.STYLES else "fill")
         if state["normals"] != "none" and len(mesh.normals):
             last = tuple(f32(float(x)) for x in mesh.normals[-1])
             self.do(setattr, self, "normal", last)

@@ -224,7 +224,7 @@ def object_mesh(o: Object) -> Mesh:
         return wire.lines(o.vertices, o.normals, o.colors)
     if o.shape == "obj":
         return object_model(o).mesh
-    if o.draw_style in glu_lines.LINE_STYLES and o.shape in glu.NORMALIZE:  # gluQuadricDrawStyle (glu_lines)
+    if o.draw_style in glu_lines.STYLES and o.shape in glu.NORMALIZE:  # gluQuadricDrawStyle (glu_lines)
         return _glu_lines_cached(o.shape, glu.NORMALIZE[o.shape](*(o.arg_dict[n] for n in DEFAULTS[o.shape])),
                                  o.draw_style)
     if o.wire:  # glutWire*: freeglut's lines over the solid's vertices (tutor.geometry.wire)
@@ -238,7 +238,7 @@ def _wire_cached(shape: str, key: tuple) -> wire.LineMesh:
 
 
 @lru_cache(maxsize=64)
-def _glu_lines_cached(shape: str, key: tuple, style: str) -> wire.LineMesh:
+def _glu_lines_cached(shape: str, key: tuple, style: str):
     return glu_lines.quadric_lines(shape, key, style)
 
 

@@ -47,8 +47,10 @@ def _xyz(x, y, z) -> np.ndarray:
     x, y, z = np.broadcast_arrays(np.asarray(x, dtype=_f32), np.asarray(y, dtype=_f32), np.asarray(z, dtype=_f32))
     return np.stack([x, y, z], axis=-1).reshape(-1, 3)
 
-#: gluQuadricDrawStyle's styles drawn as lines (GLU_FILL is tutor.geometry.glu's; GLU_POINT is not modelled).
+#: gluQuadricDrawStyle's styles drawn as lines (GLU_FILL is tutor.geometry.glu's).
 LINE_STYLES = ("line", "silhouette")
+#: The styles drawn by :func:`quadric_lines`: the lines, and GLU_POINT's points (tutor.geometry.glu_points).
+STYLES = LINE_STYLES + ("points",)
 
 
 class _Strips:
@@ -80,8 +82,9 @@ class _Strips:
 
 def undefined(shape: str, style: str, normals: str) -> str | None:
     """Why libGLU's drawing in this style is undefined (it reads normals it never computed), or None."""
-    if style == "silhouette" and normals == "flat" and shape in ("glu_sphere", "glu_cylinder"):
-        return (f"{shape} with GLU_SILHOUETTE and GLU_FLAT: GLU reads normal tables it never fills "
+    if style in ("silhouette", "points") and normals == "flat" and shape in ("glu_sphere", "glu_cylinder"):
+        glu_name = {"silhouette": "GLU_SILHOUETTE", "points": "GLU_POINT"}[style]
+        return (f"{shape} with {glu_name} and GLU_FLAT: GLU reads normal tables it never fills "
                 "(undefined)")
     return None
 
@@ -225,12 +228,17 @@ _BUILD = {"glu_sphere": sphere_lines, "glu_cylinder": cylinder_lines, "glu_disk"
           "glu_partial_disk": partial_disk_lines}
 
 
-def quadric_lines(shape: str, key: tuple, style: str) -> LineMesh:
-    """The lines of quadric ``shape`` drawn in ``style``; ``key`` its checked arguments in the scene's order
-    (tutor.geometry.glu.NORMALIZE's), the quadric's normals and orientation last."""
-    if style not in LINE_STYLES:
-        raise GeometryError(f"draw_style must be one of {', '.join(LINE_STYLES)} to draw lines, got {style!r}")
+def quadric_lines(shape: str, key: tuple, style: str):
+    """The lines (a LineMesh) or, for ``"points"``, the points (a glu_points.PointMesh) of quadric ``shape``
+    drawn in ``style``; ``key`` its checked arguments in the scene's order (tutor.geometry.glu.NORMALIZE's),
+    the quadric's normals and orientation last."""
+    from . import glu_points
+
+    if style not in STYLES:
+        raise GeometryError(f"draw_style must be one of {', '.join(STYLES)} to draw lines or points, got {style!r}")
     why = undefined(shape, style, key[-2])
     if why is not None:
         raise GeometryError(why)
+    if style == "points":
+        return glu_points.BUILD[shape](*key)
     return _BUILD[shape](*key, style=style)

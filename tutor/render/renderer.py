@@ -94,6 +94,7 @@ class _GpuMesh:
         self.count = int(mesh.indices.size)
         self.vaos: dict[int, moderngl.VertexArray] = {}
         self.lines = getattr(mesh, "primitive", "triangles") == "lines"  # a glutWire* shape's segments
+        self.points = getattr(mesh, "primitive", "triangles") == "points"  # GLU_POINT (tutor.geometry.glu_points)
 
     def vao(self, ctx: moderngl.Context, prog: moderngl.Program) -> moderngl.VertexArray:
         vao = self.vaos.get(prog.glo)
@@ -118,7 +119,7 @@ class _Item:
     """One object's draw: its vertex array, its program's uniforms and the values to write."""
 
     __slots__ = ("vao", "uniforms", "values", "front_face", "triangles", "first", "scene", "scene_values", "cull_face",
-                 "lines", "wireframe")
+                 "lines", "wireframe", "points")
 
     def __init__(self, vao, uniforms, values, front_face, triangles: int = 0, first: int = 0) -> None:
         self.vao, self.uniforms, self.values, self.front_face = vao, uniforms, values, front_face
@@ -126,6 +127,15 @@ class _Item:
         # the scene as GL sees it for this object (tutor.scene.object_state), its shared uniforms, its culling
         self.scene, self.scene_values, self.cull_face = None, {}, "none"
         self.lines, self.wireframe = False, False  # GL_LINES segments (``triangles`` counts them); glPolygonMode GL_LINE
+        self.points = False  # GL_POINTS (``triangles`` counts them)
+
+
+def _render_strokes(item: _Item) -> None:
+    """Draw an item of GL_LINES segments or of GL_POINTS (``item.triangles`` counts them)."""
+    if item.points:
+        item.vao.render(moderngl.POINTS, vertices=item.triangles, first=item.first)
+    else:
+        item.vao.render(moderngl.LINES, vertices=2 * item.triangles, first=2 * item.first)
 
 
 class _Uniforms:
@@ -304,8 +314,8 @@ class Renderer:
             if item.wireframe != wireframe:
                 ctx.wireframe = wireframe = item.wireframe
             t0 = time.perf_counter()
-            if item.lines:
-                item.vao.render(moderngl.LINES, vertices=2 * item.triangles, first=2 * item.first)
+            if item.lines or item.points:
+                _render_strokes(item)
             else:
                 unflushed = render_flushed(item.vao, item.triangles, unflushed, item.first)
             self.gl_seconds += time.perf_counter() - t0
@@ -343,12 +353,13 @@ class Renderer:
             if key is None:
                 key = self._keys[(own, args)] = variants.key_for(seen, *args)
             prog = self.program(key)
-            for part, first, count in _parts(obj, self._inputs[index], gm.count // (2 if gm.lines else 3)):
+            for part, first, count in _parts(obj, self._inputs[index], gm.count // (2 if gm.lines else 1 if gm.points else 3)):
                 slots, modelview = self._object_uniforms(part)
                 item = _Item(gm.vao(self.ctx, prog), self._uniforms[prog.glo],
                              {"u_object": mat4_bytes(outer @ modelview) + slots}, obj.front_face, count, first)
                 item.scene, item.scene_values, item.cull_face = seen, seen_values, seen.state.cull_face
                 item.lines, item.wireframe = gm.lines, obj.polygon_mode == "line"
+                item.points = gm.points
                 items.append(item)
         self._list_scene, self._list_params, self._list = scene, params, items
         return items

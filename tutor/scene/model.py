@@ -490,11 +490,12 @@ class Object:
     # GLU quadrics (shape glu_*) only: gluQuadricDrawStyle (None: GLU_FILL); tutor/geometry/glu_lines.py draws it
     draw_style: str | None = gl_field(
         None, kind="choice", gl="gluQuadricDrawStyle", call="gluQuadricDrawStyle", label=N_("draw style"),
-        choices=((N_("fill"), "GLU_FILL"), (N_("line"), "GLU_LINE"), (N_("silhouette"), "GLU_SILHOUETTE")),
+        choices=((N_("fill"), "GLU_FILL"), (N_("line"), "GLU_LINE"), (N_("silhouette"), "GLU_SILHOUETTE"),
+                 (N_("points"), "GLU_POINT")),
         no_default=N_("fill (GLU_FILL)"),
         help=N_("gluQuadricDrawStyle for a GLU quadric: line draws GLU's lines (a sphere's rings and meridians), "
-             "silhouette only its outline (a cylinder's end rings and side lines, a disk's rims), lit at each "
-             "vertex as GL lights lines."))
+             "silhouette only its outline (a cylinder's end rings and side lines, a disk's rims), points its "
+             "vertices as 1-pixel points; lit at each vertex as GL lights lines and points."))
 
     def __post_init__(self) -> None:
         if self.front_face is None:

@@ -80,13 +80,13 @@ def check(scene: Scene) -> list[tuple[str, str]]:
 
 def draw_style_problem(obj: Object) -> str | None:
     """What is wrong with the object's gluQuadricDrawStyle (draw_style), or None: only GLU's quadrics have
-    one, and GLU_SILHOUETTE with GLU_FLAT normals is undefined for a sphere and a cylinder."""
+    one, and GLU_SILHOUETTE or GLU_POINT with GLU_FLAT normals is undefined for a sphere and a cylinder."""
     if obj.draw_style in (None, "fill"):
         return None
     if not obj.shape.startswith("glu_"):
         return f"only GLU's quadrics (glu_*) have a draw style; a {obj.shape} object is drawn by its own shape"
-    if obj.draw_style == "silhouette" and obj.arg("quadric_normals") == "flat" and \
+    if obj.draw_style in ("silhouette", "points") and obj.arg("quadric_normals") == "flat" and \
             obj.shape in ("glu_sphere", "glu_cylinder"):
-        return ("silhouette with quadric_normals = \"flat\": GLU reads normal tables it never fills (undefined); "
-                "take smooth or none")
+        return (f"{obj.draw_style} with quadric_normals = \"flat\": GLU reads normal tables it never fills "
+                "(undefined); take smooth or none")
     return None
