@@ -212,3 +212,36 @@ def test_program_window_equals_render_of_its_import_and_of_its_export(display, t
     assert _close(window, mine) >= 0.999, f"{_close(window, mine):.4%} of pixels within 1/255"
     exported = harness.compile_and_dump(scene, tmp_path / "export", display=display)
     assert _close(exported, mine) >= 0.999, f"export: {_close(exported, mine):.4%} within 1/255"
+
+
+def test_polygon_mode_per_face_window_equals_render_of_its_import_and_of_its_export(display, tmp_path):
+    """glPolygonMode(GL_FRONT, ...) and glPolygonMode(GL_BACK, ...) apart: two culled passes (tutor.render.polygon_faces)."""
+    import dataclasses
+
+    import c_grab
+    from tutor.render.headless import render_scene
+
+    program = HERE / "c_programs" / "polygon_mode_faces.c"
+    window = c_grab.grab(c_grab.build(program, tmp_path), display)
+    result = import_c(program)
+    assert result.warnings == ()
+    scene = result.scene
+    assert [(o.shape, o.polygon_mode, o.polygon_mode_back) for o in scene.objects] == [
+        ("torus", "line", "fill"), ("cube", "line", "fill"), ("sphere", None, "line"), ("cube", None, None)]
+    mine = render_scene(scene)
+    alike = render_scene(dataclasses.replace(scene, objects=tuple(
+        dataclasses.replace(o, polygon_mode_back=None) for o in scene.objects)))
+    assert _close(window, alike) < 0.95, "both faces drawn alike would match too: the test shows nothing"
+    assert _close(window, mine) >= 0.999, f"{_close(window, mine):.4%} of pixels within 1/255"
+    exported = harness.compile_and_dump(scene, tmp_path / "export", display=display)
+    assert _close(exported, mine) >= 0.999, f"export: {_close(exported, mine):.4%} within 1/255"
+
+
+def test_face_passes():
+    from tutor.render.polygon_faces import face_passes
+
+    assert face_passes("line", None, "none") is None and face_passes(None, "fill", "none") is None
+    assert face_passes("line", "fill", "none") == [("back", True), ("front", False)]  # lines first
+    assert face_passes(None, "line", "none") == [("front", True), ("back", False)]
+    assert face_passes("line", "fill", "back") == [("back", True)]
+    assert face_passes("line", "fill", "front_and_back") == []

@@ -75,8 +75,10 @@ def own_state(d: Draw, chosen: dict) -> dict:
 
 
 def drawing(d: Draw, warn) -> dict:
-    """The Object fields of how ``d`` is drawn: glutWire* (``wire``) and glPolygonMode (``polygon_mode``,
-    where both faces are drawn as lines; other modes warn and are drawn filled)."""
+    """The Object fields of how ``d`` is drawn: glutWire* (``wire``), gluQuadricDrawStyle (``draw_style``)
+    and glPolygonMode (``polygon_mode``, where both faces are drawn as lines; a GLUT or GLU shape's faces
+    in fill and line, one each: ``polygon_mode`` for the front and ``polygon_mode_back``; other modes warn
+    and are drawn filled)."""
     out: dict = {"wire": True} if d.wire else {}
     if d.draw_style != "fill":
         out["draw_style"] = d.draw_style
@@ -84,6 +86,11 @@ def drawing(d: Draw, warn) -> dict:
     if modes["front"] == modes["back"] == "line":
         if d.shape != "lines":  # lines are no polygons (polygons drawn as their outlines are lines already)
             out["polygon_mode"] = "line"
+    elif d.shape not in ("triangles", "lines") and not d.wire and d.draw_style == "fill" and \
+            {modes["front"], modes["back"]} == {"fill", "line"}:
+        if modes["front"] == "line":  # one mode per face: drawn in two culled passes (tutor.render.polygon_faces)
+            out["polygon_mode"] = "line"
+        out["polygon_mode_back"] = modes["back"]
     elif modes != {"front": "fill", "back": "fill"}:
         warn(d.line, f"glPolygonMode: front faces {modes['front']}, back faces {modes['back']}; the tutor draws "
                      "both faces of an object alike, GL_LINE or GL_FILL: drawn filled")

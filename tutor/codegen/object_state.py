@@ -35,6 +35,9 @@ def _state_calls(state: State, lights: dict[int, bool], old: State, old_lights: 
 def calls(scene: Scene, obj: Object) -> tuple[list[tuple], list[tuple]]:
     """(the calls before ``obj`` is drawn, the calls after it that restore the scene's state)."""
     line = [("glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE")] if obj.polygon_mode == "line" else []
+    if obj.polygon_mode_back not in (None, obj.polygon_mode or "fill"):  # a mode for each face
+        line = [("glPolygonMode", "GL_FRONT", "GL_LINE" if obj.polygon_mode == "line" else "GL_FILL"),
+                ("glPolygonMode", "GL_BACK", "GL_LINE" if obj.polygon_mode_back == "line" else "GL_FILL")]
     fill = [("glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL")] if line else []
     seen = object_scene(scene, obj)
     if seen is scene:

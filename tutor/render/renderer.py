@@ -25,6 +25,7 @@ from ..scene import Object, Scene
 from ..scene import object_state
 from ..shaders import variants
 from . import glyphs
+from . import polygon_faces
 from .glflush import gl_flush
 from .uniforms import ObjectInputs, mat4_bytes, object_inputs, object_uniforms, scene_inputs, scene_uniforms
 
@@ -128,6 +129,22 @@ class _Item:
         self.scene, self.scene_values, self.cull_face = None, {}, "none"
         self.lines, self.wireframe = False, False  # GL_LINES segments (``triangles`` counts them); glPolygonMode GL_LINE
         self.points = False  # GL_POINTS (``triangles`` counts them)
+
+
+def _face_items(item: _Item, obj: Object) -> list[_Item]:
+    """The item, or its passes where the object's front and back faces have polygon modes of their own
+    (tutor.render.polygon_faces): copies that differ in culling and wireframe."""
+    passes = None if item.lines or item.points else \
+        polygon_faces.face_passes(obj.polygon_mode, obj.polygon_mode_back, item.cull_face)
+    if passes is None:
+        return [item]
+    out = []
+    for cull, wireframe in passes:
+        copy = _Item(item.vao, item.uniforms, item.values, item.front_face, item.triangles, item.first)
+        copy.scene, copy.scene_values, copy.lines, copy.points = item.scene, item.scene_values, False, False
+        copy.cull_face, copy.wireframe = cull, wireframe
+        out.append(copy)
+    return out
 
 
 def _render_strokes(item: _Item) -> None:
@@ -360,7 +377,7 @@ class Renderer:
                 item.scene, item.scene_values, item.cull_face = seen, seen_values, seen.state.cull_face
                 item.lines, item.wireframe = gm.lines, obj.polygon_mode == "line"
                 item.points = gm.points
-                items.append(item)
+                items += _face_items(item, obj)
         self._list_scene, self._list_params, self._list = scene, params, items
         return items
 

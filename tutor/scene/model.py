@@ -496,6 +496,13 @@ class Object:
         help=N_("gluQuadricDrawStyle for a GLU quadric: line draws GLU's lines (a sphere's rings and meridians), "
              "silhouette only its outline (a cylinder's end rings and side lines, a disk's rims), points its "
              "vertices as 1-pixel points; lit at each vertex as GL lights lines and points."))
+    # glPolygonMode(GL_BACK, ...) where it is not the front's (None: polygon_mode, for both faces);
+    # tutor/render/polygon_faces.py draws it
+    polygon_mode_back: str | None = gl_field(
+        None, kind="choice", gl="glPolygonMode GL_BACK", call="glPolygonMode", label=N_("back polygon mode"),
+        choices=((N_("fill"), "GL_FILL"), (N_("line"), "GL_LINE")), no_default=N_("(as the front faces)"),
+        help=N_("glPolygonMode(GL_BACK, mode) where the back faces are drawn otherwise than the front ones: "
+             "polygon mode is then glPolygonMode(GL_FRONT, mode) only."))
 
     def __post_init__(self) -> None:
         if self.front_face is None:
