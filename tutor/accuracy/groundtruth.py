@@ -72,7 +72,8 @@ def cannot_trace(scene: Scene) -> str | None:
         if obj.shape not in TRACED_SHAPES:
             return _('objects[{index}] has shape = "{shape}", which the ray-cast ground truth cannot draw '
                      '(it knows: {known})').format(index=index, shape=obj.shape, known=", ".join(TRACED_SHAPES))
-        if has_own_state(obj) or obj.wire or obj.polygon_mode == "line":
+        if has_own_state(obj) or obj.wire or "line" in (obj.polygon_mode, obj.polygon_mode_back) or \
+                obj.draw_style not in (None, "fill"):
             return _("objects[{index}] has GL state of its own or is drawn as lines, which the ray-cast ground "
                      "truth does not draw").format(index=index)
     return None
