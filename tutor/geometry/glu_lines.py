@@ -239,6 +239,9 @@ def quadric_lines(shape: str, key: tuple, style: str):
     why = undefined(shape, style, key[-2])
     if why is not None:
         raise GeometryError(why)
+    if shape in ("glu_disk", "glu_partial_disk") and key[0] > key[1]:
+        raise GeometryError(f"{shape}: inner {key[0]:g} is more than outer {key[1]:g}: GLU draws nothing, and the "
+                            f"tutor draws no {style} for it (take draw_style fill)")
     if style == "points":
         return glu_points.BUILD[shape](*key)
     return _BUILD[shape](*key, style=style)
