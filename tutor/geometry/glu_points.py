@@ -60,6 +60,11 @@ class PointMesh:
     def point_count(self) -> int:
         return int(self.indices.shape[0])
 
+    @property
+    def triangle_count(self) -> int:
+        """Points fill no triangles (what the speed/accuracy tools and `tutor fit` count)."""
+        return 0
+
 
 def _sin_cos(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     a = angle.astype(np.float64)

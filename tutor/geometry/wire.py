@@ -71,6 +71,11 @@ class LineMesh:
     def segment_count(self) -> int:
         return int(self.indices.shape[0])
 
+    @property
+    def triangle_count(self) -> int:
+        """Lines fill no triangles (what the speed/accuracy tools and `tutor fit` count)."""
+        return 0
+
 
 def strips(rows: np.ndarray) -> np.ndarray:
     """The segments of GL_LINE_STRIPs, one a row: (P, k) -> (P * (k - 1), 2)."""
