@@ -27,9 +27,10 @@ class Parser(argparse.ArgumentParser):
 def int_arg(lo: int, hi: int):
     """An argparse ``type`` for a whole number within ``lo..hi``: any other text (``²``, 5,000
     digits, ``1.5``) is one line naming it and the range, never a traceback."""
-    from .scene.numtext import NumberTextError, parse_int
 
     def parse(text: str) -> int:
+        from .scene.numtext import NumberTextError, parse_int  # here: building a parser loads no scene code
+
         try:
             return parse_int(text, lo, hi)
         except NumberTextError as e:
@@ -41,9 +42,10 @@ def int_arg(lo: int, hi: int):
 
 def float_arg(lo: float, hi: float):
     """An argparse ``type`` for a number within ``lo..hi`` (as :func:`int_arg`)."""
-    from .scene.numtext import NumberTextError, parse_float
 
     def parse(text: str) -> float:
+        from .scene.numtext import NumberTextError, parse_float
+
         try:
             return parse_float(text, lo, hi)
         except NumberTextError as e:
