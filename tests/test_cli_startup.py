@@ -55,3 +55,5 @@ def test_import_c_loads_no_gl_window_or_picture_library(tmp_path):
     assert "tutor.cimport" in loaded and "pycparser" in loaded  # it did import the program
     heavy = loaded & {"moderngl", "glcontext", "imgui_bundle", "glfw", "PIL", "OpenGL", "tutor.render", "tutor.app"}
     assert heavy == set(), f"`tutor import-c` loaded {sorted(heavy)}"
+    # the red book's material.c draws glutSolidSphere only: no triangle list or GLU quadric needs the meshes
+    assert "tutor.geometry" not in loaded

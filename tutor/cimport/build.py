@@ -19,7 +19,6 @@ import re
 
 import numpy as np
 
-from .. import geometry
 from ..scene import presets
 from ..scene.fields import described
 from ..scene.model import (
@@ -373,6 +372,8 @@ def _triangle_fields(d: Draw, face_marked: bool) -> dict:
     vertices = tuple(_nums(v) for v in d.vertices)
     normals = tuple(_nums(n) for n in d.normals)
     colors = tuple(_nums(c) for c in d.colors)
+    from .. import geometry  # here: a program without triangle lists loads no geometry
+
     face = geometry.triangles(vertices).normals
     face32 = tuple(tuple(num(f32(x)) for x in row) for row in np.asarray(face))
     out = {"vertices": vertices, "normals": None if face_marked and normals == face32 else normals}

@@ -18,8 +18,6 @@ current normal after the call is the one GLU set last, as in GL.
 """
 from __future__ import annotations
 
-from ..geometry import GeometryError, mesh_for
-from ..geometry import glu as glu_geometry
 from ..scene.model import MAX_TESSELLATION, SHAPE_ARG_INFO
 from ..scene.quadrics import GLU_MAX_SLICES, GLU_SHAPE_ARGS, nothing_drawn
 from .values import f32
@@ -110,6 +108,8 @@ class QuadricCalls:
         if why is not None:
             self.warn(line, f"{name}: {why}; not drawn")
             return
+        from ..geometry import GeometryError, mesh_for  # here: a program without quadrics loads no geometry
+
         try:
             mesh = mesh_for(shape, **dict(args))
         except GeometryError as e:
@@ -126,6 +126,8 @@ class QuadricCalls:
             self.do(setattr, self, "normal", last)
 
     def _check_current_normal(self, name: str, line) -> None:
+        from ..geometry import glu as glu_geometry
+
         if tuple(float(x) for x in self.normal) != glu_geometry.INITIAL_NORMAL:
             self.warn(line, f"{name}: with this quadric's normals GLU leaves vertices on the current normal "
                             f"{tuple(float(x) for x in self.normal)}; the scene takes GL's initial (0, 0, 1)")
