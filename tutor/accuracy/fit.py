@@ -29,6 +29,7 @@ imports the UI; the window runs :func:`fit_steps` a slice of each frame.
 
 from __future__ import annotations
 
+import math
 import dataclasses
 
 import numpy as np
@@ -108,7 +109,7 @@ class FitResult:
     @property
     def ratio(self) -> float:
         """Draw time before / after (> 1: the fit draws faster), from the same interleaved run."""
-        return self.ms_before / self.ms_after if self.ms_after > 0 else float("nan")
+        return self.ms_before / self.ms_after if self.ms_after > 0 else math.nan
 
 
 def triangles_of(obj) -> int:
