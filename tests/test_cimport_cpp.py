@@ -486,8 +486,8 @@ def test_the_window_programs_use_the_subset():
 
 
 def test_the_window_opens_a_cpp_program(tmp_path):
-    """File -> Open reads a .cpp file as import-c does (tutor/app/main.py's read_scene)."""
-    from tutor.app.main import is_c_program, read_scene
+    """File -> Open reads a .cpp file as import-c does (tutor/app/reading.py's read_scene)."""
+    from tutor.app.reading import is_c_program, read_scene
     from tutor.cimport import cplusplus
 
     assert all(is_c_program("hw" + s) for s in cplusplus.SUFFIXES) and is_c_program("HW5.CPP")

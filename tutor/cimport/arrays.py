@@ -238,7 +238,7 @@ class ArrayCalls:
         self._begin(mode, line)
         for element in elements:
             self._apply_element(element, line)
-        self._end(line)
+        self._end(line, from_arrays=True)
         self.color, self.normal = color, normal
 
     def c_glDrawArrays(self, mode, first, count, line):

@@ -6,6 +6,7 @@ import re
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..scene.numtext import parse_int
 from .errors import CImportError
 
 if TYPE_CHECKING:
@@ -39,7 +40,7 @@ def tokens(text: str, first_file: str) -> list[Tok]:
         if stripped.startswith("#"):
             m = _MARKER.match(stripped)
             if m:
-                line = int(m.group(1))
+                line = parse_int(m.group(1), 0)  # the preprocessor's own marker (preprocess.py checked #line)
                 file = m.group(2) if m.group(2) is not None else file
                 continue
             out.append(Tok(stripped, "raw", file, line))

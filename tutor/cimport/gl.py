@@ -185,6 +185,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         self.attrib_stack: list = []
         self.lists: dict[int, list] = {}
         self.compiling: tuple[int, bool] | None = None
+        self.replaying = 0  # display lists being replayed (GL_QUADS splits as Mesa's lists do: triangulate)
         self.next_list = 1
         self.begin: tuple | None = None
         self.draws: list[Draw] = []
@@ -609,13 +610,15 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
     def c_glEnd(self, line):
         self.do(self._end, line)
 
-    def _end(self, line):
+    def _end(self, line, from_arrays: bool = False):
         if self.begin is None:
             self.warn(line, "glEnd without glBegin (GL_INVALID_OPERATION); ignored")
             return
         mode, verts, start, color = self.begin
         self.begin = None
-        tris = triangulate(NAMES.get(mode, set()), len(verts), flat=self.state.get("shading", "smooth") == "flat")
+        immediate = not (from_arrays or self.replaying)  # glBegin/glEnd drawn at once, not from arrays or a list
+        tris = triangulate(NAMES.get(mode, set()), len(verts),
+                           quads_on_ac=immediate and self.state.get("shading", "smooth") != "flat")
         if tris is None and line_segments(NAMES.get(mode, set()), 0) is not None:
             self._end_lines(mode, verts, start, color)
             return
@@ -723,13 +726,17 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         if depth >= MAX_LIST_NESTING:
             raise EvalError(f"display lists call each other {MAX_LIST_NESTING} deep (GL's limit, "
                             "GL_MAX_LIST_NESTING): a list that calls itself?")
-        for fn, values, line in self.lists.get(n, []):
-            self.charge(1)
-            self.line = line
-            if fn == self._call_list:
-                self._call_list(values[0], depth + 1)
-            else:
-                fn(*values)
+        self.replaying += 1
+        try:
+            for fn, values, line in self.lists.get(n, []):
+                self.charge(1)
+                self.line = line
+                if fn == self._call_list:
+                    self._call_list(values[0], depth + 1)
+                else:
+                    fn(*values)
+        finally:
+            self.replaying -= 1
 
     def c_glIsList(self, n, line):
         return int(n in self.lists)
@@ -789,15 +796,17 @@ def _attribute_form(name: str) -> tuple[str, int, str, str]:
     return m.group(1), "234".index(m.group(2)) + 2, m.group(3), m.group(4)
 
 
-def triangulate(names: set[str], n: int, flat: bool = False) -> list[tuple[int, ...]] | None:
+def triangulate(names: set[str], n: int, quads_on_ac: bool = False) -> list[tuple[int, ...]] | None:
     """The triangles GL draws for ``n`` vertices of a glBegin mode (``names``: the mode's enum names;
     None: points or lines), each ending on the vertex whose color flat shading takes.
 
-    A quad of GL_QUADS ``(a, b, c, d)`` is split as Mesa's llvmpipe splits it in its window: smoothly
-    shaded on the diagonal a-c, ``(a, b, c), (a, c, d)``; flat shaded into ``(a, b, d), (b, c, d)``,
-    both ending on d, whose color GL takes (``flat``; the diagonal does not show then).  The other
-    diagonal differs by up to 3/255 on a large lit quad (tests/test_cimport.py compares both with
-    the window)."""
+    A quad ``(a, b, c, d)`` of GL_QUADS is split as Mesa 22.3's llvmpipe splits it in its window,
+    measured: smoothly shaded in immediate mode (glBegin/glEnd drawn at once), on the diagonal a-c,
+    ``(a, b, c), (a, c, d)`` (``quads_on_ac``); flat shaded, or drawn from vertex arrays
+    (glDrawArrays, glDrawElements) or a display list, on b-d, ``(a, b, d), (b, c, d)``, both
+    ending on d, whose color GL takes.  The other diagonal is off by up to 3/255 on a large lit
+    quad (tests/test_cimport.py: quads_style.c, quads_flat_style.c, quads_list_style.c and
+    tests/test_glu_shapes.py's vertex_arrays.c against their windows)."""
     mode = next((m for m in _MODES if m in names), "")
     if mode == "GL_TRIANGLES":
         return [(k, k + 1, k + 2) for k in range(0, n - 2, 3)]
@@ -806,7 +815,7 @@ def triangulate(names: set[str], n: int, flat: bool = False) -> list[tuple[int, 
     if mode == "GL_TRIANGLE_FAN":
         return [(0, k, k + 1) for k in range(1, n - 1)]
     if mode == "GL_QUADS":
-        if not flat:
+        if quads_on_ac:
             return [t for k in range(0, n - 3, 4) for t in ((k, k + 1, k + 2), (k, k + 2, k + 3))]
         return [t for k in range(0, n - 3, 4) for t in ((k, k + 1, k + 3), (k + 1, k + 2, k + 3))]
     if mode == "GL_QUAD_STRIP":

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from ..scene.numtext import parse_int
 from ..scene.fields import described
 from ..scene.model import MAX_CLIP_PLANES, MAX_LIGHTS, Light, LightModel, Material, State
 from .values import CArray, EvalError, Ptr, convert
@@ -70,7 +71,7 @@ def state_value(gl, pname: str):
 def is_enabled(gl, cap: str) -> int | None:
     """glIsEnabled(cap) as 0/1, or None for a capability the importer does not keep."""
     if cap.startswith("GL_LIGHT") and cap[len("GL_LIGHT"):].isdigit():
-        light = gl.lights.get(int(cap[len("GL_LIGHT"):]))
+        light = gl.lights.get(parse_int(cap[len("GL_LIGHT"):], 0))
         return int(bool(light is not None and light.fields.get("enabled", False)))
     for d in described(State):
         if d.info.call == "glEnable" and d.info.gl == cap:
