@@ -1282,3 +1282,26 @@ def test_old_shading_fields_still_load(old, shading):
     assert scene.state.shading == shading
     text = dumps_scene(scene)
     assert f'shading = "{shading}"' in text and "shade_model" not in text and "per_pixel" not in text
+
+
+def test_a_triangle_list_at_the_vertex_limit_is_written_within_the_file_limit():
+    """What import-c writes at its limit reads back: a triangle list of MAX_TRIANGLE_VERTICES vertices with
+    normals and colors, each number a float32 of full length, is written under MAX_FILE_BYTES (tomli_w's
+    one number a line made 147 bytes a vertex with its normal: an import of 29,000 vertices wrote a file
+    of 4,258,415 bytes that `tutor check` refused)."""
+    import numpy as np
+
+    from tutor.scene import Object, Scene
+    from tutor.scene.io import MAX_FILE_BYTES, MAX_TRIANGLE_VERTICES, dumps_scene, parse_scene
+
+    rng = np.random.default_rng(7)
+    n = MAX_TRIANGLE_VERTICES
+    f32 = lambda a: tuple(tuple(float(x) for x in row) for row in a.astype(np.float32))  # noqa: E731
+    verts = f32(rng.uniform(-123.456, 123.456, (n, 3)))
+    normals = f32(rng.uniform(-1, 1, (n, 3)))
+    colors = f32(rng.uniform(0, 1, (n, 4)))
+    scene = Scene(objects=(Object(shape="triangles", vertices=verts, normals=normals, colors=colors),))
+    text = dumps_scene(scene)
+    assert len(text.encode()) < MAX_FILE_BYTES, f"{len(text.encode()):,} bytes"
+    assert "[\n        " not in text  # every vertex on one line
+    assert parse_scene(text) == scene

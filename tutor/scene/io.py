@@ -955,7 +955,38 @@ def _shortest(node: Any) -> Any:
 def dumps_scene(scene: Scene, base_dir: str | os.PathLike | None = None) -> str:
     """The scene as TOML; each float reads back as the same float32 (see :func:`_shortest`); OBJ
     paths relative to ``base_dir`` (see :func:`scene_to_dict`)."""
-    return tomli_w.dumps(_shortest(scene_to_dict(scene, base_dir)))
+    return _numbers_on_one_line(tomli_w.dumps(_shortest(scene_to_dict(scene, base_dir))))
+
+
+_NUMBER_ITEM = re.compile(r"\s*[-+]?(?:inf|nan|[0-9][0-9_]*(?:\.[0-9_]+)?(?:[eE][-+]?[0-9_]+)?),")
+
+
+def _numbers_on_one_line(text: str) -> str:
+    """tomli_w's TOML with every array of plain numbers on one line, ``[1.0, 2.5, 3.0]``, as the
+    presets write them: a triangle list then takes about a third of the bytes (a vertex and its normal
+    were 147 bytes over 10 lines), so what import-c writes at its 30,000-vertex limit stays under the
+    reader's 4 MiB (``MAX_FILE_BYTES``).  Only lines tomli_w wrote are joined: an array opened at a line's
+    end whose items are one number a line, closed at the opener's indent (tomli_w writes strings with
+    their newlines escaped, so no string spans lines)."""
+    lines = text.split("\n")
+    out: list[str] = []
+    k = 0
+    while k < len(lines):
+        line = lines[k]
+        if line.endswith("["):
+            indent = len(line) - len(line.lstrip(" "))
+            j = k + 1
+            while j < len(lines) and _NUMBER_ITEM.fullmatch(lines[j]):
+                j += 1
+            closing = lines[j] if j < len(lines) else ""
+            if j > k + 1 and closing.strip() in ("]", "],") and len(closing) - len(closing.lstrip(" ")) == indent:
+                items = ", ".join(lines[m].strip()[:-1] for m in range(k + 1, j))
+                out.append(f"{line}{items}{closing.strip()}")
+                k = j + 1
+                continue
+        out.append(line)
+        k += 1
+    return "\n".join(out)
 
 
 def save_scene(scene: Scene, path: str | os.PathLike) -> None:
