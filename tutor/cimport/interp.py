@@ -368,8 +368,8 @@ class Evaluator:
     # -- declarations ---------------------------------------------------------------------
     def declare(self, decl: c_ast.Decl, scope: dict[str, CArray]) -> None:
         t = decl.type
-        if decl.name is None and isinstance(t, c_ast.Struct):
-            self.struct_fields(t)  # a struct tag's definition
+        if decl.name is None and isinstance(t, c_ast.Struct) and t.decls is not None:
+            self.struct_fields(t)  # a struct tag's definition (``struct B;`` alone only names the tag)
         if decl.name is None or isinstance(t, c_ast.FuncDecl):
             return  # a struct tag or a prototype
         if "static" in (decl.storage or []) and scope is not self.globals:

@@ -90,6 +90,8 @@ def convert(value, kind: str):
         if not isinstance(value, CStruct):
             raise EvalError(f"a structure was expected, not {describe(value)}")
         return value.copy()
+    if value is None and kind in ("float", "double", "int", "char"):
+        value = 0  # NULL stored into a number: C++'s NULL is 0; C's null pointer converts to 0 (gcc warns)
     if kind == "float":
         return f32(_number(value))
     if kind == "double":
