@@ -4,6 +4,8 @@
   NULL passed where GLU/GLUT take a pointer, and NULL stored into a number (C++'s NULL is 0):
   the programs in tests/c_programs/gaps/ are built with gcc/g++ and freeglut, run under Xvfb and
   grabbed, against `tutor render` of their import (99.9% of pixels within 1/255).
+- Two slips of the held-out homework: ``glOrtho`` with left = right (GL_INVALID_VALUE: GL ignores the
+  call; the importer divided by zero) and ``strlen`` of a ``char`` array (tests/c_programs/gaps/empty_ortho.c).
 - ``<windows.h>``'s types and macros and ``<conio.h>``: no such headers on Linux, so the Windows
   program is built with gcc against import-c's own two stand-ins (copied to a folder of their own, so
   the system's C headers stay the system's) -- which also checks that the stand-ins are C that gcc
@@ -73,7 +75,7 @@ def _window_equals_render(window: np.ndarray, program: Path) -> None:
     assert close >= 0.999, f"{program.name}: {close:.4%} of pixels within 1/255"
 
 
-@pytest.mark.parametrize("name", ["plainc_gaps.c", "null_number.cpp", "windows_conio.c"])
+@pytest.mark.parametrize("name", ["plainc_gaps.c", "null_number.cpp", "windows_conio.c", "empty_ortho.c"])
 def test_gap_program_window_equals_tutor_render(name, display, tmp_path):
     program = GAPS / name
     if name.endswith(".cpp"):
@@ -154,3 +156,9 @@ def test_forward_declared_struct_is_defined_later_and_used(tmp_path):
                     encoding="utf-8")
     (sphere,) = import_c(path).scene.objects
     assert dict(sphere.args)["radius"] == 0.75
+
+
+def test_an_empty_ortho_box_warns_with_its_line_and_is_ignored():
+    result = import_c(GAPS / "empty_ortho.c")
+    (warning,) = [w for w in result.warnings if "glOrtho" in w]
+    assert "empty_ortho.c:16: warning: glOrtho: left = right" in warning and "GL_INVALID_VALUE); ignored" in warning

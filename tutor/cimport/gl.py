@@ -158,6 +158,19 @@ def enum_name(enum) -> str:
     return names[0] if names else str(enum)
 
 
+def _empty_box(gl: "GL", name: str, values: list, line: int) -> bool:
+    """GL's GL_INVALID_VALUE of glOrtho/glFrustum (left = right, bottom = top or near = far): warned, and the
+    call is ignored, as GL ignores it (the GL 1.5 spec, 2.11.1)."""
+    if len(values) != 6:
+        return False
+    v = [gl.number(x, name) for x in values]
+    if v[0] != v[1] and v[2] != v[3] and v[4] != v[5]:
+        return False
+    gl.warn(line, f"{name}: left = right, bottom = top or near = far ({', '.join(f'{x:g}' for x in v)}) "
+                  "(GL_INVALID_VALUE); ignored")
+    return True
+
+
 class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
     """The GL/GLU/GLUT state machine one program drives."""
 
@@ -289,15 +302,21 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
 
     def c_glOrtho(self, *args):
         *values, line = args
+        if _empty_box(self, "glOrtho", values, line):
+            return
         self.op("ortho", values, 6, "glOrtho")
         self.lines[("camera", "projection")] = line
 
     def c_gluOrtho2D(self, *args):
         *values, line = args
+        if _empty_box(self, "gluOrtho2D", list(values) + [-1.0, 1.0], line):
+            return
         self.op("ortho", list(values) + [-1.0, 1.0], 6, "gluOrtho2D")
 
     def c_glFrustum(self, *args):
         *values, line = args
+        if _empty_box(self, "glFrustum", values, line):
+            return
         self.op("frustum", values, 6, "glFrustum")
         self.lines[("camera", "projection")] = line
 

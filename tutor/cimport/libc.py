@@ -56,6 +56,12 @@ _SILENT = ("printf", "fprintf", "puts", "fputs", "putchar", "fputc", "fflush", "
 
 
 def _text(v) -> str:
+    if isinstance(v, Ptr) and v.arr.kind in ("char", "int"):  # char name[] = "..." (held as ints): up to its 0
+        items = v.arr.items[v.idx:]
+        end = next((k for k, c in enumerate(items) if c == 0), None)
+        if end is None:
+            raise EvalError("reads a char array with no terminating 0")
+        return "".join(chr(int(c) & 0xFF) for c in items[:end])
     if not isinstance(v, str):
         raise EvalError("needs a string")
     return v
