@@ -71,6 +71,20 @@ static unsigned char glewExperimental;
 static int glewInit(void) { return GLEW_OK; }
 #endif
 """
+_CONIO = """/* stand-in for <conio.h> (tests/corpus_harness.py): a key is never pressed; the console is stdout */
+#ifndef CORPUS_CONIO_STANDIN
+#define CORPUS_CONIO_STANDIN
+#include <stdio.h>
+static int getch(void) { return 0; }
+static int _getch(void) { return 0; }
+static int getche(void) { return 0; }
+static int _getche(void) { return 0; }
+static int kbhit(void) { return 0; }
+static int _kbhit(void) { return 0; }
+#define cprintf printf
+#define _cprintf printf
+#endif
+"""
 #: headers a Windows or macOS toolchain has and this one lacks, by their name in lower case with
 #: ``/`` for ``\\`` and no spaces: the stand-in's text
 STANDINS = {
@@ -78,6 +92,7 @@ STANDINS = {
     "gl/gl.h": "#include <GL/gl.h>\n", "opengl/gl.h": "#include <GL/gl.h>\n", "gl.h": "#include <GL/gl.h>\n",
     "gl/glu.h": "#include <GL/glu.h>\n", "opengl/glu.h": "#include <GL/glu.h>\n", "glu.h": "#include <GL/glu.h>\n",
     "windows.h": _WINDOWS, "stdafx.h": "", "pch.h": "", "gl/glew.h": _GLEW, "glew.h": _GLEW,
+    "conio.h": _CONIO,
 }
 
 
