@@ -58,6 +58,8 @@ typedef unsigned long DWORD;
 typedef int BOOL;
 #include <unistd.h>
 #define Sleep(ms) usleep((ms) * 1000u)
+/* memcpy/memset: a Windows program that includes <windows.h> and <iostream> has them from MSVC's headers */
+#include <string.h>
 #endif
 """
 _GLEW = """/* stand-in for GLEW (tests/corpus_harness.py): GL's declarations; glewInit succeeds */
