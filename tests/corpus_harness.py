@@ -60,6 +60,29 @@ typedef int BOOL;
 #define Sleep(ms) usleep((ms) * 1000u)
 /* memcpy/memset: a Windows program that includes <windows.h> and <iostream> has them from MSVC's headers */
 #include <string.h>
+/* the Windows SDK's types and macros that homework uses (as tutor/cimport/include/windows.h has them) */
+#define TRUE 1
+#define FALSE 0
+typedef unsigned char BYTE;
+typedef unsigned short WORD;
+typedef unsigned char UCHAR;
+typedef unsigned short USHORT;
+typedef unsigned int UINT;
+typedef unsigned long ULONG;
+typedef long LONG;
+typedef float FLOAT;
+typedef void *HANDLE;
+typedef HANDLE HWND;
+typedef HANDLE HDC;
+typedef struct tagBITMAPFILEHEADER {
+    WORD bfType; DWORD bfSize; WORD bfReserved1; WORD bfReserved2; DWORD bfOffBits;
+} BITMAPFILEHEADER;
+typedef struct tagBITMAPINFOHEADER {
+    DWORD biSize; LONG biWidth; LONG biHeight; WORD biPlanes; WORD biBitCount; DWORD biCompression;
+    DWORD biSizeImage; LONG biXPelsPerMeter; LONG biYPelsPerMeter; DWORD biClrUsed; DWORD biClrImportant;
+} BITMAPINFOHEADER;
+#define ZeroMemory(dest, length) memset((dest), 0, (length))
+#define CopyMemory(dest, src, length) memcpy((dest), (src), (length))
 #endif
 """
 _GLEW = """/* stand-in for GLEW (tests/corpus_harness.py): GL's declarations; glewInit succeeds */
