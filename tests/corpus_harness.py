@@ -58,6 +58,31 @@ typedef unsigned long DWORD;
 typedef int BOOL;
 #include <unistd.h>
 #define Sleep(ms) usleep((ms) * 1000u)
+/* memcpy/memset: a Windows program that includes <windows.h> and <iostream> has them from MSVC's headers */
+#include <string.h>
+/* the Windows SDK's types and macros that homework uses (as tutor/cimport/include/windows.h has them) */
+#define TRUE 1
+#define FALSE 0
+typedef unsigned char BYTE;
+typedef unsigned short WORD;
+typedef unsigned char UCHAR;
+typedef unsigned short USHORT;
+typedef unsigned int UINT;
+typedef unsigned long ULONG;
+typedef long LONG;
+typedef float FLOAT;
+typedef void *HANDLE;
+typedef HANDLE HWND;
+typedef HANDLE HDC;
+typedef struct tagBITMAPFILEHEADER {
+    WORD bfType; DWORD bfSize; WORD bfReserved1; WORD bfReserved2; DWORD bfOffBits;
+} BITMAPFILEHEADER;
+typedef struct tagBITMAPINFOHEADER {
+    DWORD biSize; LONG biWidth; LONG biHeight; WORD biPlanes; WORD biBitCount; DWORD biCompression;
+    DWORD biSizeImage; LONG biXPelsPerMeter; LONG biYPelsPerMeter; DWORD biClrUsed; DWORD biClrImportant;
+} BITMAPINFOHEADER;
+#define ZeroMemory(dest, length) memset((dest), 0, (length))
+#define CopyMemory(dest, src, length) memcpy((dest), (src), (length))
 #endif
 """
 _GLEW = """/* stand-in for GLEW (tests/corpus_harness.py): GL's declarations; glewInit succeeds */
@@ -71,6 +96,20 @@ static unsigned char glewExperimental;
 static int glewInit(void) { return GLEW_OK; }
 #endif
 """
+_CONIO = """/* stand-in for <conio.h> (tests/corpus_harness.py): a key is never pressed; the console is stdout */
+#ifndef CORPUS_CONIO_STANDIN
+#define CORPUS_CONIO_STANDIN
+#include <stdio.h>
+static int getch(void) { return 0; }
+static int _getch(void) { return 0; }
+static int getche(void) { return 0; }
+static int _getche(void) { return 0; }
+static int kbhit(void) { return 0; }
+static int _kbhit(void) { return 0; }
+#define cprintf printf
+#define _cprintf printf
+#endif
+"""
 #: headers a Windows or macOS toolchain has and this one lacks, by their name in lower case with
 #: ``/`` for ``\\`` and no spaces: the stand-in's text
 STANDINS = {
@@ -78,6 +117,7 @@ STANDINS = {
     "gl/gl.h": "#include <GL/gl.h>\n", "opengl/gl.h": "#include <GL/gl.h>\n", "gl.h": "#include <GL/gl.h>\n",
     "gl/glu.h": "#include <GL/glu.h>\n", "opengl/glu.h": "#include <GL/glu.h>\n", "glu.h": "#include <GL/glu.h>\n",
     "windows.h": _WINDOWS, "stdafx.h": "", "pch.h": "", "gl/glew.h": _GLEW, "glew.h": _GLEW,
+    "conio.h": _CONIO,
 }
 
 
