@@ -35,6 +35,10 @@ def standalone_context():
                 "no OpenGL 3.3 context could be created (" + "; ".join(errors) + "). "
                 "Install Mesa's EGL and GL drivers (Debian: libegl-mesa0 libgl1-mesa-dri)."
             )
+    else:
+        # Current again on this thread: another context made current since (the test suite's
+        # fixed-function oracle, tutor.bench.compat_gl, does) would otherwise take this one's draws.
+        _CONTEXT.mglo.__enter__()
     return _CONTEXT
 
 
