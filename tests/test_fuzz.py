@@ -90,7 +90,9 @@ def test_hostile_c_programs_keep_the_budget(case):
 
 def test_the_check_fails_a_case_over_the_budget_or_with_a_foreign_exception(tmp_path, monkeypatch):
     """The property can fail: a load past its deadline, and an exception not the tutor's own."""
-    loop = ("#include <GL/glut.h>\nstatic void display(void) { for (;;) glRotatef(1, 0, 0, 1); }\n"
+    # a loop the step limit (1,000,000) ends after seconds: glRotatef's 10,000-transform limit ends its
+    # loop within 0.5 s now, since import-c starts faster
+    loop = ("#include <GL/glut.h>\nstatic void display(void) { int i = 0; for (;;) i = i + 1; }\n"
             "int main(int argc, char **argv) { glutInit(&argc, argv); glutCreateWindow(\"x\"); "
             "glutDisplayFunc(display); glutMainLoop(); return 0; }\n")
     with pytest.raises(AssertionError, match="over the budget"):

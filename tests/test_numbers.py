@@ -84,7 +84,7 @@ def test_saved_files_read_as_written():
     text = "[light_model]\nambient = [0.1, 0.2, 0.3, 1]\n[camera]\northo = [-1.1, 1.1, -1.5, 1.5, -0.1, 10]\n"
     scene = parse_scene(text)
     saved = dumps_scene(scene)
-    assert "0.1,\n    0.2,\n    0.3," in saved and "0.10000000149011612" not in saved
+    assert "ambient = [0.1, 0.2, 0.3, 1.0]" in saved and "0.10000000149011612" not in saved
     assert "-1.1," in saved and "1.1000000238418579" not in saved
     assert parse_scene(saved) == scene
 

@@ -176,14 +176,14 @@ def test_fields_read_and_write_and_check_the_lights():
     # a scene without the fields writes none of them
     plain = dumps_scene(dataclasses.replace(scene, objects=(Object(),)))
     assert "lights = [" not in plain and "cull_face" not in plain.split("[[objects]]")[1]
-    bad = text.replace("lights = [\n    2,\n]", "lights = [\n    3,\n]", 1)
+    bad = text.replace("lights = [2]", "lights = [3]", 1)
     assert bad != text
     with pytest.raises(SceneError, match=r"objects\[1\]\.lights: 3 is not one of the scene's lights \(their ids: 0, 2\)"):
         parse_scene(bad)
     with pytest.raises(SceneError, match=r"objects\[1\]\.lights: \[2, 2\] names an id twice"):
-        parse_scene(text.replace("lights = [\n    2,\n]", "lights = [2, 2]", 1))
+        parse_scene(text.replace("lights = [2]", "lights = [2, 2]", 1))
     with pytest.raises(SceneError, match=r"objects\[1\]\.lights\[0\]: 9 is outside 0\.\.7"):
-        parse_scene(text.replace("lights = [\n    2,\n]", "lights = [9]", 1))
+        parse_scene(text.replace("lights = [2]", "lights = [9]", 1))
 
 
 def test_object_scene_is_the_scene_where_nothing_is_overridden():

@@ -501,7 +501,7 @@ class Object:
     # glPolygonMode(GL_BACK, ...) where it is not the front's (None: polygon_mode, for both faces);
     # tutor/render/polygon_faces.py draws it
     polygon_mode_back: str | None = gl_field(
-        None, kind="choice", gl="glPolygonMode GL_BACK", call="glPolygonMode", label=N_("back polygon mode"),
+        None, kind="choice", gl="glPolygonMode GL_BACK", call="glPolygonMode", label=N_("back faces"),
         choices=((N_("fill"), "GL_FILL"), (N_("line"), "GL_LINE")), no_default=N_("(as the front faces)"),
         help=N_("glPolygonMode(GL_BACK, mode) where the back faces are drawn otherwise than the front ones: "
              "polygon mode is then glPolygonMode(GL_FRONT, mode) only."))
