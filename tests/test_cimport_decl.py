@@ -344,3 +344,25 @@ def test_glext_h_is_gl_h(tmp_path):
     head = "#include <GL/glext.h>\n"
     result = _import(tmp_path, _program("  glutSolidSphere(GL_ARRAY_BUFFER == 0x8892 ? 1.0 : 2.0, 8, 8);", head=head))
     assert dict(result.scene.objects[0].args)["radius"] == 1.0
+
+
+def test_a_material_changed_between_vertices_warns_once_and_one_set_before_them_does_not(tmp_path):
+    """GL lights each vertex with the material set before it (Mesa's tri-lit-material demo); the scene
+    holds one material an object, so the import says it drew the primitive with the last one."""
+    colors = "GLfloat red[] = {1, 0, 0, 1}, blue[] = {0, 0, 1, 1};\n"
+    between = _program(colors + "glBegin(GL_TRIANGLES);\n"
+                       "glMaterialfv(GL_FRONT, GL_DIFFUSE, red); glVertex3f(0, 0, 0);\n"
+                       "glMaterialfv(GL_FRONT, GL_DIFFUSE, blue); glVertex3f(1, 0, 0);\n"
+                       "glMaterialfv(GL_FRONT, GL_DIFFUSE, red); glVertex3f(0, 1, 0);\nglEnd();",
+                       "  glEnable(GL_LIGHTING);\n  glEnable(GL_LIGHT0);")
+    result = _import(tmp_path, between)
+    said = [w for w in result.warnings if "between two vertices" in w]
+    assert len(said) == 1 and said[0].startswith("prog.c:7: warning: glMaterial"), result.warnings
+    assert "materials changed between vertices (line 7)" in result.summary
+    before = between.replace("glBegin(GL_TRIANGLES);\nglMaterialfv(GL_FRONT, GL_DIFFUSE, red);",
+                             "glMaterialfv(GL_FRONT, GL_DIFFUSE, red);\nglBegin(GL_TRIANGLES);")
+    before = before.replace("glMaterialfv(GL_FRONT, GL_DIFFUSE, blue); ", "").replace(
+        "glMaterialfv(GL_FRONT, GL_DIFFUSE, red); glVertex3f(0, 1, 0)", "glVertex3f(0, 1, 0)")
+    assert before != between
+    quiet = _import(tmp_path, before)
+    assert not [w for w in quiet.warnings if "between two vertices" in w], quiet.warnings

@@ -199,6 +199,7 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         self.lists: dict[int, list] = {}
         self.compiling: tuple[int, bool] | None = None
         self.replaying = 0  # display lists being replayed (GL_QUADS splits as Mesa's lists do: triangulate)
+        self.per_vertex_materials: set[int] = set()  # glBegin lines with a glMaterial between their vertices
         self.next_list = 1
         self.begin: tuple | None = None
         self.draws: list[Draw] = []
@@ -488,6 +489,11 @@ class GL(QuadricCalls, RectCalls, ArrayCalls, FogCalls, ColorMaterialNotice):
         self.do(self._set_material, face, targets, values if n > 1 else values[0], source)
 
     def _set_material(self, face, targets, value, source):
+        if self.begin is not None and self.begin[1] and self.begin[2] not in self.per_vertex_materials:
+            self.per_vertex_materials.add(self.begin[2])  # once a glBegin: its line
+            self.unmodelled.note("materials changed between vertices", self.line)
+            self.warn(self.line, "glMaterial between two vertices of a glBegin/glEnd: GL lights each vertex with the "
+                                 "material set before it; the tutor draws the whole primitive with the last one")
         faces = ["front", "back"] if face == "front_and_back" else [face]
         for f in faces:
             for t in targets:
