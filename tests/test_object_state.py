@@ -61,6 +61,8 @@ def _own(obj: Object) -> dict:
 EXPECTED = {
     "sun_planet": [{"lighting": False}, {}, {}],
     "light1_one_object": [{}, {"lights": (0, 1)}, {"lights": (1,)}],
+    # GL_LIGHT1 enabled between the draws and left on: the scene's lights include it, the first object's not
+    "light1_enabled_later": [{"lights": (0,)}, {}],
     # the scene's shading and culling are what display() leaves between draws: smooth, none
     "shade_cull_lists": [{"shading": "flat"}, {}, {"cull_face": "front"}, {"shading": "flat", "cull_face": "back"}],
     # glutWire* as freeglut draws them, lit per vertex; glPolygonMode(GL_LINE) of a solid torus

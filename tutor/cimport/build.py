@@ -91,7 +91,10 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     view = View(first.ops[0] if first.ops and first.ops[0][0] == "look_at" else None)
     materials: dict[str, Material] = {}
     face_marked = any(mark in source_text for mark in FACE_NORMAL_MARKS)
-    objects = tuple(_object(d, view, world, materials, face_marked, warn) for d in draws)
+    scene_lights = object_state.union_lights(draws, world)  # every light on at some draw
+    # each object's own lights are against the scene's lights on, the later draws' included: a light first
+    # enabled after an object is drawn is not on for it (own_state)
+    objects = tuple(_object(d, view, dict(world, lights=scene_lights), materials, face_marked, warn) for d in draws)
     _warn_changes(draws, world, warn)
     if world["viewport"] is not None and tuple(world["viewport"]) != (0, 0, *size):
         warn(0, f"glViewport{tuple(world['viewport'])} is not the whole {size[0]} x {size[1]} window; the scene "
@@ -100,7 +103,6 @@ def build(gl: GL, program: str, source_text: str, warn) -> Scene:
     if shading == "smooth" and PER_PIXEL_MARK in source_text:
         shading = "per-pixel"
     camera = _camera(world["projection"], view, size, warn)
-    scene_lights = object_state.union_lights(draws, world)  # every light on at some draw
     lights = tuple(_light(k, ls, view) for k, ls in sorted(scene_lights.items(), key=lambda kv: _order(gl, kv[0])))
     if view.op is None and camera.look_at is not None:  # the projection's gluLookAt: GL lit without it
         lights = tuple(dataclasses.replace(light, frame="eye") for light in lights)
