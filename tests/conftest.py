@@ -39,3 +39,16 @@ def pytest_runtest_makereport(item, call):
         if oracle_skip_is_failure(reason):
             report.outcome = "failed"
             report.longrepr = f"skipped under CI=true, where the real pipeline must run: {reason}"
+
+
+@pytest.fixture(scope="module")
+def display():
+    """An Xvfb display for a module's gcc + freeglut programs (tests/codegen_harness.py); skipped, with
+    the missing tools named, where they are absent (a failure under CI=true: the hook above)."""
+    import codegen_harness as harness
+
+    missing = harness.missing_tools()
+    if missing:
+        pytest.skip(f"needs {', '.join(missing)}")
+    with harness.Xvfb() as d:
+        yield d

@@ -30,7 +30,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import codegen_harness as harness
 from random_scenes import random_scene
 from tutor.cimport import CImportError, import_c
 from tutor.codegen import program_text
@@ -301,15 +300,6 @@ def test_display_lists_and_immediate_mode(tmp_path):
 # -- real programs, against the real pipeline ------------------------------------------------------
 
 PROGRAMS = sorted((ROOT / "tests" / "c_programs").glob("*_style.c"))
-
-
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
 
 
 @pytest.mark.parametrize("program", PROGRAMS, ids=lambda p: p.stem)

@@ -23,7 +23,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import codegen_harness as harness
 from tutor.cimport import CImportError, import_c
 from tutor.cimport.gl import ENUMS, GL, library
 from tutor.cimport.unmodelled import DECLARED, KINDS, kind_of
@@ -226,15 +225,6 @@ def test_the_cli_prints_the_summary_and_no_runtime_warning(tmp_path):
 
 
 # -- against the real pipeline --------------------------------------------------------------------
-
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
-
 
 def test_unmodelled_calls_that_leave_the_frame_as_it_is_match_the_window(display, tmp_path):
     import c_grab

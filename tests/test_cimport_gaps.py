@@ -34,15 +34,6 @@ GAPS = ROOT / "tests" / "c_programs" / "gaps"
 INCLUDE = ROOT / "tutor" / "cimport" / "include"
 
 
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
-
-
 def _build_with_windows_standins(program: Path, workdir: Path) -> Path:
     headers = workdir / "windows-standins"
     headers.mkdir()

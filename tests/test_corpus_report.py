@@ -35,15 +35,6 @@ def _script():
     return module
 
 
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
-
-
 @pytest.mark.parametrize("program", REPRESENTATIVE, ids=lambda p: p.name)
 def test_a_collected_program_draws_what_its_own_window_draws(program, display, tmp_path):
     row = corpus.compare(program, program.parent, tmp_path, display)

@@ -24,7 +24,6 @@ ROOT = Path(__file__).resolve().parent.parent
 STUDENTS = ROOT / "tests" / "student_programs"
 sys.path.insert(0, str(ROOT / "tests"))
 
-import codegen_harness as harness  # noqa: E402
 
 from tutor.grading import programs  # noqa: E402
 
@@ -397,15 +396,6 @@ def test_zh_cn_output_keeps_the_ascii_starts():
 
 
 # -- the real window: what the rubric judged is what gcc + freeglut show ----------------------------------
-
-
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
 
 
 def _window_and_ours(program: Path, display, tmp_path):

@@ -178,15 +178,6 @@ int main(int argc, char **argv)
     )
 
 
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
-
-
 def _close(a: np.ndarray, b: np.ndarray) -> float:
     return float((np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1).mean())
 

@@ -30,15 +30,6 @@ ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = ROOT / "tests" / "c_programs" / "object_state"
 
 
-@pytest.fixture(scope="module")
-def display():
-    missing = harness.missing_tools()
-    if missing:
-        pytest.skip(f"needs {', '.join(missing)}")
-    with harness.Xvfb() as d:
-        yield d
-
-
 def _close(window: np.ndarray, mine: np.ndarray) -> float:
     assert mine.shape == window.shape
     return float((np.abs(window.astype(int) - mine.astype(int)).max(axis=2) <= 1).mean())
